@@ -1,0 +1,84 @@
+import math
+
+import numpy as np
+import pytest
+
+from windshear.symbolic.airframe import (AirframeError, airframe_from_dict,
+                                         default_airframe_path, load_airframe)
+
+try:
+    import tomllib
+except ImportError:  # pragma: no cover
+    import tomli as tomllib
+
+
+def raw_default():
+    with open(default_airframe_path(), "rb") as stream:
+        return tomllib.load(stream)
+
+
+def test_default_loads_in_si():
+    a = load_airframe()
+    assert a.mass_kg == pytest.approx(564032 * 0.45359237, rel=1e-6)
+    assert a.wing_area_m2 == pytest.approx(5500 * 0.3048**2, rel=1e-5)
+    assert a.elevator_max_rad == pytest.approx(math.radians(20.0))
+    assert a.alpha_star_rad == pytest.approx(math.radians(12.0))
+
+
+def test_stall_break_peaks_at_alpha_stall_with_the_sheet_values():
+    a = load_airframe()
+    assert a.lift_max == pytest.approx(2.37, abs=0.01)  # aircraft-b747-100.md
+    assert a.stall_speed_m_s() == pytest.approx(58.0, abs=0.5)
+
+
+def test_principal_x_axis_points_nose_down():
+    a = load_airframe()
+    tensor = np.array([[a.ixx_kg_m2, -a.ixz_kg_m2], [-a.ixz_kg_m2, a.izz_kg_m2]])
+    values, vectors = np.linalg.eigh(tensor)
+    axis = vectors[:, np.argmin(values)]
+    axis = axis if axis[0] > 0 else -axis  # forward end; body z is down
+    assert axis[1] > 0.0
+
+
+@pytest.mark.parametrize("section, field", [("mass", "mass_kg"), ("geometry", "chord_m"),
+                                            ("propulsion", "engine_time_constant_s")])
+def test_missing_field_is_named(section, field):
+    raw = raw_default()
+    del raw[section][field]
+    with pytest.raises(AirframeError, match=f"missing field '{field}'"):
+        airframe_from_dict(raw)
+
+
+def test_non_physical_fields_are_named():
+    raw = raw_default()
+    raw["mass"]["mass_kg"] = -1.0
+    with pytest.raises(AirframeError, match="'mass_kg' must be positive"):
+        airframe_from_dict(raw)
+    raw = raw_default()
+    raw["aerodynamics"]["alpha_star_deg"] = 19.0
+    with pytest.raises(AirframeError, match="alpha_star_deg"):
+        airframe_from_dict(raw)
+    raw = raw_default()
+    raw["mass"]["izz_kg_m2"] = 1e9
+    with pytest.raises(AirframeError, match="izz_kg_m2"):
+        airframe_from_dict(raw)
+
+
+def test_unknown_and_mistyped_fields():
+    raw = raw_default()
+    raw["mass"]["mass_lb"] = 5.0
+    with pytest.raises(AirframeError, match="unknown field 'mass_lb'"):
+        airframe_from_dict(raw)
+    raw = raw_default()
+    raw["geometry"]["span_m"] = "wide"
+    with pytest.raises(AirframeError, match="'span_m' must be a number"):
+        airframe_from_dict(raw)
+
+
+def test_unreadable_file(tmp_path):
+    with pytest.raises(AirframeError, match="cannot read"):
+        load_airframe(tmp_path / "nope.toml")
+    bad = tmp_path / "bad.toml"
+    bad.write_text("[mass\n")
+    with pytest.raises(AirframeError, match="not valid TOML"):
+        load_airframe(bad)

@@ -1,0 +1,4 @@
+"""Command-line interface: ``windshear <command>``. Parses, validates, calls the library, prints.
+
+No model logic lives here.
+"""

@@ -1,0 +1,63 @@
+"""Helpers shared by the CLI commands: argument checks, JSON printing, clean failures."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+
+
+class UserError(Exception):
+    """A problem with the user's input or request: printed as one line, exit status 2."""
+
+
+def input_errors() -> tuple:
+    """Library exception types that mean bad input or an impossible request (not a bug)."""
+    from windshear.symbolic.airframe import AirframeError
+    from windshear.symbolic.trim import TrimError
+
+    return (UserError, AirframeError, TrimError)
+
+
+def finite_float(text: str) -> float:
+    """argparse type: a finite float."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+    if not math.isfinite(value):
+        raise argparse.ArgumentTypeError(f"expected a finite number, got {text!r}")
+    return value
+
+
+def bounded(name: str, value: float, low: float | None = None, high: float | None = None,
+            low_open: bool = False) -> float:
+    """Check ``low <= value <= high`` (``low < value`` if ``low_open``); raise UserError otherwise."""
+    too_low = low is not None and (value <= low if low_open else value < low)
+    too_high = high is not None and value > high
+    if too_low or too_high:
+        left = "(" if low_open else "["
+        low_text = "-inf" if low is None else f"{low:g}"
+        high_text = "inf" if high is None else f"{high:g}"
+        raise UserError(f"{name} = {value:g} is out of range; allowed {left}{low_text}, {high_text}]")
+    return value
+
+
+def print_json(payload) -> None:
+    """Print one JSON object on stdout."""
+    json.dump(payload, sys.stdout, indent=2, sort_keys=False, default=_json_default)
+    sys.stdout.write("\n")
+
+
+def _json_default(value):
+    try:
+        import numpy as np
+
+        if isinstance(value, np.generic):
+            return value.item()
+        if isinstance(value, np.ndarray):
+            return value.tolist()
+    except ImportError:  # pragma: no cover
+        pass
+    raise TypeError(f"not JSON serialisable: {type(value).__name__}")

@@ -1,0 +1,49 @@
+"""Entry point of the ``windshear`` command."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+from windshear import __version__
+from windshear.cli import trim_command
+from windshear.cli.common import input_errors
+
+COMMANDS = (trim_command,)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="windshear",
+        description="Microburst escape manoeuvres flown by a population of human pilots: "
+                    "a symbolic 6-DOF airliner, pilot models, Monte Carlo and optimal escapes.",
+    )
+    parser.add_argument("--version", action="version", version=f"windshear {__version__}")
+    subparsers = parser.add_subparsers(title="commands", metavar="COMMAND")
+    for command in COMMANDS:
+        command.register(subparsers)
+    return parser
+
+
+def main(argv=None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if not hasattr(args, "handler"):
+        parser.print_help()
+        return 2
+    try:
+        return args.handler(args)
+    except input_errors() as error:
+        print(f"windshear {argv_command(args)}: error: {error}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("windshear: interrupted", file=sys.stderr)
+        return 130
+
+
+def argv_command(args) -> str:
+    return getattr(args, "handler").__module__.rsplit(".", 1)[-1].replace("_command", "")
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

@@ -1,0 +1,85 @@
+"""Aerodynamic coefficients, forces and moments from air-relative motion.
+
+Inputs are the air-relative velocity in body axes and the air-relative angular rates
+(body rates minus the rotation the wind gradients impose, see :func:`wind_rotation_body`).
+Derivative data and the stall break are from :mod:`windshear.symbolic.airframe`.
+
+Not modelled (a documented simplification, docs/model.md): the alpha-dot derivatives
+(CL_alphadot, Cm_alphadot; their pitch damping is about 15 % of Cm_q), ground effect, Mach effects
+on the aerodynamics.
+"""
+
+import casadi as ca
+
+
+def air_data(velocity_air_body_m_s):
+    """Airspeed (m/s), angle of attack (rad) and sideslip (rad) from the air-relative velocity."""
+    u, v, w = velocity_air_body_m_s[0], velocity_air_body_m_s[1], velocity_air_body_m_s[2]
+    airspeed = ca.sqrt(u**2 + v**2 + w**2)
+    alpha = ca.atan2(w, u)
+    beta = ca.asin(v / airspeed)
+    return airspeed, alpha, beta
+
+
+def wind_rotation_body(wind_jacobian_body_1_s):
+    """Equivalent rotation of the air mass (p_w, q_w, r_w), rad/s, from the wind gradients.
+
+    Etkin, "Dynamics of Atmospheric Flight" (1972), and Frost & Bowles (1984): with
+    ``J[i, j] = d W_i / d x_j`` in body axes, ``p_w = dW_z/dy``, ``q_w = -dW_z/dx``,
+    ``r_w = dW_y/dx``. The aerodynamic rates are ``p - p_w``, ``q - q_w``, ``r - r_w``.
+    """
+    j = wind_jacobian_body_1_s
+    return ca.vertcat(j[2, 1], -j[2, 0], j[1, 0])
+
+
+def lift_coefficient(airframe, alpha_rad, elevator_rad, q_hat):
+    """CL with the stall break above alpha_star (``q_hat = q_rel c / (2 V)``)."""
+    a = airframe
+    excess = ca.fmax(alpha_rad - a.alpha_star_rad, 0.0)
+    return (
+        a.lift_0 + a.lift_flap + a.lift_alpha * alpha_rad + a.stall_quadratic * excess**2
+        + a.lift_elevator * elevator_rad + a.lift_stabilizer * a.stabilizer_rad
+        + a.lift_pitch_rate * q_hat
+    )
+
+
+def drag_coefficient(airframe, alpha_rad, beta_rad):
+    """CD, linear in alpha and |beta| as tabulated in the source."""
+    a = airframe
+    return a.drag_0 + a.drag_flap + a.drag_alpha * alpha_rad + a.drag_abs_beta * ca.fabs(beta_rad)
+
+
+def aerodynamic_forces_moments(airframe, density_kg_m3, velocity_air_body_m_s, rates_air_rad_s,
+                               elevator_rad, aileron_rad, rudder_rad):
+    """Aerodynamic force (N) and moment (N m) about the CG, both in body axes.
+
+    Drag acts against the air-relative velocity, lift perpendicular to it in the stability
+    x-z plane, side force along body y.
+    """
+    a = airframe
+    airspeed, alpha, beta = air_data(velocity_air_body_m_s)
+    p_hat = rates_air_rad_s[0] * a.span_m / (2.0 * airspeed)
+    q_hat = rates_air_rad_s[1] * a.chord_m / (2.0 * airspeed)
+    r_hat = rates_air_rad_s[2] * a.span_m / (2.0 * airspeed)
+    dynamic_pressure_s = 0.5 * density_kg_m3 * airspeed**2 * a.wing_area_m2
+
+    c_lift = lift_coefficient(a, alpha, elevator_rad, q_hat)
+    c_drag = drag_coefficient(a, alpha, beta)
+    c_side = (a.side_beta * beta + a.side_rudder * rudder_rad + a.side_roll_rate * p_hat
+              + a.side_yaw_rate * r_hat)
+    c_roll = (a.roll_beta * beta + a.roll_roll_rate * p_hat + a.roll_yaw_rate * r_hat
+              + a.roll_aileron * aileron_rad + a.roll_rudder * rudder_rad)
+    c_pitch = (a.pitch_0 + a.pitch_flap + a.pitch_alpha * alpha + a.pitch_pitch_rate * q_hat
+               + a.pitch_elevator * elevator_rad + a.pitch_stabilizer * a.stabilizer_rad)
+    c_yaw = (a.yaw_beta * beta + a.yaw_roll_rate * p_hat + a.yaw_yaw_rate * r_hat
+             + a.yaw_aileron * aileron_rad + a.yaw_rudder * rudder_rad)
+
+    velocity_direction = velocity_air_body_m_s / airspeed
+    lift_direction = ca.vertcat(ca.sin(alpha), 0.0, -ca.cos(alpha))
+    force = dynamic_pressure_s * (
+        -c_drag * velocity_direction + c_lift * lift_direction + ca.vertcat(0.0, c_side, 0.0)
+    )
+    moment = dynamic_pressure_s * ca.vertcat(
+        a.span_m * c_roll, a.chord_m * c_pitch, a.span_m * c_yaw
+    )
+    return force, moment

@@ -1,0 +1,250 @@
+"""Airframe data: geometry, mass, aerodynamic derivatives, control limits and propulsion.
+
+The default airframe is the Boeing 747-100 in landing configuration,
+``windshear/symbolic/data/b747_100.toml``, where every field cites its source. A user can load
+another airframe from a TOML file with the same fields (:func:`load_airframe`); a missing,
+unknown or non-physical field raises :class:`AirframeError` naming the field.
+
+Angles are stored in degrees in the file (``*_deg``) and in radians in :class:`Airframe`
+(``*_rad``). All other quantities are SI with the unit in the name.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+from dataclasses import dataclass, fields
+from importlib import resources
+from pathlib import Path
+
+import numpy as np
+
+if sys.version_info >= (3, 11):
+    import tomllib
+else:  # pragma: no cover
+    import tomli as tomllib
+
+from windshear.symbolic.units import STANDARD_GRAVITY_M_S2, deg2rad
+
+
+class AirframeError(ValueError):
+    """An airframe file has a missing, unknown or non-physical field."""
+
+
+@dataclass(frozen=True)
+class Airframe:
+    """Rigid airframe data in SI units (radians for angles).
+
+    Aerodynamic coefficients are dimensionless and their derivatives per radian; rate
+    derivatives use the non-dimensional rates ``q c / (2 V)`` and ``p b / (2 V)``, ``r b / (2 V)``.
+    Names: ``lift_*`` (CL), ``drag_*`` (CD), ``side_*`` (CY), ``pitch_*`` (Cm), ``roll_*`` (Cl),
+    ``yaw_*`` (Cn); ``*_flap`` is the increment of the landing flap setting.
+    """
+
+    name: str
+    # geometry
+    wing_area_m2: float
+    span_m: float
+    chord_m: float
+    # mass and inertia (tensor [[Ixx, 0, -Ixz], [0, Iyy, 0], [-Ixz, 0, Izz]], body x fwd, z down)
+    mass_kg: float
+    ixx_kg_m2: float
+    iyy_kg_m2: float
+    izz_kg_m2: float
+    ixz_kg_m2: float
+    # aerodynamics
+    lift_0: float
+    lift_flap: float
+    lift_alpha: float
+    lift_elevator: float
+    lift_stabilizer: float
+    lift_pitch_rate: float
+    alpha_star_rad: float
+    alpha_stall_rad: float
+    drag_0: float
+    drag_flap: float
+    drag_alpha: float
+    drag_abs_beta: float
+    side_beta: float
+    side_rudder: float
+    side_roll_rate: float
+    side_yaw_rate: float
+    pitch_0: float
+    pitch_flap: float
+    pitch_alpha: float
+    pitch_pitch_rate: float
+    pitch_elevator: float
+    pitch_stabilizer: float
+    roll_beta: float
+    roll_roll_rate: float
+    roll_yaw_rate: float
+    roll_aileron: float
+    roll_rudder: float
+    yaw_beta: float
+    yaw_roll_rate: float
+    yaw_yaw_rate: float
+    yaw_aileron: float
+    yaw_rudder: float
+    # controls
+    elevator_min_rad: float
+    elevator_max_rad: float
+    elevator_rate_rad_s: float
+    aileron_max_rad: float
+    aileron_rate_rad_s: float
+    rudder_max_rad: float
+    rudder_rate_rad_s: float
+    stabilizer_rad: float
+    # propulsion
+    engine_count: int
+    static_thrust_per_engine_n: float
+    max_thrust_mach: tuple
+    max_thrust_fraction: tuple
+    idle_thrust_mach: tuple
+    idle_thrust_fraction: tuple
+    thrust_line_below_cg_m: float
+    engine_time_constant_s: float
+
+    @property
+    def weight_n(self) -> float:
+        """Weight at standard gravity, N."""
+        return self.mass_kg * STANDARD_GRAVITY_M_S2
+
+    @property
+    def static_thrust_n(self) -> float:
+        """Total sea-level static thrust of all engines, N."""
+        return self.engine_count * self.static_thrust_per_engine_n
+
+    @property
+    def stall_quadratic(self) -> float:
+        """C2 of the stall break, CL += C2 (alpha - alpha_star)^2 above alpha_star (per rad^2)."""
+        return -self.lift_alpha / (2.0 * (self.alpha_stall_rad - self.alpha_star_rad))
+
+    @property
+    def lift_max(self) -> float:
+        """Maximum lift coefficient (at alpha_stall, elevator and stabilizer at zero)."""
+        a_s, a_star = self.alpha_stall_rad, self.alpha_star_rad
+        return (
+            self.lift_0
+            + self.lift_flap
+            + self.lift_alpha * a_s
+            + self.stall_quadratic * (a_s - a_star) ** 2
+        )
+
+    def stall_speed_m_s(self, density_kg_m3: float = 1.225) -> float:
+        """1-g stall speed, m/s, from CL_max, weight and wing area."""
+        return math.sqrt(2.0 * self.weight_n / (density_kg_m3 * self.wing_area_m2 * self.lift_max))
+
+
+_SECTIONS = ("geometry", "mass", "aerodynamics", "controls", "propulsion")
+_ARRAYS = ("max_thrust_mach", "max_thrust_fraction", "idle_thrust_mach", "idle_thrust_fraction")
+
+
+def default_airframe_path() -> Path:
+    """Path of the packaged Boeing 747-100 data file."""
+    return Path(str(resources.files("windshear.symbolic").joinpath("data/b747_100.toml")))
+
+
+def load_airframe(path: str | Path | None = None) -> Airframe:
+    """Load and validate an airframe TOML file (default: the Boeing 747-100 landing data).
+
+    Raises
+    ------
+    AirframeError
+        naming the field when a field is missing, unknown, of the wrong type or non-physical.
+    """
+    path = Path(path) if path is not None else default_airframe_path()
+    try:
+        with open(path, "rb") as stream:
+            raw = tomllib.load(stream)
+    except OSError as error:
+        raise AirframeError(f"cannot read airframe file {path}: {error.strerror}") from None
+    except tomllib.TOMLDecodeError as error:
+        raise AirframeError(f"airframe file {path} is not valid TOML: {error}") from None
+    return airframe_from_dict(raw, source=str(path))
+
+
+def airframe_from_dict(raw: dict, source: str = "<dict>") -> Airframe:
+    """Build an :class:`Airframe` from the nested dictionary layout of the data file."""
+    flat: dict = {}
+    for key, value in raw.items():
+        if key == "name":
+            flat["name"] = value
+        elif key in _SECTIONS:
+            if not isinstance(value, dict):
+                raise AirframeError(f"{source}: [{key}] must be a table")
+            flat.update(value)
+        else:
+            raise AirframeError(f"{source}: unknown section or field '{key}'")
+    values = {}
+    expected = {f.name for f in fields(Airframe)}
+    file_names = {_file_name(name): name for name in expected}
+    for key in flat:
+        if key not in file_names:
+            raise AirframeError(f"{source}: unknown field '{key}'")
+    for file_key, name in file_names.items():
+        if file_key not in flat:
+            raise AirframeError(f"{source}: missing field '{file_key}'")
+        value = flat[file_key]
+        if name == "name":
+            values[name] = str(value)
+        elif name in _ARRAYS:
+            if not isinstance(value, list) or not all(_is_number(v) for v in value):
+                raise AirframeError(f"{source}: field '{file_key}' must be a list of numbers")
+            values[name] = tuple(float(v) for v in value)
+        elif name == "engine_count":
+            if not isinstance(value, int) or isinstance(value, bool):
+                raise AirframeError(f"{source}: field '{file_key}' must be an integer")
+            values[name] = value
+        else:
+            if not _is_number(value):
+                raise AirframeError(f"{source}: field '{file_key}' must be a number, got {value!r}")
+            values[name] = deg2rad(float(value)) if file_key.endswith("_deg") or file_key.endswith(
+                "_deg_s"
+            ) else float(value)
+    airframe = Airframe(**values)
+    _check_physical(airframe, source)
+    return airframe
+
+
+def _file_name(name: str) -> str:
+    return name.replace("_rad_s", "_deg_s").replace("_rad", "_deg")
+
+
+def _is_number(value) -> bool:
+    return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
+
+
+def _check_physical(a: Airframe, source: str) -> None:
+    def fail(field: str, message: str):
+        raise AirframeError(f"{source}: field '{_file_name(field)}' {message}")
+
+    for field in ("wing_area_m2", "span_m", "chord_m", "mass_kg", "ixx_kg_m2", "iyy_kg_m2",
+                  "izz_kg_m2", "static_thrust_per_engine_n", "engine_time_constant_s",
+                  "elevator_rate_rad_s", "aileron_rate_rad_s", "rudder_rate_rad_s",
+                  "aileron_max_rad", "rudder_max_rad", "lift_alpha"):
+        value = getattr(a, field)
+        if value <= 0.0:
+            fail(field, f"must be positive, got {value:g}")
+    if a.engine_count < 1:
+        fail("engine_count", f"must be at least 1, got {a.engine_count}")
+    if a.ixx_kg_m2 * a.izz_kg_m2 <= a.ixz_kg_m2**2:
+        fail("ixz_kg_m2", "makes the inertia tensor singular or indefinite (need Ixx Izz > Ixz^2)")
+    i_x, i_y, i_z = a.ixx_kg_m2, a.iyy_kg_m2, a.izz_kg_m2
+    if i_x + i_y < i_z or i_y + i_z < i_x or i_z + i_x < i_y:
+        fail("izz_kg_m2", "violates the triangle inequality of principal moments of inertia")
+    if not 0.0 < a.alpha_star_rad < a.alpha_stall_rad < math.radians(40.0):
+        fail("alpha_star_deg", "must satisfy 0 < alpha_star_deg < alpha_stall_deg < 40 deg")
+    if not a.elevator_min_rad < 0.0 < a.elevator_max_rad:
+        fail("elevator_min_deg", "must satisfy elevator_min_deg < 0 < elevator_max_deg")
+    for mach, fraction in (("max_thrust_mach", "max_thrust_fraction"),
+                           ("idle_thrust_mach", "idle_thrust_fraction")):
+        xs, ys = getattr(a, mach), getattr(a, fraction)
+        if len(xs) < 2 or len(xs) != len(ys):
+            fail(fraction, f"must have as many entries (>= 2) as '{mach}'")
+        if any(x1 <= x0 for x0, x1 in zip(xs, xs[1:])) or xs[0] < 0.0:
+            fail(mach, "must be non-negative and strictly increasing")
+        if any(y < 0.0 or y > 1.5 for y in ys):
+            fail(fraction, "must lie in [0, 1.5] (fractions of static thrust)")
+    max_at_idle_grid = np.interp(a.idle_thrust_mach, a.max_thrust_mach, a.max_thrust_fraction)
+    if np.any(np.asarray(a.idle_thrust_fraction) >= max_at_idle_grid):
+        fail("idle_thrust_fraction", "must be below max_thrust_fraction at the same Mach number")

@@ -1,0 +1,35 @@
+"""Engines: thrust limits versus Mach number and the first-order thrust lag.
+
+Maximum and idle thrust are the sea-level static thrust times the tabulated lapse fractions
+(linear interpolation in Mach, held constant outside the table), scaled by the density ratio
+rho / rho_0 for altitude (a standard simplification; the study flies below 300 m).
+The throttle maps linearly between idle (0) and maximum (1) thrust. The thrust state follows
+its command with the time constant ``engine_time_constant_s`` (an assumption, see the data file).
+"""
+
+import casadi as ca
+
+from windshear.symbolic.atmosphere import SEA_LEVEL_DENSITY_KG_M3
+
+
+def piecewise_linear(x, xs, ys):
+    """Linear interpolation of the table (xs, ys) at x, constant outside; pure CasADi algebra."""
+    value = ys[0]
+    for x0, x1, y0, y1 in zip(xs, xs[1:], ys, ys[1:]):
+        value = value + (y1 - y0) / (x1 - x0) * ca.fmin(ca.fmax(x - x0, 0.0), x1 - x0)
+    return value
+
+
+def thrust_limits_n(airframe, mach, density_kg_m3):
+    """(idle, maximum) total thrust in N at the given Mach number and density."""
+    a = airframe
+    scale = a.static_thrust_n * density_kg_m3 / SEA_LEVEL_DENSITY_KG_M3
+    idle = scale * piecewise_linear(mach, a.idle_thrust_mach, a.idle_thrust_fraction)
+    maximum = scale * piecewise_linear(mach, a.max_thrust_mach, a.max_thrust_fraction)
+    return idle, maximum
+
+
+def thrust_command_n(airframe, throttle, mach, density_kg_m3):
+    """Commanded thrust (N) for a throttle setting in [0, 1] (clipped)."""
+    idle, maximum = thrust_limits_n(airframe, mach, density_kg_m3)
+    return idle + ca.fmin(ca.fmax(throttle, 0.0), 1.0) * (maximum - idle)
