@@ -3,8 +3,12 @@ import math
 import numpy as np
 import pytest
 
-from windshear.symbolic.airframe import (AirframeError, airframe_from_dict,
-                                         default_airframe_path, load_airframe)
+from windshear.symbolic.airframe import (
+    AirframeError,
+    airframe_from_dict,
+    default_airframe_path,
+    load_airframe,
+)
 
 try:
     import tomllib

@@ -42,7 +42,7 @@ def main(argv=None) -> int:
 
 
 def argv_command(args) -> str:
-    return getattr(args, "handler").__module__.rsplit(".", 1)[-1].replace("_command", "")
+    return args.handler.__module__.rsplit(".", 1)[-1].replace("_command", "")
 
 
 if __name__ == "__main__":  # pragma: no cover

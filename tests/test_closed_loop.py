@@ -1,0 +1,140 @@
+"""The closed-loop simulator: modes, stall prevention, delays, noise and convergence."""
+
+import math
+
+import numpy as np
+import pytest
+
+from windshear.guidance.noise import standard_noise
+from windshear.guidance.pilot import PilotParameters
+from windshear.guidance.settings import GuidanceSettings
+from windshear.guidance.simulate import compiled_loop, mode_sequence, simulate
+from windshear.symbolic.airframe import load_airframe
+
+ENCOUNTER = (2.0, 2.0, 2000.0, -1500.0, 0.0)
+
+
+@pytest.fixture(scope="module")
+def no_pilot_runs():
+    return {s: simulate(s, h_c=40.0, microburst=ENCOUNTER, pilot=None, history=True)
+            for s in ("pitch", "dive", "altitude")}
+
+
+def test_no_pilot_escape_starts_near_10_s(no_pilot_runs):
+    for result in no_pilot_runs.values():
+        assert 8.0 < result.summary["t_escape_s"] < 13.0  # Fig. 4: about 10 s
+
+
+def test_modes_in_documented_order(no_pilot_runs):
+    assert mode_sequence(no_pilot_runs["dive"])[:3] == ["approach", "dive (0 deg)",
+                                                         "climb (15 deg)"]
+    assert mode_sequence(no_pilot_runs["altitude"])[:4] == ["approach", "rate", "hold",
+                                                             "climb (15 deg)"]
+    pitch = mode_sequence(no_pilot_runs["pitch"])
+    assert pitch[:2] == ["approach", "pitch 15 deg"]
+    assert set(pitch) <= {"approach", "pitch 15 deg", "stall prevention"}
+
+
+def test_dive_switches_at_the_commanded_altitude(no_pilot_runs):
+    h = no_pilot_runs["dive"].history
+    first_climb = np.argmax(h["mode"] > 1.5)
+    assert h["h_m"][first_climb - 1] <= 40.0 + 0.5
+    assert h["h_m"][first_climb - 2] > 40.0 - 0.5
+
+
+def test_stall_prevention_triggers_and_releases_as_specified(no_pilot_runs):
+    result = no_pilot_runs["pitch"]
+    h = result.history
+    assert result.summary["stall_triggered"]
+    loop, _, _ = compiled_loop(load_airframe(), GuidanceSettings())
+    v_stall, alpha_max = loop.stall_speed_m_s, loop.settings.stall_alpha_rad
+    active = h["stall_active"] > 0.5
+    rises = np.flatnonzero(np.diff(active.astype(int)) == 1) + 1
+    falls = np.flatnonzero(np.diff(active.astype(int)) == -1) + 1
+    assert rises.size >= 1 and falls.size >= 1
+    for k in rises:  # decided on the state at the start of the step (index k - 1)
+        assert h["airspeed_m_s"][k - 1] < v_stall and h["alpha_rad"][k - 1] > alpha_max
+    for k in falls:
+        assert h["airspeed_m_s"][k - 1] >= v_stall and h["alpha_rad"][k - 1] <= alpha_max
+    # while active, the pitch command is 70 % of the pitch at the trigger: pitch falls
+    k = rises[0]
+    assert h["theta_rad"][falls[0] - 1] < h["theta_rad"][k]
+
+
+def test_pilot_acts_on_the_stall_flag_after_the_reaction_delay():
+    pilot = PilotParameters.mean()
+    result = simulate("pitch", microburst=ENCOUNTER, pilot=pilot, history=True)
+    h = result.history
+    raw = np.argmax(h["stall_latch"] > 0.5)
+    acted = np.argmax(h["stall_active"] > 0.5)
+    assert raw > 0
+    assert acted - raw == round(pilot.reaction_delay_s / 0.02)
+
+
+def test_standard_noise_statistics_and_scaling():
+    noise = standard_noise(12345, 200_000)
+    assert noise.mean(axis=1) == pytest.approx([0.0, 0.0], abs=0.01)
+    assert noise.var(axis=1) == pytest.approx([1.0, 1.0], rel=0.01)
+    assert np.array_equal(noise, standard_noise(12345, 200_000))
+    pilot = PilotParameters.mean()
+    motor = math.sqrt(pilot.motor_noise_variance_rad2) * noise[1]
+    assert motor.var() == pytest.approx(pilot.motor_noise_variance_rad2, rel=0.01)
+
+
+def test_pilot_noise_reaches_the_elevator_with_its_variance():
+    quiet = PilotParameters(0.225, 0.15, 9.0, 0.0, 0.0)
+    noisy = PilotParameters(0.225, 0.15, 9.0, 0.0, (math.radians(1.0)) ** 2)
+    a = simulate("pitch", microburst=(0.0, 0.0, 2000.0, -1500.0, 0.0), pilot=quiet, history=True)
+    b = simulate("pitch", microburst=(0.0, 0.0, 2000.0, -1500.0, 0.0), pilot=noisy, history=True)
+    assert not a.summary["escaped"]  # calm air: no alarm, a pure approach
+    jitter = b.history["elevator_rad"] - a.history["elevator_rad"]
+    assert 0.0 < np.std(jitter) < math.radians(1.0)  # low-passed by the lag, not amplified
+
+
+@pytest.mark.parametrize("strategy", ["pitch", "dive", "altitude"])
+def test_h_min_converges_when_dt_is_halved(strategy):
+    coarse = simulate(strategy, h_c=40.0, microburst=ENCOUNTER, pilot=None)
+    fine = simulate(strategy, h_c=40.0, microburst=ENCOUNTER, pilot=None,
+                    settings=GuidanceSettings(time_step_s=0.01))
+    assert abs(coarse.summary["h_min_m"] - fine.summary["h_min_m"]) < 0.1
+
+
+@pytest.mark.parametrize("strategy", ["pitch", "dive", "altitude"])
+def test_pilot_summaries_stable_when_dt_is_halved_with_noise_period_fixed(strategy):
+    """Stated tolerance 0.5 m on h_min, 0.1 s on the escape time: the reaction delay is
+    rounded to whole steps, so halving dt moves it by up to dt/2."""
+    coarse = simulate(strategy, h_c=40.0, microburst=ENCOUNTER, pilot="mean", pilot_seed=7)
+    fine = simulate(strategy, h_c=40.0, microburst=ENCOUNTER, pilot="mean", pilot_seed=7,
+                    settings=GuidanceSettings(time_step_s=0.01))
+    assert abs(coarse.summary["h_min_m"] - fine.summary["h_min_m"]) < 0.5
+    assert abs(coarse.summary["t_escape_s"] - fine.summary["t_escape_s"]) < 0.1
+
+
+def test_summary_only_equals_the_end_of_the_history(no_pilot_runs):
+    summary = simulate("altitude", h_c=40.0, microburst=ENCOUNTER, pilot=None).summary
+    assert summary["h_min_m"] == pytest.approx(no_pilot_runs["altitude"].summary["h_min_m"],
+                                               abs=1e-9)
+    assert summary["h_min_m"] == pytest.approx(
+        np.min(no_pilot_runs["altitude"].history["h_m"][
+            no_pilot_runs["altitude"].history["escaped"] > 0.5]), abs=1e-9)
+
+
+def test_weak_microburst_never_alarms_and_lands():
+    result = simulate("pitch", microburst=(0.3, 0.2, 2000.0, -1500.0, 0.0), pilot=None)
+    assert not result.summary["escaped"] and result.summary["landed"]
+    assert not result.summary["crashed"] and math.isnan(result.summary["h_min_m"])
+
+
+def test_three_strategies_differ(no_pilot_runs):
+    values = [r.summary["h_min_m"] for r in no_pilot_runs.values()]
+    assert min(abs(a - b) for a, b in [(values[0], values[1]), (values[0], values[2]),
+                                       (values[1], values[2])]) > 0.5
+
+
+@pytest.mark.parametrize("bad, message", [({"strategy": "loop"}, "unknown strategy"),
+                                          ({"h_c": -5.0}, "h_c"),
+                                          ({"microburst": (2, 2, -100, 0, 0)}, "D")])
+def test_bad_input_is_refused(bad, message):
+    arguments = {"strategy": "dive", "h_c": 40.0, "microburst": ENCOUNTER, **bad}
+    with pytest.raises(ValueError, match=message):
+        simulate(**arguments)

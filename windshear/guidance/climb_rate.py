@@ -1,0 +1,22 @@
+"""Climb-rate controller, eq. (12): the pitch that gives a commanded climb rate."""
+
+import casadi as ca
+
+
+def climb_rate_pitch_command(alpha_rad, airspeed_m_s, climb_rate_command_m_s):
+    """theta_c = alpha + asin(h_dot_c / V) (12), rad; negative h_dot_c descends.
+
+    The ratio is clipped to [-0.5, 0.5] (30 deg of flight path) so that the arcsine exists
+    when the airspeed collapses.
+    """
+    ratio = ca.fmin(ca.fmax(climb_rate_command_m_s / airspeed_m_s, -0.5), 0.5)
+    return alpha_rad + ca.asin(ratio)
+
+
+def scheduled_climb_rate(altitude_error_m, gain_1_s, max_rate_m_s):
+    """Rate mode of altitude guidance (Sec. IV.D): h_dot_c = clip(K (h_c - h), +-max), m/s.
+
+    The commanded rate shrinks as the altitude approaches h_c and is zero at h_c; the same law
+    climbs back to h_c after a stall-prevention dip.
+    """
+    return ca.fmin(ca.fmax(gain_1_s * altitude_error_m, -max_rate_m_s), max_rate_m_s)

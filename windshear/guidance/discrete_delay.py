@@ -1,0 +1,19 @@
+"""Pure discrete delay for flags (stall prevention, mode switches), Sec. IV.E of the paper.
+
+A shift register of length N holds the flag's last N values, newest first. After pushing the
+current value, element n is the value n steps ago: the flag delayed by n * dt. The delay in
+steps n = round(tau / dt) is a per-run parameter, at most N - 1 (reaction times above the
+register's span are clipped and counted by the caller).
+"""
+
+import casadi as ca
+
+
+def push(register, value):
+    """Shift the register by one step and insert the newest value at position 0."""
+    return ca.vertcat(value, register[0:register.shape[0] - 1])
+
+
+def delayed(register, delay_steps):
+    """Element ``delay_steps`` of the register (delay_steps may be symbolic, integer-valued)."""
+    return sum(ca.if_else(delay_steps == k, register[k], 0.0) for k in range(register.shape[0]))

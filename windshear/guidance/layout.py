@@ -1,0 +1,44 @@
+"""Named blocks of a flat state or parameter vector (so code says ``z["mode"]``, not ``z[47]``)."""
+
+from __future__ import annotations
+
+import casadi as ca
+import numpy as np
+
+
+class Layout:
+    """An ordered set of named blocks with sizes."""
+
+    def __init__(self, blocks):
+        self.sizes = dict(blocks)
+        self.slices = {}
+        start = 0
+        for name, size in self.sizes.items():
+            self.slices[name] = slice(start, start + size)
+            start += size
+        self.size = start
+
+    def split(self, vector) -> dict:
+        """Dictionary of the blocks of a CasADi or numpy vector (scalars for size-1 blocks)."""
+        parts = {}
+        for name, part in self.slices.items():
+            block = vector[part]
+            parts[name] = block[0] if self.sizes[name] == 1 else block
+        return parts
+
+    def join(self, parts: dict):
+        """Flat CasADi vector from a dictionary of blocks (all names required)."""
+        missing = set(self.sizes) - set(parts)
+        if missing:
+            raise KeyError(f"missing blocks: {sorted(missing)}")
+        return ca.vertcat(*[parts[name] for name in self.sizes])
+
+    def join_numeric(self, parts: dict) -> np.ndarray:
+        vector = np.zeros(self.size)
+        for name, part in self.slices.items():
+            vector[part] = np.asarray(parts[name], dtype=float).ravel()
+        return vector
+
+    def index(self, name: str) -> int:
+        """Index of a size-1 block."""
+        return self.slices[name].start

@@ -1,0 +1,9 @@
+"""Neuromuscular lag of the pilot, eq. (15): ``1 / (tau_N s + 1)`` on the elevator command.
+
+Motor noise is added to the command before the lag (Sec. IV.E).
+"""
+
+
+def neuromuscular_derivative(elevator_lagged_rad, elevator_input_rad, tau_n_s):
+    """d/dt of the lagged elevator command (rad/s)."""
+    return (elevator_input_rad - elevator_lagged_rad) / tau_n_s

@@ -1,0 +1,20 @@
+"""Observation and motor noise, drawn in numpy from a seed and fed to the loop as inputs.
+
+White noise only has a variance with a sample time (paper-notes): each run gets standard-normal
+samples at the fixed noise period ``GuidanceSettings.noise_period_s``, held between samples, and
+the loop scales them by the pilot's standard deviations. The noise path therefore does not
+change when the integration step changes, and strategies can share it (common random numbers).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def standard_noise(seed, n_samples: int) -> np.ndarray:
+    """(2, n_samples) standard-normal array: row 0 observation noise, row 1 motor noise.
+
+    ``seed`` is anything numpy's SeedSequence accepts (an int, or a SeedSequence itself).
+    """
+    sequence = seed if isinstance(seed, np.random.SeedSequence) else np.random.SeedSequence(seed)
+    return np.random.default_rng(sequence).standard_normal((2, n_samples))

@@ -1,0 +1,70 @@
+"""Parameters of one human pilot, K = [tau, tau_N, n_oa | n_ot, n_m] (27), Table 1.
+
+Variances are stored in SI (rad^2 for pitch and elevator noise, m^2 for altitude noise); the
+table gives the pitch and elevator variances in deg^2. Errata applied (paper-notes): the second
+n_ot row of Table 1 is the motor noise n_m, and the mean pitch-noise variance is 0.16 deg^2 (the
+2 % rule), not the 1.6 deg^2 of the text; eq. (29)'s "1.6 pi/180" converts by (pi/180)^2.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+DEG2_TO_RAD2 = (math.pi / 180.0) ** 2
+
+
+@dataclass(frozen=True)
+class PilotParameters:
+    """One pilot.
+
+    Attributes
+    ----------
+    reaction_delay_s : float
+        tau, the reaction time delay (Pade on continuous signals, pure delay on flags), s.
+    neuromuscular_lag_s : float
+        tau_N, time constant of the neuromuscular lag (15), s.
+    altitude_noise_variance_m2 : float
+        n_oa, variance of the altitude observation noise (altitude guidance), m^2.
+    pitch_noise_variance_rad2 : float
+        n_ot, variance of the pitch observation noise (pitch and dive guidance), rad^2.
+    motor_noise_variance_rad2 : float
+        n_m, variance of the elevator motor noise, rad^2.
+    """
+
+    reaction_delay_s: float
+    neuromuscular_lag_s: float
+    altitude_noise_variance_m2: float
+    pitch_noise_variance_rad2: float
+    motor_noise_variance_rad2: float
+
+    def __post_init__(self):
+        checks = (("reaction_delay_s", self.reaction_delay_s, 0.0, True),
+                  ("neuromuscular_lag_s", self.neuromuscular_lag_s, 0.0, True),
+                  ("altitude_noise_variance_m2", self.altitude_noise_variance_m2, 0.0, False),
+                  ("pitch_noise_variance_rad2", self.pitch_noise_variance_rad2, 0.0, False),
+                  ("motor_noise_variance_rad2", self.motor_noise_variance_rad2, 0.0, False))
+        for name, value, low, strict in checks:
+            if not math.isfinite(value) or value < low or (strict and value == low):
+                relation = ">" if strict else ">="
+                raise ValueError(f"pilot parameter {name} = {value} must be finite and {relation} 0")
+
+    @classmethod
+    def mean(cls) -> PilotParameters:
+        """The pilot at the expected values of Table 1 (with the errata)."""
+        return cls(
+            reaction_delay_s=0.225,
+            neuromuscular_lag_s=0.15,
+            altitude_noise_variance_m2=9.0,
+            pitch_noise_variance_rad2=0.16 * DEG2_TO_RAD2,
+            motor_noise_variance_rad2=0.16 * DEG2_TO_RAD2,
+        )
+
+    def as_dict(self) -> dict:
+        return {
+            "reaction_delay_s": self.reaction_delay_s,
+            "neuromuscular_lag_s": self.neuromuscular_lag_s,
+            "altitude_noise_variance_m2": self.altitude_noise_variance_m2,
+            "pitch_noise_variance_deg2": self.pitch_noise_variance_rad2 / DEG2_TO_RAD2,
+            "motor_noise_variance_deg2": self.motor_noise_variance_rad2 / DEG2_TO_RAD2,
+        }

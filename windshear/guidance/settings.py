@@ -1,0 +1,148 @@
+"""Every constant of the guidance, the pilot model's implementation and the simulation.
+
+The paper leaves these open (paper-notes, "What it leaves open"); each default is stated here
+with its reason, and docs/model.md repeats them. None was tuned to match a figure of the paper.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass, fields
+
+
+@dataclass(frozen=True)
+class GuidanceSettings:
+    """Closed-loop constants (SI units; angles in rad).
+
+    NDI pitch controller (3), (11): ``K_theta2 = omega^2``, ``K_theta1 = 2 zeta omega`` with
+    omega = 2 rad/s, zeta = 0.8. A pitch-attitude bandwidth of about 2 rad/s is where human
+    pilots close attitude loops (McRuer crossover region) and twice the 747's approach short-period
+    frequency; with the neuromuscular lag tau_N in the loop the characteristic polynomial
+    ``tau_N s^3 + s^2 + K1 s + K2`` stays stable for tau_N < K1 / K2 = 0.8 s, far above the
+    Rayleigh tail of Table 1.
+    """
+
+    # --- simulation -----------------------------------------------------------------------
+    time_step_s: float = 0.02
+    """Integration and controller sample time (RK4); see docs/convergence.md."""
+    noise_period_s: float = 0.1
+    """Noise sample period: each noise sample is held for this long (10 Hz band-limited white
+    noise, above the 2 rad/s pitch loop); a multiple of the time step."""
+    final_time_s: float = 60.0
+    """End of a run; h_min is taken from the escape start to here."""
+    max_reaction_delay_s: float = 1.0
+    """Span of the flag-delay registers; longer sampled delays are clipped (and counted)."""
+    pade_order: int = 1
+    """Order of the Pade delay on continuous signals; 1 is the paper's eq. (1)."""
+
+    # --- approach (before the escape) ------------------------------------------------------
+    approach_airspeed_m_s: float = 75.0
+    """Reference approach speed, about 1.3 V_s (1-g stall 58 m/s)."""
+    glide_slope_rad: float = math.radians(3.0)
+    start_altitude_m: float = 180.0
+    """Start height on the glide path (paper-notes: about 3.2 km out, 180 m up)."""
+    aim_point_x_m: float = 300.0
+    """Glide-path touchdown aim point past the threshold (typical ILS aim point)."""
+    glide_path_gain_1_s: float = 0.2
+    """Climb-rate correction per metre of glide-path error, 1/s (5 s time constant)."""
+    autothrottle_gain_1_m_s: float = 0.05
+    """Throttle fraction per m/s of airspeed error on the approach."""
+
+    # --- escape ----------------------------------------------------------------------------
+    f_factor_threshold: float = 0.1
+    """F-factor alarm threshold (paper-notes default)."""
+    escape_pitch_rad: float = math.radians(15.0)
+    """Target pitch of pitch guidance and of the climb modes (FAA Windshear Training Aid)."""
+    dive_pitch_rad: float = 0.0
+    """Pitch of the dive phase of dive guidance (Sec. IV.D)."""
+
+    # --- NDI pitch controller, eqs. (2)-(11) -----------------------------------------------
+    ndi_k_theta1_1_s: float = 3.2
+    ndi_k_theta2_1_s2: float = 4.0
+
+    # --- altitude guidance: descent-rate schedule, hold (13)-(14), climb -------------------
+    rate_schedule_gain_1_s: float = 0.25
+    """Commanded climb rate per metre of altitude error in the rate mode (4 s time constant)."""
+    rate_schedule_max_m_s: float = 5.0
+    """Largest commanded descent/climb rate of the rate mode (glide slope is 3.9 m/s)."""
+    altitude_band_m: float = 2.0
+    """The commanded altitude counts as reached within this band."""
+    hold_kp_rad_m: float = 0.01
+    hold_kd_rad_s_m: float = 0.04
+    hold_ki_rad_m_s: float = 0.001
+    hold_filter_gain_1_s: float = 2.0
+    """K_uc of eq. (13): first-order filter on the pitch command."""
+    exit_f_factor: float = 0.0
+    """Out of the microburst (climb mode) when the observed F-factor drops below this: the
+    aircraft has passed the peak tailwind and the shear now helps it."""
+
+    # --- stall prevention, Sec. II.C.4 -------------------------------------------------------
+    stall_alpha_rad: float = math.radians(15.0)
+    """alpha_max of the trigger (between alpha_star 12 deg and alpha_stall 18 deg)."""
+    stall_speed_factor: float = 1.0
+    """Trigger speed = this factor times the airframe's 1-g stall speed."""
+    stall_pitch_fraction: float = 0.7
+    """Pitch is commanded to this fraction of the current pitch (paper: 70 %)."""
+
+    # --- lateral loops (the same for every strategy) ----------------------------------------
+    roll_gain: float = 2.0
+    """Aileron per rad of bank, rad/rad (wings level)."""
+    roll_rate_gain_s: float = 1.0
+    yaw_rate_gain_s: float = 1.0
+    """Rudder per rad/s of yaw rate (yaw damper)."""
+    sideslip_gain: float = 0.5
+    """Rudder per rad of sideslip."""
+
+    def __post_init__(self):
+        positive = ("time_step_s", "noise_period_s", "final_time_s", "max_reaction_delay_s",
+                    "approach_airspeed_m_s", "glide_slope_rad", "start_altitude_m",
+                    "ndi_k_theta1_1_s", "ndi_k_theta2_1_s2", "rate_schedule_gain_1_s",
+                    "rate_schedule_max_m_s", "altitude_band_m", "hold_filter_gain_1_s",
+                    "stall_alpha_rad", "stall_speed_factor", "f_factor_threshold")
+        for name in positive:
+            value = getattr(self, name)
+            if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
+                raise ValueError(f"setting {name} = {value!r} must be a positive number")
+        if not 1 <= self.pade_order <= 6:
+            raise ValueError(f"setting pade_order = {self.pade_order} must be in 1..6")
+        ratio = self.noise_period_s / self.time_step_s
+        if abs(ratio - round(ratio)) > 1e-9 or round(ratio) < 1:
+            raise ValueError(
+                f"setting noise_period_s = {self.noise_period_s} must be a whole multiple of "
+                f"time_step_s = {self.time_step_s}")
+        steps = self.final_time_s / self.noise_period_s
+        if abs(steps - round(steps)) > 1e-9:
+            raise ValueError(f"setting final_time_s = {self.final_time_s} must be a whole "
+                             f"multiple of noise_period_s = {self.noise_period_s}")
+        if not 0.0 < self.stall_pitch_fraction < 1.0:
+            raise ValueError("setting stall_pitch_fraction must lie in (0, 1)")
+
+    @property
+    def substeps(self) -> int:
+        """Integration steps per noise sample."""
+        return int(round(self.noise_period_s / self.time_step_s))
+
+    @property
+    def noise_samples(self) -> int:
+        """Noise samples per run."""
+        return int(round(self.final_time_s / self.noise_period_s))
+
+    @property
+    def steps(self) -> int:
+        return self.substeps * self.noise_samples
+
+    @property
+    def register_length(self) -> int:
+        """Length of the flag-delay shift registers."""
+        return int(math.ceil(self.max_reaction_delay_s / self.time_step_s)) + 1
+
+    def replace(self, **changes) -> GuidanceSettings:
+        values = asdict(self)
+        unknown = set(changes) - {f.name for f in fields(self)}
+        if unknown:
+            raise ValueError(f"unknown setting(s): {', '.join(sorted(unknown))}")
+        values.update(changes)
+        return GuidanceSettings(**values)
+
+    def as_dict(self) -> dict:
+        return asdict(self)

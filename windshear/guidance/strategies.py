@@ -1,0 +1,51 @@
+"""The three escape strategies and their mode logic, Sec. IV.D (Fig. 3 of the paper).
+
+Modes (the ``mode`` state): 0 approach on the glide path (all strategies), then
+
+- pitch guidance: 1 = hold 15 deg pitch;
+- dive guidance: 1 = hold 0 deg until h <= h_c, 2 = hold 15 deg;
+- altitude guidance: 1 = climb/descent-rate mode toward h_c (scheduled rate, eq. 12),
+  2 = altitude hold at h_c (eqs. 13-14), 3 = climb at 15 deg once out of the microburst
+  (observed F-factor below ``exit_f_factor``); after a stall-prevention dip below h_c the hold
+  mode hands back to the rate mode, which climbs to h_c again.
+
+Stall prevention (Sec. II.C.4) overrides every mode while active. The escape starts when the
+(pilot-delayed) F-factor exceeds its threshold; maximum thrust is commanded from then on.
+"""
+
+from __future__ import annotations
+
+import enum
+
+
+class Strategy(enum.IntEnum):
+    """Escape guidance strategies (the integer is the code passed to the compiled loop)."""
+
+    PITCH = 0
+    DIVE = 1
+    ALTITUDE = 2
+
+    @classmethod
+    def parse(cls, name) -> Strategy:
+        if isinstance(name, Strategy):
+            return name
+        try:
+            return cls[str(name).upper()]
+        except KeyError:
+            allowed = ", ".join(s.name.lower() for s in cls)
+            raise ValueError(f"unknown strategy {name!r}; allowed: {allowed}") from None
+
+    @property
+    def label(self) -> str:
+        return self.name.lower()
+
+    @property
+    def needs_commanded_altitude(self) -> bool:
+        return self is not Strategy.PITCH
+
+
+MODE_NAMES = {
+    Strategy.PITCH: {0: "approach", 1: "pitch 15 deg"},
+    Strategy.DIVE: {0: "approach", 1: "dive (0 deg)", 2: "climb (15 deg)"},
+    Strategy.ALTITUDE: {0: "approach", 1: "rate", 2: "hold", 3: "climb (15 deg)"},
+}
