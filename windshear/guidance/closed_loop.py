@@ -90,7 +90,8 @@ class ClosedLoop:
         self.stall_speed_m_s = (self.settings.stall_speed_factor
                                 * self.aircraft.airframe.stall_speed_m_s())
         self._ndi_terms = ndi_terms_function(self.aircraft)
-        self._outputs = self.aircraft.wind_output_function()
+        self.outputs_function = self.aircraft.wind_output_function()
+        """``outputs(x, u, wind_ned, wind_jacobian_ned)`` of the aircraft (compiled once)."""
 
     # -- continuous part ---------------------------------------------------------------------
     def _continuous_derivative(self, zc, held):
@@ -137,7 +138,7 @@ class ClosedLoop:
         # 1. observations ---------------------------------------------------------------
         wind, jacobian = a.microburst_wind(x, p["theta"])
         controls_now = ca.vertcat(z["actuators_rad"], 0.0)
-        y = self._outputs(x, controls_now, wind, jacobian)
+        y = self.outputs_function(x, controls_now, wind, jacobian)
         airspeed = y[OUTPUT_INDEX["airspeed_m_s"]]
         alpha = y[OUTPUT_INDEX["alpha_rad"]]
         beta = y[OUTPUT_INDEX["beta_rad"]]

@@ -105,16 +105,20 @@ def compiled_loop(airframe: Airframe, settings: GuidanceSettings):
     return loop, step, run
 
 
-def initial_conditions(loop: ClosedLoop, theta, pilot_tau_s: float):
-    """(z0, trim) on the glide path at the start point, trimmed in the local wind."""
+def initial_conditions(loop: ClosedLoop, theta, pilot_tau_s: float, trim=None):
+    """(z0, trim) on the glide path at the start point, trimmed in the local wind.
+
+    ``trim`` may be passed in when it is already known for this microburst (it does not depend
+    on the pilot or the strategy).
+    """
     s = loop.settings
     x0 = s.aim_point_x_m - s.start_altitude_m / math.tan(s.glide_slope_rad)
     wind, jacobian = microburst_function()([x0, 0.0, -s.start_altitude_m], theta)
     wind = np.array(wind).ravel()
-    trim = trim_glide_path(loop.aircraft, s.approach_airspeed_m_s, -s.glide_slope_rad,
-                           s.start_altitude_m, x_m=x0, wind_ned_m_s=wind)
-    outputs = loop.aircraft.wind_output_function()
-    y = np.array(outputs(trim.state, trim.controls, wind, jacobian)).ravel()
+    if trim is None:
+        trim = trim_glide_path(loop.aircraft, s.approach_airspeed_m_s, -s.glide_slope_rad,
+                               s.start_altitude_m, x_m=x0, wind_ned_m_s=wind)
+    y = np.array(loop.outputs_function(trim.state, trim.controls, wind, jacobian)).ravel()
     f_factor = y[OUTPUT_INDEX["f_factor"]]
     pade = lambda u: np.array(ca.evalf(pade_steady_state(u, pilot_tau_s, s.pade_order))).ravel()  # noqa: E731
     n_reg = s.register_length

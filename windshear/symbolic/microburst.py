@@ -23,6 +23,8 @@ exactly, and ``a b`` depends on r only through r^2. The implementation uses this
 identical to (17)-(20) everywhere and smooth at the centre, so the symbolic Jacobian exists there.
 """
 
+import functools
+
 import casadi as ca
 
 PARAMETER_NAMES = ("f_r", "f_h", "D_m", "x_c_m", "y_c_m")
@@ -66,6 +68,7 @@ def wind_ned_expression(position_ned_m, theta):
     return ca.vertcat(dx * radial_over_r, dy * radial_over_r, -w_h)
 
 
+@functools.lru_cache(maxsize=1)
 def microburst_function():
     """CasADi Function ``microburst(position_ned_m[3], theta[5]) -> (wind_ned_m_s[3], jacobian[3x3])``.
 

@@ -1,0 +1,148 @@
+"""``windshear mc run|report|paper``: Monte Carlo studies."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+from windshear.cli.common import UserError, print_json
+
+
+def register(subparsers) -> None:
+    parser = subparsers.add_parser("mc", help="Monte Carlo over pilots and microbursts",
+                                   description="Monte Carlo studies (paper Secs. V-VI).")
+    sub = parser.add_subparsers(title="mc commands", metavar="MC_COMMAND")
+
+    run = sub.add_parser("run", help="run a study from a TOML configuration",
+                         description="Run every case (strategy x h_c x pilot) of CONFIG over "
+                                     "its samples; write DIR/samples.csv and DIR/metadata.json.")
+    run.add_argument("config", metavar="CONFIG", help="study configuration (examples/paper.toml)")
+    _common(run)
+    run.set_defaults(handler=run_handler)
+
+    report = sub.add_parser("report", help="statistics and figures of a finished study",
+                            description="Per-case P(crash), P(stall) with 95 % limits "
+                                        "(Clopper-Pearson and Anderson-Burstein).")
+    report.add_argument("dir", metavar="DIR", help="output folder of 'windshear mc run'")
+    report.add_argument("--figures", metavar="FIGDIR", help="write Figs. 5-10, 12 here")
+    report.add_argument("--json", action="store_true", help="print one JSON object")
+    report.set_defaults(handler=report_handler)
+
+    paper = sub.add_parser("paper", help="the paper's whole study, with its figures",
+                           description="Pitch; dive and altitude at h_c = 10..100 m; with and "
+                                       "without the pilot (examples/paper.toml's defaults).")
+    paper.add_argument("--config", metavar="CONFIG", help="override the built-in paper setup")
+    _common(paper)
+    paper.set_defaults(handler=paper_handler)
+    parser.set_defaults(handler=lambda args: parser.print_help() or 2)
+
+
+def _common(parser) -> None:
+    parser.add_argument("--out", required=True, metavar="DIR", help="output folder")
+    parser.add_argument("--samples", type=int, metavar="N", help="samples per case")
+    parser.add_argument("--seed", type=int, metavar="S", help="master seed")
+    parser.add_argument("--threads", type=int, default=2, metavar="K", help="threads (default 2)")
+    parser.add_argument("--chunk", type=int, default=100, metavar="N",
+                        help="samples per batch call; bounds memory (default 100)")
+    parser.add_argument("--backend", choices=("auto", "c", "vm"), default="auto",
+                        help="compiled C (auto when a compiler exists) or CasADi's VM")
+    parser.add_argument("--resume", action="store_true", help="compute only missing chunks")
+    parser.add_argument("--json", action="store_true", help="print the summary as JSON")
+
+
+def _load(path):
+    from windshear.montecarlo.config import ConfigError, load_config
+
+    try:
+        return load_config(path)
+    except ConfigError as error:
+        raise UserError(str(error)) from None
+
+
+def _override(config, args):
+    changes = {}
+    if args.samples is not None:
+        if not 1 <= args.samples <= 10_000_000:
+            raise UserError(f"--samples = {args.samples} is out of range; allowed [1, 10000000]")
+        changes["samples"] = args.samples
+    if args.seed is not None:
+        if args.seed < 0:
+            raise UserError(f"--seed = {args.seed} must be >= 0")
+        changes["seed"] = args.seed
+    if not 1 <= args.threads <= 256:
+        raise UserError(f"--threads = {args.threads} is out of range; allowed [1, 256]")
+    if not 1 <= args.chunk <= 100_000:
+        raise UserError(f"--chunk = {args.chunk} is out of range; allowed [1, 100000]")
+    return config.replace(**changes) if changes else config
+
+
+def _execute(config, args) -> int:
+    from windshear.montecarlo.report import case_summaries
+    from windshear.montecarlo.study import load_study, run_study
+
+    use_c = {"auto": None, "c": True, "vm": False}[args.backend]
+    metadata = run_study(config, args.out, threads=args.threads, chunk_size=args.chunk,
+                         use_c=use_c, resume=args.resume, progress=True)
+    table, _ = load_study(args.out)
+    cases = case_summaries(table)
+    _emit(cases, metadata, args.json, Path(args.out))
+    return 0
+
+
+def _emit(cases, metadata, as_json, out_dir) -> None:
+    summary = {"cases": [_clean(c) for c in cases], "seed": metadata["seed"],
+               "backend": metadata["backend"], "runs": metadata["runs"],
+               "windshear_version": metadata["windshear_version"],
+               "common_random_numbers": True, "out": str(out_dir)}
+    if as_json:
+        print_json(summary)
+        return
+    print(f"{'strategy':>9s} {'h_c':>5s} {'pilot':>6s} {'n':>5s} {'P(crash) [95% CP]':>24s} "
+          f"{'P(stall)':>9s} {'no alarm':>8s}")
+    for c in cases:
+        h_c = "-" if c["h_c_m"] is None else f"{c['h_c_m']:g}"
+        lo, hi = c["p_crash_ci"]
+        print(f"{c['strategy']:>9s} {h_c:>5s} {'yes' if c['pilot'] else 'no':>6s} {c['n']:5d} "
+              f"{c['p_crash']:8.3f} [{lo:.3f}, {hi:.3f}] {c['p_stall']:9.3f} "
+              f"{c['n_no_alarm']:8d}")
+    print(f"(same microbursts and pilots for every case: differences are paired; "
+          f"results in {out_dir})")
+
+
+def _clean(case):
+    return {k: (None if isinstance(v, float) and math.isnan(v) else v) for k, v in case.items()}
+
+
+def run_handler(args) -> int:
+    return _execute(_override(_load(args.config), args), args)
+
+
+def paper_handler(args) -> int:
+    from windshear.montecarlo.config import config_from_dict
+    from windshear.montecarlo.figures import write_figures
+    from windshear.montecarlo.study import load_study
+
+    config = _load(args.config) if args.config else config_from_dict({})
+    config = _override(config, args)
+    status = _execute(config, args)
+    table, _ = load_study(args.out)
+    written = write_figures(table, Path(args.out) / "figures")
+    if not args.json:
+        print(f"figures: {', '.join(str(p) for p in written)}")
+    return status
+
+
+def report_handler(args) -> int:
+    from windshear.montecarlo.figures import write_figures
+    from windshear.montecarlo.report import case_summaries
+    from windshear.montecarlo.study import load_study
+
+    folder = Path(args.dir)
+    if not (folder / "samples.csv").exists() or not (folder / "metadata.json").exists():
+        raise UserError(f"{folder} has no samples.csv and metadata.json; run 'windshear mc run'")
+    table, metadata = load_study(folder)
+    cases = case_summaries(table)
+    if args.figures:
+        write_figures(table, args.figures)
+    _emit(cases, metadata, args.json, folder)
+    return 0

@@ -1,0 +1,107 @@
+"""``windshear simulate``: one approach and escape."""
+
+from __future__ import annotations
+
+import csv
+
+from windshear.cli.common import UserError, bounded, finite_float, print_json
+
+
+def register(subparsers) -> None:
+    parser = subparsers.add_parser(
+        "simulate", help="simulate one microburst encounter and escape",
+        description="Fly the trimmed approach into a microburst; when the F-factor alarm fires, "
+                    "escape with the chosen strategy. Prints the summary.")
+    parser.add_argument("--strategy", choices=("pitch", "dive", "altitude"), required=True)
+    parser.add_argument("--hc", type=finite_float, default=40.0, metavar="M",
+                        help="commanded altitude of dive/altitude guidance, m (default 40)")
+    parser.add_argument("--fr", type=finite_float, default=2.0, help="radial intensity (default 2)")
+    parser.add_argument("--fh", type=finite_float, default=2.0, help="downdraft intensity (default 2)")
+    parser.add_argument("--D", type=finite_float, default=2000.0, metavar="M", dest="diameter",
+                        help="diameter of the peak-outflow ring, m (default 2000)")
+    parser.add_argument("--xc", type=finite_float, default=-1500.0, metavar="M",
+                        help="centre along the approach from the threshold, m (default -1500)")
+    parser.add_argument("--yc", type=finite_float, default=0.0, metavar="M",
+                        help="lateral offset of the centre, m (default 0)")
+    parser.add_argument("--pilot", choices=("none", "mean", "sample"), default="none",
+                        help="no pilot (controller alone), the mean pilot of Table 1, or a pilot "
+                             "sampled from Table 1's distributions (default none)")
+    parser.add_argument("--pilot-seed", type=int, default=0, metavar="N",
+                        help="seed of the pilot's noise (and of the sampled pilot)")
+    parser.add_argument("--dt", type=finite_float, default=0.02, metavar="S",
+                        help="time step, s; must divide the 0.1 s noise period (default 0.02)")
+    parser.add_argument("--json", action="store_true", help="print one JSON object")
+    parser.add_argument("--plot", metavar="FILE", help="write altitude/airspeed/pitch plots")
+    parser.add_argument("--csv", metavar="FILE", help="write the time history as CSV")
+    parser.set_defaults(handler=run)
+
+
+def run(args) -> int:
+    from windshear.guidance.pilot import PilotParameters
+    from windshear.guidance.settings import GuidanceSettings
+    from windshear.guidance.simulate import simulate, validate_microburst
+
+    bounded("--hc", args.hc, 0.0, 1000.0, low_open=True)
+    bounded("--dt", args.dt, 0.0, 0.1, low_open=True)
+    theta = (args.fr, args.fh, args.diameter, args.xc, args.yc)
+    try:
+        validate_microburst(theta)
+        settings = GuidanceSettings(time_step_s=args.dt)
+    except ValueError as error:
+        raise UserError(str(error)) from None
+    if args.pilot == "sample":
+        from windshear.montecarlo.sampling import sample_pilot
+
+        pilot = sample_pilot(args.pilot_seed)
+    else:
+        pilot = PilotParameters.mean() if args.pilot == "mean" else None
+    want_history = bool(args.plot or args.csv)
+    result = simulate(args.strategy, h_c=args.hc, microburst=theta, pilot=pilot,
+                      pilot_seed=args.pilot_seed, settings=settings, history=want_history)
+    if args.csv:
+        write_history_csv(args.csv, result.history)
+    if args.plot:
+        plot_history(args.plot, result)
+    payload = result.as_dict()
+    if args.json:
+        print_json(payload)
+    else:
+        s = result.summary
+        if s["escaped"]:
+            print(f"{args.strategy}: escape at {s['t_escape_s']:.2f} s, h_min {s['h_min_m']:.1f} m, "
+                  f"v_min {s['v_min_m_s']:.1f} m/s, alpha_max {s['alpha_max_deg']:.1f} deg, "
+                  f"stall prevention {'yes' if s['stall_triggered'] else 'no'}, "
+                  f"{'CRASHED' if s['crashed'] else 'survived'}")
+        else:
+            print(f"{args.strategy}: the F-factor alarm never fired; the approach continued "
+                  f"to the runway")
+    return 0
+
+
+def write_history_csv(path, history: dict) -> None:
+    names = list(history)
+    with open(path, "w", newline="") as stream:
+        writer = csv.writer(stream)
+        writer.writerow(names)
+        for row in zip(*(history[n] for n in names)):
+            writer.writerow([f"{v:.9g}" for v in row])
+
+
+def plot_history(path, result) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    h = result.history
+    fig, axes = plt.subplots(4, 1, figsize=(7, 8), sharex=True)
+    for ax, (key, label) in zip(axes, (("h_m", "altitude, m"), ("airspeed_m_s", "airspeed, m/s"),
+                                       ("theta_deg", "pitch, deg"), ("alpha_deg", "alpha, deg"))):
+        ax.plot(h["time_s"], h[key], color="k")
+        ax.set_ylabel(label)
+        ax.grid(alpha=0.3)
+    axes[-1].set_xlabel("time, s")
+    axes[0].set_title(f"{result.strategy.label} guidance")
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)

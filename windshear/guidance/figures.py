@@ -1,0 +1,72 @@
+"""Altitude-history figures of the paper: Fig. 4 (three strategies) and Fig. 11 (altitude
+guidance with and without the pilot in three encounters)."""
+
+from __future__ import annotations
+
+from windshear.guidance.pilot import PilotParameters
+from windshear.guidance.simulate import DEFAULT_MICROBURST, simulate
+
+
+def _pyplot():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def figure_4(path, h_c_m: float = 40.0, microburst=DEFAULT_MICROBURST, settings=None):
+    """Fig. 4: altitude histories of pitch, dive and altitude guidance, no pilot."""
+    plt = _pyplot()
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    results = {}
+    for strategy, style in (("pitch", "-"), ("dive", "--"), ("altitude", "-.")):
+        result = simulate(strategy, h_c=h_c_m, microburst=microburst, pilot=None,
+                          settings=settings, history=True)
+        results[strategy] = result
+        h = result.history
+        label = strategy if strategy == "pitch" else f"{strategy} (h_c = {h_c_m:g} m)"
+        ax.plot(h["time_s"], h["h_m"], style, color="k", label=label)
+    t_escape = results["pitch"].summary["t_escape_s"]
+    ax.axvline(t_escape, color="0.6", lw=0.8)
+    ax.annotate("escape", (t_escape, ax.get_ylim()[1] * 0.95), color="0.4", fontsize=8)
+    ax.set_xlabel("time, s")
+    ax.set_ylabel("altitude, m")
+    ax.set_title(f"f_r = {microburst[0]:g}, f_h = {microburst[1]:g}")
+    ax.set_ylim(bottom=0.0)
+    ax.legend(frameon=False)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=150)
+    plt.close(fig)
+    return results
+
+
+def figure_11(path, h_c_m: float = 50.0, settings=None, pilot_seed=0):
+    """Fig. 11: altitude guidance at h_c = 50 m, three encounters, without and with the pilot
+    at the mean parameters of Table 1."""
+    plt = _pyplot()
+    encounters = ((2.0, 2.0), (2.0, 3.0), (3.0, 2.0))
+    fig, axes = plt.subplots(1, 3, figsize=(11.0, 3.6), sharey=True)
+    results = {}
+    for ax, (f_r, f_h) in zip(axes, encounters):
+        theta = (f_r, f_h) + tuple(DEFAULT_MICROBURST[2:])
+        for pilot, style, label in ((None, "--", "without pilot"),
+                                    (PilotParameters.mean(), "-", "with pilot")):
+            result = simulate("altitude", h_c=h_c_m, microburst=theta, pilot=pilot,
+                              pilot_seed=pilot_seed, settings=settings, history=True)
+            results[(f_r, f_h, label)] = result
+            h = result.history
+            ax.plot(h["time_s"], h["h_m"], style, color="k", label=label)
+        ax.axhline(h_c_m, color="0.6", lw=0.8)
+        ax.set_title(f"f_r = {f_r:g}, f_h = {f_h:g}")
+        ax.set_xlabel("time, s")
+        ax.grid(alpha=0.3)
+        ax.set_ylim(bottom=0.0)
+    axes[0].set_ylabel("altitude, m")
+    axes[0].legend(frameon=False)
+    fig.tight_layout()
+    fig.savefig(path, dpi=150)
+    plt.close(fig)
+    return results

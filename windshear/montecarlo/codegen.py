@@ -1,0 +1,96 @@
+"""C code generation for the per-run summary Function, compiled and cached.
+
+The generated C is the *structured* function (the SX closed-loop step inside two MX folds), so
+it stays small and compiles in seconds; the loop over samples is a CasADi ``map`` around the
+loaded library. Libraries are cached by a hash of the serialised Function (model and options),
+the compiler flags and the CasADi version, in ``$WINDSHEAR_CACHE`` (default
+``~/.cache/windshear``).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import shutil
+import subprocess
+import tempfile
+import warnings
+from pathlib import Path
+
+import casadi as ca
+
+COMPILER_FLAGS = ("-O3", "-fPIC", "-shared")
+
+
+def cache_directory() -> Path:
+    return Path(os.environ.get("WINDSHEAR_CACHE", Path.home() / ".cache" / "windshear"))
+
+
+def find_compiler() -> str | None:
+    """The system C compiler (``$CC``, cc, gcc or clang), or None."""
+    for candidate in (os.environ.get("CC"), "cc", "gcc", "clang"):
+        if candidate and shutil.which(candidate):
+            return shutil.which(candidate)
+    return None
+
+
+def function_hash(function: ca.Function) -> str:
+    digest = hashlib.sha256()
+    digest.update(function.serialize().encode())
+    digest.update(" ".join(COMPILER_FLAGS).encode())
+    digest.update(ca.__version__.encode())
+    return digest.hexdigest()[:20]
+
+
+def compile_function(function: ca.Function, out_dir=None, compiler: str | None = None) -> Path:
+    """Generate C for ``function``, compile it to a shared library and return its path.
+
+    Reuses a cached library with the same hash. Raises RuntimeError if compilation fails.
+    """
+    compiler = compiler or find_compiler()
+    if compiler is None:
+        raise RuntimeError("no C compiler found (set CC or install gcc)")
+    out_dir = Path(out_dir) if out_dir is not None else cache_directory()
+    out_dir.mkdir(parents=True, exist_ok=True)
+    key = function_hash(function)
+    name = function.name()
+    library = out_dir / f"{name}_{key}.so"
+    if library.exists():
+        return library
+    with tempfile.TemporaryDirectory(dir=out_dir) as work:
+        source_name = f"{name}_{key}.c"
+        generator = ca.CodeGenerator(source_name, {"with_header": False})
+        generator.add(function)
+        generator.generate(work + os.sep)
+        source = Path(work) / source_name
+        partial = Path(work) / library.name
+        command = [compiler, *COMPILER_FLAGS, str(source), "-o", str(partial), "-lm"]
+        run = subprocess.run(command, capture_output=True, text=True)
+        if run.returncode != 0:
+            raise RuntimeError(f"compiling {source_name} failed: {run.stderr.strip()[:2000]}")
+        shutil.copy(source, out_dir / source_name)
+        os.replace(partial, library)  # atomic: a half-written library is never loaded
+    return library
+
+
+def load_compiled(function: ca.Function, out_dir=None) -> ca.Function:
+    """The compiled version of ``function`` (same inputs and outputs)."""
+    library = compile_function(function, out_dir)
+    return ca.external(function.name(), str(library))
+
+
+def compiled_or_vm(function: ca.Function, use_c: bool | None = None) -> tuple[ca.Function, str]:
+    """(function to evaluate, backend name): compiled C when possible, else the VM with a warning.
+
+    ``use_c``: True requires C (errors propagate), False forces the VM, None chooses.
+    """
+    if use_c is False:
+        return function, "vm"
+    try:
+        return load_compiled(function), "c"
+    except (RuntimeError, OSError) as error:
+        if use_c:
+            raise
+        warnings.warn(f"C code generation unavailable ({error}); using CasADi's virtual "
+                      f"machine, several times slower", RuntimeWarning, stacklevel=2)
+        return function, "vm"

@@ -1,0 +1,209 @@
+"""Study configuration from TOML (``examples/paper.toml``), validated before anything runs.
+
+Every error names the field, its value and what is allowed (:class:`ConfigError`).
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+from dataclasses import dataclass, field
+from pathlib import Path
+
+if sys.version_info >= (3, 11):
+    import tomllib
+else:  # pragma: no cover
+    import tomli as tomllib
+
+from windshear.guidance.settings import GuidanceSettings
+from windshear.guidance.strategies import Strategy
+from windshear.montecarlo.distributions import ShiftedRayleigh, Uniform
+from windshear.symbolic.microburst import PARAMETER_NAMES
+
+PILOT_FIELDS = ("reaction_delay_s", "neuromuscular_lag_s", "altitude_noise_variance_m2",
+                "pitch_noise_variance_deg2", "motor_noise_variance_deg2")
+"""Pilot parameters K of eq. (27) as named in the configuration (variances of pitch and motor
+noise in deg^2, as in Table 1)."""
+
+_ANGLE_SETTINGS = {"glide_slope_deg", "escape_pitch_deg", "dive_pitch_deg", "stall_alpha_deg"}
+
+
+class ConfigError(ValueError):
+    """A configuration field is missing, unknown, of the wrong type or out of range."""
+
+
+@dataclass(frozen=True)
+class StudyConfig:
+    """A Monte Carlo study: cases (strategy x h_c x pilot) and the sampled distributions."""
+
+    samples: int
+    seed: int
+    strategies: tuple
+    commanded_altitudes_m: tuple
+    pilot_cases: tuple
+    microburst: dict
+    pilot: dict
+    settings: GuidanceSettings
+    raw: dict = field(default_factory=dict, compare=False, repr=False)
+
+    def cases(self) -> list[tuple[Strategy, float, bool]]:
+        """(strategy, h_c, pilot_on) of every case; pitch guidance has no h_c (NaN)."""
+        result = []
+        for pilot_on in self.pilot_cases:
+            for strategy in self.strategies:
+                altitudes = (math.nan,) if strategy is Strategy.PITCH else self.commanded_altitudes_m
+                result.extend((strategy, h_c, pilot_on) for h_c in altitudes)
+        return result
+
+    def replace(self, **changes) -> StudyConfig:
+        values = {f: getattr(self, f) for f in self.__dataclass_fields__}
+        values.update(changes)
+        return StudyConfig(**values)
+
+
+def load_config(path) -> StudyConfig:
+    path = Path(path)
+    try:
+        with open(path, "rb") as stream:
+            raw = tomllib.load(stream)
+    except OSError as error:
+        raise ConfigError(f"cannot read configuration {path}: {error.strerror}") from None
+    except tomllib.TOMLDecodeError as error:
+        raise ConfigError(f"configuration {path} is not valid TOML: {error}") from None
+    return config_from_dict(raw)
+
+
+def _fail(field_name, value, allowed):
+    raise ConfigError(f"{field_name} = {value!r} is not allowed; {allowed}")
+
+
+def _number(field_name, value, low=None, high=None, integer=False, low_open=False):
+    ok_type = isinstance(value, int) if integer else isinstance(value, (int, float))
+    if isinstance(value, bool) or not ok_type or (not integer and not math.isfinite(value)):
+        _fail(field_name, value, "expected " + ("an integer" if integer else "a finite number"))
+    if low is not None and (value <= low if low_open else value < low):
+        _fail(field_name, value, f"must be {'>' if low_open else '>='} {low:g}")
+    if high is not None and value > high:
+        _fail(field_name, value, f"must be <= {high:g}")
+    return value
+
+
+def _table(raw, name, allowed):
+    value = raw.get(name, {})
+    if not isinstance(value, dict):
+        _fail(f"[{name}]", value, "must be a table")
+    unknown = set(value) - set(allowed)
+    if unknown:
+        _fail(f"[{name}].{sorted(unknown)[0]}", value[sorted(unknown)[0]],
+              f"unknown key; allowed: {', '.join(allowed)}")
+    return value
+
+
+def _distribution(field_name, spec, kinds):
+    if not isinstance(spec, dict):
+        _fail(field_name, spec, "must be a table such as {distribution = \"uniform\", low, high}")
+    kind = spec.get("distribution")
+    if kind not in kinds:
+        _fail(f"{field_name}.distribution", kind, f"allowed: {', '.join(kinds)}")
+    if kind == "uniform":
+        extra = set(spec) - {"distribution", "low", "high"}
+        if extra:
+            _fail(f"{field_name}.{sorted(extra)[0]}", spec[sorted(extra)[0]], "unknown key")
+        for key in ("low", "high"):
+            if key not in spec:
+                _fail(f"{field_name}.{key}", None, "missing")
+        low = _number(f"{field_name}.low", spec["low"])
+        high = _number(f"{field_name}.high", spec["high"])
+        if not low < high:
+            _fail(f"{field_name}.high", high, f"must be greater than low = {low:g}")
+        return Uniform(float(low), float(high))
+    extra = set(spec) - {"distribution", "mean", "shift"}
+    if extra:
+        _fail(f"{field_name}.{sorted(extra)[0]}", spec[sorted(extra)[0]], "unknown key")
+    shift = _number(f"{field_name}.shift", spec.get("shift", 0.0), low=0.0)
+    if "mean" not in spec:
+        _fail(f"{field_name}.mean", None, "missing")
+    mean = _number(f"{field_name}.mean", spec["mean"], low=shift, low_open=True)
+    return ShiftedRayleigh.from_mean(float(mean), float(shift))
+
+
+def config_from_dict(raw: dict) -> StudyConfig:
+    unknown = set(raw) - {"study", "microburst", "pilot", "simulation"}
+    if unknown:
+        name = sorted(unknown)[0]
+        _fail(name, raw[name], "unknown section; allowed: study, microburst, pilot, simulation")
+    study = _table(raw, "study", ("samples", "seed", "strategies", "commanded_altitudes_m",
+                                  "pilot"))
+    samples = _number("study.samples", study.get("samples", 500), low=1, high=10_000_000,
+                      integer=True)
+    seed = _number("study.seed", study.get("seed", 0), low=0, integer=True)
+    names = study.get("strategies", ["pitch", "dive", "altitude"])
+    if not isinstance(names, list) or not names:
+        _fail("study.strategies", names, "must be a non-empty list of pitch, dive, altitude")
+    try:
+        strategies = tuple(Strategy.parse(n) for n in names)
+    except ValueError:
+        _fail("study.strategies", names, "allowed entries: pitch, dive, altitude")
+    altitudes = study.get("commanded_altitudes_m", [10, 20, 30, 40, 50, 60, 70, 80, 90, 100])
+    if not isinstance(altitudes, list) or not altitudes:
+        _fail("study.commanded_altitudes_m", altitudes, "must be a non-empty list of metres")
+    altitudes = tuple(float(_number("study.commanded_altitudes_m[]", h, low=0.0, high=1000.0,
+                                    low_open=True)) for h in altitudes)
+    pilot_cases = study.get("pilot", [True, False])
+    if not isinstance(pilot_cases, list) or not pilot_cases or not all(
+            isinstance(v, bool) for v in pilot_cases):
+        _fail("study.pilot", pilot_cases, "must be a list of true (pilot) and/or false (no pilot)")
+
+    microburst_raw = _table(raw, "microburst", PARAMETER_NAMES)
+    defaults_microburst = {
+        "f_r": {"distribution": "rayleigh", "mean": 2.0},
+        "f_h": {"distribution": "rayleigh", "mean": 2.0},
+        "D_m": {"distribution": "uniform", "low": 1000.0, "high": 3000.0},
+        "x_c_m": {"distribution": "uniform", "low": -2500.0, "high": -500.0},
+        "y_c_m": {"distribution": "uniform", "low": -500.0, "high": 500.0},
+    }
+    microburst = {}
+    for name in PARAMETER_NAMES:
+        microburst[name] = _distribution(f"microburst.{name}",
+                                         microburst_raw.get(name, defaults_microburst[name]),
+                                         ("rayleigh", "uniform"))
+    if isinstance(microburst["D_m"], Uniform) and microburst["D_m"].low < 100.0:
+        _fail("microburst.D_m.low", microburst["D_m"].low, "must be >= 100 m")
+
+    pilot_raw = _table(raw, "pilot", PILOT_FIELDS)
+    defaults_pilot = {  # Table 1 with the errata of paper-notes.md
+        "reaction_delay_s": {"distribution": "rayleigh", "shift": 0.05, "mean": 0.225},
+        "neuromuscular_lag_s": {"distribution": "rayleigh", "shift": 0.03, "mean": 0.15},
+        "altitude_noise_variance_m2": {"distribution": "rayleigh", "shift": 0.0, "mean": 9.0},
+        "pitch_noise_variance_deg2": {"distribution": "rayleigh", "shift": 0.0, "mean": 0.16},
+        "motor_noise_variance_deg2": {"distribution": "rayleigh", "shift": 0.0, "mean": 0.16},
+    }
+    pilot = {}
+    for name in PILOT_FIELDS:
+        pilot[name] = _distribution(f"pilot.{name}", pilot_raw.get(name, defaults_pilot[name]),
+                                    ("rayleigh", "uniform"))
+        if isinstance(pilot[name], Uniform) and pilot[name].low < 0.0:
+            _fail(f"pilot.{name}.low", pilot[name].low, "must be >= 0")
+    for name in ("reaction_delay_s", "neuromuscular_lag_s"):
+        d = pilot[name]
+        if (d.shift if isinstance(d, ShiftedRayleigh) else d.low) <= 0.0:
+            _fail(f"pilot.{name}", "lower end 0", "a time constant needs a positive lower end")
+
+    simulation = raw.get("simulation", {})
+    if not isinstance(simulation, dict):
+        _fail("[simulation]", simulation, "must be a table")
+    changes = {}
+    allowed = set(GuidanceSettings.__dataclass_fields__)
+    for key, value in simulation.items():
+        name = key.replace("_deg", "_rad") if key in _ANGLE_SETTINGS else key
+        if name not in allowed:
+            _fail(f"simulation.{key}", value, "unknown setting (see windshear.guidance.settings)")
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            _fail(f"simulation.{key}", value, "expected a number")
+        changes[name] = math.radians(value) if key in _ANGLE_SETTINGS else value
+    try:
+        settings = GuidanceSettings(**changes)
+    except (ValueError, TypeError) as error:
+        raise ConfigError(f"simulation: {error}") from None
+    return StudyConfig(samples, seed, strategies, altitudes, tuple(pilot_cases), microburst,
+                       pilot, settings, raw)

@@ -1,0 +1,53 @@
+"""Per-case statistics of a study: P(crash), P(stall), CDF of h_min, with their limits.
+
+Which runs each statistic is over (paper-notes): h_min is the minimum altitude *during the
+escape*, so the crash and stall probabilities and the CDF are taken over the runs whose alarm
+fired and whose numerics stayed finite. Runs whose alarm never fired (weak microbursts) are
+counted separately (``n_no_alarm``), as are failed runs (``n_failed``, status "nan").
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from windshear.montecarlo.statistics import anderson_burstein, clopper_pearson
+
+
+def case_masks(table: dict):
+    """Yield (strategy, h_c, pilot, mask) for each case in the table, in table order."""
+    seen = []
+    for s, h, p in zip(table["strategy"], table["h_c_m"], table["pilot"]):
+        key = (s, None if np.isnan(h) else float(h), bool(p))
+        if key not in seen:
+            seen.append(key)
+    for s, h, p in seen:
+        h_match = np.isnan(table["h_c_m"]) if h is None else table["h_c_m"] == h
+        yield s, h, p, (table["strategy"] == s) & h_match & (table["pilot"] == p)
+
+
+def case_summaries(table: dict, confidence: float = 0.95) -> list[dict]:
+    cases = []
+    for strategy, h_c, pilot, mask in case_masks(table):
+        ok = table["status"][mask] == "ok"
+        escaped = table["escaped"][mask] & ok
+        n = int(np.sum(escaped))
+        crashes = int(np.sum(table["crashed"][mask] & escaped))
+        stalls = int(np.sum(table["stall_triggered"][mask] & escaped))
+        h_min = table["h_min_m"][mask][escaped]
+        cases.append({
+            "strategy": strategy, "h_c_m": h_c, "pilot": pilot, "n": n,
+            "n_total": int(np.sum(mask)), "n_no_alarm": int(np.sum(~table["escaped"][mask] & ok)),
+            "n_failed": int(np.sum(~ok)),
+            "n_delay_clipped": int(np.sum(table["delay_clipped"][mask])),
+            "crashes": crashes,
+            "p_crash": crashes / n if n else float("nan"),
+            "p_crash_ci": list(clopper_pearson(crashes, n, confidence)),
+            "p_crash_ci_anderson_burstein": list(anderson_burstein(crashes, n, confidence)),
+            "stalls": stalls,
+            "p_stall": stalls / n if n else float("nan"),
+            "p_stall_ci": list(clopper_pearson(stalls, n, confidence)),
+            "p_stall_ci_anderson_burstein": list(anderson_burstein(stalls, n, confidence)),
+            "h_min_median_m": float(np.median(h_min)) if n else float("nan"),
+            "h_min_p10_m": float(np.percentile(h_min, 10)) if n else float("nan"),
+        })
+    return cases
