@@ -16,6 +16,7 @@ from windshear.guidance.closed_loop import ClosedLoop
 from windshear.guidance.pilot import PilotParameters
 from windshear.guidance.simulate import initial_conditions, run_parameters
 from windshear.guidance.strategies import Strategy
+from windshear.symbolic.trim import TrimError
 
 SUMMARY_COLUMNS = ("h_min_m", "t_escape_s", "escaped", "stall_triggered", "crashed", "landed",
                    "v_min_m_s", "alpha_max_deg", "t_h_min_s", "status", "delay_clipped")
@@ -39,12 +40,35 @@ class BatchRunner:
         return self._maps[n]
 
     def prepare(self, samples: list[dict]) -> list:
-        """Trim once per sample (it depends only on the microburst); reused by every case."""
-        return [initial_conditions(self.loop, s["theta"], 0.225)[1] for s in samples]
+        """Trim once per sample (it depends only on the microburst); reused by every case.
+
+        A sample whose start point cannot be trimmed (e.g. a downdraft there that needs more
+        than maximum thrust) gets None: its runs are reported with status "no_trim".
+        """
+        trims = []
+        for sample in samples:
+            try:
+                trims.append(initial_conditions(self.loop, sample["theta"], 0.225)[1])
+            except TrimError:
+                trims.append(None)
+        return trims
 
     def evaluate(self, strategy: Strategy, h_c: float, pilot_on: bool, samples: list[dict],
                  trims: list) -> dict:
         """Summary columns (numpy arrays) of one case over the given samples."""
+        valid = [i for i, trim in enumerate(trims) if trim is not None]
+        columns = self._evaluate_valid(strategy, h_c, pilot_on, [samples[i] for i in valid],
+                                       [trims[i] for i in valid]) if valid else None
+        full = {name: np.full(len(samples), np.nan) for name in SUMMARY_COLUMNS}
+        for name in ("escaped", "stall_triggered", "crashed", "landed", "delay_clipped"):
+            full[name] = np.zeros(len(samples), dtype=bool)
+        full["status"] = np.full(len(samples), "no_trim", dtype=object)
+        if columns is not None:
+            for name in SUMMARY_COLUMNS:
+                full[name][valid] = columns[name]
+        return full
+
+    def _evaluate_valid(self, strategy, h_c, pilot_on, samples, trims) -> dict:
         settings = self.loop.settings
         n = len(samples)
         padded = int(math.ceil(n / self.threads) * self.threads)  # thread map needs n | N

@@ -3,7 +3,9 @@
 Which runs each statistic is over (paper-notes): h_min is the minimum altitude *during the
 escape*, so the crash and stall probabilities and the CDF are taken over the runs whose alarm
 fired and whose numerics stayed finite. Runs whose alarm never fired (weak microbursts) are
-counted separately (``n_no_alarm``), as are failed runs (``n_failed``, status "nan").
+counted separately (``n_no_alarm``), as are failed runs (``n_failed``, status "nan": the
+numerics diverged) and samples whose approach could not be trimmed at the start point
+(``n_no_trim``: the local wind there needs more than maximum thrust).
 """
 
 from __future__ import annotations
@@ -37,7 +39,8 @@ def case_summaries(table: dict, confidence: float = 0.95) -> list[dict]:
         cases.append({
             "strategy": strategy, "h_c_m": h_c, "pilot": pilot, "n": n,
             "n_total": int(np.sum(mask)), "n_no_alarm": int(np.sum(~table["escaped"][mask] & ok)),
-            "n_failed": int(np.sum(~ok)),
+            "n_failed": int(np.sum(table["status"][mask] == "nan")),
+            "n_no_trim": int(np.sum(table["status"][mask] == "no_trim")),
             "n_delay_clipped": int(np.sum(table["delay_clipped"][mask])),
             "crashes": crashes,
             "p_crash": crashes / n if n else float("nan"),

@@ -1,0 +1,109 @@
+"""Speed and memory of the closed loop (``make bench``).
+
+Measures, on the same closed loop and encounter: the compiled-C map, CasADi's VM map, a Python
+loop over the step Function, and scipy's solve_ivp per sample (the aircraft with its controls
+held by a zero-order hold, as a lower bound on what a scipy-based simulator costs). Prints runs
+per second, microseconds per simulated second and the ratios, and the peak memory of the batch
+call at two sample counts (it must not grow with the number of samples: chunks bound it).
+"""
+
+from __future__ import annotations
+
+import json
+import resource
+import subprocess
+import sys
+import time
+
+import numpy as np
+
+from windshear.guidance.settings import GuidanceSettings
+from windshear.guidance.simulate import compiled_loop
+from windshear.montecarlo.batch import BatchRunner
+from windshear.montecarlo.codegen import find_compiler, load_compiled
+from windshear.montecarlo.config import config_from_dict
+from windshear.montecarlo.sampling import draw_sample
+from windshear.symbolic.airframe import load_airframe
+
+
+def timed(function, repeat=1):
+    start = time.perf_counter()
+    for _ in range(repeat):
+        function()
+    return (time.perf_counter() - start) / repeat
+
+
+def main(samples: int = 40, threads: int = 2) -> dict:
+    settings = GuidanceSettings()
+    loop, step, run = compiled_loop(load_airframe(), settings)
+    config = config_from_dict({"study": {"samples": samples, "seed": 1}})
+    batch_samples = [draw_sample(config, i) for i in range(samples)]
+    case = config.cases()[1]  # dive, pilot
+    simulated = settings.final_time_s
+    results = {}
+    vm = BatchRunner(loop, run, threads)
+    trims = vm.prepare(batch_samples)
+    results["vm_map"] = timed(lambda: vm.evaluate(*case, batch_samples, trims)) / samples
+    if find_compiler():
+        c = BatchRunner(loop, load_compiled(run), threads)
+        c.evaluate(*case, batch_samples[:2], trims[:2])
+        results["c_map"] = timed(lambda: c.evaluate(*case, batch_samples, trims)) / samples
+    from windshear.guidance.simulate import initial_conditions, run_parameters
+
+    z0, trim = initial_conditions(loop, batch_samples[0]["theta"], 0.225)
+    p, _ = run_parameters(case[0], case[1], batch_samples[0]["theta"], batch_samples[0]["pilot"],
+                          settings, trim.throttle)
+    noise = np.repeat(batch_samples[0]["noise"], settings.substeps, axis=1)
+
+    def python_loop():
+        z = z0
+        for k in range(settings.steps):
+            z = step(z, noise[:, k], p)
+
+    results["python_loop"] = timed(python_loop)
+    results["scipy_solve_ivp"] = scipy_reference(loop, trim)
+    report = {"runs_per_second": {k: 1.0 / v for k, v in results.items()},
+              "us_per_simulated_second": {k: 1e6 * v / simulated for k, v in results.items()},
+              "ratio_to_fastest": {k: v / min(results.values()) for k, v in results.items()},
+              "threads": threads, "samples": samples,
+              "peak_memory_mb": {n: peak_memory(n) for n in (100, 400)}}
+    study_runs = 21000
+    best = min(results.values())
+    report["paper_study_estimate_s"] = study_runs * best
+    return report
+
+
+def scipy_reference(loop, trim) -> float:
+    """solve_ivp (RK45, rtol 1e-6) of the aircraft alone, controls held at trim, 60 s."""
+    from scipy.integrate import solve_ivp
+
+    f = loop.aircraft.dynamics_function()
+    theta = [2.0, 2.0, 2000.0, -1500.0, 0.0]
+    controls = np.concatenate([trim.controls[:3], [1.0]])
+
+    def rhs(_, x):
+        return np.array(f(x, controls, theta)).ravel()
+
+    return timed(lambda: solve_ivp(rhs, (0.0, 60.0), trim.state, rtol=1e-6, atol=1e-6))
+
+
+def peak_memory(samples: int) -> float:
+    """Peak resident memory (MB) of a fresh process running one chunked case over ``samples``."""
+    code = (
+        "import resource\n"
+        "from windshear.montecarlo.config import config_from_dict\n"
+        "from windshear.montecarlo.study import run_study\n"
+        "import tempfile\n"
+        f"c = config_from_dict({{'study': {{'samples': {samples}, 'strategies': ['pitch'],"
+        " 'pilot': [True]}})\n"
+        "run_study(c, tempfile.mkdtemp(), threads=2, chunk_size=100, progress=False)\n"
+        "print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024)\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    return float(out.stdout.strip().splitlines()[-1])
+
+
+if __name__ == "__main__":
+    report = main()
+    print(json.dumps(report, indent=2))
+    del resource

@@ -1,0 +1,74 @@
+"""Batch runs: identical results whatever the threads or chunks; C agrees with the VM."""
+
+import numpy as np
+import pytest
+
+from windshear.guidance.settings import GuidanceSettings
+from windshear.guidance.simulate import compiled_loop, simulate
+from windshear.montecarlo.batch import BatchRunner
+from windshear.montecarlo.codegen import find_compiler, load_compiled
+from windshear.montecarlo.config import config_from_dict
+from windshear.montecarlo.results import read_samples
+from windshear.montecarlo.sampling import draw_sample
+from windshear.montecarlo.study import run_study
+from windshear.symbolic.airframe import load_airframe
+
+SMALL = {"study": {"samples": 6, "seed": 5, "strategies": ["pitch", "altitude"],
+                   "commanded_altitudes_m": [30]}}
+
+
+def test_same_seed_same_table_whatever_threads_and_chunks(tmp_path):
+    config = config_from_dict(SMALL)
+    run_study(config, tmp_path / "a", threads=1, chunk_size=6, use_c=False, progress=False)
+    run_study(config, tmp_path / "b", threads=2, chunk_size=4, use_c=False, progress=False)
+    a = (tmp_path / "a" / "samples.csv").read_text()
+    b = (tmp_path / "b" / "samples.csv").read_text()
+    assert a == b
+    table = read_samples(tmp_path / "a" / "samples.csv")
+    assert len(table["sample"]) == 6 * 2 * 2
+
+
+def test_batch_equals_single_simulation():
+    config = config_from_dict(SMALL)
+    loop, _, run = compiled_loop(load_airframe(), config.settings)
+    runner = BatchRunner(loop, run, threads=2)
+    samples = [draw_sample(config, i) for i in range(3)]
+    columns = runner.evaluate(config.cases()[-1][0], 30.0, False, samples,
+                              runner.prepare(samples))
+    for i, sample in enumerate(samples):
+        reference = simulate("altitude", h_c=30.0, microburst=sample["theta"], pilot=None)
+        if reference.summary["escaped"]:
+            assert columns["h_min_m"][i] == pytest.approx(reference.summary["h_min_m"], abs=1e-9)
+        assert columns["crashed"][i] == reference.summary["crashed"]
+
+
+@pytest.mark.skipif(find_compiler() is None, reason="no C compiler")
+def test_generated_c_agrees_with_the_vm(tmp_path):
+    loop, _, run = compiled_loop(load_airframe(), GuidanceSettings())
+    compiled = load_compiled(run, tmp_path)
+    config = config_from_dict(SMALL)
+    samples = [draw_sample(config, i) for i in range(4)]
+    vm = BatchRunner(loop, run, threads=2)
+    c = BatchRunner(loop, compiled, threads=2)
+    trims = vm.prepare(samples)
+    for case in config.cases():
+        a = vm.evaluate(*case, samples, trims)
+        b = c.evaluate(*case, samples, trims)
+        for name in ("h_min_m", "v_min_m_s", "alpha_max_deg", "t_escape_s"):
+            np.testing.assert_allclose(b[name], a[name], rtol=1e-9, atol=1e-9)
+    # the cache returns the same library without recompiling
+    assert load_compiled(run, tmp_path) is not None
+    assert len(list(tmp_path.glob("*.so"))) == 1
+
+
+def test_untrimmable_start_is_reported_not_counted():
+    config = config_from_dict(SMALL)
+    loop, _, run = compiled_loop(load_airframe(), config.settings)
+    runner = BatchRunner(loop, run, threads=1)
+    samples = [draw_sample(config, i) for i in range(2)]
+    samples[1] = {**samples[1], "theta": np.array([6.0, 9.0, 3000.0, -3000.0, 0.0])}
+    trims = runner.prepare(samples)
+    assert trims[0] is not None and trims[1] is None
+    columns = runner.evaluate(*config.cases()[0], samples, trims)
+    assert list(columns["status"]) == ["ok", "no_trim"]
+    assert not columns["crashed"][1] and np.isnan(columns["h_min_m"][1])

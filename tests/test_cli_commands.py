@@ -1,0 +1,79 @@
+import json
+
+import pytest
+
+from windshear.cli.main import main
+
+
+def test_simulate_json(capsys):
+    assert main(["simulate", "--strategy", "pitch", "--fr", "2", "--fh", "2", "--pilot", "none",
+                 "--json"]) == 0
+    payload = json.loads(capsys.readouterr().out)
+    for key in ("h_min_m", "t_escape_s", "stall_triggered", "crashed", "v_min_m_s",
+                "alpha_max_deg"):
+        assert key in payload
+    assert 8.0 < payload["t_escape_s"] < 13.0
+
+
+def test_simulate_writes_csv_and_plot(tmp_path, capsys):
+    csv_path, png = tmp_path / "h.csv", tmp_path / "h.png"
+    assert main(["simulate", "--strategy", "dive", "--hc", "40", "--pilot", "mean",
+                 "--csv", str(csv_path), "--plot", str(png)]) == 0
+    header = csv_path.read_text().splitlines()[0].split(",")
+    assert "time_s" in header and "h_m" in header and png.stat().st_size > 1000
+    assert "dive" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize("argv, text", [
+    (["simulate", "--strategy", "dive", "--hc", "-3"], "--hc"),
+    (["simulate", "--strategy", "dive", "--D", "-100"], "D"),
+    (["simulate", "--strategy", "dive", "--dt", "0.03"], "noise_period"),
+    (["mc", "run", "/nonexistent.toml", "--out", "/tmp/x"], "cannot read"),
+    (["mc", "report", "/nonexistent-dir"], "no samples.csv"),
+])
+def test_bad_input_fails_clearly(argv, text, capsys):
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert text in err and "Traceback" not in err
+
+
+def test_unknown_strategy_is_refused_by_argparse(capsys):
+    with pytest.raises(SystemExit) as info:
+        main(["simulate", "--strategy", "loop"])
+    assert info.value.code == 2
+
+
+def test_figure_4(tmp_path, capsys):
+    out = tmp_path / "fig4.png"
+    assert main(["figure", "4", "--out", str(out), "--json"]) == 0
+    payload = json.loads(capsys.readouterr().out)
+    assert set(payload["runs"]) == {"pitch", "dive", "altitude"} and out.exists()
+
+
+def test_mc_run_and_report(tmp_path, capsys):
+    config = tmp_path / "small.toml"
+    config.write_text('[study]\nsamples = 4\nseed = 2\nstrategies = ["pitch", "dive"]\n'
+                      'commanded_altitudes_m = [40]\n')
+    out = tmp_path / "run"
+    assert main(["mc", "run", str(config), "--out", str(out), "--json", "--backend", "vm"]) == 0
+    payload = json.loads(capsys.readouterr().out)
+    assert len(payload["cases"]) == 4
+    case = payload["cases"][0]
+    for key in ("strategy", "h_c_m", "pilot", "n", "p_crash", "p_crash_ci", "p_stall",
+                "p_stall_ci"):
+        assert key in case
+    metadata = json.loads((out / "metadata.json").read_text())
+    assert metadata["seed"] == 2 and "casadi_version" in metadata
+    figures = tmp_path / "figs"
+    assert main(["mc", "report", str(out), "--json", "--figures", str(figures)]) == 0
+    assert json.loads(capsys.readouterr().out)["cases"] == payload["cases"]
+    assert any(figures.glob("fig05*.png"))
+
+
+def test_every_command_has_help(capsys):
+    for argv in (["trim"], ["simulate"], ["figure"], ["mc"], ["mc", "run"], ["mc", "report"],
+                 ["mc", "paper"]):
+        with pytest.raises(SystemExit) as info:
+            main([*argv, "--help"])
+        assert info.value.code == 0
+    capsys.readouterr()

@@ -1,0 +1,67 @@
+import math
+
+import numpy as np
+import pytest
+from scipy import stats
+
+from windshear.montecarlo.config import ConfigError, config_from_dict, load_config
+from windshear.montecarlo.distributions import ShiftedRayleigh, rayleigh_sigma_from_mean
+from windshear.montecarlo.sampling import draw_sample
+
+
+@pytest.mark.parametrize("shift, mean, sigma", [(0.05, 0.225, 0.1396), (0.03, 0.15, 0.0957),
+                                                (0.0, 9.0, 7.181), (0.0, 0.16, 0.1277)])
+def test_table_1_sigma_values(shift, mean, sigma):
+    assert rayleigh_sigma_from_mean(mean, shift) == pytest.approx(sigma, abs=1e-4)
+
+
+def test_shifted_rayleigh_sampler_against_scipy():
+    d = ShiftedRayleigh.from_mean(0.225, 0.05)
+    u = np.random.default_rng(0).random(50_000)
+    samples = d.from_uniform(u)
+    reference = stats.rayleigh(loc=0.05, scale=d.sigma)
+    assert stats.kstest(samples, reference.cdf).pvalue > 0.01
+    assert samples.min() >= 0.05
+    assert samples.mean() == pytest.approx(0.225, rel=0.01)
+
+
+def test_samples_are_keyed_by_index():
+    config = config_from_dict({"study": {"samples": 10, "seed": 3}})
+    a = draw_sample(config, 7)
+    b = draw_sample(config, 7)
+    c = draw_sample(config, 8)
+    assert np.array_equal(a["theta"], b["theta"]) and np.array_equal(a["noise"], b["noise"])
+    assert not np.array_equal(a["theta"], c["theta"])
+
+
+def test_default_distributions_have_the_paper_means():
+    config = config_from_dict({"study": {"samples": 4000, "seed": 11}})
+    thetas = np.array([draw_sample(config, i)["theta"] for i in range(4000)])
+    np.testing.assert_allclose(thetas.mean(axis=0), [2.0, 2.0, 2000.0, -1500.0, 0.0],
+                               rtol=0.05, atol=20.0)
+
+
+def test_paper_config_loads_with_42_cases():
+    config = load_config("examples/paper.toml")
+    assert len(config.cases()) == 42 and config.samples == 500
+
+
+@pytest.mark.parametrize("raw, field", [
+    ({"study": {"samples": 0}}, "study.samples"),
+    ({"study": {"strategies": ["loop"]}}, "study.strategies"),
+    ({"study": {"colour": 1}}, "study"),
+    ({"microburst": {"D_m": {"distribution": "uniform", "low": 3000, "high": 1000}}},
+     "microburst.D_m.high"),
+    ({"pilot": {"reaction_delay_s": {"distribution": "rayleigh", "shift": 0.3, "mean": 0.2}}},
+     "pilot.reaction_delay_s.mean"),
+    ({"simulation": {"time_step_s": 0.03}}, "noise_period_s"),
+    ({"simulation": {"warp": 2}}, "simulation.warp"),
+    ({"extra": {}}, "extra"),
+])
+def test_bad_configurations_name_the_field(raw, field):
+    with pytest.raises(ConfigError, match=field.replace(".", r"\.")):
+        config_from_dict(raw)
+
+
+def test_rayleigh_mean_is_consistent():
+    assert ShiftedRayleigh.from_mean(2.0).sigma == pytest.approx(2.0 / math.sqrt(math.pi / 2))
