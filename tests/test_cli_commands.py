@@ -60,8 +60,9 @@ def test_mc_run_and_report(tmp_path, capsys):
     assert len(payload["cases"]) == 4
     case = payload["cases"][0]
     for key in ("strategy", "h_c_m", "pilot", "n", "p_crash", "p_crash_ci", "p_stall",
-                "p_stall_ci"):
+                "p_stall_ci", "crash_vs_pitch"):
         assert key in case
+    assert payload["cases"][0]["crash_vs_pitch"]["difference"] == 0.0  # pitch against itself
     metadata = json.loads((out / "metadata.json").read_text())
     assert metadata["seed"] == 2 and "casadi_version" in metadata
     figures = tmp_path / "figs"
@@ -72,8 +73,18 @@ def test_mc_run_and_report(tmp_path, capsys):
 
 def test_every_command_has_help(capsys):
     for argv in (["trim"], ["simulate"], ["figure"], ["mc"], ["mc", "run"], ["mc", "report"],
-                 ["mc", "paper"]):
+                 ["mc", "paper"], ["demo"], ["codegen"]):
         with pytest.raises(SystemExit) as info:
             main([*argv, "--help"])
         assert info.value.code == 0
     capsys.readouterr()
+
+
+def test_codegen_json(tmp_path, capsys):
+    from windshear.montecarlo.codegen import find_compiler
+
+    if find_compiler() is None:
+        pytest.skip("no C compiler")
+    assert main(["codegen", "--out", str(tmp_path), "--json"]) == 0
+    payload = json.loads(capsys.readouterr().out)
+    assert payload["library"].endswith(".so") and payload["source_bytes"] > 1000

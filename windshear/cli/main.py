@@ -6,10 +6,18 @@ import argparse
 import sys
 
 from windshear import __version__
-from windshear.cli import demo_command, figure_command, mc_command, simulate_command, trim_command
+from windshear.cli import (
+    codegen_command,
+    demo_command,
+    figure_command,
+    mc_command,
+    simulate_command,
+    trim_command,
+)
 from windshear.cli.common import input_errors
 
-COMMANDS = (trim_command, simulate_command, figure_command, mc_command, demo_command)
+COMMANDS = (trim_command, simulate_command, figure_command, mc_command, demo_command,
+            codegen_command)
 
 
 def build_parser() -> argparse.ArgumentParser:

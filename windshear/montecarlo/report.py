@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from windshear.montecarlo.statistics import anderson_burstein, clopper_pearson
+from windshear.montecarlo.statistics import anderson_burstein, clopper_pearson, paired_difference
 
 
 def case_masks(table: dict):
@@ -27,7 +27,16 @@ def case_masks(table: dict):
         yield s, h, p, (table["strategy"] == s) & h_match & (table["pilot"] == p)
 
 
+def _pitch_reference(table, pilot):
+    for strategy, _, p, mask in case_masks(table):
+        if strategy == "pitch" and p == pilot:
+            return mask
+    return None
+
+
 def case_summaries(table: dict, confidence: float = 0.95) -> list[dict]:
+    """Statistics of every case; ``crash_vs_pitch`` is the paired difference
+    P(crash) - P(crash of pitch guidance) over the samples both escaped (same pilot setting)."""
     cases = []
     for strategy, h_c, pilot, mask in case_masks(table):
         ok = table["status"][mask] == "ok"
@@ -52,5 +61,24 @@ def case_summaries(table: dict, confidence: float = 0.95) -> list[dict]:
             "p_stall_ci_anderson_burstein": list(anderson_burstein(stalls, n, confidence)),
             "h_min_median_m": float(np.median(h_min)) if n else float("nan"),
             "h_min_p10_m": float(np.percentile(h_min, 10)) if n else float("nan"),
+            "crash_vs_pitch": _paired_vs_pitch(table, mask, pilot, confidence),
         })
     return cases
+
+
+def _paired_vs_pitch(table, mask, pilot, confidence):
+    reference = _pitch_reference(table, pilot)
+    if reference is None:
+        return None
+    ours = {int(i): k for i, k in zip(table["sample"][mask], np.flatnonzero(mask))}
+    theirs = {int(i): k for i, k in zip(table["sample"][reference], np.flatnonzero(reference))}
+    usable = [i for i in sorted(ours) if i in theirs
+              and table["escaped"][ours[i]] and table["escaped"][theirs[i]]
+              and table["status"][ours[i]] == "ok" and table["status"][theirs[i]] == "ok"]
+    if not usable:
+        return None
+    a = table["crashed"][[ours[i] for i in usable]]
+    b = table["crashed"][[theirs[i] for i in usable]]
+    result = paired_difference(a, b, confidence)
+    result["ci"] = list(result["ci"])
+    return result

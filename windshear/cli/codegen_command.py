@@ -1,0 +1,49 @@
+"""``windshear codegen``: generate, compile and cache the C of the per-run Function."""
+
+from __future__ import annotations
+
+import time
+
+from windshear.cli.common import UserError, print_json
+
+
+def register(subparsers) -> None:
+    parser = subparsers.add_parser(
+        "codegen", help="generate and compile the C code of the closed loop",
+        description="Generate C for the per-run summary Function (the SX step inside its time "
+                    "loops), compile it at -O3 and cache it; Monte Carlo then loads it.")
+    parser.add_argument("--out", metavar="DIR", help="folder for the .c and .so "
+                                                     "(default: the cache, $WINDSHEAR_CACHE)")
+    parser.add_argument("--dt", type=float, default=0.02, metavar="S", help="time step, s")
+    parser.add_argument("--json", action="store_true", help="print one JSON object")
+    parser.set_defaults(handler=run)
+
+
+def run(args) -> int:
+    from windshear.guidance.settings import GuidanceSettings
+    from windshear.guidance.simulate import compiled_loop
+    from windshear.montecarlo.codegen import cache_directory, compile_function, find_compiler
+    from windshear.symbolic.airframe import load_airframe
+
+    try:
+        settings = GuidanceSettings(time_step_s=args.dt)
+    except ValueError as error:
+        raise UserError(str(error)) from None
+    if find_compiler() is None:
+        raise UserError("no C compiler found: install gcc or set CC")
+    _, _, function = compiled_loop(load_airframe(), settings)
+    start = time.perf_counter()
+    try:
+        library = compile_function(function, args.out)
+    except RuntimeError as error:
+        raise UserError(str(error)) from None
+    payload = {"library": str(library), "source": str(library.with_suffix(".c")),
+               "source_bytes": library.with_suffix(".c").stat().st_size,
+               "seconds": time.perf_counter() - start,
+               "cache": str(args.out or cache_directory())}
+    if args.json:
+        print_json(payload)
+    else:
+        print(f"compiled {payload['source']} ({payload['source_bytes']} bytes) -> {library} "
+              f"in {payload['seconds']:.1f} s")
+    return 0
