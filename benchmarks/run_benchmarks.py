@@ -10,7 +10,6 @@ call at two sample counts (it must not grow with the number of samples: chunks b
 from __future__ import annotations
 
 import json
-import resource
 import subprocess
 import sys
 import time
@@ -50,7 +49,7 @@ def main(samples: int = 40, threads: int = 2) -> dict:
         results["c_map"] = timed(lambda: c.evaluate(*case, batch_samples, trims)) / samples
     from windshear.guidance.simulate import initial_conditions, run_parameters
 
-    z0, trim = initial_conditions(loop, batch_samples[0]["theta"], 0.225)
+    z0, trim = initial_conditions(loop, batch_samples[0]["theta"], batch_samples[0]["pilot"])
     p, _ = run_parameters(case[0], case[1], batch_samples[0]["theta"], batch_samples[0]["pilot"],
                           settings, trim.throttle)
     noise = np.repeat(batch_samples[0]["noise"], settings.substeps, axis=1)
@@ -106,4 +105,3 @@ def peak_memory(samples: int) -> float:
 if __name__ == "__main__":
     report = main()
     print(json.dumps(report, indent=2))
-    del resource

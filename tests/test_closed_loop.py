@@ -138,3 +138,14 @@ def test_bad_input_is_refused(bad, message):
     arguments = {"strategy": "dive", "h_c": 40.0, "microburst": ENCOUNTER, **bad}
     with pytest.raises(ValueError, match=message):
         simulate(**arguments)
+
+
+def test_commanded_altitude_is_checked_where_the_parameters_are_built():
+    from windshear.guidance.simulate import UNUSED_COMMANDED_ALTITUDE_M, run_parameters
+    from windshear.guidance.strategies import Strategy
+
+    settings = GuidanceSettings()
+    p, _ = run_parameters(Strategy.PITCH, math.nan, ENCOUNTER, None, settings, 0.3)
+    assert np.all(np.isfinite(p)) and UNUSED_COMMANDED_ALTITUDE_M in p
+    with pytest.raises(ValueError, match="h_c"):
+        run_parameters(Strategy.DIVE, math.nan, ENCOUNTER, None, settings, 0.3)

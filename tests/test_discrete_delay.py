@@ -12,10 +12,8 @@ def test_flag_is_shifted_by_the_delay(delay_steps):
     register = ca.SX.sym("r", 15)
     value = ca.SX.sym("v")
     n = ca.SX.sym("n")
-    f = ca.Function("f", [register, value, n], [push(register, value), 0])
     g = ca.Function("g", [register, value, n],
                     [push(register, value), delayed(push(register, value), n)])
-    del f
     flag = (np.arange(40) >= 5).astype(float)  # raw flag rises at step 5
     state = np.zeros(15)
     out = []

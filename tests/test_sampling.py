@@ -65,3 +65,17 @@ def test_bad_configurations_name_the_field(raw, field):
 
 def test_rayleigh_mean_is_consistent():
     assert ShiftedRayleigh.from_mean(2.0).sigma == pytest.approx(2.0 / math.sqrt(math.pi / 2))
+
+
+def test_table_1_reaches_the_mean_pilot_and_the_sampler_in_si():
+    from windshear.guidance.pilot import DEG2_TO_RAD2, PilotParameters
+
+    config = config_from_dict({})
+    mean = PilotParameters.mean()
+    assert mean.reaction_delay_s == pytest.approx(config.pilot["reaction_delay_s"].mean)
+    assert mean.pitch_noise_variance_rad2 == pytest.approx(
+        config.pilot["pitch_noise_variance_deg2"].mean * DEG2_TO_RAD2)
+    assert mean.motor_noise_variance_rad2 == pytest.approx(0.16 * (math.pi / 180) ** 2)
+    pilots = [draw_sample(config, i)["pilot"] for i in range(3000)]
+    assert np.mean([p.motor_noise_variance_rad2 for p in pilots]) == pytest.approx(
+        mean.motor_noise_variance_rad2, rel=0.05)

@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import csv
-
 from windshear.cli.common import UserError, bounded, finite_float, print_json
 
 
@@ -37,9 +35,10 @@ def register(subparsers) -> None:
 
 
 def run(args) -> int:
+    from windshear.guidance.figures import history_figure
     from windshear.guidance.pilot import PilotParameters
     from windshear.guidance.settings import GuidanceSettings
-    from windshear.guidance.simulate import simulate, validate_microburst
+    from windshear.guidance.simulate import simulate, validate_microburst, write_history_csv
 
     bounded("--hc", args.hc, 0.0, 1000.0, low_open=True)
     bounded("--dt", args.dt, 0.0, 0.1, low_open=True)
@@ -61,7 +60,7 @@ def run(args) -> int:
     if args.csv:
         write_history_csv(args.csv, result.history)
     if args.plot:
-        plot_history(args.plot, result)
+        history_figure(args.plot, result)
     payload = result.as_dict()
     if args.json:
         print_json(payload)
@@ -76,32 +75,3 @@ def run(args) -> int:
             print(f"{args.strategy}: the F-factor alarm never fired; the approach continued "
                   f"to the runway")
     return 0
-
-
-def write_history_csv(path, history: dict) -> None:
-    names = list(history)
-    with open(path, "w", newline="") as stream:
-        writer = csv.writer(stream)
-        writer.writerow(names)
-        for row in zip(*(history[n] for n in names)):
-            writer.writerow([f"{v:.9g}" for v in row])
-
-
-def plot_history(path, result) -> None:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    h = result.history
-    fig, axes = plt.subplots(4, 1, figsize=(7, 8), sharex=True)
-    for ax, (key, label) in zip(axes, (("h_m", "altitude, m"), ("airspeed_m_s", "airspeed, m/s"),
-                                       ("theta_deg", "pitch, deg"), ("alpha_deg", "alpha, deg"))):
-        ax.plot(h["time_s"], h[key], color="k")
-        ax.set_ylabel(label)
-        ax.grid(alpha=0.3)
-    axes[-1].set_xlabel("time, s")
-    axes[0].set_title(f"{result.strategy.label} guidance")
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)

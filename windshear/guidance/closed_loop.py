@@ -52,11 +52,6 @@ PARAMETER_LAYOUT = Layout([
 ])
 """Per-run parameters of the closed loop."""
 
-SUMMARY_NAMES = ("h_min_m", "t_escape_s", "escaped", "stall_triggered", "crashed", "landed",
-                 "v_min_m_s", "alpha_max_rad", "t_h_min_s", "time_s")
-"""Summary entries kept in the state (see :func:`state_layout`)."""
-
-
 def state_layout(settings: GuidanceSettings) -> Layout:
     """Layout of the closed-loop state z for the given settings."""
     n = settings.pade_order

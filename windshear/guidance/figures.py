@@ -7,7 +7,8 @@ from windshear.guidance.pilot import PilotParameters
 from windshear.guidance.simulate import DEFAULT_MICROBURST, simulate
 
 
-def _pyplot():
+def headless_pyplot():
+    """matplotlib.pyplot on the non-interactive Agg backend (files only; works with no screen)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -16,9 +17,26 @@ def _pyplot():
     return plt
 
 
+def history_figure(path, result) -> None:
+    """Altitude, airspeed, pitch and angle of attack of one run with history."""
+    plt = headless_pyplot()
+    h = result.history
+    fig, axes = plt.subplots(4, 1, figsize=(7, 8), sharex=True)
+    for ax, (key, label) in zip(axes, (("h_m", "altitude, m"), ("airspeed_m_s", "airspeed, m/s"),
+                                       ("theta_deg", "pitch, deg"), ("alpha_deg", "alpha, deg"))):
+        ax.plot(h["time_s"], h[key], color="k")
+        ax.set_ylabel(label)
+        ax.grid(alpha=0.3)
+    axes[-1].set_xlabel("time, s")
+    axes[0].set_title(f"{result.strategy.label} guidance")
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
 def figure_4(path, h_c_m: float = 40.0, microburst=DEFAULT_MICROBURST, settings=None):
     """Fig. 4: altitude histories of pitch, dive and altitude guidance, no pilot."""
-    plt = _pyplot()
+    plt = headless_pyplot()
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
     results = {}
     for strategy, style in (("pitch", "-"), ("dive", "--"), ("altitude", "-.")):
@@ -46,7 +64,7 @@ def figure_4(path, h_c_m: float = 40.0, microburst=DEFAULT_MICROBURST, settings=
 def figure_11(path, h_c_m: float = 50.0, settings=None, pilot_seed=0):
     """Fig. 11: altitude guidance at h_c = 50 m, three encounters, without and with the pilot
     at the mean parameters of Table 1."""
-    plt = _pyplot()
+    plt = headless_pyplot()
     encounters = ((2.0, 2.0), (2.0, 3.0), (3.0, 2.0))
     fig, axes = plt.subplots(1, 3, figsize=(11.0, 3.6), sharey=True)
     results = {}

@@ -38,7 +38,3 @@ class Layout:
         for name, part in self.slices.items():
             vector[part] = np.asarray(parts[name], dtype=float).ravel()
         return vector
-
-    def index(self, name: str) -> int:
-        """Index of a size-1 block."""
-        return self.slices[name].start

@@ -13,6 +13,16 @@ from dataclasses import dataclass
 
 DEG2_TO_RAD2 = (math.pi / 180.0) ** 2
 
+TABLE_1 = {
+    "reaction_delay_s": (0.05, 0.225),
+    "neuromuscular_lag_s": (0.03, 0.15),
+    "altitude_noise_variance_m2": (0.0, 9.0),
+    "pitch_noise_variance_deg2": (0.0, 0.16),
+    "motor_noise_variance_deg2": (0.0, 0.16),
+}
+"""Table 1 with the errata: (shift x0, expected value E) of each pilot parameter, in the
+table's units (s, m^2, deg^2). sigma follows from E = x0 + sigma sqrt(pi/2)."""
+
 
 @dataclass(frozen=True)
 class PilotParameters:
@@ -52,12 +62,17 @@ class PilotParameters:
     @classmethod
     def mean(cls) -> PilotParameters:
         """The pilot at the expected values of Table 1 (with the errata)."""
+        return cls.from_table_units({name: mean for name, (_, mean) in TABLE_1.items()})
+
+    @classmethod
+    def from_table_units(cls, values: dict) -> PilotParameters:
+        """From values keyed as in :data:`TABLE_1` (pitch and motor variances in deg^2)."""
         return cls(
-            reaction_delay_s=0.225,
-            neuromuscular_lag_s=0.15,
-            altitude_noise_variance_m2=9.0,
-            pitch_noise_variance_rad2=0.16 * DEG2_TO_RAD2,
-            motor_noise_variance_rad2=0.16 * DEG2_TO_RAD2,
+            reaction_delay_s=values["reaction_delay_s"],
+            neuromuscular_lag_s=values["neuromuscular_lag_s"],
+            altitude_noise_variance_m2=values["altitude_noise_variance_m2"],
+            pitch_noise_variance_rad2=values["pitch_noise_variance_deg2"] * DEG2_TO_RAD2,
+            motor_noise_variance_rad2=values["motor_noise_variance_deg2"] * DEG2_TO_RAD2,
         )
 
     def as_dict(self) -> dict:

@@ -29,8 +29,9 @@ from windshear.symbolic.trim import trim_glide_path
 DEFAULT_MICROBURST = (2.0, 2.0, 2000.0, -1500.0, 0.0)
 """theta = [f_r, f_h, D_m, x_c_m, y_c_m] at the means of eq. (28)."""
 
-SUMMARY_UNITS = {"h_min_m": "m", "t_escape_s": "s", "v_min_m_s": "m/s", "alpha_max_deg": "deg",
-                 "t_h_min_s": "s", "t_end_s": "s"}
+UNUSED_COMMANDED_ALTITUDE_M = 1.0
+"""Placeholder h_c of pitch guidance, which has none (see :func:`run_parameters`)."""
+
 
 
 def validate_microburst(theta) -> tuple:
@@ -105,22 +106,44 @@ def compiled_loop(airframe: Airframe, settings: GuidanceSettings):
     return loop, step, run
 
 
-def initial_conditions(loop: ClosedLoop, theta, pilot_tau_s: float, trim=None):
-    """(z0, trim) on the glide path at the start point, trimmed in the local wind.
+def _start_point(settings: GuidanceSettings, theta):
+    """Start position on the glide path and the microburst's wind and Jacobian there."""
+    x0 = settings.aim_point_x_m - settings.start_altitude_m / math.tan(settings.glide_slope_rad)
+    wind, jacobian = microburst_function()([x0, 0.0, -settings.start_altitude_m], theta)
+    return x0, np.array(wind).ravel(), jacobian
 
-    ``trim`` may be passed in when it is already known for this microburst (it does not depend
-    on the pilot or the strategy).
+
+def start_trim(loop: ClosedLoop, theta):
+    """Trim on the glide path at the start point in the local wind of the microburst theta.
+
+    Depends on the microburst only (not on the pilot or the strategy), so a study computes it
+    once per sample. Raises TrimError when the local wind makes the approach untrimmable.
     """
     s = loop.settings
-    x0 = s.aim_point_x_m - s.start_altitude_m / math.tan(s.glide_slope_rad)
-    wind, jacobian = microburst_function()([x0, 0.0, -s.start_altitude_m], theta)
-    wind = np.array(wind).ravel()
+    x0, wind, _ = _start_point(s, theta)
+    return trim_glide_path(loop.aircraft, s.approach_airspeed_m_s, -s.glide_slope_rad,
+                           s.start_altitude_m, x_m=x0, wind_ned_m_s=wind)
+
+
+def _delay_pilot(pilot: PilotParameters | None) -> PilotParameters:
+    """The pilot whose delay and lag fill the loop's states; the mean pilot when there is none
+    (the loop then ignores them, but their filters must stay well-posed)."""
+    return pilot if pilot is not None else PilotParameters.mean()
+
+
+def initial_conditions(loop: ClosedLoop, theta, pilot: PilotParameters | None, trim=None):
+    """(z0, trim) on the glide path at the start point, trimmed in the local wind.
+
+    ``trim`` may be passed in when already known for this microburst (:func:`start_trim`).
+    """
+    s = loop.settings
+    _, wind, jacobian = _start_point(s, theta)
     if trim is None:
-        trim = trim_glide_path(loop.aircraft, s.approach_airspeed_m_s, -s.glide_slope_rad,
-                               s.start_altitude_m, x_m=x0, wind_ned_m_s=wind)
+        trim = start_trim(loop, theta)
     y = np.array(loop.outputs_function(trim.state, trim.controls, wind, jacobian)).ravel()
     f_factor = y[OUTPUT_INDEX["f_factor"]]
-    pade = lambda u: np.array(ca.evalf(pade_steady_state(u, pilot_tau_s, s.pade_order))).ravel()  # noqa: E731
+    tau = _delay_pilot(pilot).reaction_delay_s
+    pade = lambda u: np.array(ca.evalf(pade_steady_state(u, tau, s.pade_order))).ravel()  # noqa: E731
     n_reg = s.register_length
     z0 = loop.layout.join_numeric({
         "aircraft": trim.state, "pade_f_factor": pade(f_factor),
@@ -137,8 +160,17 @@ def initial_conditions(loop: ClosedLoop, theta, pilot_tau_s: float, trim=None):
 
 def run_parameters(strategy: Strategy, h_c: float, theta, pilot: PilotParameters | None,
                    settings: GuidanceSettings, trim_throttle: float):
-    """(p vector, delay_clipped) for one run."""
-    used = pilot if pilot is not None else PilotParameters.mean()
+    """(p vector, delay_clipped) for one run.
+
+    Pitch guidance has no commanded altitude: its ``h_c`` (NaN in a study's table) is replaced
+    by a finite placeholder, because the loop evaluates every strategy's branch and a NaN there
+    would reach the altitude-hold states.
+    """
+    used = _delay_pilot(pilot)
+    if strategy is Strategy.PITCH:
+        h_c = UNUSED_COMMANDED_ALTITUDE_M
+    elif not (math.isfinite(h_c) and h_c > 0.0):
+        raise ValueError(f"h_c = {h_c!r} must be a positive number of metres for {strategy.label}")
     steps = int(round(used.reaction_delay_s / settings.time_step_s))
     clipped = steps > settings.register_length - 1
     observation_variance = (used.altitude_noise_variance_m2 if strategy is Strategy.ALTITUDE
@@ -211,8 +243,7 @@ def simulate(strategy="pitch", h_c: float = 40.0, microburst=DEFAULT_MICROBURST,
     settings = settings if settings is not None else GuidanceSettings()
     airframe = airframe if airframe is not None else load_airframe()
     loop, step, run = compiled_loop(airframe, settings)
-    used = pilot if pilot is not None else PilotParameters.mean()
-    z0, trim = initial_conditions(loop, theta, used.reaction_delay_s)
+    z0, trim = initial_conditions(loop, theta, pilot)
     p, clipped = run_parameters(strategy, float(h_c), theta, pilot, settings, trim.throttle)
     noise = standard_noise(pilot_seed, settings.noise_samples)
     recorded = None
@@ -249,6 +280,18 @@ def history_table(loop: ClosedLoop, trajectory: np.ndarray, p: np.ndarray) -> di
     for name in ("theta_rad", "alpha_rad", "gamma_air_rad", "elevator_rad"):
         table[name.replace("_rad", "_deg")] = np.degrees(table[name])
     return table
+
+
+def write_history_csv(path, history: dict) -> None:
+    """Write a run's time history as CSV, one column per named series (units in the names)."""
+    import csv
+
+    names = list(history)
+    with open(path, "w", newline="") as stream:
+        writer = csv.writer(stream)
+        writer.writerow(names)
+        for row in zip(*(history[n] for n in names)):
+            writer.writerow([f"{v:.9g}" for v in row])
 
 
 def mode_sequence(result: SimulationResult) -> list[str]:

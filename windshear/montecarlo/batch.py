@@ -13,8 +13,7 @@ import casadi as ca
 import numpy as np
 
 from windshear.guidance.closed_loop import ClosedLoop
-from windshear.guidance.pilot import PilotParameters
-from windshear.guidance.simulate import initial_conditions, run_parameters
+from windshear.guidance.simulate import initial_conditions, run_parameters, start_trim
 from windshear.guidance.strategies import Strategy
 from windshear.symbolic.trim import TrimError
 
@@ -48,7 +47,7 @@ class BatchRunner:
         trims = []
         for sample in samples:
             try:
-                trims.append(initial_conditions(self.loop, sample["theta"], 0.225)[1])
+                trims.append(start_trim(self.loop, sample["theta"]))
             except TrimError:
                 trims.append(None)
         return trims
@@ -73,12 +72,10 @@ class BatchRunner:
         n = len(samples)
         padded = int(math.ceil(n / self.threads) * self.threads)  # thread map needs n | N
         z0s, ps, noises, clipped = [], [], [], []
-        h_c_value = 1.0 if strategy is Strategy.PITCH else float(h_c)
         for sample, trim in zip(samples, trims):
             pilot = sample["pilot"] if pilot_on else None
-            tau = (pilot or PilotParameters.mean()).reaction_delay_s
-            z0, _ = initial_conditions(self.loop, sample["theta"], tau, trim=trim)
-            p, was_clipped = run_parameters(strategy, h_c_value, sample["theta"], pilot, settings,
+            z0, _ = initial_conditions(self.loop, sample["theta"], pilot, trim=trim)
+            p, was_clipped = run_parameters(strategy, float(h_c), sample["theta"], pilot, settings,
                                             trim.throttle)
             z0s.append(z0)
             ps.append(p)

@@ -6,22 +6,16 @@ Every error names the field, its value and what is allowed (:class:`ConfigError`
 from __future__ import annotations
 
 import math
-import sys
 from dataclasses import dataclass, field
-from pathlib import Path
 
-if sys.version_info >= (3, 11):
-    import tomllib
-else:  # pragma: no cover
-    import tomli as tomllib
-
+from windshear.guidance.pilot import TABLE_1
 from windshear.guidance.settings import GuidanceSettings
 from windshear.guidance.strategies import Strategy
 from windshear.montecarlo.distributions import ShiftedRayleigh, Uniform
 from windshear.symbolic.microburst import PARAMETER_NAMES
+from windshear.symbolic.toml_file import read_toml
 
-PILOT_FIELDS = ("reaction_delay_s", "neuromuscular_lag_s", "altitude_noise_variance_m2",
-                "pitch_noise_variance_deg2", "motor_noise_variance_deg2")
+PILOT_FIELDS = tuple(TABLE_1)
 """Pilot parameters K of eq. (27) as named in the configuration (variances of pitch and motor
 noise in deg^2, as in Table 1)."""
 
@@ -62,15 +56,8 @@ class StudyConfig:
 
 
 def load_config(path) -> StudyConfig:
-    path = Path(path)
-    try:
-        with open(path, "rb") as stream:
-            raw = tomllib.load(stream)
-    except OSError as error:
-        raise ConfigError(f"cannot read configuration {path}: {error.strerror}") from None
-    except tomllib.TOMLDecodeError as error:
-        raise ConfigError(f"configuration {path} is not valid TOML: {error}") from None
-    return config_from_dict(raw)
+    """Load and validate a study configuration; :class:`ConfigError` names any bad field."""
+    return config_from_dict(read_toml(path, ConfigError, "configuration"))
 
 
 def _fail(field_name, value, allowed):
@@ -171,13 +158,8 @@ def config_from_dict(raw: dict) -> StudyConfig:
         _fail("microburst.D_m.low", microburst["D_m"].low, "must be >= 100 m")
 
     pilot_raw = _table(raw, "pilot", PILOT_FIELDS)
-    defaults_pilot = {  # Table 1 with the errata of paper-notes.md
-        "reaction_delay_s": {"distribution": "rayleigh", "shift": 0.05, "mean": 0.225},
-        "neuromuscular_lag_s": {"distribution": "rayleigh", "shift": 0.03, "mean": 0.15},
-        "altitude_noise_variance_m2": {"distribution": "rayleigh", "shift": 0.0, "mean": 9.0},
-        "pitch_noise_variance_deg2": {"distribution": "rayleigh", "shift": 0.0, "mean": 0.16},
-        "motor_noise_variance_deg2": {"distribution": "rayleigh", "shift": 0.0, "mean": 0.16},
-    }
+    defaults_pilot = {name: {"distribution": "rayleigh", "shift": shift, "mean": mean}
+                      for name, (shift, mean) in TABLE_1.items()}
     pilot = {}
     for name in PILOT_FIELDS:
         pilot[name] = _distribution(f"pilot.{name}", pilot_raw.get(name, defaults_pilot[name]),

@@ -10,19 +10,11 @@ from pathlib import Path
 
 import numpy as np
 
+from windshear.guidance.figures import headless_pyplot
 from windshear.montecarlo.report import case_masks, case_summaries
 from windshear.montecarlo.statistics import empirical_cdf
 
 STYLES = {"pitch": ("-", "o"), "dive": ("--", "s"), "altitude": ("-.", "^")}
-
-
-def _pyplot():
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
 
 
 def _probability_plot(ax, cases, key, strategies, pilot_values, altitudes):
@@ -73,7 +65,7 @@ def _cdf_plot(ax, table, selections, grid):
 
 def write_figures(table: dict, out_dir) -> list[Path]:
     """Write the counterparts of Figs. 5-10 and 12 that the table's cases allow."""
-    plt = _pyplot()
+    plt = headless_pyplot()
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     cases = case_summaries(table)

@@ -96,7 +96,7 @@ def run_study(config: StudyConfig, out_dir, threads: int = 1, chunk_size: int = 
         atomic_write_text(path, rows_to_csv(rows))
         bar.advance(len(samples), case_key(strategy, h_c, pilot_on))
     compute_s = time.perf_counter() - compute_started
-    table = merge_chunks(chunks_dir, config, cases)
+    table = merge_chunks(chunks_dir, cases)
     n_runs = len(table)
     metadata = {
         "windshear_version": windshear.__version__,
@@ -132,7 +132,7 @@ def _row(index, strategy, h_c, pilot_on, sample, columns, j) -> dict:
     return row
 
 
-def merge_chunks(chunks_dir: Path, config: StudyConfig, cases) -> list:
+def merge_chunks(chunks_dir: Path, cases) -> list:
     """Merge the chunk files into samples.csv, ordered by case then sample."""
     lines_by_case = {case_key(*c): [] for c in cases}
     header = None

@@ -12,18 +12,13 @@ Angles are stored in degrees in the file (``*_deg``) and in radians in :class:`A
 from __future__ import annotations
 
 import math
-import sys
 from dataclasses import dataclass, fields
 from importlib import resources
 from pathlib import Path
 
 import numpy as np
 
-if sys.version_info >= (3, 11):
-    import tomllib
-else:  # pragma: no cover
-    import tomli as tomllib
-
+from windshear.symbolic.toml_file import read_toml
 from windshear.symbolic.units import STANDARD_GRAVITY_M_S2, deg2rad
 
 
@@ -153,14 +148,7 @@ def load_airframe(path: str | Path | None = None) -> Airframe:
         naming the field when a field is missing, unknown, of the wrong type or non-physical.
     """
     path = Path(path) if path is not None else default_airframe_path()
-    try:
-        with open(path, "rb") as stream:
-            raw = tomllib.load(stream)
-    except OSError as error:
-        raise AirframeError(f"cannot read airframe file {path}: {error.strerror}") from None
-    except tomllib.TOMLDecodeError as error:
-        raise AirframeError(f"airframe file {path} is not valid TOML: {error}") from None
-    return airframe_from_dict(raw, source=str(path))
+    return airframe_from_dict(read_toml(path, AirframeError, "airframe file"), source=str(path))
 
 
 def airframe_from_dict(raw: dict, source: str = "<dict>") -> Airframe:

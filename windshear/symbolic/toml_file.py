@@ -1,0 +1,23 @@
+"""Reading a TOML data or configuration file with one clear error for every failure."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+if sys.version_info >= (3, 11):
+    import tomllib
+else:  # pragma: no cover
+    import tomli as tomllib
+
+
+def read_toml(path, error: type[Exception], what: str) -> dict:
+    """Parse ``path``; raise ``error`` naming ``what`` and the file if it cannot be read or parsed."""
+    path = Path(path)
+    try:
+        with open(path, "rb") as stream:
+            return tomllib.load(stream)
+    except OSError as failure:
+        raise error(f"cannot read {what} {path}: {failure.strerror}") from None
+    except tomllib.TOMLDecodeError as failure:
+        raise error(f"{what} {path} is not valid TOML: {failure}") from None
