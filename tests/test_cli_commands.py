@@ -37,10 +37,35 @@ def test_bad_input_fails_clearly(argv, text, capsys):
     assert text in err and "Traceback" not in err
 
 
-def test_unknown_strategy_is_refused_by_argparse(capsys):
+@pytest.mark.parametrize("argv, text", [
+    (["simulate", "--strategy", "loop"], "invalid choice"),
+    (["simulate", "--strategy", "pitch", "--pilot-seed", "-1"], "--pilot-seed"),
+    (["demo", "--threads", "0"], "--threads"),
+    (["mc", "run", "examples/paper.toml", "--out", "/tmp/x", "--samples", "x"], "--samples"),
+    (["mc", "paper", "--out", "/tmp/x", "--chunk", "0"], "--chunk"),
+])
+def test_arguments_are_refused_before_any_computation(argv, text, capsys):
     with pytest.raises(SystemExit) as info:
-        main(["simulate", "--strategy", "loop"])
+        main(argv)
     assert info.value.code == 2
+    assert text in capsys.readouterr().err
+
+
+def test_closed_pipe_ends_quietly():
+    import subprocess
+    import sys
+
+    run = subprocess.run(f"'{sys.executable}' -m windshear.cli.main trim --speed 75 --json | head -c 1",
+                         shell=True, capture_output=True, text=True)
+    assert run.stdout == "{" and "Traceback" not in run.stderr
+
+
+def test_simulate_json_records_what_reproduces_it(capsys):
+    assert main(["simulate", "--strategy", "dive", "--pilot", "mean", "--pilot-seed", "5",
+                 "--json"]) == 0
+    payload = json.loads(capsys.readouterr().out)
+    assert payload["pilot_seed"] == 5 and payload["time_step_s"] == 0.02
+    assert payload["windshear_version"] and payload["casadi_version"]
 
 
 def test_figure_4(tmp_path, capsys):

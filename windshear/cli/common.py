@@ -32,6 +32,25 @@ def finite_float(text: str) -> float:
     return value
 
 
+def integer_in(low: int, high: int):
+    """argparse type: an integer in [low, high], checked before any computation starts."""
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected an integer, got {text!r}") from None
+        if not low <= value <= high:
+            raise argparse.ArgumentTypeError(f"{value} is out of range; allowed [{low}, {high}]")
+        return value
+
+    return parse
+
+
+SEED = integer_in(0, 2**63 - 1)
+"""argparse type of every seed (numpy's SeedSequence takes non-negative integers)."""
+THREADS = integer_in(1, 256)
+
+
 def bounded(name: str, value: float, low: float | None = None, high: float | None = None,
             low_open: bool = False) -> float:
     """Check ``low <= value <= high`` (``low < value`` if ``low_open``); raise UserError otherwise."""

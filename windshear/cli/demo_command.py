@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from windshear.cli.common import UserError
+from windshear.cli.common import THREADS, integer_in
 
 
 def register(subparsers) -> None:
@@ -14,9 +14,9 @@ def register(subparsers) -> None:
         description="Draw Figs. 4 and 11, then run the paper's study with few samples per case "
                     "and draw its figures (Figs. 5-10, 12). Results in --out.")
     parser.add_argument("--out", default="demo-output", metavar="DIR")
-    parser.add_argument("--samples", type=int, default=40, metavar="N",
+    parser.add_argument("--samples", type=integer_in(1, 100_000), default=40, metavar="N",
                         help="samples per case (default 40; the paper used about 500)")
-    parser.add_argument("--threads", type=int, default=2, metavar="K")
+    parser.add_argument("--threads", type=THREADS, default=2, metavar="K")
     parser.set_defaults(handler=run)
 
 
@@ -27,8 +27,6 @@ def run(args) -> int:
     from windshear.montecarlo.report import case_summaries
     from windshear.montecarlo.study import load_study, run_study
 
-    if not 1 <= args.samples <= 100_000:
-        raise UserError(f"--samples = {args.samples} is out of range; allowed [1, 100000]")
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     figure_4(out / "fig04_altitude_histories.png")

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 
 from windshear import __version__
@@ -44,9 +45,13 @@ def main(argv=None) -> int:
     except input_errors() as error:
         print(f"windshear {argv_command(args)}: error: {error}", file=sys.stderr)
         return 2
-    except KeyboardInterrupt:
-        print("windshear: interrupted", file=sys.stderr)
+    except KeyboardInterrupt as interrupt:
+        print(f"windshear: {interrupt or 'interrupted'}", file=sys.stderr)
         return 130
+    except BrokenPipeError:
+        # the reader (e.g. `| head`) closed the pipe: stop quietly, as Unix tools do
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 141
 
 
 def argv_command(args) -> str:

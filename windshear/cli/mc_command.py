@@ -5,7 +5,15 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-from windshear.cli.common import UserError, print_json
+from windshear.cli.common import SEED, THREADS, UserError, integer_in, print_json
+
+
+class StudyInterrupted(KeyboardInterrupt):
+    """Ctrl-C during a study: finished chunks are on disk; says how to resume."""
+
+    def __init__(self, out_dir):
+        super().__init__(f"interrupted; the finished chunks are kept in {out_dir}/chunks. "
+                         f"Run the same command again with --resume to compute only the rest.")
 
 
 def register(subparsers) -> None:
@@ -39,10 +47,12 @@ def register(subparsers) -> None:
 
 def _common(parser) -> None:
     parser.add_argument("--out", required=True, metavar="DIR", help="output folder")
-    parser.add_argument("--samples", type=int, metavar="N", help="samples per case")
-    parser.add_argument("--seed", type=int, metavar="S", help="master seed")
-    parser.add_argument("--threads", type=int, default=2, metavar="K", help="threads (default 2)")
-    parser.add_argument("--chunk", type=int, default=100, metavar="N",
+    parser.add_argument("--samples", type=integer_in(1, 10_000_000), metavar="N",
+                        help="samples per case")
+    parser.add_argument("--seed", type=SEED, metavar="S", help="master seed")
+    parser.add_argument("--threads", type=THREADS, default=2, metavar="K",
+                        help="threads (default 2)")
+    parser.add_argument("--chunk", type=integer_in(1, 100_000), default=100, metavar="N",
                         help="samples per batch call; bounds memory (default 100)")
     parser.add_argument("--backend", choices=("auto", "c", "vm"), default="auto",
                         help="compiled C (auto when a compiler exists) or CasADi's VM")
@@ -62,17 +72,9 @@ def _load(path):
 def _override(config, args):
     changes = {}
     if args.samples is not None:
-        if not 1 <= args.samples <= 10_000_000:
-            raise UserError(f"--samples = {args.samples} is out of range; allowed [1, 10000000]")
         changes["samples"] = args.samples
     if args.seed is not None:
-        if args.seed < 0:
-            raise UserError(f"--seed = {args.seed} must be >= 0")
         changes["seed"] = args.seed
-    if not 1 <= args.threads <= 256:
-        raise UserError(f"--threads = {args.threads} is out of range; allowed [1, 256]")
-    if not 1 <= args.chunk <= 100_000:
-        raise UserError(f"--chunk = {args.chunk} is out of range; allowed [1, 100000]")
     return config.replace(**changes) if changes else config
 
 
@@ -81,8 +83,11 @@ def _execute(config, args) -> int:
     from windshear.montecarlo.study import load_study, run_study
 
     use_c = {"auto": None, "c": True, "vm": False}[args.backend]
-    metadata = run_study(config, args.out, threads=args.threads, chunk_size=args.chunk,
-                         use_c=use_c, resume=args.resume, progress=True)
+    try:
+        metadata = run_study(config, args.out, threads=args.threads, chunk_size=args.chunk,
+                             use_c=use_c, resume=args.resume, progress=True)
+    except KeyboardInterrupt:
+        raise StudyInterrupted(args.out) from None
     table, _ = load_study(args.out)
     cases = case_summaries(table)
     _emit(cases, metadata, args.json, Path(args.out))

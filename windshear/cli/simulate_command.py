@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from windshear.cli.common import UserError, bounded, finite_float, print_json
+from windshear.cli.common import SEED, UserError, bounded, finite_float, print_json
 
 
 def register(subparsers) -> None:
@@ -24,7 +24,7 @@ def register(subparsers) -> None:
     parser.add_argument("--pilot", choices=("none", "mean", "sample"), default="none",
                         help="no pilot (controller alone), the mean pilot of Table 1, or a pilot "
                              "sampled from Table 1's distributions (default none)")
-    parser.add_argument("--pilot-seed", type=int, default=0, metavar="N",
+    parser.add_argument("--pilot-seed", type=SEED, default=0, metavar="N",
                         help="seed of the pilot's noise (and of the sampled pilot)")
     parser.add_argument("--dt", type=finite_float, default=0.02, metavar="S",
                         help="time step, s; must divide the 0.1 s noise period (default 0.02)")

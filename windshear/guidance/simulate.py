@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 import casadi as ca
 import numpy as np
 
+import windshear
 from windshear.guidance.closed_loop import PARAMETER_LAYOUT, ClosedLoop
 from windshear.guidance.noise import standard_noise
 from windshear.guidance.pade import pade_steady_state
@@ -71,9 +72,15 @@ class SimulationResult:
     settings: GuidanceSettings
     summary: dict
     history: dict | None = field(default=None, repr=False)
+    pilot_seed: int | None = None
 
     def as_dict(self) -> dict:
+        """Summary with what reproduces it: inputs, seed, time step, package versions."""
         return {
+            "windshear_version": windshear.__version__,
+            "casadi_version": ca.__version__,
+            "pilot_seed": None if self.pilot is None else self.pilot_seed,
+            "time_step_s": self.settings.time_step_s,
             "strategy": self.strategy.label,
             "h_c_m": self.commanded_altitude_m,
             "microburst": dict(zip(PARAMETER_NAMES, self.microburst)),
@@ -240,6 +247,9 @@ def simulate(strategy="pitch", h_c: float = 40.0, microburst=DEFAULT_MICROBURST,
         if pilot not in ("mean", "none"):
             raise ValueError(f"pilot = {pilot!r}; allowed: 'mean', 'none' or PilotParameters")
         pilot = PilotParameters.mean() if pilot == "mean" else None
+    if not isinstance(pilot_seed, np.random.SeedSequence) and not (
+            isinstance(pilot_seed, (int, np.integer)) and pilot_seed >= 0):
+        raise ValueError(f"pilot_seed = {pilot_seed!r} must be a non-negative integer")
     settings = settings if settings is not None else GuidanceSettings()
     airframe = airframe if airframe is not None else load_airframe()
     loop, step, run = compiled_loop(airframe, settings)
@@ -257,7 +267,8 @@ def simulate(strategy="pitch", h_c: float = 40.0, microburst=DEFAULT_MICROBURST,
     else:
         z_end = np.array(run(z0, noise, p)).ravel()
     return SimulationResult(strategy, float(h_c), theta, pilot, settings,
-                            summarize(loop, z_end, clipped), recorded)
+                            summarize(loop, z_end, clipped), recorded,
+                            pilot_seed if isinstance(pilot_seed, (int, np.integer)) else None)
 
 
 def history_table(loop: ClosedLoop, trajectory: np.ndarray, p: np.ndarray) -> dict:

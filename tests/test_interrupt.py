@@ -1,0 +1,52 @@
+"""A study stopped by a real signal keeps what it finished; --resume completes it exactly."""
+
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+
+CONFIG = ('[study]\nsamples = 12\nseed = 9\nstrategies = ["pitch", "dive"]\n'
+          'commanded_altitudes_m = [40]\npilot = [true]\n')
+
+
+def command(config, out, *extra):
+    return [sys.executable, "-m", "windshear.cli.main", "mc", "run", str(config), "--out",
+            str(out), "--chunk", "2", "--threads", "1", "--backend", "vm", *extra]
+
+
+def wait_for_chunks(folder, count, process, timeout_s=120.0):
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        if len(list((folder / "chunks").glob("chunk*.csv"))) >= count:
+            return
+        if process.poll() is not None:
+            pytest.fail("the study finished before it could be interrupted")
+        time.sleep(0.05)
+    pytest.fail("no chunk appeared in time")
+
+
+@pytest.mark.parametrize("signal_number", [signal.SIGINT, signal.SIGKILL])
+def test_interrupted_study_resumes_to_the_uninterrupted_table(tmp_path, signal_number):
+    config = tmp_path / "study.toml"
+    config.write_text(CONFIG)
+    reference = tmp_path / "reference"
+    subprocess.run(command(config, reference), check=True, capture_output=True)
+
+    out = tmp_path / "interrupted"
+    process = subprocess.Popen(command(config, out), stderr=subprocess.PIPE, text=True)
+    wait_for_chunks(out, 2, process)
+    os.kill(process.pid, signal_number)
+    _, stderr = process.communicate(timeout=120)
+    assert not (out / "samples.csv").exists()  # stopped before the end
+    assert not list((out / "chunks").glob(".*.tmp"))  # nothing half-written
+    if signal_number == signal.SIGINT:
+        assert process.returncode == 130
+        assert "--resume" in stderr and "Traceback" not in stderr
+    for chunk in (out / "chunks").glob("chunk*.csv"):
+        assert (reference / "chunks" / chunk.name).read_text() == chunk.read_text()
+
+    subprocess.run(command(config, out, "--resume"), check=True, capture_output=True)
+    assert (out / "samples.csv").read_text() == (reference / "samples.csv").read_text()
