@@ -88,7 +88,12 @@ def test_pilot_noise_reaches_the_elevator_with_its_variance():
     b = simulate("pitch", microburst=(0.0, 0.0, 2000.0, -1500.0, 0.0), pilot=noisy, history=True)
     assert not a.summary["escaped"]  # calm air: no alarm, a pure approach
     jitter = b.history["elevator_rad"] - a.history["elevator_rad"]
-    assert 0.0 < np.std(jitter) < math.radians(1.0)  # low-passed by the lag, not amplified
+    # Noise held for T = 0.1 s through the lag tau_N sampled at T is an AR(1) process with
+    # a = exp(-T / tau_N): std = sigma sqrt((1 - a) / (1 + a)) = 0.567 deg for sigma = 1 deg.
+    # The pitch loop's reaction to the jitter is small, so 15 % covers it.
+    a_coefficient = math.exp(-0.1 / 0.15)
+    predicted = math.radians(1.0) * math.sqrt((1 - a_coefficient) / (1 + a_coefficient))
+    assert np.std(jitter) == pytest.approx(predicted, rel=0.15)
 
 
 @pytest.mark.parametrize("strategy", ["pitch", "dive", "altitude"])

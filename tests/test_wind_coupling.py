@@ -71,16 +71,16 @@ def linear_tailwind_step(aircraft, shear_1_s, dt_s):
     return rk4_step_function(f, dt_s)
 
 
-def test_increasing_tailwind_lowers_airspeed_by_the_wind_rate(aircraft, outputs):
+def test_increasing_tailwind_lowers_airspeed_by_the_wind_rate(aircraft):
     trim = trim_glide_path(aircraft, 75.0, math.radians(-3.0), altitude_m=300.0)
     shear = 0.01  # tailwind grows 0.01 m/s per metre flown
-    calm = [0.0, 0.0, 2000.0, 1e6, 0.0]
     results = {}
     for k in (0.0, shear):
         history = simulate_fixed_step(linear_tailwind_step(aircraft, k, 0.01), trim.state, 200,
                                       trim.controls)
-        results[k] = float(outputs(history[-1], trim.controls, calm)[V_INDEX]) if k == 0 else (
-            np.linalg.norm(history[-1, 0:3] - rotation(history[-1]).T @ [k * history[-1, 9], 0, 0]))
+        end = history[-1]
+        wind_at_end = np.array([k * end[9], 0.0, 0.0])
+        results[k] = np.linalg.norm(end[0:3] - rotation(end).T @ wind_at_end)  # airspeed, m/s
     ground_speed = np.linalg.norm(rotation(trim.state) @ trim.state[0:3])
     expected_drop = shear * ground_speed * 2.0 * math.cos(math.radians(3.0))
     assert results[0.0] == pytest.approx(75.0, abs=0.05)

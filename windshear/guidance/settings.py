@@ -24,7 +24,7 @@ class GuidanceSettings:
 
     # --- simulation -----------------------------------------------------------------------
     time_step_s: float = 0.02
-    """Integration and controller sample time (RK4); see docs/convergence.md."""
+    """Integration and controller sample time (RK4); convergence study in docs/validation.md."""
     noise_period_s: float = 0.1
     """Noise sample period: each noise sample is held for this long (10 Hz band-limited white
     noise, above the 2 rad/s pitch loop); a multiple of the time step."""
