@@ -8,10 +8,12 @@ import time
 
 import pytest
 
-CONFIG = ('[study]\nsamples = 12\nseed = 9\nstrategies = ["pitch", "dive"]\n'
+CONFIG = ('[study]\nsamples = 40\nseed = 9\nstrategies = ["pitch", "dive"]\n'
           'commanded_altitudes_m = [40]\npilot = [true]\n')
 
 
+# 40 chunks of 2 runs: after the second chunk appears the study still has seconds to go, so
+# the signal always lands mid-run, even on a loaded machine
 def command(config, out, *extra):
     return [sys.executable, "-m", "windshear.cli.main", "mc", "run", str(config), "--out",
             str(out), "--chunk", "2", "--threads", "1", "--backend", "vm", *extra]
@@ -50,3 +52,18 @@ def test_interrupted_study_resumes_to_the_uninterrupted_table(tmp_path, signal_n
 
     subprocess.run(command(config, out, "--resume"), check=True, capture_output=True)
     assert (out / "samples.csv").read_text() == (reference / "samples.csv").read_text()
+
+
+def test_deferred_interrupt_sets_a_flag_and_a_second_one_raises():
+    from windshear.montecarlo.interrupt import deferred_interrupt
+
+    before = signal.getsignal(signal.SIGINT)
+    with deferred_interrupt() as interrupted:
+        assert not interrupted()
+        os.kill(os.getpid(), signal.SIGINT)
+        time.sleep(0.01)   # the handler runs at the next bytecode boundary
+        assert interrupted()
+        with pytest.raises(KeyboardInterrupt):
+            os.kill(os.getpid(), signal.SIGINT)
+            time.sleep(0.01)
+    assert signal.getsignal(signal.SIGINT) is before

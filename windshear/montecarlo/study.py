@@ -23,6 +23,7 @@ from windshear.guidance.simulate import compiled_loop
 from windshear.montecarlo.batch import BatchRunner
 from windshear.montecarlo.codegen import compiled_or_vm
 from windshear.montecarlo.config import StudyConfig
+from windshear.montecarlo.interrupt import deferred_interrupt
 from windshear.montecarlo.results import (
     SAMPLE_COLUMNS,
     atomic_write_text,
@@ -42,8 +43,9 @@ def case_key(strategy, h_c, pilot_on) -> str:
 class Progress:
     """One self-overwriting line on stderr: runs done, rate, time left."""
 
-    def __init__(self, total: int, enabled: bool = True):
+    def __init__(self, total: int, enabled: bool = True, unit: str = "runs"):
         self.total, self.done, self.start = total, 0, time.perf_counter()
+        self.unit = unit
         self.enabled = enabled and total > 0
 
     def advance(self, n: int, label: str = "") -> None:
@@ -56,7 +58,7 @@ class Progress:
         width = 30
         filled = int(width * self.done / self.total)
         sys.stderr.write(f"\r[{'#' * filled}{'.' * (width - filled)}] {self.done}/{self.total} "
-                         f"runs, {rate:.0f}/s, {left:.0f} s left {label:<28s}")
+                         f"{self.unit}, {rate:.3g}/s, {left:.0f} s left {label:<28s}")
         sys.stderr.flush()
         if self.done >= self.total:
             sys.stderr.write("\n")
@@ -84,17 +86,20 @@ def run_study(config: StudyConfig, out_dir, threads: int = 1, chunk_size: int = 
     bar = Progress(sum(min(chunk_size, config.samples - s) for s, _, _ in todo), progress)
     compute_started = time.perf_counter()
     current_start, samples, trims = None, None, None
-    for start, (strategy, h_c, pilot_on), path in todo:
-        if start != current_start:
-            indices = range(start, min(start + chunk_size, config.samples))
-            samples = [draw_sample(config, i) for i in indices]
-            trims = runner.prepare(samples)
-            current_start = start
-        columns = runner.evaluate(strategy, h_c, pilot_on, samples, trims)
-        rows = [_row(start + j, strategy, h_c, pilot_on, sample, columns, j)
-                for j, sample in enumerate(samples)]
-        atomic_write_text(path, rows_to_csv(rows))
-        bar.advance(len(samples), case_key(strategy, h_c, pilot_on))
+    with deferred_interrupt() as interrupted:
+        for start, (strategy, h_c, pilot_on), path in todo:
+            if start != current_start:
+                indices = range(start, min(start + chunk_size, config.samples))
+                samples = [draw_sample(config, i) for i in indices]
+                trims = runner.prepare(samples)
+                current_start = start
+            columns = runner.evaluate(strategy, h_c, pilot_on, samples, trims)
+            rows = [_row(start + j, strategy, h_c, pilot_on, sample, columns, j)
+                    for j, sample in enumerate(samples)]
+            atomic_write_text(path, rows_to_csv(rows))
+            bar.advance(len(samples), case_key(strategy, h_c, pilot_on))
+            if interrupted():
+                raise KeyboardInterrupt("interrupted")
     compute_s = time.perf_counter() - compute_started
     table = merge_chunks(chunks_dir, cases)
     n_runs = len(table)
