@@ -15,11 +15,11 @@ $(STAMP): pyproject.toml
 install: $(STAMP)
 
 test: $(STAMP)
-	$(BIN)/ruff check windshear tests benchmarks examples
+	$(BIN)/ruff check windshear tests benchmarks examples notebooks
 	$(BIN)/python -m pytest -q
 
 lint: $(STAMP)
-	$(BIN)/ruff check windshear tests benchmarks examples
+	$(BIN)/ruff check windshear tests benchmarks examples notebooks
 
 demo: $(STAMP)
 	$(BIN)/windshear demo --out demo-output

@@ -1,4 +1,4 @@
-"""Speed and memory of the closed loop (``make bench``).
+"""Speed and memory of the closed loop, and IPOPT's effort per optimal solve (``make bench``).
 
 Measures, on the same closed loop and encounter: the compiled-C map, CasADi's VM map, a Python
 loop over the step Function, and scipy's solve_ivp per sample (the aircraft with its controls
@@ -69,6 +69,29 @@ def main(samples: int = 40, threads: int = 2) -> dict:
     study_runs = 21000
     best = min(results.values())
     report["paper_study_estimate_s"] = study_runs * best
+    report["optimal"] = optimal_solves()
+    return report
+
+
+def optimal_solves() -> dict:
+    """IPOPT iterations and wall time of the abort landing (k = 1) and one optimal escape."""
+    from windshear.optimal.abort_landing import solve_abort_landing
+    from windshear.optimal.strategy_benchmark import escape_benchmark
+
+    report = {}
+    for intervals in (100, 200):
+        start = time.perf_counter()
+        solution = solve_abort_landing(1.0, intervals=intervals)
+        report[f"abort_landing_k1_{intervals}_intervals"] = {
+            "iterations": solution.iterations, "ipopt_s": solution.solve_time_s,
+            "wall_s": time.perf_counter() - start, "h_min_ft": solution.h_min_ft}
+    for intervals in (50, 100):
+        start = time.perf_counter()
+        result = escape_benchmark(intervals=intervals)
+        report[f"escape_default_{intervals}_intervals"] = {
+            "iterations": result["iterations"], "ipopt_s": result["solve_time_s"],
+            "wall_s_with_six_simulations": time.perf_counter() - start,
+            "h_min_opt_m": result["h_min_opt_m"]}
     return report
 
 

@@ -64,6 +64,28 @@ def bounded(name: str, value: float, low: float | None = None, high: float | Non
     return value
 
 
+def add_microburst_arguments(parser) -> None:
+    """--fr --fh --D --xc --yc: the microburst theta of eq. (26), defaults at the means (28)."""
+    parser.add_argument("--fr", type=finite_float, default=2.0, help="radial intensity (default 2)")
+    parser.add_argument("--fh", type=finite_float, default=2.0, help="downdraft intensity (default 2)")
+    parser.add_argument("--D", type=finite_float, default=2000.0, metavar="M", dest="diameter",
+                        help="diameter of the peak-outflow ring, m (default 2000)")
+    parser.add_argument("--xc", type=finite_float, default=-1500.0, metavar="M",
+                        help="centre along the approach from the threshold, m (default -1500)")
+    parser.add_argument("--yc", type=finite_float, default=0.0, metavar="M",
+                        help="lateral offset of the centre, m (default 0)")
+
+
+def microburst_from(args) -> tuple:
+    """The validated theta of :func:`add_microburst_arguments`' options (UserError if out of range)."""
+    from windshear.guidance.simulate import validate_microburst
+
+    try:
+        return validate_microburst((args.fr, args.fh, args.diameter, args.xc, args.yc))
+    except ValueError as error:
+        raise UserError(str(error)) from None
+
+
 def print_json(payload) -> None:
     """Print one JSON object on stdout."""
     json.dump(payload, sys.stdout, indent=2, sort_keys=False, default=_json_default)

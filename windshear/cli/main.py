@@ -12,13 +12,14 @@ from windshear.cli import (
     demo_command,
     figure_command,
     mc_command,
+    optimal_command,
     simulate_command,
     trim_command,
 )
 from windshear.cli.common import input_errors
 
-COMMANDS = (trim_command, simulate_command, figure_command, mc_command, demo_command,
-            codegen_command)
+COMMANDS = (trim_command, simulate_command, figure_command, mc_command, optimal_command,
+            demo_command, codegen_command)
 
 
 def build_parser() -> argparse.ArgumentParser:

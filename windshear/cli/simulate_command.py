@@ -2,7 +2,15 @@
 
 from __future__ import annotations
 
-from windshear.cli.common import SEED, UserError, bounded, finite_float, print_json
+from windshear.cli.common import (
+    SEED,
+    UserError,
+    add_microburst_arguments,
+    bounded,
+    finite_float,
+    microburst_from,
+    print_json,
+)
 
 
 def register(subparsers) -> None:
@@ -13,14 +21,7 @@ def register(subparsers) -> None:
     parser.add_argument("--strategy", choices=("pitch", "dive", "altitude"), required=True)
     parser.add_argument("--hc", type=finite_float, default=40.0, metavar="M",
                         help="commanded altitude of dive/altitude guidance, m (default 40)")
-    parser.add_argument("--fr", type=finite_float, default=2.0, help="radial intensity (default 2)")
-    parser.add_argument("--fh", type=finite_float, default=2.0, help="downdraft intensity (default 2)")
-    parser.add_argument("--D", type=finite_float, default=2000.0, metavar="M", dest="diameter",
-                        help="diameter of the peak-outflow ring, m (default 2000)")
-    parser.add_argument("--xc", type=finite_float, default=-1500.0, metavar="M",
-                        help="centre along the approach from the threshold, m (default -1500)")
-    parser.add_argument("--yc", type=finite_float, default=0.0, metavar="M",
-                        help="lateral offset of the centre, m (default 0)")
+    add_microburst_arguments(parser)
     parser.add_argument("--pilot", choices=("none", "mean", "sample"), default="none",
                         help="no pilot (controller alone), the mean pilot of Table 1, or a pilot "
                              "sampled from Table 1's distributions (default none)")
@@ -38,13 +39,12 @@ def run(args) -> int:
     from windshear.guidance.figures import history_figure
     from windshear.guidance.pilot import PilotParameters
     from windshear.guidance.settings import GuidanceSettings
-    from windshear.guidance.simulate import simulate, validate_microburst, write_history_csv
+    from windshear.guidance.simulate import simulate, write_history_csv
 
     bounded("--hc", args.hc, 0.0, 1000.0, low_open=True)
     bounded("--dt", args.dt, 0.0, 0.1, low_open=True)
-    theta = (args.fr, args.fh, args.diameter, args.xc, args.yc)
+    theta = microburst_from(args)
     try:
-        validate_microburst(theta)
         settings = GuidanceSettings(time_step_s=args.dt)
     except ValueError as error:
         raise UserError(str(error)) from None

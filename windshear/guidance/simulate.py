@@ -284,6 +284,8 @@ def history_table(loop: ClosedLoop, trajectory: np.ndarray, p: np.ndarray) -> di
     for i, name in enumerate(OUTPUT_NAMES):
         table[name] = y[i]
     table["elevator_rad"] = z["actuators_rad"][0]
+    table["aileron_rad"] = z["actuators_rad"][1]
+    table["rudder_rad"] = z["actuators_rad"][2]
     table["mode"] = z["mode"]
     table["stall_active"] = z["stall_active"]
     table["stall_latch"] = z["stall_latch"]

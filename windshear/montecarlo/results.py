@@ -38,14 +38,15 @@ def atomic_write_text(path, text: str) -> None:
         raise
 
 
-def rows_to_csv(rows: list[dict]) -> str:
+def rows_to_csv(rows: list[dict], columns=SAMPLE_COLUMNS) -> str:
+    """CSV text of ``rows`` (booleans true/false, NaN as an empty field)."""
     import io
 
     buffer = io.StringIO()
-    writer = csv.DictWriter(buffer, fieldnames=SAMPLE_COLUMNS, lineterminator="\n")
+    writer = csv.DictWriter(buffer, fieldnames=columns, lineterminator="\n")
     writer.writeheader()
     for row in rows:
-        writer.writerow({k: _format(row[k]) for k in SAMPLE_COLUMNS})
+        writer.writerow({k: _format(row[k]) for k in columns})
     return buffer.getvalue()
 
 

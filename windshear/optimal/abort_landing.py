@@ -2,22 +2,22 @@
 Montrone & Pesch 1991), in the sources' US customary units.
 
 States x (ft), h (ft), V (ft/s, airspeed), gamma (rad, air-relative), alpha (rad); control
-u = d(alpha)/dt. Wind rates by the exact chain rule along the path. Maximise the minimum
-altitude over [0, 40] s by an epigraph variable h_low with h(t_i) >= h_low at every node;
-direct multiple shooting, RK4 with two substeps per interval, CasADi Opti + IPOPT.
-Data: ../shared/reference/abort-landing-benchmark.md.
+u = d(alpha)/dt (rad/s). Wind rates by the exact chain rule along the path (the ICLOCS2 version
+differences them instead). Maximise the minimum altitude over [0, 40] s with
+:class:`windshear.optimal.problem.MaxMinAltitudeProblem`. Data: docs/optimal.md and
+the benchmark sheet it cites.
 """
 
 from __future__ import annotations
 
 import math
-import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import casadi as ca
 import numpy as np
 
-from windshear.symbolic.integrators import rk4_step
+from windshear.optimal.homotopy import solve_with_homotopy
+from windshear.optimal.problem import MaxMinAltitudeProblem, OptimalSolution
 
 G_FT_S2 = 32.172
 MASS_SLUG = 4662.0
@@ -55,7 +55,7 @@ def wind_b(x):
 
 
 def dynamics(state, u, t, k):
-    """State derivative of the benchmark."""
+    """State derivative of the benchmark (ft, ft/s, rad, rad/s) at time t (s), intensity k."""
     x, h, v, gamma, alpha = (state[i] for i in range(5))
     xs = ca.SX.sym("xs")
     da = ca.Function("da", [xs], [ca.jacobian(wind_a(xs), xs)])
@@ -79,81 +79,103 @@ def dynamics(state, u, t, k):
     return ca.vertcat(x_dot, h_dot, v_dot, gamma_dot, u)
 
 
+def dynamics_function(k: float) -> ca.Function:
+    """``f(x[5], u[1], t) -> x_dot`` at wind intensity k."""
+    s, u, t = ca.SX.sym("x", 5), ca.SX.sym("u"), ca.SX.sym("t")
+    return ca.Function("abort_landing", [s, u, t], [dynamics(s, u, t, k)], ["x", "u", "t"], ["x_dot"])
+
+
+STATE_SCALE = (1e4, 1e3, 1e2, 0.1, 0.1)
+"""Typical magnitudes of x (ft), h (ft), V (ft/s), gamma, alpha (rad)."""
+RATE_LIMIT_RAD_S = math.radians(3.0)
+
+
 @dataclass
 class AbortLandingSolution:
+    """Optimal abort landing at intensity k; ``h_min_ft`` is the epigraph bound at the nodes and
+    ``h_min_between_nodes_ft`` what a 10x finer re-integration of the same controls reaches."""
+
     k: float
     h_min_ft: float
     status: str
-    success: bool
     iterations: int
     solve_time_s: float
     intervals: int
-    time_s: np.ndarray
-    states: np.ndarray
-    control_rad_s: np.ndarray
+    substeps: int
+    h_min_between_nodes_ft: float
+    node_error_ft: float
+    homotopy_steps: list = field(default_factory=list)
+    optimal: OptimalSolution | None = field(default=None, repr=False)
+
+    @property
+    def time_s(self) -> np.ndarray:
+        return self.optimal.time_s
+
+    @property
+    def states(self) -> np.ndarray:
+        return self.optimal.states
+
+    @property
+    def control_rad_s(self) -> np.ndarray:
+        return self.optimal.controls[0]
 
     def as_dict(self) -> dict:
         return {"k": self.k, "h_min_ft": self.h_min_ft, "status": self.status,
-                "success": self.success, "iterations": self.iterations,
-                "solve_time_s": self.solve_time_s, "intervals": self.intervals,
-                "scheme": "multiple shooting, RK4 x2 per interval"}
+                "iterations": self.iterations, "solve_time_s": self.solve_time_s,
+                "intervals": self.intervals,
+                "scheme": f"direct multiple shooting, RK4 x{self.substeps} per interval",
+                "h_min_between_nodes_ft": self.h_min_between_nodes_ft,
+                "node_error_ft": self.node_error_ft, "homotopy_steps": self.homotopy_steps}
 
 
-def solve_abort_landing(k: float = 1.0, intervals: int = 100, substeps: int = 2,
-                        initial_guess=None, print_level: int = 0) -> AbortLandingSolution:
-    """Solve the max-min-altitude abort landing for wind intensity k (IPOPT via Opti)."""
+def _cold_guess(intervals: int) -> tuple[np.ndarray, np.ndarray]:
+    times = np.linspace(0.0, T_FINAL_S, intervals + 1)
+    states = np.vstack([239.7 * times, 600.0 + 0.0 * times, 239.7 + 0.0 * times,
+                        np.linspace(X0[3], GAMMA_FINAL, intervals + 1), X0[4] + 0.0 * times])
+    return states, np.zeros((1, intervals))
+
+
+def solve_fixed_k(k: float, intervals: int = 100, substeps: int = 2, guess=None,
+                  print_level: int = 0) -> OptimalSolution:
+    """One IPOPT solve at intensity k from ``guess`` = (states, controls) or a cold start.
+
+    Raises :class:`windshear.optimal.problem.SolverFailure` if IPOPT fails.
+    """
+    problem = MaxMinAltitudeProblem(dynamics_function(k), T_FINAL_S, intervals, altitude_row=1,
+                                    state_scale=STATE_SCALE, control_scale=(0.01,),
+                                    substeps=substeps)
+    problem.fix_initial_state(X0)
+    problem.bound_state(3, GAMMA_FINAL, GAMMA_FINAL, nodes=intervals)
+    problem.bound_state(4, high=ALPHA_MAX)
+    problem.bound_control(0, -RATE_LIMIT_RAD_S, RATE_LIMIT_RAD_S)
+    states, controls = guess if guess is not None else _cold_guess(intervals)
+    problem.set_initial_guess(states, controls, min_altitude=400.0 if guess is None else None)
+    return problem.solve(print_level=print_level)
+
+
+def check_arguments(k: float, intervals: int) -> None:
     if not 0.0 <= k <= 2.0:
         raise ValueError(f"k = {k} is out of range; allowed [0, 2]")
     if not 10 <= intervals <= 2000:
         raise ValueError(f"intervals = {intervals} is out of range; allowed [10, 2000]")
-    s = ca.SX.sym("s", 5)
-    u = ca.SX.sym("u")
-    t = ca.SX.sym("t")
-    f = ca.Function("f", [s, u, t], [dynamics(s, u, t, k)])
-    dt = T_FINAL_S / intervals
-    h_sub = dt / substeps
-    state = s
-    for j in range(substeps):
-        state = rk4_step(lambda z, tt=t + j * h_sub: f(z, u, tt), state, h_sub)
-    step = ca.Function("step", [s, u, t], [state])
 
-    opti = ca.Opti()
-    scale = np.array([1e4, 1e3, 1e2, 0.1, 0.1])
-    xs = opti.variable(5, intervals + 1)
-    states = ca.diag(ca.DM(scale)) @ xs
-    us = opti.variable(1, intervals)
-    h_low = opti.variable()
-    opti.minimize(-h_low / 100.0)
-    opti.subject_to(states[:, 0] == ca.DM(X0))
-    for i in range(intervals):
-        opti.subject_to(states[:, i + 1] == step(states[:, i], us[i], i * dt))
-    opti.subject_to(states[3, intervals] == GAMMA_FINAL)
-    opti.subject_to(states[4, :] <= ALPHA_MAX)
-    opti.subject_to(opti.bounded(-math.radians(3.0), us, math.radians(3.0)))
-    opti.subject_to(states[1, :] >= h_low)
-    times = np.linspace(0.0, T_FINAL_S, intervals + 1)
-    guess = initial_guess if initial_guess is not None else np.vstack([
-        239.7 * times, 600.0 + 0.0 * times, 239.7 + 0.0 * times,
-        np.linspace(X0[3], GAMMA_FINAL, intervals + 1), X0[4] + 0.0 * times])
-    opti.set_initial(xs, guess / scale[:, None])
-    opti.set_initial(h_low, 400.0)
-    opti.solver("ipopt", {"expand": True, "print_time": False},
-                {"print_level": print_level, "max_iter": 3000, "tol": 1e-8})
-    start = time.perf_counter()
-    try:
-        solution = opti.solve()
-        stats = solution.stats()
-        success = True
-        getter = solution.value
-    except RuntimeError:
-        stats = opti.stats()
-        success = False
-        getter = opti.debug.value
-    elapsed = time.perf_counter() - start
-    status = stats.get("return_status", "unknown")
-    x_value = np.array(getter(states))
+
+def solve_abort_landing(k: float = 1.0, intervals: int = 100, substeps: int = 2,
+                        homotopy_start: float = 0.5, print_level: int = 0) -> AbortLandingSolution:
+    """Solve the max-min-altitude abort landing for wind intensity k.
+
+    A cold start is tried first; if IPOPT fails, the problem is solved at ``homotopy_start`` and
+    warm-started upward in k (:func:`windshear.optimal.homotopy.solve_with_homotopy`). Raises
+    :class:`windshear.optimal.problem.SolverFailure` if that fails too.
+    """
+    check_arguments(k, intervals)
+    solution, path = solve_with_homotopy(
+        lambda kk, guess: solve_fixed_k(kk, intervals, substeps, guess, print_level),
+        k, homotopy_start)
+    check = solution.between_nodes(refine=10, altitude_row=1)
     return AbortLandingSolution(
-        k=k, h_min_ft=float(getter(h_low)) if success else math.nan, status=status,
-        success=success and status == "Solve_Succeeded", iterations=int(stats.get("iter_count", -1)),
-        solve_time_s=elapsed, intervals=intervals, time_s=times, states=x_value,
-        control_rad_s=np.array(getter(us)).ravel())
+        k=k, h_min_ft=solution.min_altitude, status=solution.status,
+        iterations=sum(step["iterations"] for step in path),
+        solve_time_s=sum(step["solve_time_s"] for step in path), intervals=intervals,
+        substeps=substeps, h_min_between_nodes_ft=check["min_altitude"],
+        node_error_ft=float(check["node_error"][1]), homotopy_steps=path, optimal=solution)

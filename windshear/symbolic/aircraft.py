@@ -19,7 +19,8 @@ act on the rotational motion through the air-relative rates ``omega - omega_W`` 
 :func:`windshear.symbolic.aerodynamics.wind_rotation_body` (Etkin 1972).
 
 Controls are clipped to their position limits inside the model; rate limits act in the
-closed loop (:mod:`windshear.symbolic.actuators`), where time is discrete.
+closed loop (:mod:`windshear.guidance.closed_loop`), where time is discrete, and as bounds in
+the optimal escape (:mod:`windshear.optimal.escape`).
 """
 
 from __future__ import annotations

@@ -1,0 +1,67 @@
+"""``windshear optimal``: the commands of issue 5's 'done when', their errors, and resumption."""
+
+import csv
+import json
+
+import pytest
+
+from windshear.cli.main import main
+from windshear.montecarlo.config import config_from_dict
+from windshear.optimal import regret
+
+
+def test_abort_landing_json(capsys):
+    assert main(["optimal", "abort-landing", "--k", "1.0", "--intervals", "40", "--json"]) == 0
+    payload = json.loads(capsys.readouterr().out)
+    for key in ("k", "h_min_ft", "status", "iterations", "solve_time_s"):
+        assert key in payload
+    assert payload["status"] == "Solve_Succeeded" and 480.0 < payload["h_min_ft"] < 520.0
+
+
+def test_escape_json_and_plot(tmp_path, capsys):
+    plot, table = tmp_path / "escape.png", tmp_path / "escape.csv"
+    assert main(["optimal", "escape", "--fr", "2", "--fh", "2", "--intervals", "40", "--json",
+                 "--plot", str(plot), "--csv", str(table)]) == 0
+    payload = json.loads(capsys.readouterr().out)
+    assert set(payload["strategies"]) == {"pitch", "dive", "altitude"}
+    assert payload["h_min_opt_m"] > max(s["h_min_m"] for s in payload["strategies"].values())
+    assert plot.stat().st_size > 1000
+    header = next(csv.reader(table.open()))
+    assert header[0] == "time_s" and "h_m" in header and "elevator_rad" in header
+
+
+@pytest.mark.parametrize("argv, text", [
+    (["optimal", "abort-landing", "--k", "3"], "--k"),
+    (["optimal", "escape", "--fr", "-1"], "f_r"),
+    (["optimal", "escape", "--fr", "0", "--fh", "0"], "never fires"),
+    (["optimal", "escape", "--hc", "0"], "--hc"),
+])
+def test_bad_input_fails_clearly(argv, text, capsys):
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert text in err and "Traceback" not in err
+
+
+@pytest.mark.parametrize("argv", [["optimal", "abort-landing", "--intervals", "5"],
+                                  ["optimal", "regret", "--out", "x", "--samples", "0"]])
+def test_arguments_are_refused_before_any_computation(argv):
+    with pytest.raises(SystemExit) as info:
+        main(argv)
+    assert info.value.code == 2
+
+
+def test_regret_study_resumes_from_its_saved_encounters(tmp_path, monkeypatch):
+    config = config_from_dict({"study": {"seed": 11}})
+    first = regret.run_regret_study(config, 2, tmp_path, intervals=30, progress=False)
+    assert (tmp_path / "encounters" / "000001.json").exists()
+
+    def must_not_run(*args, **kwargs):
+        raise AssertionError("a saved encounter was computed again")
+
+    monkeypatch.setattr(regret, "encounter_row", must_not_run)
+    again = regret.run_regret_study(config, 2, tmp_path, intervals=30, progress=False)
+    assert json.dumps(first, default=str) == json.dumps(again, default=str)
+    rows = list(csv.DictReader((tmp_path / "regret.csv").open()))
+    assert [r["sample"] for r in rows] == ["0", "1"]
+    summary = json.loads((tmp_path / "metadata.json").read_text())["summary"]
+    assert summary["encounters"] == 2

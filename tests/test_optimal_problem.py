@@ -1,0 +1,83 @@
+"""MaxMinAltitudeProblem on problems whose optimum is known in closed form."""
+
+import casadi as ca
+import numpy as np
+import pytest
+
+from windshear.optimal.homotopy import solve_with_homotopy
+from windshear.optimal.problem import MaxMinAltitudeProblem, SolverFailure
+
+
+def falling_mass(h0=10.0, v0=-5.0, horizon=10.0, intervals=20):
+    """h'' = u, |u| <= 1: the best is u = +1 throughout, so min h = h0 - v0^2 / 2 at t = -v0."""
+    x, u, t = ca.SX.sym("x", 2), ca.SX.sym("u"), ca.SX.sym("t")
+    f = ca.Function("f", [x, u, t], [ca.vertcat(x[1], u)])
+    problem = MaxMinAltitudeProblem(f, horizon, intervals, altitude_row=0,
+                                    state_scale=(10.0, 5.0), control_scale=(1.0,), substeps=1)
+    problem.fix_initial_state([h0, v0])
+    problem.bound_control(0, -1.0, 1.0)
+    times = np.linspace(0.0, horizon, intervals + 1)
+    problem.set_initial_guess(np.vstack([h0 + v0 * times, v0 + 0 * times]),
+                              np.zeros((1, intervals)))
+    return problem
+
+
+def test_max_min_altitude_of_a_falling_mass_is_the_analytic_one():
+    solution = falling_mass().solve()
+    # RK4 is exact for this polynomial motion, and t = 5 s is a node: h_min = 10 - 25/2
+    assert solution.success
+    assert solution.min_altitude == pytest.approx(-2.5, abs=1e-6)
+    assert np.all(solution.controls[0, :10] > 1.0 - 1e-6)
+    check = solution.between_nodes(refine=8, altitude_row=0)
+    assert np.max(check["node_error"]) < 1e-9
+    assert check["min_altitude"] == pytest.approx(-2.5, abs=1e-6)
+
+
+def test_min_between_nodes_can_be_lower_than_at_the_nodes():
+    # with 0.3 s nodes the true minimum (t = 5 s) falls between two nodes
+    solution = falling_mass(horizon=9.9, intervals=33).solve()
+    check = solution.between_nodes(refine=30, altitude_row=0)
+    assert check["min_altitude"] <= solution.min_altitude + 1e-9
+    assert check["min_altitude"] == pytest.approx(-2.5, abs=1e-3)
+
+
+def test_infeasible_problem_raises_with_ipopt_status():
+    problem = falling_mass()
+    problem.bound_state(0, low=1e4, nodes=-1)   # cannot climb 10 km in 10 s with |u| <= 1
+    with pytest.raises(SolverFailure) as info:
+        problem.solve(max_iter=200)
+    assert info.value.status in ("Infeasible_Problem_Detected", "Maximum_Iterations_Exceeded",
+                                 "Restoration_Failed", "Local_Infeasibility")
+    assert info.value.last_iterate is not None and not info.value.last_iterate.success
+
+
+def test_homotopy_walks_up_from_the_start_intensity():
+    class Solution:
+        def __init__(self, k):
+            self.states, self.controls, self.status = k, k, "Solve_Succeeded"
+            self.iterations, self.solve_time_s = 1, 0.0
+
+    def solve(k, guess):
+        if guess is None and k > 0.6:          # cold starts fail above 0.6
+            raise SolverFailure("Restoration_Failed", 5, 0.0, None)
+        if guess is not None and k - guess[0] > 0.2:   # warm starts reach 0.2 further
+            raise SolverFailure("Restoration_Failed", 5, 0.0, None)
+        return Solution(k)
+
+    solution, path = solve_with_homotopy(solve, 1.25, 0.5)
+    assert solution.states == 1.25
+    levels = [p["intensity"] for p in path if p["status"] == "Solve_Succeeded"]
+    assert levels[0] == 0.5 and levels[-1] == 1.25 and levels == sorted(levels)
+    assert path[0] == {"intensity": 1.25, "status": "Restoration_Failed", "iterations": 5,
+                       "solve_time_s": 0.0, "warm": False}
+
+
+def test_homotopy_that_stalls_is_a_failure():
+    def solve(k, guess):
+        if k > 0.5:
+            raise SolverFailure("Restoration_Failed", 1, 0.0, None)
+        return type("S", (), {"states": 0, "controls": 0, "status": "ok", "iterations": 1,
+                              "solve_time_s": 0.0})()
+
+    with pytest.raises(SolverFailure, match="stalled"):
+        solve_with_homotopy(solve, 1.0, 0.5, max_halvings=2)

@@ -1,0 +1,173 @@
+"""``windshear optimal``: optimal escapes (IPOPT) and the benchmarks built on them."""
+
+from __future__ import annotations
+
+from windshear.cli.common import (
+    SEED,
+    UserError,
+    add_microburst_arguments,
+    bounded,
+    finite_float,
+    integer_in,
+    microburst_from,
+    print_json,
+)
+
+
+def register(subparsers) -> None:
+    parser = subparsers.add_parser(
+        "optimal", help="optimal escapes: abort-landing benchmark, one encounter, regret",
+        description="Optimal control (CasADi Opti + IPOPT, direct multiple shooting, max-min "
+                    "altitude by an epigraph variable).")
+    commands = parser.add_subparsers(title="optimal commands", metavar="COMMAND")
+
+    abort = commands.add_parser(
+        "abort-landing", help="the Boeing 727 abort-landing benchmark (Miele; Bulirsch et al.)",
+        description="Maximise the minimum altitude of the 727 abort landing in the benchmark's "
+                    "windshear of intensity k. Feet, as in the sources.")
+    abort.add_argument("--k", type=finite_float, default=1.0, help="wind intensity (default 1)")
+    abort.add_argument("--intervals", type=integer_in(10, 2000), default=100, metavar="N",
+                       help="shooting intervals over the 40 s (default 100)")
+    abort.add_argument("--pitch-law", action="store_true",
+                       help="also fly the constant 15 deg pitch-attitude law")
+    abort.add_argument("--plot", metavar="FILE", help="write altitude and alpha plots")
+    abort.add_argument("--json", action="store_true", help="print one JSON object")
+    abort.set_defaults(handler=run_abort_landing)
+
+    escape = commands.add_parser(
+        "escape", help="the optimal escape of one encounter next to the three strategies",
+        description="From the escape start of the encounter (alarm, no pilot), maximise the "
+                    "minimum altitude on the 6-DOF model at full thrust within the actuator and "
+                    "stall-prevention alpha limits; compare with pitch, dive and altitude "
+                    "guidance flown without the pilot and by the mean pilot.")
+    add_microburst_arguments(escape)
+    escape.add_argument("--hc", type=finite_float, default=40.0, metavar="M",
+                        help="commanded altitude of dive/altitude guidance, m (default 40)")
+    escape.add_argument("--intervals", type=integer_in(20, 800), default=100, metavar="N",
+                        help="shooting intervals from the escape start to the end (default 100)")
+    escape.add_argument("--pilot-seed", type=SEED, default=0, metavar="N",
+                        help="noise seed of the mean pilot (default 0)")
+    escape.add_argument("--plot", metavar="FILE", help="write altitude and alpha against time")
+    escape.add_argument("--csv", metavar="FILE", help="write the optimal node history as CSV")
+    escape.add_argument("--json", action="store_true", help="print one JSON object")
+    escape.set_defaults(handler=run_escape)
+
+    regret = commands.add_parser(
+        "regret", help="altitude regret of the strategies over sampled encounters",
+        description="Draw microbursts as the Monte Carlo does, solve the optimal escape of each "
+                    "and record how much altitude each strategy gives up. Each encounter is "
+                    "saved as it finishes; rerunning the command resumes.")
+    regret.add_argument("--out", required=True, metavar="DIR", help="output folder")
+    regret.add_argument("--samples", type=integer_in(1, 10000), default=30, metavar="N",
+                        help="encounters (default 30)")
+    regret.add_argument("--config", metavar="TOML",
+                        help="study configuration for the microburst distribution and seed "
+                             "(default: the paper's distributions)")
+    regret.add_argument("--seed", type=SEED, metavar="N", help="override the configuration's seed")
+    regret.add_argument("--hc", type=finite_float, default=40.0, metavar="M",
+                        help="commanded altitude of dive/altitude guidance, m (default 40)")
+    regret.add_argument("--intervals", type=integer_in(20, 800), default=100, metavar="N")
+    regret.add_argument("--quiet", action="store_true", help="no progress line")
+    regret.add_argument("--json", action="store_true", help="print the summary as JSON")
+    regret.set_defaults(handler=run_regret)
+    parser.set_defaults(handler=lambda args: (parser.print_help(), 2)[1])
+
+
+def _failure_payload(failure) -> dict:
+    return {"success": False, "status": failure.status, "iterations": failure.iterations,
+            "solve_time_s": failure.solve_time_s}
+
+
+def run_abort_landing(args) -> int:
+    from windshear.optimal.abort_landing import solve_abort_landing
+    from windshear.optimal.abort_landing_pitch_law import simulate_pitch_attitude_law
+    from windshear.optimal.problem import SolverFailure
+
+    bounded("--k", args.k, 0.0, 2.0)
+    try:
+        solution = solve_abort_landing(args.k, intervals=args.intervals)
+    except SolverFailure as failure:
+        payload = {"k": args.k, "h_min_ft": None, **_failure_payload(failure)}
+        print_json(payload) if args.json else print(f"abort landing k = {args.k:g}: {failure}")
+        return 1
+    payload = {**solution.as_dict(), "success": True}
+    pitch_law = None
+    if args.pitch_law or args.plot:
+        pitch_law = simulate_pitch_attitude_law(args.k)
+        payload["pitch_law_h_min_ft"] = pitch_law["h_min_ft"]
+    if args.plot:
+        from windshear.optimal.figures import abort_landing_figure
+
+        abort_landing_figure(args.plot, solution, pitch_law)
+    if args.json:
+        print_json(payload)
+    else:
+        print(f"abort landing k = {args.k:g}: h_min {solution.h_min_ft:.1f} ft "
+              f"({solution.h_min_between_nodes_ft:.1f} ft between nodes), {solution.status}, "
+              f"{solution.iterations} iterations, {solution.solve_time_s:.1f} s")
+        if pitch_law is not None:
+            print(f"15 deg pitch-attitude law: h_min {pitch_law['h_min_ft']:.1f} ft")
+    return 0
+
+
+def run_escape(args) -> int:
+    from windshear.optimal.problem import SolverFailure
+    from windshear.optimal.strategy_benchmark import NoEscape, escape_benchmark
+
+    theta = microburst_from(args)
+    bounded("--hc", args.hc, 0.0, 1000.0, low_open=True)
+    try:
+        result = escape_benchmark(theta, h_c=args.hc, intervals=args.intervals,
+                                  pilot_seed=args.pilot_seed)
+    except NoEscape as error:
+        raise UserError(str(error)) from None
+    except SolverFailure as failure:
+        print_json(_failure_payload(failure)) if args.json else print(f"optimal escape: {failure}")
+        return 1
+    optimal = result.pop("optimal")
+    if args.csv:
+        from windshear.guidance.simulate import write_history_csv
+
+        write_history_csv(args.csv, optimal.history())
+    if args.plot:
+        from windshear.optimal.figures import escape_figure
+
+        escape_figure(args.plot, {**result, "optimal": optimal})
+    if args.json:
+        print_json({**result, "success": True})
+    else:
+        print(f"escape at {result['t_escape_s']:.2f} s; optimal h_min {result['h_min_opt_m']:.1f} m "
+              f"({result['iterations']} IPOPT iterations, {result['solve_time_s']:.1f} s)")
+        for name, entry in result["strategies"].items():
+            print(f"  {name:>8s}: h_min {entry['h_min_m']:6.1f} m (regret {entry['regret_m']:5.1f}), "
+                  f"mean pilot {entry['h_min_mean_pilot_m']:6.1f} m "
+                  f"(regret {entry['regret_mean_pilot_m']:5.1f})")
+    return 0
+
+
+def run_regret(args) -> int:
+    import dataclasses
+    from pathlib import Path
+
+    from windshear.montecarlo.config import config_from_dict, load_config
+    from windshear.optimal.regret import regret_figure, regret_summary, run_regret_study
+
+    bounded("--hc", args.hc, 0.0, 1000.0, low_open=True)
+    config = load_config(args.config) if args.config else config_from_dict({})
+    if args.seed is not None:
+        config = dataclasses.replace(config, seed=args.seed)
+    rows = run_regret_study(config, args.samples, args.out, h_c=args.hc,
+                            intervals=args.intervals, progress=not args.quiet)
+    figure = Path(args.out) / "regret.png"
+    regret_figure(rows, figure)
+    summary = regret_summary(rows)
+    if args.json:
+        print_json({"out": args.out, "seed": config.seed, "figure": str(figure), **summary})
+    else:
+        print(f"{summary['solved']} of {summary['encounters']} encounters solved; "
+              f"table {Path(args.out) / 'regret.csv'}, figure {figure}")
+        for key, stats in summary.items():
+            if isinstance(stats, dict) and "median" in stats:
+                print(f"  {key:>34s}: median {stats['median']:6.1f} m, p90 {stats['p90']:6.1f} m, "
+                      f"max {stats['max']:6.1f} m")
+    return 0

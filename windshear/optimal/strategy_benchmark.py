@@ -1,0 +1,98 @@
+"""The optimal escape next to the three strategies for one encounter, and the altitude regret.
+
+This is the one place where :mod:`windshear.optimal` uses the simulator: to find the escape
+start, to take an initial guess from pitch guidance, and to fly the strategies for comparison.
+
+The optimum starts from the escape start of the run without the pilot (the alarm fires on the
+aircraft's state, which the pilot changes only slightly before the escape). The strategies'
+``h_min_m`` is the simulator's minimum altitude from the escape start to the end of the run,
+the same window as the optimum's. Regret = optimal h_min minus the strategy's h_min, metres.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from windshear.guidance.settings import GuidanceSettings
+from windshear.guidance.simulate import simulate, validate_microburst
+from windshear.guidance.strategies import Strategy
+from windshear.optimal.escape import EscapeStart, solve_optimal_escape
+from windshear.symbolic.airframe import Airframe, load_airframe
+from windshear.symbolic.states import STATE_NAMES
+
+STRATEGY_NAMES = ("pitch", "dive", "altitude")
+
+
+class NoEscape(ValueError):
+    """The F-factor alarm never fired in this encounter: there is no escape to optimise."""
+
+
+def escape_start_and_guess(microburst, intervals: int, settings: GuidanceSettings,
+                           airframe: Airframe):
+    """Escape start, horizon (s) and node guess from pitch guidance without the pilot."""
+    run = simulate("pitch", microburst=microburst, pilot=None, settings=settings,
+                   airframe=airframe, history=True)
+    h = run.history
+    escaped = np.flatnonzero(np.asarray(h["escaped"]) > 0.5)
+    if escaped.size == 0:
+        raise NoEscape(f"the F-factor alarm never fires in microburst {tuple(microburst)}")
+    i0 = int(escaped[0])
+    t = np.asarray(h["time_s"])
+    names = list(STATE_NAMES) + ["elevator_rad", "aileron_rad", "rudder_rad"]
+    table = np.vstack([np.asarray(h[n], dtype=float) for n in names])
+    start = EscapeStart(float(t[i0]), tuple(table[:-3, i0]), tuple(table[-3:, i0]))
+    horizon = float(t[-1] - t[i0])
+    nodes = start.time_s + np.linspace(0.0, horizon, intervals + 1)
+    states = np.vstack([np.interp(nodes, t, row) for row in table])
+    states[:, 0] = start.state()
+    rates = np.diff(states[-3:], axis=1) / (horizon / intervals)
+    return start, horizon, (states, rates), run
+
+
+def strategy_runs(microburst, h_c: float, settings: GuidanceSettings, airframe: Airframe,
+                  pilot_seed: int = 0) -> dict:
+    """h_min and flags of the three strategies without the pilot and with the mean pilot."""
+    runs = {}
+    for name in STRATEGY_NAMES:
+        entry = {}
+        for label, pilot in (("", None), ("_mean_pilot", "mean")):
+            summary = simulate(name, h_c=h_c, microburst=microburst, pilot=pilot,
+                               pilot_seed=pilot_seed, settings=settings, airframe=airframe).summary
+            entry[f"h_min{label}_m"] = summary["h_min_m"]
+            entry[f"crashed{label}"] = summary["crashed"]
+            entry[f"stall_triggered{label}"] = summary["stall_triggered"]
+            entry[f"status{label}"] = summary["status"]
+        runs[name] = entry
+    return runs
+
+
+def escape_benchmark(microburst=(2.0, 2.0, 2000.0, -1500.0, 0.0), h_c: float = 40.0,
+                     intervals: int = 100, settings: GuidanceSettings | None = None,
+                     airframe: Airframe | None = None, pilot_seed: int = 0) -> dict:
+    """The optimal escape and the strategies for one encounter.
+
+    Returns a JSON-ready dict: ``h_min_opt_m``, the solver record, ``t_escape_s``, and
+    ``strategies`` = {name: {h_min_m, h_min_mean_pilot_m, regret_m, regret_mean_pilot_m, ...}};
+    the key ``optimal`` holds the :class:`windshear.optimal.escape.OptimalEscape` itself.
+    """
+    theta = validate_microburst(microburst)
+    if not (math.isfinite(h_c) and h_c > 0.0):
+        raise ValueError(f"h_c = {h_c!r} must be a positive number of metres")
+    settings = settings if settings is not None else GuidanceSettings()
+    airframe = airframe if airframe is not None else load_airframe()
+    start, horizon, guess, _ = escape_start_and_guess(theta, intervals, settings, airframe)
+    optimal = solve_optimal_escape(start, theta, horizon, guess, intervals=intervals,
+                                   alpha_max_rad=settings.stall_alpha_rad, airframe=airframe)
+    strategies = strategy_runs(theta, h_c, settings, airframe, pilot_seed)
+    for entry in strategies.values():
+        entry["regret_m"] = optimal.h_min_m - entry["h_min_m"]
+        entry["regret_mean_pilot_m"] = optimal.h_min_m - entry["h_min_mean_pilot_m"]
+    return {"microburst": dict(zip(("f_r", "f_h", "D_m", "x_c_m", "y_c_m"), theta)),
+            "h_c_m": h_c, "t_escape_s": start.time_s, "horizon_s": horizon,
+            **optimal.as_dict(), "strategies": strategies, "pilot_seed": pilot_seed,
+            "optimal": optimal}
+
+
+__all__ = ["NoEscape", "Strategy", "escape_benchmark", "escape_start_and_guess"]
