@@ -72,3 +72,25 @@ def test_untrimmable_start_is_reported_not_counted():
     columns = runner.evaluate(*config.cases()[0], samples, trims)
     assert list(columns["status"]) == ["ok", "no_trim"]
     assert not columns["crashed"][1] and np.isnan(columns["h_min_m"][1])
+
+
+def test_out_of_envelope_run_is_reported_excluded_and_counted():
+    from windshear.montecarlo.report import case_summaries
+
+    config = config_from_dict({"study": {"samples": 2, "seed": 5, "strategies": ["pitch"],
+                                         "pilot": [False]}})
+    loop, _, run = compiled_loop(load_airframe(), config.settings)
+    runner = BatchRunner(loop, run, threads=1)
+    samples = [draw_sample(config, i) for i in range(2)]
+    # the tumbling encounter of tests/test_envelope.py, in the batch
+    samples[1] = {**samples[1], "theta": np.array([4.006709789541245, 0.24472024932547243,
+                                                   1451.4276652789351, -928.9826982775662,
+                                                   -72.33621650483678])}
+    case = config.cases()[0]
+    columns = runner.evaluate(*case, samples, runner.prepare(samples))
+    assert list(columns["status"]) == ["ok", "out_of_envelope"]
+    table = {name: np.asarray(values) for name, values in columns.items()}
+    table.update(strategy=np.array(["pitch", "pitch"]), h_c_m=np.array([np.nan, np.nan]),
+                 pilot=np.array([False, False]), sample=np.array([0, 1]))
+    (summary,) = case_summaries(table)
+    assert summary["n_out_of_envelope"] == 1 and summary["n"] == int(columns["escaped"][0])

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import sys
 from pathlib import Path
 
 from windshear.cli.common import SEED, THREADS, UserError, integer_in, print_json
@@ -50,13 +51,21 @@ def _common(parser) -> None:
     parser.add_argument("--samples", type=integer_in(1, 10_000_000), metavar="N",
                         help="samples per case")
     parser.add_argument("--seed", type=SEED, metavar="S", help="master seed")
-    parser.add_argument("--threads", type=THREADS, default=2, metavar="K",
-                        help="threads (default 2)")
+    parser.add_argument("--threads", type=THREADS, metavar="K",
+                        help="threads of the batch map in each process (default 2 in-process, "
+                             "1 per Dask worker)")
     parser.add_argument("--chunk", type=integer_in(1, 100_000), default=100, metavar="N",
                         help="samples per batch call; bounds memory (default 100)")
     parser.add_argument("--backend", choices=("auto", "c", "vm"), default="auto",
                         help="compiled C (auto when a compiler exists) or CasADi's VM")
     parser.add_argument("--resume", action="store_true", help="compute only missing chunks")
+    where = parser.add_mutually_exclusive_group()
+    where.add_argument("--workers", type=integer_in(1, 1024), metavar="N",
+                       help="start a local Dask cluster of N worker processes")
+    where.add_argument("--scheduler", metavar="ADDRESS",
+                       help="send the chunks to a running Dask scheduler (tcp://host:8786)")
+    parser.add_argument("--retries", type=integer_in(0, 100), default=2, metavar="R",
+                        help="retries of a failed chunk or of a dead worker's chunk (default 2)")
     parser.add_argument("--json", action="store_true", help="print the summary as JSON")
 
 
@@ -80,18 +89,36 @@ def _override(config, args):
 
 def _execute(config, args) -> int:
     from windshear.montecarlo.report import case_summaries
-    from windshear.montecarlo.study import load_study, run_study
+    from windshear.montecarlo.study import StudyIncomplete, load_study, run_study
 
     use_c = {"auto": None, "c": True, "vm": False}[args.backend]
+    executor = _executor(args)
+    threads = args.threads or (2 if args.workers is None and args.scheduler is None else 1)
     try:
-        metadata = run_study(config, args.out, threads=args.threads, chunk_size=args.chunk,
-                             use_c=use_c, resume=args.resume, progress=True)
+        metadata = run_study(config, args.out, threads=threads, chunk_size=args.chunk,
+                             use_c=use_c, resume=args.resume, progress=True, executor=executor)
     except KeyboardInterrupt:
         raise StudyInterrupted(args.out) from None
+    except StudyIncomplete as error:
+        print(f"windshear mc: {error}", file=sys.stderr)
+        return 1
+    finally:
+        executor.close()
     table, _ = load_study(args.out)
     cases = case_summaries(table)
     _emit(cases, metadata, args.json, Path(args.out))
     return 0
+
+
+def _executor(args):
+    from windshear.montecarlo.executors import DaskExecutor, LocalExecutor
+
+    if args.workers is None and args.scheduler is None:
+        return LocalExecutor(retries=args.retries)
+    try:
+        return DaskExecutor(scheduler=args.scheduler, workers=args.workers, retries=args.retries)
+    except (OSError, TimeoutError, RuntimeError) as error:
+        raise UserError(f"cannot use the Dask cluster: {error}") from None
 
 
 def _emit(cases, metadata, as_json, out_dir) -> None:
@@ -103,15 +130,19 @@ def _emit(cases, metadata, as_json, out_dir) -> None:
         print_json(summary)
         return
     print(f"{'strategy':>9s} {'h_c':>5s} {'pilot':>6s} {'n':>5s} {'P(crash) [95% CP]':>24s} "
-          f"{'P(stall)':>9s} {'no alarm':>8s}")
+          f"{'P(stall)':>9s} {'no alarm':>8s} {'excluded':>8s}")
     for c in cases:
         h_c = "-" if c["h_c_m"] is None else f"{c['h_c_m']:g}"
         lo, hi = c["p_crash_ci"]
         print(f"{c['strategy']:>9s} {h_c:>5s} {'yes' if c['pilot'] else 'no':>6s} {c['n']:5d} "
               f"{c['p_crash']:8.3f} [{lo:.3f}, {hi:.3f}] {c['p_stall']:9.3f} "
-              f"{c['n_no_alarm']:8d}")
-    print(f"(same microbursts and pilots for every case: differences are paired; "
-          f"results in {out_dir})")
+              f"{c['n_no_alarm']:8d} {excluded(c):8d}")
+    print(f"(same microbursts and pilots for every case: differences are paired; excluded = "
+          f"non-finite, untrimmable start or out of the model's envelope; results in {out_dir})")
+
+
+def excluded(case) -> int:
+    return case["n_failed"] + case["n_no_trim"] + case["n_out_of_envelope"]
 
 
 def _clean(case):

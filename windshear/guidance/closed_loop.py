@@ -35,8 +35,12 @@ from windshear.guidance.settings import GuidanceSettings
 from windshear.guidance.stall_prevention import stall_latch
 from windshear.guidance.strategies import Strategy
 from windshear.symbolic.aircraft import Aircraft
+from windshear.symbolic.envelope import Envelope
 from windshear.symbolic.integrators import rk4_step
 from windshear.symbolic.states import OUTPUT_INDEX
+
+ENVELOPE = Envelope()
+"""Bounds of meaningful states, checked at every step (a run leaving them is 'out_of_envelope')."""
 
 PARAMETER_LAYOUT = Layout([
     ("theta", 5),                 # microburst [f_r, f_h, D_m, x_c_m, y_c_m]
@@ -66,7 +70,7 @@ def state_layout(settings: GuidanceSettings) -> Layout:
         ("register_out", registers),
         ("h_min_m", 1), ("t_escape_s", 1), ("escaped", 1), ("stall_triggered", 1),
         ("crashed", 1), ("landed", 1), ("v_min_m_s", 1), ("alpha_max_rad", 1),
-        ("t_h_min_s", 1), ("time_s", 1),
+        ("t_h_min_s", 1), ("left_envelope", 1), ("time_s", 1),
     ])
 
 
@@ -270,6 +274,8 @@ class ClosedLoop:
             "alpha_max_rad": ca.if_else(escaped, ca.fmax(z["alpha_max_rad"], alpha),
                                         z["alpha_max_rad"]),
             "t_h_min_s": ca.if_else(new_low, time_next, z["t_h_min_s"]),
+            "left_envelope": ca.logic_or(z["left_envelope"], ENVELOPE.outside(
+                x[6], x[7], alpha, beta, airspeed, y[OUTPUT_INDEX["mach"]])),
             "time_s": time_next,
         })
         finished = ca.logic_or(z["crashed"], z["landed"])

@@ -94,17 +94,8 @@ class GuidanceSettings:
     """Rudder per rad of sideslip."""
 
     def __post_init__(self):
-        positive = ("time_step_s", "noise_period_s", "final_time_s", "max_reaction_delay_s",
-                    "approach_airspeed_m_s", "glide_slope_rad", "start_altitude_m",
-                    "ndi_k_theta1_1_s", "ndi_k_theta2_1_s2", "rate_schedule_gain_1_s",
-                    "rate_schedule_max_m_s", "altitude_band_m", "hold_filter_gain_1_s",
-                    "stall_alpha_rad", "stall_speed_factor", "f_factor_threshold")
-        for name in positive:
-            value = getattr(self, name)
-            if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
-                raise ValueError(f"setting {name} = {value!r} must be a positive number")
-        if not 1 <= self.pade_order <= 6:
-            raise ValueError(f"setting pade_order = {self.pade_order} must be in 1..6")
+        for name, value in asdict(self).items():
+            check_setting(name, value)
         ratio = self.noise_period_s / self.time_step_s
         if abs(ratio - round(ratio)) > 1e-9 or round(ratio) < 1:
             raise ValueError(
@@ -114,8 +105,6 @@ class GuidanceSettings:
         if abs(steps - round(steps)) > 1e-9:
             raise ValueError(f"setting final_time_s = {self.final_time_s} must be a whole "
                              f"multiple of noise_period_s = {self.noise_period_s}")
-        if not 0.0 < self.stall_pitch_fraction < 1.0:
-            raise ValueError("setting stall_pitch_fraction must lie in (0, 1)")
 
     @property
     def substeps(self) -> int:
@@ -146,3 +135,59 @@ class GuidanceSettings:
 
     def as_dict(self) -> dict:
         return asdict(self)
+
+
+_DEG = math.pi / 180.0
+SETTING_RANGES = {
+    # name: (low, high, low_open, high_open); bounds of meaning, not of taste: beyond them the
+    # setting makes the run meaningless (a zero Ki divides by zero in the bumpless transfer) or
+    # impossible to compute (a 1e300 s run)
+    "time_step_s": (0.0, 0.1, True, False),
+    "noise_period_s": (0.0, 1.0, True, False),
+    "final_time_s": (0.0, 600.0, True, False),
+    "max_reaction_delay_s": (0.0, 5.0, True, False),
+    "pade_order": (1, 6, False, False),
+    "approach_airspeed_m_s": (30.0, 150.0, False, False),
+    "glide_slope_rad": (0.0, 10.0 * _DEG, True, False),
+    "start_altitude_m": (0.0, 2000.0, True, False),
+    "aim_point_x_m": (-3000.0, 3000.0, False, False),
+    "glide_path_gain_1_s": (0.0, 10.0, False, False),
+    "autothrottle_gain_1_m_s": (0.0, 10.0, False, False),
+    "f_factor_threshold": (0.0, 1.0, True, False),
+    "escape_pitch_rad": (0.0, 30.0 * _DEG, False, False),
+    "dive_pitch_rad": (-15.0 * _DEG, 15.0 * _DEG, False, False),
+    "ndi_k_theta1_1_s": (0.0, 50.0, True, False),
+    "ndi_k_theta2_1_s2": (0.0, 100.0, True, False),
+    "rate_schedule_gain_1_s": (0.0, 10.0, True, False),
+    "rate_schedule_max_m_s": (0.0, 30.0, True, False),
+    "altitude_band_m": (0.0, 50.0, True, False),
+    "hold_kp_rad_m": (0.0, 1.0, False, False),
+    "hold_kd_rad_s_m": (0.0, 1.0, False, False),
+    "hold_ki_rad_m_s": (0.0, 1.0, True, False),
+    "hold_filter_gain_1_s": (0.0, 100.0, True, False),
+    "exit_f_factor": (-1.0, 1.0, False, False),
+    "stall_alpha_rad": (0.0, 30.0 * _DEG, True, False),
+    "stall_speed_factor": (0.0, 3.0, True, False),
+    "stall_pitch_fraction": (0.0, 1.0, True, True),
+    "roll_gain": (0.0, 20.0, False, False),
+    "roll_rate_gain_s": (0.0, 20.0, False, False),
+    "yaw_rate_gain_s": (0.0, 20.0, False, False),
+    "sideslip_gain": (0.0, 20.0, False, False),
+}
+"""Allowed range of every setting (SI, radians), checked on construction."""
+
+
+def check_setting(name: str, value) -> None:
+    """Raise ValueError naming the setting, its value and its allowed range."""
+    low, high, low_open, high_open = SETTING_RANGES[name]
+    integer = name == "pade_order"
+    if isinstance(value, bool) or not isinstance(value, int if integer else (int, float)) or (
+            not integer and not math.isfinite(value)):
+        raise ValueError(f"setting {name} = {value!r} must be "
+                         f"{'an integer' if integer else 'a finite number'}")
+    if (value <= low if low_open else value < low) or (value >= high if high_open else value > high):
+        unit = f" (= {value / _DEG:g} deg; allowed in deg: {low / _DEG:g} to {high / _DEG:g})" \
+            if name.endswith("_rad") else ""
+        raise ValueError(f"setting {name} = {value!r} is out of range; allowed "
+                         f"{'(' if low_open else '['}{low:g}, {high:g}{')' if high_open else ']'}"
+                         f"{unit}")

@@ -60,8 +60,10 @@ class SimulationResult:
     ``summary`` keys (SI, angles in degrees at this user-facing edge): h_min_m (minimum altitude
     from escape start to the end, NaN if the alarm never fired), t_escape_s, escaped,
     stall_triggered, crashed, landed (alarm never fired and the approach reached the runway),
-    v_min_m_s, alpha_max_deg (over the escape), t_h_min_s, t_end_s, status ("ok", or "nan"
-    when the run produced non-finite numbers), delay_clipped, and end_state (13 states, SI).
+    v_min_m_s, alpha_max_deg (over the escape), t_h_min_s, t_end_s, status ("ok"; "nan" when
+    the run produced non-finite numbers; "out_of_envelope" when the state left the range where
+    the model means something, :mod:`windshear.symbolic.envelope`), delay_clipped, and end_state
+    (13 states, SI).
     ``history`` (when requested): dict of 1-D arrays over time, names with units.
     """
 
@@ -160,7 +162,7 @@ def initial_conditions(loop: ClosedLoop, theta, pilot: PilotParameters | None, t
         "register_stall": np.zeros(n_reg), "register_reached": np.zeros(n_reg),
         "register_out": np.zeros(n_reg), "h_min_m": 1e9, "t_escape_s": -1.0, "escaped": 0.0,
         "stall_triggered": 0.0, "crashed": 0.0, "landed": 0.0, "v_min_m_s": 1e9,
-        "alpha_max_rad": -1e9, "t_h_min_s": -1.0, "time_s": 0.0,
+        "alpha_max_rad": -1e9, "t_h_min_s": -1.0, "left_envelope": 0.0, "time_s": 0.0,
     })
     return z0, trim
 
@@ -194,6 +196,13 @@ def run_parameters(strategy: Strategy, h_c: float, theta, pilot: PilotParameters
     return p, clipped
 
 
+def run_status(finite, left_envelope):
+    """"nan" (non-finite numbers), "out_of_envelope" (see windshear.symbolic.envelope) or "ok";
+    works elementwise on numpy arrays."""
+    return np.where(~np.asarray(finite), "nan",
+                    np.where(np.asarray(left_envelope), "out_of_envelope", "ok")).tolist()
+
+
 def summarize(loop: ClosedLoop, z_end: np.ndarray, delay_clipped: bool = False) -> dict:
     """Summary dictionary from the final closed-loop state."""
     z = loop.layout.split(np.asarray(z_end, dtype=float).ravel())
@@ -210,7 +219,7 @@ def summarize(loop: ClosedLoop, z_end: np.ndarray, delay_clipped: bool = False) 
         "alpha_max_deg": math.degrees(z["alpha_max_rad"]) if escaped else math.nan,
         "t_h_min_s": float(z["t_h_min_s"]) if escaped else math.nan,
         "t_end_s": float(z["time_s"]),
-        "status": "ok" if finite else "nan",
+        "status": run_status(finite, z["left_envelope"] > 0.5),
         "delay_clipped": bool(delay_clipped),
         "end_state": dict(zip(STATE_NAMES, (float(v) for v in z["aircraft"]))),
     }

@@ -13,7 +13,7 @@ import casadi as ca
 import numpy as np
 
 from windshear.guidance.closed_loop import ClosedLoop
-from windshear.guidance.simulate import initial_conditions, run_parameters, start_trim
+from windshear.guidance.simulate import initial_conditions, run_parameters, run_status, start_trim
 from windshear.guidance.strategies import Strategy
 from windshear.symbolic.trim import TrimError
 
@@ -109,6 +109,6 @@ def summaries_from_states(loop: ClosedLoop, z_end: np.ndarray, clipped: np.ndarr
         "v_min_m_s": over_escape(z["v_min_m_s"]),
         "alpha_max_deg": over_escape(np.degrees(z["alpha_max_rad"])),
         "t_h_min_s": over_escape(z["t_h_min_s"]),
-        "status": np.where(finite, "ok", "nan"),
+        "status": np.array(run_status(finite, z["left_envelope"] > 0.5), dtype=object),
         "delay_clipped": clipped,
     }

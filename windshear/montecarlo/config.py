@@ -114,6 +114,31 @@ def _distribution(field_name, spec, kinds):
     return ShiftedRayleigh.from_mean(float(mean), float(shift))
 
 
+MICROBURST_BOUNDS = {"f_r": (0.0, 10.0), "f_h": (0.0, 10.0), "D_m": (100.0, 10000.0),
+                     "x_c_m": (-20000.0, 20000.0), "y_c_m": (-20000.0, 20000.0)}
+"""Where each microburst distribution must lie: a uniform's [low, high], a Rayleigh's shift and
+mean (the simulator's own range of theta, :func:`windshear.guidance.simulate.validate_microburst`;
+the centre within 20 km of the threshold)."""
+PILOT_UPPER_BOUNDS = {"reaction_delay_s": 5.0, "neuromuscular_lag_s": 5.0,
+                      "altitude_noise_variance_m2": 1.0e4, "pitch_noise_variance_deg2": 100.0,
+                      "motor_noise_variance_deg2": 100.0}
+"""Largest uniform high / Rayleigh mean of each pilot parameter (Table 1 units): 5 s is past
+any human reaction, 100 m and 10 deg of noise standard deviation past any attentive pilot."""
+
+
+def _check_support(field_name, distribution, low, high):
+    if isinstance(distribution, Uniform):
+        if distribution.low < low:
+            _fail(f"{field_name}.low", distribution.low, f"must be >= {low:g}")
+        if distribution.high > high:
+            _fail(f"{field_name}.high", distribution.high, f"must be <= {high:g}")
+    else:
+        if distribution.shift < low:
+            _fail(f"{field_name}.shift", distribution.shift, f"must be >= {low:g}")
+        if distribution.mean > high:
+            _fail(f"{field_name}.mean", float(f"{distribution.mean:.12g}"), f"must be <= {high:g}")
+
+
 def config_from_dict(raw: dict) -> StudyConfig:
     unknown = set(raw) - {"study", "microburst", "pilot", "simulation"}
     if unknown:
@@ -154,8 +179,8 @@ def config_from_dict(raw: dict) -> StudyConfig:
         microburst[name] = _distribution(f"microburst.{name}",
                                          microburst_raw.get(name, defaults_microburst[name]),
                                          ("rayleigh", "uniform"))
-    if isinstance(microburst["D_m"], Uniform) and microburst["D_m"].low < 100.0:
-        _fail("microburst.D_m.low", microburst["D_m"].low, "must be >= 100 m")
+    for name, (low, high) in MICROBURST_BOUNDS.items():
+        _check_support(f"microburst.{name}", microburst[name], low, high)
 
     pilot_raw = _table(raw, "pilot", PILOT_FIELDS)
     defaults_pilot = {name: {"distribution": "rayleigh", "shift": shift, "mean": mean}
@@ -164,8 +189,7 @@ def config_from_dict(raw: dict) -> StudyConfig:
     for name in PILOT_FIELDS:
         pilot[name] = _distribution(f"pilot.{name}", pilot_raw.get(name, defaults_pilot[name]),
                                     ("rayleigh", "uniform"))
-        if isinstance(pilot[name], Uniform) and pilot[name].low < 0.0:
-            _fail(f"pilot.{name}.low", pilot[name].low, "must be >= 0")
+        _check_support(f"pilot.{name}", pilot[name], 0.0, PILOT_UPPER_BOUNDS[name])
     for name in ("reaction_delay_s", "neuromuscular_lag_s"):
         d = pilot[name]
         if (d.shift if isinstance(d, ShiftedRayleigh) else d.low) <= 0.0:

@@ -5,7 +5,11 @@ escape*, so the crash and stall probabilities and the CDF are taken over the run
 fired and whose numerics stayed finite. Runs whose alarm never fired (weak microbursts) are
 counted separately (``n_no_alarm``), as are failed runs (``n_failed``, status "nan": the
 numerics diverged) and samples whose approach could not be trimmed at the start point
-(``n_no_trim``: the local wind there needs more than maximum thrust).
+(``n_no_trim``: the local wind there needs more than maximum thrust) and runs whose state left
+the range where the model means something (``n_out_of_envelope``,
+:mod:`windshear.symbolic.envelope`). Runs in deep stall beyond the aerodynamic data are kept in
+the statistics and counted (``n_beyond_aero_data``): they are loss of control, and dropping them
+would bias P(crash) low.
 """
 
 from __future__ import annotations
@@ -34,9 +38,21 @@ def _pitch_reference(table, pilot):
     return None
 
 
-def case_summaries(table: dict, confidence: float = 0.95) -> list[dict]:
+def case_summaries(table: dict, confidence: float = 0.95,
+                   beyond_aero_data_deg: float | None = None) -> list[dict]:
     """Statistics of every case; ``crash_vs_pitch`` is the paired difference
-    P(crash) - P(crash of pitch guidance) over the samples both escaped (same pilot setting)."""
+    P(crash) - P(crash of pitch guidance) over the samples both escaped (same pilot setting).
+
+    ``beyond_aero_data_deg``: alpha above which a run is counted in ``n_beyond_aero_data``
+    (default: that of the default airframe's stall model, 24 deg for the 747 file).
+    """
+    if beyond_aero_data_deg is None:
+        from windshear.symbolic.airframe import load_airframe
+        from windshear.symbolic.envelope import beyond_aerodynamic_data_rad
+
+        a = load_airframe()
+        beyond_aero_data_deg = float(np.degrees(beyond_aerodynamic_data_rad(a.alpha_star_rad,
+                                                                            a.alpha_stall_rad)))
     cases = []
     for strategy, h_c, pilot, mask in case_masks(table):
         ok = table["status"][mask] == "ok"
@@ -50,6 +66,9 @@ def case_summaries(table: dict, confidence: float = 0.95) -> list[dict]:
             "n_total": int(np.sum(mask)), "n_no_alarm": int(np.sum(~table["escaped"][mask] & ok)),
             "n_failed": int(np.sum(table["status"][mask] == "nan")),
             "n_no_trim": int(np.sum(table["status"][mask] == "no_trim")),
+            "n_out_of_envelope": int(np.sum(table["status"][mask] == "out_of_envelope")),
+            "n_beyond_aero_data": int(np.sum(escaped & (np.nan_to_num(
+                table["alpha_max_deg"][mask], nan=0.0) > beyond_aero_data_deg))),
             "n_delay_clipped": int(np.sum(table["delay_clipped"][mask])),
             "crashes": crashes,
             "p_crash": crashes / n if n else float("nan"),

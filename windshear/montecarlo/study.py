@@ -20,18 +20,12 @@ import numpy as np
 
 import windshear
 from windshear.guidance.simulate import compiled_loop
-from windshear.montecarlo.batch import BatchRunner
+from windshear.montecarlo.chunks import ChunkTask, compute_chunk
 from windshear.montecarlo.codegen import compiled_or_vm
 from windshear.montecarlo.config import StudyConfig
+from windshear.montecarlo.executors import LocalExecutor
 from windshear.montecarlo.interrupt import deferred_interrupt
-from windshear.montecarlo.results import (
-    SAMPLE_COLUMNS,
-    atomic_write_text,
-    read_samples,
-    rows_to_csv,
-    write_json,
-)
-from windshear.montecarlo.sampling import draw_sample
+from windshear.montecarlo.results import atomic_write_text, read_samples, write_json
 from windshear.symbolic.airframe import load_airframe
 
 
@@ -64,45 +58,72 @@ class Progress:
             sys.stderr.write("\n")
 
 
+class StudyIncomplete(RuntimeError):
+    """Some chunks kept failing after their retries; everything else is on disk.
+
+    ``failures`` is a list of {"samples": "a-b", "error": text}.
+    """
+
+    def __init__(self, out_dir, failures):
+        self.failures = failures
+        super().__init__(f"{len(failures)} chunk(s) failed after retries (first: "
+                         f"{failures[0]['samples']}: {failures[0]['error'].strip().splitlines()[-1]}); "
+                         f"the others are kept in {out_dir}/chunks and listed in metadata.json. "
+                         f"Run again with --resume to retry only the missing chunks.")
+
+
+def plan_tasks(config: StudyConfig, chunks_dir: Path, chunk_size: int, use_c: bool,
+               threads: int, resume: bool) -> list:
+    """One task per block of samples, holding only the cases whose chunk file is missing."""
+    tasks = []
+    for start in range(0, config.samples, chunk_size):
+        stop = min(start + chunk_size, config.samples)
+        cases = tuple(case for case in config.cases()
+                      if not (resume and chunk_path(chunks_dir, start, case).exists()))
+        if cases:
+            tasks.append(ChunkTask(config, start, stop, cases, use_c, threads))
+    return tasks
+
+
+def chunk_path(chunks_dir: Path, start: int, case) -> Path:
+    return chunks_dir / f"chunk{start:08d}_{case_key(*case)}.csv"
+
+
 def run_study(config: StudyConfig, out_dir, threads: int = 1, chunk_size: int = 100,
-              use_c: bool | None = None, resume: bool = False, progress: bool = True) -> dict:
-    """Run the study and write its files; returns the metadata dictionary."""
+              use_c: bool | None = None, resume: bool = False, progress: bool = True,
+              executor=None) -> dict:
+    """Run the study and write its files; returns the metadata dictionary.
+
+    ``executor`` runs the chunk tasks (default: :class:`LocalExecutor`, in this process; a
+    :class:`windshear.montecarlo.executors.DaskExecutor` sends them to a cluster). Each finished
+    chunk is written atomically as it arrives. Raises :class:`StudyIncomplete` if some chunks
+    failed after their retries, KeyboardInterrupt on Ctrl-C (finished chunks are kept).
+    """
     out_dir = Path(out_dir)
     chunks_dir = out_dir / "chunks"
     chunks_dir.mkdir(parents=True, exist_ok=True)
     started = time.perf_counter()
+    executor = executor if executor is not None else LocalExecutor()
+    # decide the backend here, once, so every worker computes with the same one
     loop, _, run = compiled_loop(load_airframe(), config.settings)
-    function, backend = compiled_or_vm(run, use_c)
+    _, backend = compiled_or_vm(run, use_c)
     build_s = time.perf_counter() - started
-    runner = BatchRunner(loop, function, threads)
     cases = config.cases()
-    starts = list(range(0, config.samples, chunk_size))
-    todo = []
-    for start in starts:
-        for case in cases:
-            path = chunks_dir / f"chunk{start:08d}_{case_key(*case)}.csv"
-            if not (resume and path.exists()):
-                todo.append((start, case, path))
-    bar = Progress(sum(min(chunk_size, config.samples - s) for s, _, _ in todo), progress)
+    tasks = plan_tasks(config, chunks_dir, chunk_size, backend == "c", threads, resume)
+    bar = Progress(sum(t.runs for t in tasks), progress)
     compute_started = time.perf_counter()
-    current_start, samples, trims = None, None, None
+    failures = []
     with deferred_interrupt() as interrupted:
-        for start, (strategy, h_c, pilot_on), path in todo:
-            if start != current_start:
-                indices = range(start, min(start + chunk_size, config.samples))
-                samples = [draw_sample(config, i) for i in indices]
-                trims = runner.prepare(samples)
-                current_start = start
-            columns = runner.evaluate(strategy, h_c, pilot_on, samples, trims)
-            rows = [_row(start + j, strategy, h_c, pilot_on, sample, columns, j)
-                    for j, sample in enumerate(samples)]
-            atomic_write_text(path, rows_to_csv(rows))
-            bar.advance(len(samples), case_key(strategy, h_c, pilot_on))
+        for task, texts, error in executor.run(compute_chunk, tasks):
+            if error is not None:
+                failures.append({"samples": f"{task.start}-{task.stop - 1}", "error": error})
+            else:
+                for k, case in enumerate(task.cases):
+                    atomic_write_text(chunk_path(chunks_dir, task.start, case), texts[k])
+            bar.advance(task.runs, task.label())
             if interrupted():
                 raise KeyboardInterrupt("interrupted")
     compute_s = time.perf_counter() - compute_started
-    table = merge_chunks(chunks_dir, cases)
-    n_runs = len(table)
     metadata = {
         "windshear_version": windshear.__version__,
         "casadi_version": ca.__version__,
@@ -114,27 +135,24 @@ def run_study(config: StudyConfig, out_dir, threads: int = 1, chunk_size: int = 
         "threads": threads,
         "chunk_size": chunk_size,
         "backend": backend,
+        "executor": executor.name,
+        "retries": executor.retries,
+        "retried_tasks": executor.retried,
+        "failed_chunks": failures,
         "configuration": config.raw,
         "settings": config.settings.as_dict(),
         "cases": len(cases),
-        "runs": n_runs,
         "timings_s": {"build": build_s, "compute": compute_s,
                       "total": time.perf_counter() - started},
         "common_random_numbers": True,
     }
+    if failures:
+        write_json(out_dir / "metadata.json", {**metadata, "complete": False})
+        raise StudyIncomplete(out_dir, failures)
+    metadata["runs"] = len(merge_chunks(chunks_dir, cases))
+    metadata["complete"] = True
     write_json(out_dir / "metadata.json", metadata)
     return metadata
-
-
-def _row(index, strategy, h_c, pilot_on, sample, columns, j) -> dict:
-    pilot = sample["pilot"].as_dict()
-    theta = sample["theta"]
-    row = {"sample": index, "strategy": strategy.label, "h_c_m": h_c, "pilot": pilot_on,
-           "f_r": theta[0], "f_h": theta[1], "D_m": theta[2], "x_c_m": theta[3],
-           "y_c_m": theta[4], **pilot}
-    for name in SAMPLE_COLUMNS[14:]:
-        row[name] = columns[name][j]
-    return row
 
 
 def merge_chunks(chunks_dir: Path, cases) -> list:

@@ -1,0 +1,103 @@
+"""Chunks on a real Dask LocalCluster (two worker processes) give the in-process table; failed
+tasks and dead workers are retried; chunks that keep failing are reported, not lost."""
+
+import json
+import os
+import sys
+
+import cloudpickle
+import pytest
+
+from windshear.cli.main import main
+from windshear.montecarlo import study
+from windshear.montecarlo.config import config_from_dict
+from windshear.montecarlo.executors import DaskExecutor, LocalExecutor
+
+pytest.importorskip("distributed")
+# the faulty task functions below live in this test module, which workers cannot import
+cloudpickle.register_pickle_by_value(sys.modules[__name__])
+
+CONFIG = {"study": {"samples": 6, "seed": 4, "strategies": ["pitch", "dive"],
+                    "commanded_altitudes_m": [40], "pilot": [True]}}
+TOML = ('[study]\nsamples = 6\nseed = 4\nstrategies = ["pitch", "dive"]\n'
+        'commanded_altitudes_m = [40]\npilot = [true]\n')
+
+
+def test_local_cluster_gives_the_in_process_table(tmp_path, capsys):
+    reference = tmp_path / "reference"
+    study.run_study(config_from_dict(CONFIG), reference, threads=1, chunk_size=2, use_c=False,
+                    progress=False)
+    config = tmp_path / "study.toml"
+    config.write_text(TOML)
+    out = tmp_path / "dask"
+    assert main(["mc", "run", str(config), "--out", str(out), "--chunk", "2", "--backend", "vm",
+                 "--workers", "2", "--json"]) == 0
+    assert (out / "samples.csv").read_text() == (reference / "samples.csv").read_text()
+    metadata = json.loads((out / "metadata.json").read_text())
+    assert "LocalCluster, 2 worker" in metadata["executor"] and metadata["complete"]
+    assert json.loads(capsys.readouterr().out)["runs"] == 12
+
+
+def die_once_then_square(task):
+    marker, value = task
+    if not os.path.exists(marker):
+        open(marker, "w").close()
+        os._exit(1)          # the worker process dies mid-task
+    return value * value
+
+
+def always_fails(task):
+    raise ValueError(f"bad chunk {task}")
+
+
+def test_dask_retries_a_dead_workers_task_and_reports_a_failing_one(tmp_path):
+    executor = DaskExecutor(workers=2, retries=2)
+    try:
+        marker = str(tmp_path / "died")
+        done = list(executor.run(die_once_then_square, [(marker, 7)]))
+        assert done == [((marker, 7), 49, None)] and os.path.exists(marker)
+        failed = list(executor.run(always_fails, ["x"]))
+        assert failed[0][1] is None and "bad chunk x" in failed[0][2]
+    finally:
+        executor.close()
+
+
+def test_local_executor_retries_then_reports():
+    calls = []
+
+    def flaky(task):
+        calls.append(task)
+        if calls.count(task) == 1:
+            raise RuntimeError("transient")
+        return task
+
+    executor = LocalExecutor(retries=1)
+    assert list(executor.run(flaky, [1, 2])) == [(1, 1, None), (2, 2, None)]
+    assert executor.retried == 2
+    (task, result, error), = LocalExecutor(retries=3).run(always_fails, ["y"])
+    assert result is None and "bad chunk y" in error
+
+
+def test_failing_chunk_is_reported_and_resume_completes_it(tmp_path, monkeypatch):
+    config = config_from_dict(CONFIG)
+    reference = tmp_path / "reference"
+    study.run_study(config, reference, chunk_size=2, use_c=False, progress=False)
+    real = study.compute_chunk
+
+    def fails_on_samples_2_3(task):
+        if task.start == 2:
+            raise MemoryError("worker ran out of memory")
+        return real(task)
+
+    out = tmp_path / "partial"
+    monkeypatch.setattr(study, "compute_chunk", fails_on_samples_2_3)
+    with pytest.raises(study.StudyIncomplete, match="samples 2-3|2-3") as info:
+        study.run_study(config, out, chunk_size=2, use_c=False, progress=False)
+    assert info.value.failures[0]["samples"] == "2-3"
+    metadata = json.loads((out / "metadata.json").read_text())
+    assert metadata["complete"] is False and metadata["retried_tasks"] == 2
+    assert not (out / "samples.csv").exists()
+    assert len(list((out / "chunks").glob("chunk*.csv"))) == 4   # samples 0-1 and 4-5, 2 cases
+    monkeypatch.setattr(study, "compute_chunk", real)
+    study.run_study(config, out, chunk_size=2, use_c=False, progress=False, resume=True)
+    assert (out / "samples.csv").read_text() == (reference / "samples.csv").read_text()

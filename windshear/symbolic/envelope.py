@@ -1,0 +1,53 @@
+"""The range of states in which the model means something; a run that leaves it is reported.
+
+These are bounds of *meaning*, not of safety: past them the equations no longer describe an
+airliner, so the run's outcome is not evidence about the escape and is excluded from the
+statistics (status "out_of_envelope", counted per case). The bounds:
+
+- |theta| < 85 deg: the Euler 3-2-1 kinematics are singular at 90 deg (Stevens & Lewis 1.4);
+- |phi| < 90 deg: an inverted airliner is outside the longitudinal escape being studied and
+  outside every data source of the airframe;
+- |alpha| < 90 deg, |beta| < 45 deg: air data beyond these are tumbling, where the stability
+  derivatives of the data file have no meaning at all;
+- airspeed >= 10 m/s (the aerodynamic angles become ill-defined as V -> 0) and Mach <= 0.9 (the
+  thrust table ends at Mach 0.6 and the data are incompressible).
+
+Deep stall between alpha_stall and 90 deg stays *inside*: the stall model extrapolates there, but
+such runs are loss of control, nearly all end on the ground, and dropping them would bias the
+crash probability low. They are reported instead (``alpha_max_deg`` per run; the report counts
+the runs beyond the aerodynamic data, alpha > alpha_stall + (alpha_stall - alpha_star)).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import casadi as ca
+
+
+@dataclass(frozen=True)
+class Envelope:
+    """Bounds of the meaningful states (SI; radians)."""
+
+    pitch_abs_max_rad: float = math.radians(85.0)
+    bank_abs_max_rad: float = math.radians(90.0)
+    alpha_abs_max_rad: float = math.radians(90.0)
+    sideslip_abs_max_rad: float = math.radians(45.0)
+    airspeed_min_m_s: float = 10.0
+    mach_max: float = 0.9
+
+    def outside(self, phi_rad, theta_rad, alpha_rad, beta_rad, airspeed_m_s, mach):
+        """1 (true) if any bound is violated, as a CasADi expression (or numpy array)."""
+        return ca.logic_or(
+            ca.logic_or(ca.fabs(theta_rad) >= self.pitch_abs_max_rad,
+                        ca.fabs(phi_rad) >= self.bank_abs_max_rad),
+            ca.logic_or(
+                ca.logic_or(ca.fabs(alpha_rad) >= self.alpha_abs_max_rad,
+                            ca.fabs(beta_rad) >= self.sideslip_abs_max_rad),
+                ca.logic_or(airspeed_m_s < self.airspeed_min_m_s, mach > self.mach_max)))
+
+
+def beyond_aerodynamic_data_rad(alpha_star_rad: float, alpha_stall_rad: float) -> float:
+    """alpha where the quadratic stall model's lift is back to its value at alpha_star, rad."""
+    return alpha_stall_rad + (alpha_stall_rad - alpha_star_rad)
