@@ -10,6 +10,7 @@ import pytest
 
 from windshear.cli.main import main
 from windshear.montecarlo import study
+from windshear.montecarlo.codegen import find_compiler
 from windshear.montecarlo.config import config_from_dict
 from windshear.montecarlo.executors import DaskExecutor, LocalExecutor
 
@@ -23,14 +24,18 @@ TOML = ('[study]\nsamples = 6\nseed = 4\nstrategies = ["pitch", "dive"]\n'
         'commanded_altitudes_m = [40]\npilot = [true]\n')
 
 
-def test_local_cluster_gives_the_in_process_table(tmp_path, capsys):
+@pytest.mark.parametrize("backend", ["vm", "c"])
+def test_local_cluster_gives_the_in_process_table(tmp_path, capsys, monkeypatch, backend):
+    if backend == "c" and find_compiler() is None:
+        pytest.skip("no C compiler")
+    monkeypatch.setenv("WINDSHEAR_CACHE", str(tmp_path / "cache"))  # workers inherit it
     reference = tmp_path / "reference"
-    study.run_study(config_from_dict(CONFIG), reference, threads=1, chunk_size=2, use_c=False,
-                    progress=False)
+    study.run_study(config_from_dict(CONFIG), reference, threads=2, chunk_size=3,
+                    use_c=backend == "c", progress=False)
     config = tmp_path / "study.toml"
     config.write_text(TOML)
     out = tmp_path / "dask"
-    assert main(["mc", "run", str(config), "--out", str(out), "--chunk", "2", "--backend", "vm",
+    assert main(["mc", "run", str(config), "--out", str(out), "--chunk", "2", "--backend", backend,
                  "--workers", "2", "--json"]) == 0
     assert (out / "samples.csv").read_text() == (reference / "samples.csv").read_text()
     metadata = json.loads((out / "metadata.json").read_text())

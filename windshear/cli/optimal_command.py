@@ -146,7 +146,6 @@ def run_escape(args) -> int:
 
 
 def run_regret(args) -> int:
-    import dataclasses
     from pathlib import Path
 
     from windshear.montecarlo.config import config_from_dict, load_config
@@ -155,7 +154,7 @@ def run_regret(args) -> int:
     bounded("--hc", args.hc, 0.0, 1000.0, low_open=True)
     config = load_config(args.config) if args.config else config_from_dict({})
     if args.seed is not None:
-        config = dataclasses.replace(config, seed=args.seed)
+        config = config.replace(seed=args.seed)
     rows = run_regret_study(config, args.samples, args.out, h_c=args.hc,
                             intervals=args.intervals, progress=not args.quiet)
     figure = Path(args.out) / "regret.png"

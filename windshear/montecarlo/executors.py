@@ -30,7 +30,7 @@ class LocalExecutor:
             for attempt in range(self.retries + 1):
                 try:
                     result = function(task)
-                except Exception:  # noqa: BLE001 - any failure of a task is retried, then reported
+                except Exception:  # any failure of a task is retried, then reported
                     error = traceback.format_exc(limit=-4)  # the innermost frames say what failed
                     if attempt < self.retries:
                         self.retried += 1

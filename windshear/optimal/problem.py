@@ -69,9 +69,6 @@ class ShootingStep:
             state = state + h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
         return ca.Function("shooting_step", [x, u, t], [state], ["x", "u", "t"], ["x_next"])
 
-    def __call__(self, x, u, t):
-        return self.function()(x, u, t)
-
     def refined(self, n: int) -> ca.Function:
         """The step over ``1/n`` of the interval (same substeps): ``n`` of them span one interval."""
         return ShootingStep(self.dynamics, self.interval_s / n, max(1, self.substeps)).function()
