@@ -43,6 +43,13 @@ def test_bad_input_fails_clearly(argv, text, capsys):
     (["demo", "--threads", "0"], "--threads"),
     (["mc", "run", "examples/paper.toml", "--out", "/tmp/x", "--samples", "x"], "--samples"),
     (["mc", "paper", "--out", "/tmp/x", "--chunk", "0"], "--chunk"),
+    (["simulate", "--strategy", "pitch", "--plot", "/nonexistent/dir/h.png"], "--plot"),
+    (["simulate", "--strategy", "pitch", "--csv", "/"], "--csv"),
+    (["figure", "4", "--out", "/nonexistent/fig.png"], "--out"),
+    (["mc", "run", "examples/paper.toml", "--out", "README.md"], "--out"),
+    (["optimal", "escape", "--plot", "/nonexistent/e.png"], "--plot"),
+    (["mc", "run", "examples/paper.toml", "--out", "/tmp/x", "--workers", "2",
+      "--scheduler", "tcp://h:1"], "not allowed with"),
 ])
 def test_arguments_are_refused_before_any_computation(argv, text, capsys):
     with pytest.raises(SystemExit) as info:

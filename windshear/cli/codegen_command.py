@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import time
 
-from windshear.cli.common import UserError, print_json
+from windshear.cli.common import UserError, output_dir, print_json
 
 
 def register(subparsers) -> None:
@@ -12,7 +12,7 @@ def register(subparsers) -> None:
         "codegen", help="generate and compile the C code of the closed loop",
         description="Generate C for the per-run summary Function (the SX step inside its time "
                     "loops), compile it at -O3 and cache it; Monte Carlo then loads it.")
-    parser.add_argument("--out", metavar="DIR", help="folder for the .c and .so "
+    parser.add_argument("--out", type=output_dir, metavar="DIR", help="folder for the .c and .so "
                                                      "(default: the cache, $WINDSHEAR_CACHE)")
     parser.add_argument("--dt", type=float, default=0.02, metavar="S", help="time step, s")
     parser.add_argument("--json", action="store_true", help="print one JSON object")

@@ -5,7 +5,9 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import sys
+from pathlib import Path
 
 
 class UserError(Exception):
@@ -44,6 +46,35 @@ def integer_in(low: int, high: int):
         return value
 
     return parse
+
+
+def _writable_ancestor(path) -> bool:
+    ancestor = Path(path).absolute()
+    while not ancestor.exists():
+        ancestor = ancestor.parent
+    return ancestor.is_dir() and os.access(ancestor, os.W_OK | os.X_OK)
+
+
+def output_file(text: str) -> str:
+    """argparse type: a file we will be able to write (checked before any computation)."""
+    path = Path(text)
+    if path.is_dir():
+        raise argparse.ArgumentTypeError(f"{text!r} is a folder; give a file name")
+    if not path.parent.is_dir():
+        raise argparse.ArgumentTypeError(f"folder {str(path.parent)!r} does not exist")
+    if not _writable_ancestor(path.parent) or (path.exists() and not os.access(path, os.W_OK)):
+        raise argparse.ArgumentTypeError(f"cannot write {text!r} (permission denied)")
+    return text
+
+
+def output_dir(text: str) -> str:
+    """argparse type: a folder that exists and is writable, or can be created."""
+    path = Path(text)
+    if path.exists() and not path.is_dir():
+        raise argparse.ArgumentTypeError(f"{text!r} exists and is not a folder")
+    if not _writable_ancestor(path):
+        raise argparse.ArgumentTypeError(f"cannot create or write folder {text!r}")
+    return text
 
 
 SEED = integer_in(0, 2**63 - 1)

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from windshear.cli.common import THREADS, integer_in
+from windshear.cli.common import THREADS, integer_in, output_dir
 
 
 def register(subparsers) -> None:
@@ -13,7 +13,7 @@ def register(subparsers) -> None:
         "demo", help="a quick look: Figs. 4 and 11 and a small paper study",
         description="Draw Figs. 4 and 11, then run the paper's study with few samples per case "
                     "and draw its figures (Figs. 5-10, 12). Results in --out.")
-    parser.add_argument("--out", default="demo-output", metavar="DIR")
+    parser.add_argument("--out", type=output_dir, default="demo-output", metavar="DIR")
     parser.add_argument("--samples", type=integer_in(1, 100_000), default=40, metavar="N",
                         help="samples per case (default 40; the paper used about 500)")
     parser.add_argument("--threads", type=THREADS, default=2, metavar="K")

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from windshear.cli.common import UserError, print_json
+from windshear.cli.common import UserError, output_file, print_json
 
 
 def register(subparsers) -> None:
@@ -12,7 +12,8 @@ def register(subparsers) -> None:
                     "h_c = 40 m). Fig. 11: altitude guidance at h_c = 50 m in three encounters, "
                     "with and without the pilot at its mean parameters.")
     parser.add_argument("number", type=int, choices=(4, 11), help="figure number")
-    parser.add_argument("--out", required=True, metavar="FILE", help="image file (png, pdf, svg)")
+    parser.add_argument("--out", type=output_file, required=True, metavar="FILE",
+                        help="image file (png, pdf, svg)")
     parser.add_argument("--json", action="store_true", help="print the runs' summaries as JSON")
     parser.set_defaults(handler=run)
 

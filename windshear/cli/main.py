@@ -53,6 +53,10 @@ def main(argv=None) -> int:
         # the reader (e.g. `| head`) closed the pipe: stop quietly, as Unix tools do
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return 141
+    except OSError as error:
+        # a file or folder the system refused (full disk, special file system): one line
+        print(f"windshear {argv_command(args)}: error: {error}", file=sys.stderr)
+        return 1
 
 
 def argv_command(args) -> str:

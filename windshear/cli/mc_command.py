@@ -6,7 +6,7 @@ import math
 import sys
 from pathlib import Path
 
-from windshear.cli.common import SEED, THREADS, UserError, integer_in, print_json
+from windshear.cli.common import SEED, THREADS, UserError, integer_in, output_dir, print_json
 
 
 class StudyInterrupted(KeyboardInterrupt):
@@ -33,7 +33,7 @@ def register(subparsers) -> None:
                             description="Per-case P(crash), P(stall) with 95 % limits "
                                         "(Clopper-Pearson and Anderson-Burstein).")
     report.add_argument("dir", metavar="DIR", help="output folder of 'windshear mc run'")
-    report.add_argument("--figures", metavar="FIGDIR", help="write Figs. 5-10, 12 here")
+    report.add_argument("--figures", type=output_dir, metavar="FIGDIR", help="write Figs. 5-10, 12 here")
     report.add_argument("--json", action="store_true", help="print one JSON object")
     report.set_defaults(handler=report_handler)
 
@@ -47,7 +47,8 @@ def register(subparsers) -> None:
 
 
 def _common(parser) -> None:
-    parser.add_argument("--out", required=True, metavar="DIR", help="output folder")
+    parser.add_argument("--out", type=output_dir, required=True, metavar="DIR",
+                        help="output folder")
     parser.add_argument("--samples", type=integer_in(1, 10_000_000), metavar="N",
                         help="samples per case")
     parser.add_argument("--seed", type=SEED, metavar="S", help="master seed")

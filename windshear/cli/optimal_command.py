@@ -10,6 +10,8 @@ from windshear.cli.common import (
     finite_float,
     integer_in,
     microburst_from,
+    output_dir,
+    output_file,
     print_json,
 )
 
@@ -30,7 +32,7 @@ def register(subparsers) -> None:
                        help="shooting intervals over the 40 s (default 100)")
     abort.add_argument("--pitch-law", action="store_true",
                        help="also fly the constant 15 deg pitch-attitude law")
-    abort.add_argument("--plot", metavar="FILE", help="write altitude and alpha plots")
+    abort.add_argument("--plot", type=output_file, metavar="FILE", help="write altitude and alpha plots")
     abort.add_argument("--json", action="store_true", help="print one JSON object")
     abort.set_defaults(handler=run_abort_landing)
 
@@ -47,8 +49,10 @@ def register(subparsers) -> None:
                         help="shooting intervals from the escape start to the end (default 100)")
     escape.add_argument("--pilot-seed", type=SEED, default=0, metavar="N",
                         help="noise seed of the mean pilot (default 0)")
-    escape.add_argument("--plot", metavar="FILE", help="write altitude and alpha against time")
-    escape.add_argument("--csv", metavar="FILE", help="write the optimal node history as CSV")
+    escape.add_argument("--plot", type=output_file, metavar="FILE",
+                        help="write altitude and alpha against time")
+    escape.add_argument("--csv", type=output_file, metavar="FILE",
+                        help="write the optimal node history as CSV")
     escape.add_argument("--json", action="store_true", help="print one JSON object")
     escape.set_defaults(handler=run_escape)
 
@@ -57,7 +61,8 @@ def register(subparsers) -> None:
         description="Draw microbursts as the Monte Carlo does, solve the optimal escape of each "
                     "and record how much altitude each strategy gives up. Each encounter is "
                     "saved as it finishes; rerunning the command resumes.")
-    regret.add_argument("--out", required=True, metavar="DIR", help="output folder")
+    regret.add_argument("--out", type=output_dir, required=True, metavar="DIR",
+                        help="output folder")
     regret.add_argument("--samples", type=integer_in(1, 10000), default=30, metavar="N",
                         help="encounters (default 30)")
     regret.add_argument("--config", metavar="TOML",
