@@ -47,7 +47,7 @@ def main(samples: int = 40, threads: int = 2) -> dict:
         c = BatchRunner(loop, load_compiled(run), threads)
         c.evaluate(*case, batch_samples[:2], trims[:2])
         results["c_map"] = timed(lambda: c.evaluate(*case, batch_samples, trims)) / samples
-    from windshear.guidance.simulate import initial_conditions, run_parameters
+    from windshear.guidance.run_setup import initial_conditions, run_parameters
 
     z0, trim = initial_conditions(loop, batch_samples[0]["theta"], batch_samples[0]["pilot"])
     p, _ = run_parameters(case[0], case[1], batch_samples[0]["theta"], batch_samples[0]["pilot"],

@@ -5,10 +5,11 @@ import math
 import numpy as np
 import pytest
 
+from windshear.guidance.history import mode_sequence
 from windshear.guidance.noise import standard_noise
 from windshear.guidance.pilot import PilotParameters
 from windshear.guidance.settings import GuidanceSettings
-from windshear.guidance.simulate import compiled_loop, mode_sequence, simulate
+from windshear.guidance.simulate import compiled_loop, simulate
 from windshear.symbolic.airframe import load_airframe
 
 ENCOUNTER = (2.0, 2.0, 2000.0, -1500.0, 0.0)
@@ -146,7 +147,7 @@ def test_bad_input_is_refused(bad, message):
 
 
 def test_commanded_altitude_is_checked_where_the_parameters_are_built():
-    from windshear.guidance.simulate import UNUSED_COMMANDED_ALTITUDE_M, run_parameters
+    from windshear.guidance.run_setup import UNUSED_COMMANDED_ALTITUDE_M, run_parameters
     from windshear.guidance.strategies import Strategy
 
     settings = GuidanceSettings()

@@ -109,7 +109,7 @@ def add_microburst_arguments(parser) -> None:
 
 def microburst_from(args) -> tuple:
     """The validated theta of :func:`add_microburst_arguments`' options (UserError if out of range)."""
-    from windshear.guidance.simulate import validate_microburst
+    from windshear.guidance.run_setup import validate_microburst
 
     try:
         return validate_microburst((args.fr, args.fh, args.diameter, args.xc, args.yc))

@@ -131,7 +131,7 @@ def run_escape(args) -> int:
         return 1
     optimal = result.pop("optimal")
     if args.csv:
-        from windshear.guidance.simulate import write_history_csv
+        from windshear.guidance.history import write_history_csv
 
         write_history_csv(args.csv, optimal.history())
     if args.plot:

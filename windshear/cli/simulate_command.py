@@ -39,9 +39,10 @@ def register(subparsers) -> None:
 
 def run(args) -> int:
     from windshear.guidance.figures import history_figure
+    from windshear.guidance.history import write_history_csv
     from windshear.guidance.pilot import PilotParameters
     from windshear.guidance.settings import GuidanceSettings
-    from windshear.guidance.simulate import simulate, write_history_csv
+    from windshear.guidance.simulate import simulate
 
     bounded("--hc", args.hc, 0.0, 1000.0, low_open=True)
     bounded("--dt", args.dt, 0.0, 0.1, low_open=True)

@@ -4,7 +4,8 @@ guidance with and without the pilot in three encounters)."""
 from __future__ import annotations
 
 from windshear.guidance.pilot import PilotParameters
-from windshear.guidance.simulate import DEFAULT_MICROBURST, simulate
+from windshear.guidance.run_setup import DEFAULT_MICROBURST
+from windshear.guidance.simulate import simulate
 
 
 def headless_pyplot():

@@ -13,7 +13,8 @@ import casadi as ca
 import numpy as np
 
 from windshear.guidance.closed_loop import ClosedLoop
-from windshear.guidance.simulate import initial_conditions, run_parameters, run_status, start_trim
+from windshear.guidance.run_setup import initial_conditions, run_parameters, start_trim
+from windshear.guidance.simulate import run_status
 from windshear.guidance.strategies import Strategy
 from windshear.symbolic.trim import TrimError
 

@@ -117,7 +117,7 @@ def _distribution(field_name, spec, kinds):
 MICROBURST_BOUNDS = {"f_r": (0.0, 10.0), "f_h": (0.0, 10.0), "D_m": (100.0, 10000.0),
                      "x_c_m": (-20000.0, 20000.0), "y_c_m": (-20000.0, 20000.0)}
 """Where each microburst distribution must lie: a uniform's [low, high], a Rayleigh's shift and
-mean (the simulator's own range of theta, :func:`windshear.guidance.simulate.validate_microburst`;
+mean (the simulator's own range of theta, :func:`windshear.guidance.run_setup.validate_microburst`;
 the centre within 20 km of the threshold)."""
 PILOT_UPPER_BOUNDS = {"reaction_delay_s": 5.0, "neuromuscular_lag_s": 5.0,
                       "altitude_noise_variance_m2": 1.0e4, "pitch_noise_variance_deg2": 100.0,

@@ -14,6 +14,7 @@ import json
 import math
 from pathlib import Path
 
+import casadi as ca
 import numpy as np
 
 import windshear
@@ -78,7 +79,8 @@ def run_regret_study(config: StudyConfig, samples: int, out_dir, h_c: float = 40
                                         "run the same command again to resume")
     atomic_write_text(out / "regret.csv", rows_to_csv(rows, REGRET_COLUMNS))
     write_json(out / "metadata.json", {
-        "windshear_version": windshear.__version__, "seed": config.seed, "samples": samples,
+        "windshear_version": windshear.__version__, "casadi_version": ca.__version__,
+        "seed": config.seed, "samples": samples, "configuration": config.raw,
         "h_c_m": h_c, "intervals": intervals, "pilot": "Table 1 means, noise seed = sample",
         "summary": regret_summary(rows)})
     return rows

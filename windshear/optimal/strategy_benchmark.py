@@ -15,8 +15,9 @@ import math
 
 import numpy as np
 
+from windshear.guidance.run_setup import validate_microburst
 from windshear.guidance.settings import GuidanceSettings
-from windshear.guidance.simulate import simulate, validate_microburst
+from windshear.guidance.simulate import simulate
 from windshear.guidance.strategies import Strategy
 from windshear.optimal.escape import EscapeStart, solve_optimal_escape
 from windshear.symbolic.airframe import Airframe, load_airframe

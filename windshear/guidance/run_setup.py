@@ -1,0 +1,125 @@
+"""Everything a run starts from: the microburst check, the trimmed start point, the initial
+closed-loop state and the run's parameter vector. Shared by :func:`windshear.guidance.simulate`,
+the batch runner and the optimal-escape benchmark.
+"""
+
+from __future__ import annotations
+
+import math
+
+import casadi as ca
+import numpy as np
+
+from windshear.guidance.closed_loop import PARAMETER_LAYOUT, ClosedLoop
+from windshear.guidance.pade import pade_steady_state
+from windshear.guidance.pilot import PilotParameters
+from windshear.guidance.settings import GuidanceSettings
+from windshear.guidance.strategies import Strategy
+from windshear.symbolic.microburst import PARAMETER_NAMES, microburst_function
+from windshear.symbolic.states import OUTPUT_INDEX
+from windshear.symbolic.trim import trim_glide_path
+
+DEFAULT_MICROBURST = (2.0, 2.0, 2000.0, -1500.0, 0.0)
+"""theta = [f_r, f_h, D_m, x_c_m, y_c_m] at the means of eq. (28)."""
+
+UNUSED_COMMANDED_ALTITUDE_M = 1.0
+"""Placeholder h_c of pitch guidance, which has none (see :func:`run_parameters`)."""
+
+
+def validate_microburst(theta) -> tuple:
+    """Check theta = [f_r, f_h, D, x_c, y_c]; raise ValueError naming the field."""
+    values = tuple(float(v) for v in theta)
+    if len(values) != 5:
+        raise ValueError(f"microburst needs 5 parameters {PARAMETER_NAMES}, got {len(values)}")
+    for name, value in zip(PARAMETER_NAMES, values):
+        if not math.isfinite(value):
+            raise ValueError(f"microburst {name} = {value} must be finite")
+    f_r, f_h, diameter, _, _ = values
+    if not 0.0 <= f_r <= 10.0:
+        raise ValueError(f"microburst f_r = {f_r:g} is out of range; allowed [0, 10]")
+    if not 0.0 <= f_h <= 10.0:
+        raise ValueError(f"microburst f_h = {f_h:g} is out of range; allowed [0, 10]")
+    if not 100.0 <= diameter <= 10000.0:
+        raise ValueError(f"microburst D = {diameter:g} m is out of range; allowed [100, 10000] m")
+    return values
+
+
+def _start_point(settings: GuidanceSettings, theta):
+    """Start position on the glide path and the microburst's wind and Jacobian there."""
+    x0 = settings.aim_point_x_m - settings.start_altitude_m / math.tan(settings.glide_slope_rad)
+    wind, jacobian = microburst_function()([x0, 0.0, -settings.start_altitude_m], theta)
+    return x0, np.array(wind).ravel(), jacobian
+
+
+def start_trim(loop: ClosedLoop, theta):
+    """Trim on the glide path at the start point in the local wind of the microburst theta.
+
+    Depends on the microburst only (not on the pilot or the strategy), so a study computes it
+    once per sample. Raises TrimError when the local wind makes the approach untrimmable.
+    """
+    s = loop.settings
+    x0, wind, _ = _start_point(s, theta)
+    return trim_glide_path(loop.aircraft, s.approach_airspeed_m_s, -s.glide_slope_rad,
+                           s.start_altitude_m, x_m=x0, wind_ned_m_s=wind)
+
+
+def _delay_pilot(pilot: PilotParameters | None) -> PilotParameters:
+    """The pilot whose delay and lag fill the loop's states; the mean pilot when there is none
+    (the loop then ignores them, but their filters must stay well-posed)."""
+    return pilot if pilot is not None else PilotParameters.mean()
+
+
+def initial_conditions(loop: ClosedLoop, theta, pilot: PilotParameters | None, trim=None):
+    """(z0, trim) on the glide path at the start point, trimmed in the local wind.
+
+    ``trim`` may be passed in when already known for this microburst (:func:`start_trim`).
+    """
+    s = loop.settings
+    _, wind, jacobian = _start_point(s, theta)
+    if trim is None:
+        trim = start_trim(loop, theta)
+    y = np.array(loop.outputs_function(trim.state, trim.controls, wind, jacobian)).ravel()
+    f_factor = y[OUTPUT_INDEX["f_factor"]]
+    tau = _delay_pilot(pilot).reaction_delay_s
+    pade = lambda u: np.array(ca.evalf(pade_steady_state(u, tau, s.pade_order))).ravel()  # noqa: E731
+    n_reg = s.register_length
+    z0 = loop.layout.join_numeric({
+        "aircraft": trim.state, "pade_f_factor": pade(f_factor),
+        "pade_pitch": pade(trim.theta_rad), "elevator_lag_rad": trim.elevator_rad,
+        "hold_pitch_rad": 0.0, "hold_integral_m_s": 0.0, "actuators_rad": trim.controls[0:3],
+        "mode": 0.0, "stall_latch": 0.0, "stall_active": 0.0, "stall_pitch_rad": 0.0,
+        "register_stall": np.zeros(n_reg), "register_reached": np.zeros(n_reg),
+        "register_out": np.zeros(n_reg), "h_min_m": 1e9, "t_escape_s": -1.0, "escaped": 0.0,
+        "stall_triggered": 0.0, "crashed": 0.0, "landed": 0.0, "v_min_m_s": 1e9,
+        "alpha_max_rad": -1e9, "t_h_min_s": -1.0, "left_envelope": 0.0, "time_s": 0.0,
+    })
+    return z0, trim
+
+
+def run_parameters(strategy: Strategy, h_c: float, theta, pilot: PilotParameters | None,
+                   settings: GuidanceSettings, trim_throttle: float):
+    """(p vector, delay_clipped) for one run.
+
+    Pitch guidance has no commanded altitude: its ``h_c`` (NaN in a study's table) is replaced
+    by a finite placeholder, because the loop evaluates every strategy's branch and a NaN there
+    would reach the altitude-hold states.
+    """
+    used = _delay_pilot(pilot)
+    if strategy is Strategy.PITCH:
+        h_c = UNUSED_COMMANDED_ALTITUDE_M
+    elif not (math.isfinite(h_c) and h_c > 0.0):
+        raise ValueError(f"h_c = {h_c!r} must be a positive number of metres for {strategy.label}")
+    steps = int(round(used.reaction_delay_s / settings.time_step_s))
+    clipped = steps > settings.register_length - 1
+    observation_variance = (used.altitude_noise_variance_m2 if strategy is Strategy.ALTITUDE
+                            else used.pitch_noise_variance_rad2)
+    p = PARAMETER_LAYOUT.join_numeric({
+        "theta": theta, "reaction_delay_s": used.reaction_delay_s,
+        "neuromuscular_lag_s": used.neuromuscular_lag_s,
+        "observation_std": math.sqrt(observation_variance),
+        "motor_std_rad": math.sqrt(used.motor_noise_variance_rad2),
+        "delay_steps": min(steps, settings.register_length - 1),
+        "strategy": int(strategy), "commanded_altitude_m": h_c,
+        "pilot_on": 0.0 if pilot is None else 1.0, "trim_throttle": trim_throttle,
+    })
+    return p, clipped
