@@ -63,5 +63,6 @@ def test_regret_study_resumes_from_its_saved_encounters(tmp_path, monkeypatch):
     assert json.dumps(first, default=str) == json.dumps(again, default=str)
     rows = list(csv.DictReader((tmp_path / "regret.csv").open()))
     assert [r["sample"] for r in rows] == ["0", "1"]
+    assert {r["pitch_status"] for r in rows if r["status"] == "ok"} <= {"ok", "out_of_envelope"}
     summary = json.loads((tmp_path / "metadata.json").read_text())["summary"]
     assert summary["encounters"] == 2

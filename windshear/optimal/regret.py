@@ -32,13 +32,15 @@ REGRET_COLUMNS = (("sample", *PARAMETER_NAMES, "status", "h_min_opt_m", "iterati
                    "solve_time_s")
                   + tuple(f"{s}_{q}" for s in STRATEGY_NAMES
                           for q in ("h_min_m", "h_min_mean_pilot_m", "regret_m",
-                                    "regret_mean_pilot_m")))
+                                    "regret_mean_pilot_m", "status", "status_mean_pilot")))
+"""Columns of regret.csv; a strategy's regret counts only when its run's status is "ok"."""
 
 
 def encounter_row(index: int, theta, h_c: float, intervals: int) -> dict:
     """One encounter's row; status "ok", "no_alarm", "no_trim" or "solver_failed: <IPOPT status>"."""
     row = {"sample": index, **dict(zip(PARAMETER_NAMES, (float(v) for v in theta)))}
-    blank = {c: math.nan for c in REGRET_COLUMNS if c not in row}
+    blank = {c: (None if c.endswith(("status", "status_mean_pilot")) else math.nan)
+             for c in REGRET_COLUMNS if c not in row}
     try:
         result = escape_benchmark(theta, h_c=h_c, intervals=intervals, pilot_seed=index)
     except NoEscape:
@@ -51,9 +53,20 @@ def encounter_row(index: int, theta, h_c: float, intervals: int) -> dict:
     row.update({"status": "ok", "h_min_opt_m": result["h_min_opt_m"],
                 "iterations": result["iterations"], "solve_time_s": result["solve_time_s"]})
     for name, entry in result["strategies"].items():
-        for q in ("h_min_m", "h_min_mean_pilot_m", "regret_m", "regret_mean_pilot_m"):
+        for q in ("h_min_m", "h_min_mean_pilot_m", "regret_m", "regret_mean_pilot_m", "status",
+                  "status_mean_pilot"):
             row[f"{name}_{q}"] = entry[q]
     return row
+
+
+def strategy_regrets(rows: list[dict], name: str, label: str) -> np.ndarray:
+    """Regrets of one strategy ("regret_m" or "regret_mean_pilot_m") over the solved encounters
+    whose strategy run ended with status "ok" (not NaN, not out of the model's envelope)."""
+    status = "status_mean_pilot" if "pilot" in label else "status"
+    values = [r[f"{name}_{label}"] for r in rows
+              if r["status"] == "ok" and r.get(f"{name}_{status}") == "ok"]
+    values = np.array(values, dtype=float)
+    return values[np.isfinite(values)]
 
 
 def run_regret_study(config: StudyConfig, samples: int, out_dir, h_c: float = 40.0,
@@ -72,7 +85,7 @@ def run_regret_study(config: StudyConfig, samples: int, out_dir, h_c: float = 40
             else:
                 row = encounter_row(index, draw_sample(config, index)["theta"], h_c, intervals)
                 atomic_write_text(path, json.dumps(row, default=float))
-            rows.append({k: (math.nan if row[k] is None else row[k]) for k in REGRET_COLUMNS})
+            rows.append({k: (math.nan if row.get(k) is None else row[k]) for k in REGRET_COLUMNS})
             meter.advance(1, f"encounter {index}")
             if interrupted():
                 raise KeyboardInterrupt(f"interrupted; the finished encounters are in {folder}: "
@@ -94,12 +107,12 @@ def regret_summary(rows: list[dict]) -> dict:
                               for s in sorted({r["status"] for r in rows} - {"ok"})}}
     for name in STRATEGY_NAMES:
         for label in ("regret_m", "regret_mean_pilot_m"):
-            values = np.array([r[f"{name}_{label}"] for r in ok], dtype=float)
-            values = values[np.isfinite(values)]
+            values = strategy_regrets(rows, name, label)
             if values.size == 0:
                 continue
             summary[f"{name}_{label}"] = {
-                "n": int(values.size), "mean": float(values.mean()),
+                "n": int(values.size), "excluded_runs": len(ok) - int(values.size),
+                "mean": float(values.mean()),
                 "median": float(np.median(values)), "p90": float(np.quantile(values, 0.9)),
                 "min": float(values.min()), "max": float(values.max()),
                 "share_negative": float(np.mean(values < 0.0))}
@@ -115,8 +128,7 @@ def regret_figure(rows: list[dict], path) -> None:
     ok = [r for r in rows if r["status"] == "ok"]
     for colour, name in zip(("C0", "C1", "C2"), STRATEGY_NAMES):
         for style, label in (("-", "regret_m"), ("--", "regret_mean_pilot_m")):
-            values = np.sort(np.array([r[f"{name}_{label}"] for r in ok], dtype=float))
-            values = values[np.isfinite(values)]
+            values = np.sort(strategy_regrets(rows, name, label))
             if values.size:
                 axes.step(values, np.arange(1, values.size + 1) / values.size, style, color=colour,
                           where="post",
