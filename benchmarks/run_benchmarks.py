@@ -70,7 +70,32 @@ def main(samples: int = 40, threads: int = 2) -> dict:
     best = min(results.values())
     report["paper_study_estimate_s"] = study_runs * best
     report["optimal"] = optimal_solves()
+    report["study_backends"] = study_backends()
     return report
+
+
+def study_backends(samples: int = 200) -> dict:
+    """Runs per second of one study in-process (2 threads) and on a 2-worker Dask LocalCluster."""
+    import tempfile
+
+    from windshear.montecarlo.executors import DaskExecutor, LocalExecutor
+    from windshear.montecarlo.study import run_study
+
+    config = config_from_dict({"study": {"samples": samples, "strategies": ["pitch", "dive"],
+                                         "commanded_altitudes_m": [40], "pilot": [True]}})
+    runs = 2 * samples
+    timings = {}
+    for name, make, threads in (("in_process_2_threads", LocalExecutor, 2),
+                                ("dask_local_cluster_2_workers", lambda: DaskExecutor(workers=2), 1)):
+        executor = make()
+        try:
+            start = time.perf_counter()
+            run_study(config, tempfile.mkdtemp(), threads=threads, chunk_size=50, progress=False,
+                      executor=executor)
+            timings[name] = runs / (time.perf_counter() - start)
+        finally:
+            executor.close()
+    return {"runs_per_second": timings, "runs": runs}
 
 
 def optimal_solves() -> dict:
