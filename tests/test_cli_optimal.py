@@ -66,3 +66,17 @@ def test_regret_study_resumes_from_its_saved_encounters(tmp_path, monkeypatch):
     assert {r["pitch_status"] for r in rows if r["status"] == "ok"} <= {"ok", "out_of_envelope"}
     summary = json.loads((tmp_path / "metadata.json").read_text())["summary"]
     assert summary["encounters"] == 2
+
+
+def test_solver_failure_is_reported_with_status_and_exit_1(monkeypatch, capsys):
+    from windshear.optimal import abort_landing
+    from windshear.optimal.problem import SolverFailure
+
+    def fails(*args, **kwargs):
+        raise SolverFailure("Restoration_Failed", 17, 1.5, None)
+
+    monkeypatch.setattr(abort_landing, "solve_abort_landing", fails)
+    assert main(["optimal", "abort-landing", "--json"]) == 1
+    payload = json.loads(capsys.readouterr().out)
+    assert payload == {"k": 1.0, "h_min_ft": None, "success": False,
+                       "status": "Restoration_Failed", "iterations": 17, "solve_time_s": 1.5}

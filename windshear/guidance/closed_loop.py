@@ -33,7 +33,7 @@ from windshear.guidance.neuromuscular import neuromuscular_derivative
 from windshear.guidance.pade import pade_derivative, pade_output
 from windshear.guidance.settings import GuidanceSettings
 from windshear.guidance.stall_prevention import stall_latch
-from windshear.guidance.strategies import Strategy
+from windshear.guidance.strategies import Strategy, next_mode
 from windshear.symbolic.aircraft import Aircraft
 from windshear.symbolic.envelope import Envelope
 from windshear.symbolic.integrators import rk4_step
@@ -175,19 +175,10 @@ class ClosedLoop:
         out = ca.if_else(pilot, delayed(register_out, delay_steps), out_raw)
 
         # 3. modes ------------------------------------------------------------------------------
-        mode = z["mode"]
-        mode = ca.if_else(just_escaped, 1.0, mode)
-        free = 1 - stall_now  # the strategy's own switches wait while stall prevention acts
-        dive_switch = ca.logic_and(ca.logic_and(is_dive, mode == 1), h_observed <= h_c)
-        mode = ca.if_else(dive_switch, 2.0, mode)
-        alt_mode = mode
-        alt_mode = ca.if_else(ca.logic_and(ca.logic_and(alt_mode == 1, reached), free), 2.0,
-                              alt_mode)
-        alt_mode = ca.if_else(ca.logic_and(ca.logic_and(alt_mode == 2, stall_falling),
-                                           h_observed < h_c - s.altitude_band_m), 1.0, alt_mode)
-        alt_mode = ca.if_else(ca.logic_and(ca.logic_or(alt_mode == 1, alt_mode == 2), out), 3.0,
-                              alt_mode)
-        mode = ca.if_else(ca.logic_and(is_altitude, escaped), alt_mode, mode)
+        mode = next_mode(z["mode"], escaped, just_escaped, is_dive, is_altitude,
+                         below_h_c=h_observed <= h_c, reached=reached, out=out,
+                         stall_now=stall_now, stall_falling=stall_falling,
+                         below_band=h_observed < h_c - s.altitude_band_m)
 
         # guidance pitch commands
         ground_speed = y[OUTPUT_INDEX["ground_speed_m_s"]]

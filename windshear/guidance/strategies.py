@@ -17,6 +17,8 @@ from __future__ import annotations
 
 import enum
 
+import casadi as ca
+
 
 class Strategy(enum.IntEnum):
     """Escape guidance strategies (the integer is the code passed to the compiled loop)."""
@@ -49,3 +51,23 @@ MODE_NAMES = {
     Strategy.DIVE: {0: "approach", 1: "dive (0 deg)", 2: "climb (15 deg)"},
     Strategy.ALTITUDE: {0: "approach", 1: "rate", 2: "hold", 3: "climb (15 deg)"},
 }
+
+
+def next_mode(mode, escaped, just_escaped, is_dive, is_altitude, below_h_c, reached, out,
+              stall_now, stall_falling, below_band):
+    """The ``mode`` after one step (Fig. 3), as a CasADi expression of flags (0/1).
+
+    ``below_h_c``: observed h <= h_c; ``reached``, ``out``: the (delayed) altitude-reached and
+    out-of-microburst flags; ``below_band``: observed h below h_c minus the altitude band. The
+    altitude strategy's own switches wait while stall prevention acts (``stall_now``), and a
+    stall-prevention dip below the band hands the hold back to the rate mode.
+    """
+    mode = ca.if_else(just_escaped, 1.0, mode)
+    mode = ca.if_else(ca.logic_and(ca.logic_and(is_dive, mode == 1), below_h_c), 2.0, mode)
+    free = 1 - stall_now
+    altitude = ca.if_else(ca.logic_and(ca.logic_and(mode == 1, reached), free), 2.0, mode)
+    altitude = ca.if_else(ca.logic_and(ca.logic_and(altitude == 2, stall_falling), below_band),
+                          1.0, altitude)
+    altitude = ca.if_else(ca.logic_and(ca.logic_or(altitude == 1, altitude == 2), out), 3.0,
+                          altitude)
+    return ca.if_else(ca.logic_and(is_altitude, escaped), altitude, mode)
