@@ -18,8 +18,9 @@
 #
 # From the moment the F-factor alarm fires, what is the highest minimum altitude any pilot could
 # keep? `windshear.optimal.escape` answers it on the same symbolic 6-DOF airliner and microburst
-# (eqs. 17-20) the simulator flies: full thrust, elevator, aileron and rudder driven at rates
-# within the actuator limits, and alpha at most the 15 deg of the strategies' stall prevention.
+# (eqs. 17-20) the simulator flies: full thrust, the elevator driven at rates within its actuator
+# limits, the strategies' own wings-level lateral loops, and alpha at most the 15 deg of the
+# strategies' stall prevention.
 # The optimum knows the whole wind field in advance, so it is a bound, not a procedure.
 
 # %%
@@ -44,13 +45,13 @@ Image("optimal_escape.png")
 
 # %% [markdown]
 # ## Where the altitude goes
-# The optimum gives up about 35 m in the first eight seconds, then holds a nearly constant
-# altitude through the downdraft and the tailwind, on the alpha limit from about 28 s to 36 s.
-# Only the minimum counts, so once it is secured the optimum has no reason to climb: it ends near
-# 100 m while the strategies climb away. Pitch guidance climbs early, to 140 m, and then loses
-# more than 100 m in the tailwind and downdraft: the early climb Miele's optimal trajectories
-# warn against. Dive and altitude guidance descend on purpose towards their h_c = 40 m. Over
-# sampled
+# The optimum gives up about 43 m by 17 s and then holds about 90 m until 48 s, touching its
+# minimum several times (a Chebyshev optimum meets its bound more than once). Through the
+# downdraft and the tailwind it rides the alpha limit (about 33 s to 42 s), and it climbs only
+# once out of the shear: only the minimum counts. Pitch guidance climbs early, to 140 m, and
+# then loses more than 100 m in the tailwind and downdraft: the early climb Miele's optimal
+# trajectories warn against. Dive and altitude guidance descend on purpose towards their
+# h_c = 40 m. Over sampled
 # encounters the regret distribution is in the README (`windshear optimal regret`).
 #
 # ## Mesh check

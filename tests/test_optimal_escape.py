@@ -6,6 +6,7 @@ import math
 import numpy as np
 import pytest
 
+from windshear.guidance.lateral import aileron_command, rudder_command
 from windshear.guidance.settings import GuidanceSettings
 from windshear.optimal.escape import ALTITUDE_ROW, alpha_function, solve_optimal_escape
 from windshear.optimal.strategy_benchmark import (
@@ -40,31 +41,42 @@ def test_optimal_trajectory_respects_the_limits(benchmark):
     rates = benchmark["optimal"].optimal.controls
     assert np.all(states[N_STATES] <= airframe.elevator_max_rad + 1e-8)
     assert np.all(states[N_STATES] >= airframe.elevator_min_rad - 1e-8)
-    assert np.all(np.abs(rates[0]) <= airframe.elevator_rate_rad_s + 1e-8)
+    assert rates.shape[0] == 1 and np.all(np.abs(rates[0]) <= airframe.elevator_rate_rad_s + 1e-8)
     alpha = np.array(alpha_function(Aircraft(airframe), MICROBURST).map(states.shape[1])(states))
     assert alpha.max() <= GuidanceSettings().stall_alpha_rad + 1e-6
     assert benchmark["alpha_limit_deg"] == pytest.approx(15.0)
 
 
 def test_optimal_controls_fly_the_same_in_the_simulators_integrator(benchmark):
-    """Re-fly the optimal elevator, aileron and rudder with the simulator's RK4 at its 0.02 s step."""
+    """Re-fly the optimal elevator with the simulator's 13-state RK4 at its 0.02 s step, the
+    aileron and rudder from the strategies' lateral loops sampled at each step (as the loop does)."""
+    settings = GuidanceSettings()
     optimal = benchmark["optimal"].optimal
+    aircraft = Aircraft()
+    outputs = aircraft.output_function()
     interval = optimal.time_s[1] - optimal.time_s[0]
     per_interval = int(round(interval / 0.02))
     h = interval / per_interval
-    step = rk4_step_function(Aircraft().dynamics_function(), h)
+    step = rk4_step_function(aircraft.dynamics_function(), h)
     x = optimal.states[:N_STATES, 0]
-    actuators = optimal.states[N_STATES:, 0]
+    elevator = optimal.states[N_STATES, 0]
     lowest = x[ALTITUDE_ROW]
     for i in range(optimal.controls.shape[1]):
         for _ in range(per_interval):
-            # actuators ramp at the optimal rates; sample them at the middle of the step
-            u = np.concatenate([actuators + 0.5 * h * optimal.controls[:, i], [1.0]])
+            beta = float(outputs(x, [elevator, 0.0, 0.0, 1.0], MICROBURST)[2])
+            u = [elevator + 0.5 * h * optimal.controls[0, i],
+                 aileron_command(x[6], x[3], settings), rudder_command(x[5], beta, settings), 1.0]
             x = np.array(step(x, u, MICROBURST)).ravel()
-            actuators = actuators + h * optimal.controls[:, i]
+            elevator += h * optimal.controls[0, i]
             lowest = min(lowest, x[ALTITUDE_ROW])
     assert lowest == pytest.approx(benchmark["h_min_opt_m"], abs=0.3)
     assert x[ALTITUDE_ROW] == pytest.approx(optimal.states[ALTITUDE_ROW, -1], abs=0.5)
+
+
+def test_the_optimum_flies_wings_level_like_the_strategies(benchmark):
+    states = benchmark["optimal"].optimal.states
+    assert np.abs(states[6]).max() < math.radians(1.0)     # bank
+    assert np.abs(states[10]).max() < 1.0                  # lateral position, m
 
 
 def test_between_node_check_is_reported(benchmark):

@@ -7,21 +7,22 @@ strategies fly the same physics.
 
 Decision variables, all SI:
 
-- states (16): the 13 aircraft states of :mod:`windshear.symbolic.states`, then the elevator,
-  aileron and rudder positions (rad), which become states so that their rate limits hold exactly;
-- controls (3): elevator, aileron and rudder rates (rad/s), bounded by the airframe's actuator
-  rate limits, piecewise constant over the shooting intervals;
+- states (14): the 13 aircraft states of :mod:`windshear.symbolic.states`, then the elevator
+  position (rad), a state so that its rate limit holds exactly;
+- control (1): the elevator rate (rad/s), bounded by the airframe's actuator rate limit and
+  piecewise constant over the shooting intervals. The elevator is the only control, as in the
+  paper's strategies;
 - throttle fixed at 1: maximum thrust is the escape rule of the paper (Sec. II.C), and the engine
-  lag (``engine_time_constant_s``) still applies.
+  lag (``engine_time_constant_s``) still applies;
+- aileron and rudder: a lateral law of the state, ``lateral_law(x, beta) -> (aileron, rudder)``.
+  The strategy benchmark passes the strategies' own wings-level and yaw-damper loops, so the
+  optimum and the strategies differ only in the elevator. (With free ailerons the optimum banks
+  40-70 deg and turns up to 100 deg away from the core: a different manoeuvre, not a better
+  longitudinal escape.) Without a law they stay at their escape-start positions.
 
-Constraints: actuator position limits of the airframe at every node, angle of attack at or below
+Constraints: the elevator's position limits at every node, and angle of attack at or below
 ``alpha_max_rad`` at every node (default: the airframe's ``alpha_stall``; the strategy benchmark
 passes the strategies' stall-prevention threshold so both obey the same limit).
-
-The lateral rates carry a small quadratic penalty: the max-min altitude does not determine them
-(a wings-level escape and a slightly rolled one reach the same altitude), and without it IPOPT
-wanders on a flat ridge. Its weight is 1e-4 of the objective's scale per (0.1 rad/s)^2, worth
-centimetres of altitude; the elevator rate is not penalised.
 """
 
 from __future__ import annotations
@@ -39,13 +40,11 @@ from windshear.symbolic.airframe import Airframe, load_airframe
 from windshear.symbolic.states import N_STATES
 
 ALTITUDE_ROW = 11
-N_ESCAPE_STATES = N_STATES + 3
-STATE_SCALE = (100.0, 10.0, 10.0, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 1000.0, 100.0, 100.0, 5e5,
-               0.1, 0.1, 0.1)
+N_ESCAPE_STATES = N_STATES + 1
+STATE_SCALE = (100.0, 10.0, 10.0, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 1000.0, 100.0, 100.0, 5e5, 0.1)
 """Typical magnitudes: u, v, w (m/s), p, q, r (rad/s), phi, theta, psi (rad), x, y, h (m),
-thrust (N), elevator, aileron, rudder (rad)."""
-CONTROL_SCALE = (0.1, 0.1, 0.1)
-LATERAL_RATE_WEIGHT = 1e-4
+thrust (N), elevator (rad)."""
+CONTROL_SCALE = (0.1,)
 
 
 @dataclass(frozen=True)
@@ -58,8 +57,9 @@ class EscapeStart:
     actuators_rad: tuple
 
     def state(self) -> np.ndarray:
+        """The 14 escape states: aircraft, then elevator."""
         return np.concatenate([np.asarray(self.aircraft_state, float),
-                               np.asarray(self.actuators_rad, float)])
+                               [float(self.actuators_rad[0])]])
 
 
 @dataclass
@@ -90,30 +90,45 @@ class OptimalEscape:
                 "homotopy_steps": self.homotopy_steps}
 
     def history(self) -> dict:
-        """Node time histories: time_s, the 16 states by name, and the three rates."""
+        """Node time histories: time_s and the 14 states by name (SI)."""
         from windshear.symbolic.states import STATE_NAMES
 
-        names = list(STATE_NAMES) + ["elevator_rad", "aileron_rad", "rudder_rad"]
+        names = list(STATE_NAMES) + ["elevator_rad"]
         table = {"time_s": self.optimal.time_s}
         table.update({name: self.optimal.states[i] for i, name in enumerate(names)})
         return table
 
 
-def escape_dynamics(aircraft: Aircraft, theta) -> ca.Function:
-    """``f(x[16], rates[3], t) -> x_dot``: the aircraft at full throttle with rate-driven actuators."""
-    x, rates, t = ca.SX.sym("x", N_ESCAPE_STATES), ca.SX.sym("rates", 3), ca.SX.sym("t")
-    controls = ca.vertcat(x[N_STATES:], 1.0)
+def _controls(aircraft: Aircraft, x, theta, lateral_law):
+    """Control vector [elevator, aileron, rudder, throttle = 1] of the 14-state x."""
+    wind, jacobian = aircraft.microburst_wind(x[:N_STATES], ca.DM(theta))
+    velocity_air, _ = aircraft.air_relative_motion(x[:N_STATES], wind, jacobian)
+    beta = ca.asin(velocity_air[1] / ca.sqrt(ca.sumsqr(velocity_air)))
+    aileron, rudder = lateral_law(x[:N_STATES], beta)
+    return ca.vertcat(x[N_STATES], aileron, rudder, 1.0)
+
+
+def escape_dynamics(aircraft: Aircraft, theta, lateral_law) -> ca.Function:
+    """``f(x[14], elevator_rate[1], t) -> x_dot`` at full throttle, lateral controls by the law."""
+    x, rate, t = ca.SX.sym("x", N_ESCAPE_STATES), ca.SX.sym("elevator_rate"), ca.SX.sym("t")
+    controls = _controls(aircraft, x, theta, lateral_law)
     x_dot = aircraft.dynamics_function()(x[:N_STATES], controls, ca.DM(theta))
-    return ca.Function("escape_dynamics", [x, rates, t], [ca.vertcat(x_dot, rates)],
-                       ["x", "rates", "t"], ["x_dot"])
+    return ca.Function("escape_dynamics", [x, rate, t], [ca.vertcat(x_dot, rate)],
+                       ["x", "elevator_rate", "t"], ["x_dot"])
 
 
 def alpha_function(aircraft: Aircraft, theta) -> ca.Function:
-    """``alpha(x[16]) -> rad``, the air-relative angle of attack in the microburst."""
+    """``alpha(x[14]) -> rad``, the air-relative angle of attack in the microburst."""
     x = ca.SX.sym("x", N_ESCAPE_STATES)
-    controls = ca.vertcat(x[N_STATES:], 1.0)
-    y = aircraft.output_function()(x[:N_STATES], controls, ca.DM(theta))
+    y = aircraft.output_function()(x[:N_STATES], ca.vertcat(x[N_STATES], 0.0, 0.0, 1.0),
+                                   ca.DM(theta))
     return ca.Function("alpha", [x], [y[1]])
+
+
+def held_lateral_law(start: EscapeStart):
+    """Aileron and rudder held at their escape-start positions."""
+    aileron, rudder = start.actuators_rad[1], start.actuators_rad[2]
+    return lambda x, beta: (aileron, rudder)
 
 
 def scaled_microburst(theta, intensity: float) -> np.ndarray:
@@ -126,7 +141,8 @@ def scaled_microburst(theta, intensity: float) -> np.ndarray:
 def solve_optimal_escape(start: EscapeStart, microburst, horizon_s: float, guess,
                          intervals: int = 100, substeps: int = 2,
                          alpha_max_rad: float | None = None, airframe: Airframe | None = None,
-                         homotopy_start: float = 0.5, print_level: int = 0) -> OptimalEscape:
+                         lateral_law=None, homotopy_start: float = 0.5,
+                         print_level: int = 0) -> OptimalEscape:
     """Maximise the minimum altitude of the escape from ``start`` over ``horizon_s`` seconds.
 
     Parameters
@@ -136,13 +152,16 @@ def solve_optimal_escape(start: EscapeStart, microburst, horizon_s: float, guess
         theta = [f_r, f_h, D_m, x_c_m, y_c_m], eq. (26).
     horizon_s : float
         Length of the escape, s (the strategies run to the simulator's final time).
-    guess : (states[16 x intervals+1], rates[3 x intervals])
+    guess : (states[14 x intervals+1], elevator_rates[1 x intervals])
         Initial guess at the nodes, normally a simulated strategy's trajectory (the module
         depends on nothing but :mod:`windshear.symbolic`; the caller simulates).
     intervals, substeps : int
         Shooting intervals over the horizon and RK4 steps in each.
     alpha_max_rad : float, optional
         Angle-of-attack limit (default: the airframe's alpha_stall).
+    lateral_law : callable, optional
+        ``lateral_law(x[13], beta_rad) -> (aileron_rad, rudder_rad)`` as CasADi expressions
+        (default: both held at their escape-start positions).
     homotopy_start : float
         If the full-intensity solve fails, the continuation starts at this fraction of f_r, f_h.
 
@@ -158,31 +177,26 @@ def solve_optimal_escape(start: EscapeStart, microburst, horizon_s: float, guess
         raise ValueError(f"alpha_max = {math.degrees(alpha_limit):g} deg is out of range; allowed "
                          f"(0, {math.degrees(airframe.alpha_stall_rad):g}] deg")
     guess_states, guess_rates = (np.asarray(g, dtype=float) for g in guess)
-    if guess_states.shape != (N_ESCAPE_STATES, intervals + 1) or guess_rates.shape != (3, intervals):
-        raise ValueError(f"guess must be states ({N_ESCAPE_STATES}, {intervals + 1}) and rates "
-                         f"(3, {intervals}); got {guess_states.shape} and {guess_rates.shape}")
-    rate_limits = (airframe.elevator_rate_rad_s, airframe.aileron_rate_rad_s,
-                   airframe.rudder_rate_rad_s)
-    position_limits = ((airframe.elevator_min_rad, airframe.elevator_max_rad),
-                       (-airframe.aileron_max_rad, airframe.aileron_max_rad),
-                       (-airframe.rudder_max_rad, airframe.rudder_max_rad))
+    if guess_states.shape != (N_ESCAPE_STATES, intervals + 1) or guess_rates.shape != (1, intervals):
+        raise ValueError(f"guess must be states ({N_ESCAPE_STATES}, {intervals + 1}) and elevator "
+                         f"rates (1, {intervals}); got {guess_states.shape} and {guess_rates.shape}")
+    lateral_law = lateral_law if lateral_law is not None else held_lateral_law(start)
+    rate_limit = airframe.elevator_rate_rad_s
 
     def solve(intensity, warm):
         theta = scaled_microburst(microburst, intensity)
-        problem = MaxMinAltitudeProblem(escape_dynamics(aircraft, theta), horizon_s, intervals,
-                                        ALTITUDE_ROW, STATE_SCALE, CONTROL_SCALE, substeps,
-                                        t0=start.time_s)
+        problem = MaxMinAltitudeProblem(escape_dynamics(aircraft, theta, lateral_law), horizon_s,
+                                        intervals, ALTITUDE_ROW, STATE_SCALE, CONTROL_SCALE,
+                                        substeps, t0=start.time_s)
         problem.fix_initial_state(start.state())
-        for i, (low, high) in enumerate(position_limits):
-            problem.bound_state(N_STATES + i, low, high)
-            problem.bound_control(i, -rate_limits[i], rate_limits[i])
+        problem.bound_state(N_STATES, airframe.elevator_min_rad, airframe.elevator_max_rad)
+        problem.bound_control(0, -rate_limit, rate_limit)
         problem.bound_output(alpha_function(aircraft, theta), high=alpha_limit, scale=0.1)
-        problem.penalize_controls([0.0, LATERAL_RATE_WEIGHT, LATERAL_RATE_WEIGHT])
         states, rates = warm if warm is not None else (guess_states, guess_rates)
-        problem.set_initial_guess(states, np.clip(rates, -np.array(rate_limits)[:, None],
-                                                  np.array(rate_limits)[:, None]))
+        problem.set_initial_guess(states, np.clip(rates, -rate_limit, rate_limit))
         # MX with a mapped step: expanding to SX costs more in building the Hessian than it saves
-        return problem.solve(print_level=print_level, expand=False)
+        # converged escapes take 30-70 iterations; a failing one should fail in minutes, not ten
+        return problem.solve(print_level=print_level, expand=False, max_iter=500)
 
     solution, path = solve_with_homotopy(solve, 1.0, homotopy_start)
     check = solution.between_nodes(refine=10, altitude_row=ALTITUDE_ROW)

@@ -3,7 +3,9 @@
 This is the one place where :mod:`windshear.optimal` uses the simulator: to find the escape
 start, to take an initial guess from pitch guidance, and to fly the strategies for comparison.
 
-The optimum starts from the escape start of the run without the pilot (the alarm fires on the
+The optimum flies the strategies' lateral loops and optimises the elevator alone, so the two
+differ only in the longitudinal control. It starts from the escape start of the run without the
+pilot (the alarm fires on the
 aircraft's state, which the pilot changes only slightly before the escape). The strategies'
 ``h_min_m`` is the simulator's minimum altitude from the escape start to the end of the run,
 the same window as the optimum's. Regret = optimal h_min minus the strategy's h_min, metres.
@@ -15,6 +17,7 @@ import math
 
 import numpy as np
 
+from windshear.guidance.lateral import aileron_command, rudder_command
 from windshear.guidance.run_setup import validate_microburst
 from windshear.guidance.settings import GuidanceSettings
 from windshear.guidance.simulate import simulate
@@ -41,15 +44,22 @@ def escape_start_and_guess(microburst, intervals: int, settings: GuidanceSetting
         raise NoEscape(f"the F-factor alarm never fires in microburst {tuple(microburst)}")
     i0 = int(escaped[0])
     t = np.asarray(h["time_s"])
-    names = list(STATE_NAMES) + ["elevator_rad", "aileron_rad", "rudder_rad"]
+    names = list(STATE_NAMES) + ["elevator_rad"]
     table = np.vstack([np.asarray(h[n], dtype=float) for n in names])
-    start = EscapeStart(float(t[i0]), tuple(table[:-3, i0]), tuple(table[-3:, i0]))
+    actuators = tuple(float(h[n][i0]) for n in ("elevator_rad", "aileron_rad", "rudder_rad"))
+    start = EscapeStart(float(t[i0]), tuple(table[:-1, i0]), actuators)
     horizon = float(t[-1] - t[i0])
     nodes = start.time_s + np.linspace(0.0, horizon, intervals + 1)
     states = np.vstack([np.interp(nodes, t, row) for row in table])
     states[:, 0] = start.state()
-    rates = np.diff(states[-3:], axis=1) / (horizon / intervals)
+    rates = np.diff(states[-1:], axis=1) / (horizon / intervals)
     return start, horizon, (states, rates), run
+
+
+def strategies_lateral_law(settings: GuidanceSettings):
+    """The strategies' own lateral loops (wings level, yaw damper), for the optimum to fly too."""
+    return lambda x, beta: (aileron_command(x[6], x[3], settings),
+                            rudder_command(x[5], beta, settings))
 
 
 def strategy_runs(microburst, h_c: float, settings: GuidanceSettings, airframe: Airframe,
@@ -74,6 +84,17 @@ def escape_benchmark(microburst=(2.0, 2.0, 2000.0, -1500.0, 0.0), h_c: float = 4
                      airframe: Airframe | None = None, pilot_seed: int = 0) -> dict:
     """The optimal escape and the strategies for one encounter.
 
+    Parameters
+    ----------
+    microburst : sequence of 5 floats
+        theta = [f_r, f_h, D_m, x_c_m, y_c_m], eq. (26).
+    h_c : float
+        Commanded altitude of dive and altitude guidance, m.
+    intervals : int
+        Shooting intervals of the optimum from the escape start to the end of the run.
+    pilot_seed : int
+        Noise seed of the mean pilot.
+
     Returns a JSON-ready dict: ``h_min_opt_m``, the solver record, ``t_escape_s``, and
     ``strategies`` = {name: {h_min_m, h_min_mean_pilot_m, regret_m, regret_mean_pilot_m, ...}};
     the key ``optimal`` holds the :class:`windshear.optimal.escape.OptimalEscape` itself.
@@ -85,7 +106,8 @@ def escape_benchmark(microburst=(2.0, 2.0, 2000.0, -1500.0, 0.0), h_c: float = 4
     airframe = airframe if airframe is not None else load_airframe()
     start, horizon, guess, _ = escape_start_and_guess(theta, intervals, settings, airframe)
     optimal = solve_optimal_escape(start, theta, horizon, guess, intervals=intervals,
-                                   alpha_max_rad=settings.stall_alpha_rad, airframe=airframe)
+                                   alpha_max_rad=settings.stall_alpha_rad, airframe=airframe,
+                                   lateral_law=strategies_lateral_law(settings))
     strategies = strategy_runs(theta, h_c, settings, airframe, pilot_seed)
     for entry in strategies.values():
         entry["regret_m"] = optimal.h_min_m - entry["h_min_m"]

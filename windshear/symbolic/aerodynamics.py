@@ -44,9 +44,26 @@ def lift_coefficient(airframe, alpha_rad, elevator_rad, q_hat):
 
 
 def drag_coefficient(airframe, alpha_rad, beta_rad):
-    """CD, linear in alpha and |beta| as tabulated in the source."""
+    """CD, linear in alpha and |beta| as tabulated in the source (|beta| with a 1e-3 rad rounded
+    corner, :func:`smooth_abs`)."""
     a = airframe
-    return a.drag_0 + a.drag_flap + a.drag_alpha * alpha_rad + a.drag_abs_beta * ca.fabs(beta_rad)
+    return (a.drag_0 + a.drag_flap + a.drag_alpha * alpha_rad
+            + a.drag_abs_beta * smooth_abs(beta_rad))
+
+
+SMOOTH_ABS_WIDTH_RAD = 1e-3
+"""Width of the rounded corner of |beta| in the drag (0.06 deg)."""
+
+
+def smooth_abs(value, width=SMOOTH_ABS_WIDTH_RAD):
+    """``sqrt(value^2 + width^2) - width``: |value| with a rounded corner, exact at 0, within
+    ``width`` everywhere.
+
+    The data's ``CD += k |beta|`` has a kink at beta = 0, exactly where a symmetric escape flies.
+    The optimiser cannot converge on a kink (IPOPT stops with Error_In_Step_Computation), and the
+    rounding changes CD by less than 6e-5, far below the data's precision.
+    """
+    return ca.sqrt(value * value + width * width) - width
 
 
 def aerodynamic_forces_moments(airframe, density_kg_m3, velocity_air_body_m_s, rates_air_rad_s,
