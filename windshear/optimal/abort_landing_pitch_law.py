@@ -22,6 +22,7 @@ from windshear.optimal.abort_landing import (
     check_arguments,
     dynamics,
 )
+from windshear.symbolic.integrators import rk4_step_timed
 
 
 def simulate_pitch_attitude_law(k: float = 1.0, pitch_deg: float = 15.0, gain_1_s: float = 10.0,
@@ -37,11 +38,7 @@ def simulate_pitch_attitude_law(k: float = 1.0, pitch_deg: float = 15.0, gain_1_
     u = ca.fmin(ca.fmax(gain_1_s * (alpha_c - x[4]), -RATE_LIMIT_RAD_S), RATE_LIMIT_RAD_S)
     f = ca.Function("f", [x, t], [dynamics(x, u, t, k)])
     h = time_step_s
-    k1 = f(x, t)
-    k2 = f(x + 0.5 * h * k1, t + 0.5 * h)
-    k3 = f(x + 0.5 * h * k2, t + 0.5 * h)
-    k4 = f(x + h * k3, t + h)
-    step = ca.Function("step", [x, t], [x + h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)])
+    step = ca.Function("step", [x, t], [rk4_step_timed(f, x, t, h)])
     n = int(round(T_FINAL_S / h))
     times = np.arange(n + 1) * h
     states = np.array(step.mapaccum(n)(ca.DM(X0), ca.DM(times[:-1]).T))

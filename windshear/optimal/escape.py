@@ -35,11 +35,12 @@ import numpy as np
 
 from windshear.optimal.homotopy import solve_with_homotopy
 from windshear.optimal.problem import MaxMinAltitudeProblem, OptimalSolution
+from windshear.symbolic.aerodynamics import air_data
 from windshear.symbolic.aircraft import Aircraft
 from windshear.symbolic.airframe import Airframe, load_airframe
-from windshear.symbolic.states import N_STATES
+from windshear.symbolic.states import N_STATES, STATE_INDEX, STATE_NAMES
 
-ALTITUDE_ROW = 11
+ALTITUDE_ROW = STATE_INDEX["h_m"]
 N_ESCAPE_STATES = N_STATES + 1
 STATE_SCALE = (100.0, 10.0, 10.0, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 1000.0, 100.0, 100.0, 5e5, 0.1)
 """Typical magnitudes: u, v, w (m/s), p, q, r (rad/s), phi, theta, psi (rad), x, y, h (m),
@@ -91,8 +92,6 @@ class OptimalEscape:
 
     def history(self) -> dict:
         """Node time histories: time_s and the 14 states by name (SI)."""
-        from windshear.symbolic.states import STATE_NAMES
-
         names = list(STATE_NAMES) + ["elevator_rad"]
         table = {"time_s": self.optimal.time_s}
         table.update({name: self.optimal.states[i] for i, name in enumerate(names)})
@@ -103,7 +102,7 @@ def _controls(aircraft: Aircraft, x, theta, lateral_law):
     """Control vector [elevator, aileron, rudder, throttle = 1] of the 14-state x."""
     wind, jacobian = aircraft.microburst_wind(x[:N_STATES], ca.DM(theta))
     velocity_air, _ = aircraft.air_relative_motion(x[:N_STATES], wind, jacobian)
-    beta = ca.asin(velocity_air[1] / ca.sqrt(ca.sumsqr(velocity_air)))
+    _, _, beta = air_data(velocity_air)
     aileron, rudder = lateral_law(x[:N_STATES], beta)
     return ca.vertcat(x[N_STATES], aileron, rudder, 1.0)
 

@@ -20,6 +20,8 @@ from dataclasses import dataclass, field
 import casadi as ca
 import numpy as np
 
+from windshear.symbolic.integrators import rk4_step_timed
+
 
 class SolverFailure(RuntimeError):
     """IPOPT did not converge: never a solution. Carries the status and the last iterate.
@@ -62,16 +64,12 @@ class ShootingStep:
         h = self.interval_s / self.substeps
         state = x
         for j in range(self.substeps):
-            k1 = self.dynamics(state, u, t + j * h)
-            k2 = self.dynamics(state + 0.5 * h * k1, u, t + (j + 0.5) * h)
-            k3 = self.dynamics(state + 0.5 * h * k2, u, t + (j + 0.5) * h)
-            k4 = self.dynamics(state + h * k3, u, t + (j + 1) * h)
-            state = state + h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
+            state = rk4_step_timed(lambda z, tt: self.dynamics(z, u, tt), state, t + j * h, h)
         return ca.Function("shooting_step", [x, u, t], [state], ["x", "u", "t"], ["x_next"])
 
     def refined(self, n: int) -> ca.Function:
         """The step over ``1/n`` of the interval (same substeps): ``n`` of them span one interval."""
-        return ShootingStep(self.dynamics, self.interval_s / n, max(1, self.substeps)).function()
+        return ShootingStep(self.dynamics, self.interval_s / n, self.substeps).function()
 
 
 @dataclass
@@ -100,17 +98,13 @@ class OptimalSolution:
         units) and its minimum altitude over all fine steps, which is what the aircraft really
         reaches between the nodes (the epigraph constrains only the nodes).
         """
-        fine_step = self.step.refined(refine)
-        x = self.states[:, 0].copy()
-        fine = [x]
-        node_error = np.zeros(self.states.shape[0])
-        for i in range(self.controls.shape[1]):
-            for j in range(refine):
-                t = self.time_s[i] + j * (self.time_s[i + 1] - self.time_s[i]) / refine
-                x = np.array(fine_step(x, self.controls[:, i], t)).ravel()
-                fine.append(x)
-            node_error = np.maximum(node_error, np.abs(x - self.states[:, i + 1]))
-        fine = np.array(fine).T
+        n = self.controls.shape[1] * refine
+        times = np.repeat(self.time_s[:-1], refine) + np.tile(np.arange(refine), n // refine) * (
+            np.repeat(np.diff(self.time_s), refine) / refine)
+        fine = np.array(self.step.refined(refine).mapaccum(n)(
+            self.states[:, 0], np.repeat(self.controls, refine, axis=1), times[None, :]))
+        fine = np.hstack([self.states[:, :1], fine])
+        node_error = np.max(np.abs(fine[:, refine::refine] - self.states[:, 1:]), axis=1)
         return {"node_error": node_error, "min_altitude": float(fine[altitude_row].min()),
                 "fine_states": fine}
 
@@ -166,7 +160,6 @@ class MaxMinAltitudeProblem:
         self.opti.subject_to(self._scaled_states[:, 1:]
                              == ca.diag(ca.DM(1.0 / self._state_scale)) @ next_states)
         self.opti.subject_to(self._scaled_states[altitude_row, :] >= self._scaled_low)
-        self._penalty = 0.0
 
     # -- problem statement -------------------------------------------------------------------
     def fix_initial_state(self, x0) -> None:
@@ -194,11 +187,6 @@ class MaxMinAltitudeProblem:
         if np.isfinite(high):
             self.opti.subject_to(values <= high / scale)
 
-    def penalize_controls(self, weights) -> None:
-        """Add ``sum_i w . (u_i / scale)^2 / intervals`` to the objective (regularisation)."""
-        w = ca.DM(np.asarray(weights, dtype=float))
-        self._penalty = self._penalty + ca.sum2(ca.mtimes(w.T, self._scaled_controls ** 2)) / self.intervals
-
     def set_initial_guess(self, states, controls, min_altitude: float | None = None) -> None:
         states = np.asarray(states, dtype=float)
         controls = np.asarray(controls, dtype=float)
@@ -211,7 +199,7 @@ class MaxMinAltitudeProblem:
     def solve(self, max_iter: int = 3000, tol: float = 1e-8, print_level: int = 0,
               expand: bool = True) -> OptimalSolution:
         """Solve with IPOPT; raise :class:`SolverFailure` unless it reports success."""
-        self.opti.minimize(-self._scaled_low + self._penalty)
+        self.opti.minimize(-self._scaled_low)
         self.opti.solver("ipopt", {"expand": expand, "print_time": False},
                          {"print_level": print_level, "max_iter": max_iter, "tol": tol,
                           "sb": "yes"})

@@ -26,7 +26,7 @@ from windshear.optimal.escape import EscapeStart, solve_optimal_escape
 from windshear.symbolic.airframe import Airframe, load_airframe
 from windshear.symbolic.states import STATE_NAMES
 
-STRATEGY_NAMES = ("pitch", "dive", "altitude")
+STRATEGY_NAMES = tuple(strategy.label for strategy in Strategy)
 
 
 class NoEscape(ValueError):
@@ -118,4 +118,3 @@ def escape_benchmark(microburst=(2.0, 2.0, 2000.0, -1500.0, 0.0), h_c: float = 4
             "optimal": optimal}
 
 
-__all__ = ["NoEscape", "Strategy", "escape_benchmark", "escape_start_and_guess"]

@@ -14,6 +14,15 @@ def rk4_step(f, x, dt_s, *args):
     return x + dt_s / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
 
 
+def rk4_step_timed(f, x, t_s, dt_s):
+    """One RK4 step of a time-varying ``x_dot = f(x, t)`` from time ``t_s`` (s)."""
+    k1 = f(x, t_s)
+    k2 = f(x + 0.5 * dt_s * k1, t_s + 0.5 * dt_s)
+    k3 = f(x + 0.5 * dt_s * k2, t_s + 0.5 * dt_s)
+    k4 = f(x + dt_s * k3, t_s + dt_s)
+    return x + dt_s / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
+
+
 def rk4_step_function(dynamics: ca.Function, dt_s: float, substeps: int = 1) -> ca.Function:
     """``step(x, *other_inputs) -> x_next``: ``substeps`` RK4 steps of length ``dt_s/substeps``.
 
