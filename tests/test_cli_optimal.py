@@ -66,6 +66,11 @@ def test_regret_study_resumes_from_its_saved_encounters(tmp_path, monkeypatch):
     assert {r["pitch_status"] for r in rows if r["status"] == "ok"} <= {"ok", "out_of_envelope"}
     summary = json.loads((tmp_path / "metadata.json").read_text())["summary"]
     assert summary["encounters"] == 2
+    # a rerun with another mesh would mix two studies: refused before computing
+    from windshear.montecarlo.plan import StudyFolderError
+
+    with pytest.raises(StudyFolderError, match="intervals"):
+        regret.run_regret_study(config, 2, tmp_path, intervals=40, progress=False)
 
 
 def test_solver_failure_is_reported_with_status_and_exit_1(monkeypatch, capsys):

@@ -67,3 +67,25 @@ def test_deferred_interrupt_sets_a_flag_and_a_second_one_raises():
             os.kill(os.getpid(), signal.SIGINT)
             time.sleep(0.01)
     assert signal.getsignal(signal.SIGINT) is before
+
+
+def test_a_folder_is_resumed_only_with_the_same_plan(tmp_path, capsys):
+    from windshear.cli.main import main
+
+    config = tmp_path / "study.toml"
+    config.write_text('[study]\nsamples = 4\nseed = 1\nstrategies = ["pitch"]\npilot = [false]\n')
+    out = str(tmp_path / "out")
+    base = ["mc", "run", str(config), "--out", out, "--backend", "vm", "--threads", "1"]
+    assert main(base + ["--chunk", "2"]) == 0
+    table = (tmp_path / "out" / "samples.csv").read_text()
+    capsys.readouterr()
+    # another chunking would have duplicated rows 2-3; another seed would have mixed two studies
+    for extra, field in ((["--chunk", "4", "--resume"], "chunk_size"),
+                         (["--chunk", "2", "--seed", "7", "--resume"], "seed"),
+                         (["--chunk", "2"], "--resume")):
+        assert main(base + extra) == 2
+        err = capsys.readouterr().err
+        assert field in err and "Traceback" not in err
+    assert (tmp_path / "out" / "samples.csv").read_text() == table
+    assert main(base + ["--chunk", "2", "--resume"]) == 0      # the same plan resumes
+    assert (tmp_path / "out" / "samples.csv").read_text() == table

@@ -17,10 +17,11 @@ class UserError(Exception):
 def input_errors() -> tuple:
     """Library exception types that mean bad input or an impossible request (not a bug)."""
     from windshear.montecarlo.config import ConfigError
+    from windshear.montecarlo.plan import StudyFolderError
     from windshear.symbolic.airframe import AirframeError
     from windshear.symbolic.trim import TrimError
 
-    return (UserError, AirframeError, TrimError, ConfigError)
+    return (UserError, AirframeError, TrimError, ConfigError, StudyFolderError)
 
 
 def finite_float(text: str) -> float:

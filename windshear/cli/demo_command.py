@@ -33,7 +33,9 @@ def run(args) -> int:
     figure_11(out / "fig11_altitude_guidance_pilot.png")
     print(f"wrote {out / 'fig04_altitude_histories.png'} and {out / 'fig11_altitude_guidance_pilot.png'}")
     config = config_from_dict({"study": {"samples": args.samples}})
-    run_study(config, out / "study", threads=args.threads, chunk_size=min(args.samples, 100))
+    # rerunning the demo reuses its finished study (the plan check refuses other settings)
+    run_study(config, out / "study", threads=args.threads, chunk_size=min(args.samples, 100),
+              resume=True)
     table, _ = load_study(out / "study")
     written = write_figures(table, out / "figures")
     print(f"{'strategy':>9s} {'h_c':>5s} {'pilot':>6s} {'n':>4s} {'P(crash)':>9s}")

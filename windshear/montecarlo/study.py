@@ -25,6 +25,7 @@ from windshear.montecarlo.codegen import compiled_or_vm
 from windshear.montecarlo.config import StudyConfig
 from windshear.montecarlo.executors import LocalExecutor
 from windshear.montecarlo.interrupt import deferred_interrupt
+from windshear.montecarlo.plan import claim_folder
 from windshear.montecarlo.results import atomic_write_text, read_samples, write_json
 from windshear.symbolic.airframe import load_airframe
 
@@ -101,7 +102,6 @@ def run_study(config: StudyConfig, out_dir, threads: int = 1, chunk_size: int = 
     """
     out_dir = Path(out_dir)
     chunks_dir = out_dir / "chunks"
-    chunks_dir.mkdir(parents=True, exist_ok=True)
     started = time.perf_counter()
     executor = executor if executor is not None else LocalExecutor()
     # decide the backend here, once, so every worker computes with the same one
@@ -109,6 +109,11 @@ def run_study(config: StudyConfig, out_dir, threads: int = 1, chunk_size: int = 
     _, backend = compiled_or_vm(run, use_c)
     build_s = time.perf_counter() - started
     cases = config.cases()
+    claim_folder(chunks_dir, {
+        "windshear_version": windshear.__version__, "seed": config.seed,
+        "samples": config.samples, "chunk_size": chunk_size, "backend": backend,
+        "configuration": config.raw, "settings": config.settings.as_dict(),
+        "cases": [case_key(*case) for case in cases]}, resume)
     tasks = plan_tasks(config, chunks_dir, chunk_size, backend == "c", threads, resume)
     bar = Progress(sum(t.runs for t in tasks), progress)
     compute_started = time.perf_counter()

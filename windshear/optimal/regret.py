@@ -20,6 +20,7 @@ import numpy as np
 import windshear
 from windshear.montecarlo.config import StudyConfig
 from windshear.montecarlo.interrupt import deferred_interrupt
+from windshear.montecarlo.plan import claim_folder
 from windshear.montecarlo.results import atomic_write_text, rows_to_csv, write_json
 from windshear.montecarlo.sampling import draw_sample
 from windshear.montecarlo.study import Progress
@@ -74,7 +75,10 @@ def run_regret_study(config: StudyConfig, samples: int, out_dir, h_c: float = 40
     """Solve ``samples`` encounters (skipping those already in ``out_dir``); write the table."""
     out = Path(out_dir)
     folder = out / "encounters"
-    folder.mkdir(parents=True, exist_ok=True)
+    # rerunning the command resumes, but only the same study: same seed, h_c, mesh, version
+    claim_folder(folder, {"windshear_version": windshear.__version__, "seed": config.seed,
+                          "configuration": config.raw, "h_c_m": h_c, "intervals": intervals},
+                 resume=True, pieces="*.json")
     meter = Progress(samples, progress, unit="encounters")
     rows = []
     with deferred_interrupt() as interrupted:
