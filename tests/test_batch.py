@@ -74,7 +74,7 @@ def test_untrimmable_start_is_reported_not_counted():
     assert not columns["crashed"][1] and np.isnan(columns["h_min_m"][1])
 
 
-def test_out_of_envelope_run_is_reported_excluded_and_counted():
+def test_a_lost_aircraft_counts_as_a_crash_in_the_denominator():
     from windshear.montecarlo.report import case_summaries
 
     config = config_from_dict({"study": {"samples": 2, "seed": 5, "strategies": ["pitch"],
@@ -88,9 +88,13 @@ def test_out_of_envelope_run_is_reported_excluded_and_counted():
                                                    -72.33621650483678])}
     case = config.cases()[0]
     columns = runner.evaluate(*case, samples, runner.prepare(samples))
-    assert list(columns["status"]) == ["ok", "out_of_envelope"]
+    assert list(columns["status"]) == ["ok", "ok"]
+    assert columns["outcome"][1] == "loss_of_control" and columns["loss_of_control"][1]
     table = {name: np.asarray(values) for name, values in columns.items()}
     table.update(strategy=np.array(["pitch", "pitch"]), h_c_m=np.array([np.nan, np.nan]),
                  pilot=np.array([False, False]), sample=np.array([0, 1]))
     (summary,) = case_summaries(table)
-    assert summary["n_out_of_envelope"] == 1 and summary["n"] == int(columns["escaped"][0])
+    assert summary["n"] == 1 + int(columns["escaped"][0])
+    assert summary["losses_of_control"] == 1
+    assert summary["crashes"] == summary["ground_contacts"] + 1
+    assert summary["p_loss_of_control"] == pytest.approx(1 / summary["n"])

@@ -131,19 +131,25 @@ def _emit(cases, metadata, as_json, out_dir) -> None:
         print_json(summary)
         return
     print(f"{'strategy':>9s} {'h_c':>5s} {'pilot':>6s} {'n':>5s} {'P(crash) [95% CP]':>24s} "
-          f"{'P(stall)':>9s} {'no alarm':>8s} {'excluded':>8s}")
+          f"{'P(LOC)':>7s} {'P(stall)':>9s} {'no alarm':>8s} {'excluded':>8s}")
     for c in cases:
         h_c = "-" if c["h_c_m"] is None else f"{c['h_c_m']:g}"
         lo, hi = c["p_crash_ci"]
         print(f"{c['strategy']:>9s} {h_c:>5s} {'yes' if c['pilot'] else 'no':>6s} {c['n']:5d} "
-              f"{c['p_crash']:8.3f} [{lo:.3f}, {hi:.3f}] {c['p_stall']:9.3f} "
+              f"{c['p_crash']:8.3f} [{lo:.3f}, {hi:.3f}] {c['p_loss_of_control']:7.3f} "
+              f"{c['p_stall']:9.3f} "
               f"{c['n_no_alarm']:8d} {excluded(c):8d}")
-    print(f"(same microbursts and pilots for every case: differences are paired; excluded = "
-          f"non-finite, untrimmable start or out of the model's envelope; results in {out_dir})")
+    print(f"(same microbursts and pilots for every case: differences are paired; P(crash) counts "
+          f"ground contact and loss of control (LOC, the state left the model's envelope); "
+          f"excluded = non-finite or untrimmable start; results in {out_dir})")
+    undecided = sum(c["n_undecided"] for c in cases)
+    if undecided:
+        print(f"{undecided} escape(s) still below the start height and descending after every "
+              f"extension: outcome 'undecided', in n but not in P(crash)")
 
 
 def excluded(case) -> int:
-    return case["n_failed"] + case["n_no_trim"] + case["n_out_of_envelope"]
+    return case["n_failed"] + case["n_no_trim"]
 
 
 def _clean(case):

@@ -69,11 +69,17 @@ def run(args) -> int:
         print_json(payload)
     else:
         s = result.summary
-        if s["escaped"]:
+        if s["status"] != "ok":
+            print(f"{args.strategy}: the run produced non-finite numbers (status {s['status']})")
+        elif s["escaped"]:
+            outcome = {"crashed": "CRASHED", "loss_of_control": "LOSS OF CONTROL (left the "
+                       "model's envelope)", "undecided": "undecided (still descending below "
+                       "the start height at the end)"}.get(s["outcome"], s["outcome"])
             print(f"{args.strategy}: escape at {s['t_escape_s']:.2f} s, h_min {s['h_min_m']:.1f} m, "
                   f"v_min {s['v_min_m_s']:.1f} m/s, alpha_max {s['alpha_max_deg']:.1f} deg, "
-                  f"stall prevention {'yes' if s['stall_triggered'] else 'no'}, "
-                  f"{'CRASHED' if s['crashed'] else 'survived'}")
+                  f"stall prevention {'yes' if s['stall_triggered'] else 'no'}, {outcome}")
+        elif s["outcome"] == "loss_of_control":
+            print(f"{args.strategy}: LOSS OF CONTROL on the approach, before the alarm fired")
         else:
             print(f"{args.strategy}: the F-factor alarm never fired; the approach continued "
                   f"to the runway")

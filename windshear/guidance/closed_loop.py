@@ -14,7 +14,9 @@
 5. summaries accumulate in the state (h_min over the escape, minimum airspeed, maximum alpha,
    stall, crash), so a summary-only run needs no history.
 
-A run freezes once the aircraft reaches the ground. Noise inputs are standard normal and scaled
+A run freezes once its outcome is decided: ground contact, or loss of control (the state left
+the envelope of :mod:`windshear.symbolic.envelope`, past which the equations stop meaning
+anything and could only go on to overflow). Noise inputs are standard normal and scaled
 by the pilot's standard deviations in the loop, so every strategy can share one noise stream
 (common random numbers). Parameter vector ``p``: see :data:`PARAMETER_LAYOUT`.
 """
@@ -40,7 +42,8 @@ from windshear.symbolic.integrators import rk4_step
 from windshear.symbolic.states import OUTPUT_INDEX
 
 ENVELOPE = Envelope()
-"""Bounds of meaningful states, checked at every step (a run leaving them is 'out_of_envelope')."""
+"""Bounds of meaningful states, checked at every step (a run leaving them is lost: outcome
+"loss_of_control", :mod:`windshear.guidance.outcome`)."""
 
 PARAMETER_LAYOUT = Layout([
     ("theta", 5),                 # microburst [f_r, f_h, D_m, x_c_m, y_c_m]
@@ -269,7 +272,7 @@ class ClosedLoop:
                 x[6], x[7], alpha, beta, airspeed, y[OUTPUT_INDEX["mach"]])),
             "time_s": time_next,
         })
-        finished = ca.logic_or(z["crashed"], z["landed"])
+        finished = ca.logic_or(ca.logic_or(z["crashed"], z["landed"]), z["left_envelope"])
         z_next = ca.if_else(finished, z_sym, z_next)
         return ca.Function("closed_loop_step", [z_sym, noise, p_sym], [z_next],
                            ["z", "noise", "p"], ["z_next"])

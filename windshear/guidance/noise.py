@@ -18,3 +18,20 @@ def standard_noise(seed, n_samples: int) -> np.ndarray:
     """
     sequence = seed if isinstance(seed, np.random.SeedSequence) else np.random.SeedSequence(seed)
     return np.random.default_rng(sequence).standard_normal((2, n_samples))
+
+
+def extension_noise(base: np.random.SeedSequence, extension: int, n_samples: int) -> np.ndarray:
+    """Standard noise of the ``extension``-th continuation of an undecided run (2, n_samples).
+
+    Drawn from its own child of ``base`` (``spawn_key + (extension,)``), so a run flown on past
+    the horizon continues with fresh noise that depends only on the run's own seed.
+    """
+    child = np.random.SeedSequence(base.entropy, spawn_key=tuple(base.spawn_key) + (extension,))
+    return standard_noise(child, n_samples)
+
+
+def extension_base(seed) -> np.random.SeedSequence:
+    """The SeedSequence whose children feed the extensions of a run whose noise came from
+    :func:`standard_noise` with ``seed``."""
+    sequence = seed if isinstance(seed, np.random.SeedSequence) else np.random.SeedSequence(seed)
+    return np.random.SeedSequence(sequence.entropy, spawn_key=tuple(sequence.spawn_key) + (1,))

@@ -30,6 +30,10 @@ class GuidanceSettings:
     noise, above the 2 rad/s pitch loop); a multiple of the time step."""
     final_time_s: float = 60.0
     """End of a run; h_min is taken from the escape start to here."""
+    max_extensions: int = 2
+    """An escape still below ``start_altitude_m`` and descending at ``final_time_s`` has no
+    outcome yet: it is flown on for up to this many further ``final_time_s`` periods (with fresh
+    noise); if it is still undecided then, its outcome is "undecided", counted and reported."""
     max_reaction_delay_s: float = 1.0
     """Span of the flag-delay registers; longer sampled delays are clipped (and counted)."""
     pade_order: int = 1
@@ -145,6 +149,7 @@ SETTING_RANGES = {
     "time_step_s": (0.0, 0.1, True, False),
     "noise_period_s": (0.0, 1.0, True, False),
     "final_time_s": (0.0, 600.0, True, False),
+    "max_extensions": (0, 10, False, False),
     "max_reaction_delay_s": (0.0, 5.0, True, False),
     "pade_order": (1, 6, False, False),
     "approach_airspeed_m_s": (30.0, 150.0, False, False),
@@ -177,10 +182,13 @@ SETTING_RANGES = {
 """Allowed range of every setting (SI, radians), checked on construction."""
 
 
+INTEGER_SETTINGS = ("pade_order", "max_extensions")
+
+
 def check_setting(name: str, value) -> None:
     """Raise ValueError naming the setting, its value and its allowed range."""
     low, high, low_open, high_open = SETTING_RANGES[name]
-    integer = name == "pade_order"
+    integer = name in INTEGER_SETTINGS
     if isinstance(value, bool) or not isinstance(value, int if integer else (int, float)) or (
             not integer and not math.isfinite(value)):
         raise ValueError(f"setting {name} = {value!r} must be "

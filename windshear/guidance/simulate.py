@@ -17,7 +17,15 @@ import numpy as np
 import windshear
 from windshear.guidance.closed_loop import PARAMETER_LAYOUT, ClosedLoop
 from windshear.guidance.history import history_table
-from windshear.guidance.noise import standard_noise
+from windshear.guidance.noise import extension_base, extension_noise, standard_noise
+from windshear.guidance.outcome import (
+    BOOLEAN_COLUMNS,
+    INTEGER_COLUMNS,
+    TEXT_COLUMNS,
+    fly_until_decided,
+    summaries_from_states,
+    undecided_mask,
+)
 from windshear.guidance.pilot import PilotParameters
 from windshear.guidance.run_setup import (
     DEFAULT_MICROBURST,
@@ -37,13 +45,11 @@ from windshear.symbolic.states import STATE_NAMES
 class SimulationResult:
     """Outcome of one closed-loop run.
 
-    ``summary`` keys (SI, angles in degrees at this user-facing edge): h_min_m (minimum altitude
-    from escape start to the end, NaN if the alarm never fired), t_escape_s, escaped,
-    stall_triggered, crashed, landed (alarm never fired and the approach reached the runway),
-    v_min_m_s, alpha_max_deg (over the escape), t_h_min_s, t_end_s, status ("ok"; "nan" when
-    the run produced non-finite numbers; "out_of_envelope" when the state left the range where
-    the model means something, :mod:`windshear.symbolic.envelope`), delay_clipped, and end_state
-    (13 states, SI).
+    ``summary`` keys (SI, angles in degrees at this user-facing edge): the columns of
+    :data:`windshear.guidance.outcome.SUMMARY_COLUMNS` (h_min_m is the minimum altitude from the
+    escape start to the end, NaN if the alarm never fired; ``outcome`` is survived, crashed,
+    loss_of_control, undecided or no_alarm; ``status`` "ok" or "nan"; ``extensions`` how many
+    horizons an undecided run was flown on), and end_state (13 states, SI).
     ``history`` (when requested): dict of 1-D arrays over time, names with units.
     """
 
@@ -95,33 +101,25 @@ def compiled_loop(airframe: Airframe, settings: GuidanceSettings):
     return loop, step, run
 
 
-def run_status(finite, left_envelope):
-    """"nan" (non-finite numbers), "out_of_envelope" (see windshear.symbolic.envelope) or "ok";
-    works elementwise on numpy arrays."""
-    return np.where(~np.asarray(finite), "nan",
-                    np.where(np.asarray(left_envelope), "out_of_envelope", "ok")).tolist()
-
-
-def summarize(loop: ClosedLoop, z_end: np.ndarray, delay_clipped: bool = False) -> dict:
-    """Summary dictionary from the final closed-loop state."""
+def summarize(loop: ClosedLoop, z_end: np.ndarray, delay_clipped: bool = False,
+              extensions: int = 0) -> dict:
+    """Summary dictionary of one run from its final closed-loop state
+    (:func:`windshear.guidance.outcome.summaries_from_states`, one column)."""
+    columns = summaries_from_states(loop.layout, np.asarray(z_end, dtype=float).reshape(-1, 1),
+                                    loop.settings.start_altitude_m, [delay_clipped], [extensions])
+    summary = {}
+    for name, values in columns.items():
+        value = values[0]
+        if name in BOOLEAN_COLUMNS:
+            summary[name] = bool(value)
+        elif name in TEXT_COLUMNS:
+            summary[name] = str(value)
+        elif name in INTEGER_COLUMNS:
+            summary[name] = int(value)
+        else:
+            summary[name] = float(value)
     z = loop.layout.split(np.asarray(z_end, dtype=float).ravel())
-    escaped = bool(z["escaped"] > 0.5)
-    finite = bool(np.all(np.isfinite(z_end)))
-    summary = {
-        "h_min_m": float(z["h_min_m"]) if escaped else math.nan,
-        "t_escape_s": float(z["t_escape_s"]) if escaped else math.nan,
-        "escaped": escaped,
-        "stall_triggered": bool(z["stall_triggered"] > 0.5),
-        "crashed": bool(z["crashed"] > 0.5),
-        "landed": bool(z["landed"] > 0.5),
-        "v_min_m_s": float(z["v_min_m_s"]) if escaped else math.nan,
-        "alpha_max_deg": math.degrees(z["alpha_max_rad"]) if escaped else math.nan,
-        "t_h_min_s": float(z["t_h_min_s"]) if escaped else math.nan,
-        "t_end_s": float(z["time_s"]),
-        "status": run_status(finite, z["left_envelope"] > 0.5),
-        "delay_clipped": bool(delay_clipped),
-        "end_state": dict(zip(STATE_NAMES, (float(v) for v in z["aircraft"]))),
-    }
+    summary["end_state"] = dict(zip(STATE_NAMES, (float(v) for v in z["aircraft"])))
     return summary
 
 
@@ -167,15 +165,31 @@ def simulate(strategy="pitch", h_c: float = 40.0, microburst=DEFAULT_MICROBURST,
     recorded = None
     if history:
         n = settings.steps
-        noise_steps = np.repeat(noise, settings.substeps, axis=1)
-        trajectory = np.array(step.mapaccum(n)(z0, noise_steps, np.tile(p[:, None], (1, n))))
-        trajectory = np.hstack([z0[:, None], trajectory])
+        steps = step.mapaccum(n)
+        trajectory = [z0[:, None]]
+        extensions, noise_k = 0, noise
+        while True:
+            noise_steps = np.repeat(noise_k, settings.substeps, axis=1)
+            segment = np.array(steps(trajectory[-1][:, -1], noise_steps,
+                                     np.tile(p[:, None], (1, n))))
+            trajectory.append(segment)
+            if extensions == settings.max_extensions or not undecided_mask(
+                    loop.layout, segment[:, -1], settings.start_altitude_m)[0]:
+                break
+            noise_k = extension_noise(extension_base(pilot_seed), extensions,
+                                      settings.noise_samples)
+            extensions += 1
+        trajectory = np.hstack(trajectory)
         z_end = trajectory[:, -1]
         recorded = history_table(loop, trajectory, p)
     else:
-        z_end = np.array(run(z0, noise, p)).ravel()
+        z_end, flown_on = fly_until_decided(
+            lambda z, w, q: np.array(run(z, w, q)), np.array(run(z0, noise, p)), p[:, None],
+            lambda k, _: extension_noise(extension_base(pilot_seed), k, settings.noise_samples),
+            loop.layout, settings.start_altitude_m, settings.max_extensions)
+        z_end, extensions = z_end.ravel(), int(flown_on[0])
     return SimulationResult(strategy, float(h_c), theta, pilot, settings,
-                            summarize(loop, z_end, clipped), recorded,
+                            summarize(loop, z_end, clipped, extensions), recorded,
                             pilot_seed if isinstance(pilot_seed, (int, np.integer)) else None)
 
 

@@ -13,13 +13,16 @@ import casadi as ca
 import numpy as np
 
 from windshear.guidance.closed_loop import ClosedLoop
+from windshear.guidance.noise import extension_noise
+from windshear.guidance.outcome import (
+    SUMMARY_COLUMNS,
+    failed_columns,
+    fly_until_decided,
+    summaries_from_states,
+)
 from windshear.guidance.run_setup import initial_conditions, run_parameters, start_trim
-from windshear.guidance.simulate import run_status
 from windshear.guidance.strategies import Strategy
 from windshear.symbolic.trim import TrimError
-
-SUMMARY_COLUMNS = ("h_min_m", "t_escape_s", "escaped", "stall_triggered", "crashed", "landed",
-                   "v_min_m_s", "alpha_max_deg", "t_h_min_s", "status", "delay_clipped")
 
 
 class BatchRunner:
@@ -59,10 +62,7 @@ class BatchRunner:
         valid = [i for i, trim in enumerate(trims) if trim is not None]
         columns = self._evaluate_valid(strategy, h_c, pilot_on, [samples[i] for i in valid],
                                        [trims[i] for i in valid]) if valid else None
-        full = {name: np.full(len(samples), np.nan) for name in SUMMARY_COLUMNS}
-        for name in ("escaped", "stall_triggered", "crashed", "landed", "delay_clipped"):
-            full[name] = np.zeros(len(samples), dtype=bool)
-        full["status"] = np.full(len(samples), "no_trim", dtype=object)
+        full = failed_columns(len(samples), "no_trim")
         if columns is not None:
             for name in SUMMARY_COLUMNS:
                 full[name][valid] = columns[name]
@@ -70,8 +70,6 @@ class BatchRunner:
 
     def _evaluate_valid(self, strategy, h_c, pilot_on, samples, trims) -> dict:
         settings = self.loop.settings
-        n = len(samples)
-        padded = int(math.ceil(n / self.threads) * self.threads)  # thread map needs n | N
         z0s, ps, noises, clipped = [], [], [], []
         for sample, trim in zip(samples, trims):
             pilot = sample["pilot"] if pilot_on else None
@@ -82,34 +80,26 @@ class BatchRunner:
             ps.append(p)
             noises.append(sample["noise"])
             clipped.append(was_clipped)
-        for _ in range(padded - n):
-            z0s.append(z0s[-1])
-            ps.append(ps[-1])
-            noises.append(noises[-1])
-        z_end = np.array(self._mapped(padded)(np.column_stack(z0s), np.hstack(noises),
-                                              np.column_stack(ps)))[:, :n]
-        return summaries_from_states(self.loop, z_end, np.array(clipped))
+        z0, parameters = np.column_stack(z0s), np.column_stack(ps)
+        z_end = self.run_columns(z0, np.hstack(noises), parameters)
+        z_end, extensions = fly_until_decided(
+            self.run_columns, z_end, parameters,
+            lambda k, columns: np.hstack([extension_noise(samples[j]["extension_seed"], k,
+                                                          settings.noise_samples)
+                                          for j in columns]),
+            self.loop.layout, settings.start_altitude_m, settings.max_extensions)
+        return summaries_from_states(self.loop.layout, z_end, settings.start_altitude_m,
+                                     np.array(clipped), extensions)
 
-
-def summaries_from_states(loop: ClosedLoop, z_end: np.ndarray, clipped: np.ndarray) -> dict:
-    """Vectorised summary columns from final states (nz x n)."""
-    z = loop.layout.split(z_end)
-    escaped = z["escaped"] > 0.5
-    finite = np.all(np.isfinite(z_end), axis=0)
-
-    def over_escape(values):
-        return np.where(escaped, values, np.nan)
-
-    return {
-        "h_min_m": over_escape(z["h_min_m"]),
-        "t_escape_s": over_escape(z["t_escape_s"]),
-        "escaped": escaped,
-        "stall_triggered": z["stall_triggered"] > 0.5,
-        "crashed": z["crashed"] > 0.5,
-        "landed": z["landed"] > 0.5,
-        "v_min_m_s": over_escape(z["v_min_m_s"]),
-        "alpha_max_deg": over_escape(np.degrees(z["alpha_max_rad"])),
-        "t_h_min_s": over_escape(z["t_h_min_s"]),
-        "status": np.array(run_status(finite, z["left_envelope"] > 0.5), dtype=object),
-        "delay_clipped": clipped,
-    }
+    def run_columns(self, z0: np.ndarray, noise: np.ndarray, parameters: np.ndarray) -> np.ndarray:
+        """Final states of n runs (columns of z0 and parameters; noise 2 x n*M side by side),
+        padded to a multiple of the thread count as the thread map needs."""
+        n = z0.shape[1]
+        padded = int(math.ceil(n / self.threads) * self.threads)
+        m = noise.shape[1] // n
+        extra = padded - n
+        if extra:
+            z0 = np.hstack([z0, np.repeat(z0[:, -1:], extra, axis=1)])
+            parameters = np.hstack([parameters, np.repeat(parameters[:, -1:], extra, axis=1)])
+            noise = np.hstack([noise, np.tile(noise[:, -m:], (1, extra))])
+        return np.array(self._mapped(padded)(z0, noise, parameters))[:, :n]

@@ -11,9 +11,10 @@ from __future__ import annotations
 import functools
 from dataclasses import dataclass
 
+from windshear.guidance.outcome import SUMMARY_COLUMNS
 from windshear.montecarlo.batch import BatchRunner
 from windshear.montecarlo.config import StudyConfig
-from windshear.montecarlo.results import SAMPLE_COLUMNS, rows_to_csv
+from windshear.montecarlo.results import rows_to_csv
 from windshear.montecarlo.sampling import draw_sample
 
 
@@ -71,6 +72,6 @@ def sample_row(index, strategy, h_c, pilot_on, sample, columns, j) -> dict:
     row = {"sample": index, "strategy": strategy.label, "h_c_m": h_c, "pilot": pilot_on,
            "f_r": theta[0], "f_h": theta[1], "D_m": theta[2], "x_c_m": theta[3],
            "y_c_m": theta[4], **pilot}
-    for name in SAMPLE_COLUMNS[14:]:
+    for name in SUMMARY_COLUMNS:
         row[name] = columns[name][j]
     return row

@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 
 from windshear.guidance.figures import headless_pyplot
-from windshear.montecarlo.report import case_masks, case_summaries
+from windshear.montecarlo.report import case_masks, case_summaries, escape_h_min
 from windshear.montecarlo.statistics import empirical_cdf
 
 STYLES = {"pitch": ("-", "o"), "dive": ("--", "s"), "altitude": ("-.", "^")}
@@ -50,8 +50,7 @@ def _cdf_plot(ax, table, selections, grid):
     for (strategy, h_c, pilot), label, style in selections:
         for s, h, p, mask in case_masks(table):
             if s == strategy and p == pilot and (h == h_c or (h is None and h_c is None)):
-                ok = (table["status"][mask] == "ok") & table["escaped"][mask]
-                cdf = empirical_cdf(table["h_min_m"][mask][ok], grid)
+                cdf = empirical_cdf(escape_h_min(table, mask), grid)
                 ax.step(cdf["h_m"], cdf["cdf"], where="post", color="k", ls=style, label=label)
                 ax.errorbar(cdf["h_m"], cdf["cdf"],
                             yerr=[cdf["cdf"] - cdf["lower"], cdf["upper"] - cdf["cdf"]],

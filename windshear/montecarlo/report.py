@@ -1,15 +1,16 @@
 """Per-case statistics of a study: P(crash), P(stall), CDF of h_min, with their limits.
 
-Which runs each statistic is over (paper-notes): h_min is the minimum altitude *during the
-escape*, so the crash and stall probabilities and the CDF are taken over the runs whose alarm
-fired and whose numerics stayed finite. Runs whose alarm never fired (weak microbursts) are
-counted separately (``n_no_alarm``), as are failed runs (``n_failed``, status "nan": the
-numerics diverged) and samples whose approach could not be trimmed at the start point
-(``n_no_trim``: the local wind there needs more than maximum thrust) and runs whose state left
-the range where the model means something (``n_out_of_envelope``,
-:mod:`windshear.symbolic.envelope`). Runs in deep stall beyond the aerodynamic data are kept in
-the statistics and counted (``n_beyond_aero_data``): they are loss of control, and dropping them
-would bias P(crash) low.
+Which runs each statistic is over (paper-notes; docs/results.md): h_min is the minimum altitude
+*during the escape*, so every statistic is over the runs whose alarm fired (``n``) and whose
+numerics stayed finite. An aircraft that is lost is never dropped from that denominator:
+``p_crash`` counts ground contact *and* loss of control (the state left the model's envelope,
+:mod:`windshear.guidance.outcome`), and both are reported beside it (``p_ground_contact``,
+``p_loss_of_control``, each with its limits). In the CDF a lost aircraft counts as reaching
+h_min <= 0, so F(0) = P(crash). Counted apart, never silently: runs whose alarm never fired
+(``n_no_alarm``), runs that went non-finite (``n_failed``, status "nan"), samples whose approach
+could not be trimmed (``n_no_trim``), escapes still undecided after every extension
+(``n_undecided``, in ``n`` but not crashes), and runs in deep stall beyond the stall model
+(``n_beyond_aero_data``, in the statistics).
 """
 
 from __future__ import annotations
@@ -38,13 +39,42 @@ def _pitch_reference(table, pilot):
     return None
 
 
+def lost(table: dict, mask=slice(None)) -> np.ndarray:
+    """Ground contact or loss of control (the aircraft is lost) of the rows in ``mask``."""
+    return table["crashed"][mask] | table["loss_of_control"][mask]
+
+
+def escape_h_min(table: dict, mask=slice(None)) -> np.ndarray:
+    """h_min of the escapes in ``mask`` (finite numerics), with -inf for a lost aircraft (it
+    reaches any altitude below it), so that the CDF at 0 equals P(crash)."""
+    rows = np.flatnonzero(_as_mask(table, mask))
+    rows = rows[table["escaped"][rows] & (table["status"][rows] == "ok")]
+    return np.where(table["loss_of_control"][rows], -np.inf, table["h_min_m"][rows])
+
+
+def _as_mask(table, mask):
+    full = np.zeros(len(table["sample"]), dtype=bool)
+    full[mask] = True
+    return full
+
+
+def _quantile(values, q):
+    return float(np.quantile(values, q, method="inverted_cdf")) if values.size else float("nan")
+
+
+def _probability(count, n, confidence):
+    return {"p": count / n if n else float("nan"),
+            "ci": list(clopper_pearson(count, n, confidence)),
+            "ci_anderson_burstein": list(anderson_burstein(count, n, confidence))}
+
+
 def case_summaries(table: dict, confidence: float = 0.95,
                    beyond_aero_data_deg: float | None = None) -> list[dict]:
     """Statistics of every case; ``crash_vs_pitch`` is the paired difference
     P(crash) - P(crash of pitch guidance) over the samples both escaped (same pilot setting).
 
     ``beyond_aero_data_deg``: alpha above which a run is counted in ``n_beyond_aero_data``
-    (default: that of the default airframe's stall model, 24 deg for the 747 file).
+    (default: the default airframe's :func:`windshear.symbolic.envelope.beyond_aerodynamic_data_rad`).
     """
     if beyond_aero_data_deg is None:
         from windshear.symbolic.airframe import load_airframe
@@ -58,28 +88,39 @@ def case_summaries(table: dict, confidence: float = 0.95,
         ok = table["status"][mask] == "ok"
         escaped = table["escaped"][mask] & ok
         n = int(np.sum(escaped))
-        crashes = int(np.sum(table["crashed"][mask] & escaped))
+        ground = int(np.sum(table["crashed"][mask] & escaped))
+        out_of_control = int(np.sum(table["loss_of_control"][mask] & escaped))
+        crashes = ground + out_of_control
         stalls = int(np.sum(table["stall_triggered"][mask] & escaped))
-        h_min = table["h_min_m"][mask][escaped]
+        h_min = escape_h_min(table, mask)
+        crash = _probability(crashes, n, confidence)
+        ground_contact = _probability(ground, n, confidence)
+        loss = _probability(out_of_control, n, confidence)
+        stall = _probability(stalls, n, confidence)
         cases.append({
             "strategy": strategy, "h_c_m": h_c, "pilot": pilot, "n": n,
-            "n_total": int(np.sum(mask)), "n_no_alarm": int(np.sum(~table["escaped"][mask] & ok)),
+            "n_total": int(np.sum(mask)),
+            "n_no_alarm": int(np.sum(~table["escaped"][mask] & ok)),
             "n_failed": int(np.sum(table["status"][mask] == "nan")),
             "n_no_trim": int(np.sum(table["status"][mask] == "no_trim")),
-            "n_out_of_envelope": int(np.sum(table["status"][mask] == "out_of_envelope")),
+            "n_undecided": int(np.sum((table["outcome"][mask] == "undecided") & escaped)),
+            "n_extended": int(np.sum((table["extensions"][mask] > 0) & escaped)),
             "n_beyond_aero_data": int(np.sum(escaped & (np.nan_to_num(
                 table["alpha_max_deg"][mask], nan=0.0) > beyond_aero_data_deg))),
             "n_delay_clipped": int(np.sum(table["delay_clipped"][mask])),
             "crashes": crashes,
-            "p_crash": crashes / n if n else float("nan"),
-            "p_crash_ci": list(clopper_pearson(crashes, n, confidence)),
-            "p_crash_ci_anderson_burstein": list(anderson_burstein(crashes, n, confidence)),
+            "p_crash": crash["p"], "p_crash_ci": crash["ci"],
+            "p_crash_ci_anderson_burstein": crash["ci_anderson_burstein"],
+            "ground_contacts": ground,
+            "p_ground_contact": ground_contact["p"], "p_ground_contact_ci": ground_contact["ci"],
+            "losses_of_control": out_of_control,
+            "p_loss_of_control": loss["p"], "p_loss_of_control_ci": loss["ci"],
             "stalls": stalls,
-            "p_stall": stalls / n if n else float("nan"),
-            "p_stall_ci": list(clopper_pearson(stalls, n, confidence)),
-            "p_stall_ci_anderson_burstein": list(anderson_burstein(stalls, n, confidence)),
-            "h_min_median_m": float(np.median(h_min)) if n else float("nan"),
-            "h_min_p10_m": float(np.percentile(h_min, 10)) if n else float("nan"),
+            "p_stall": stall["p"], "p_stall_ci": stall["ci"],
+            "p_stall_ci_anderson_burstein": stall["ci_anderson_burstein"],
+            # empirical quantiles (no interpolation: lost aircraft are -inf)
+            "h_min_median_m": _quantile(h_min, 0.5),
+            "h_min_p10_m": _quantile(h_min, 0.1),
             "crash_vs_pitch": _paired_vs_pitch(table, mask, pilot, confidence),
         })
     return cases
@@ -96,8 +137,8 @@ def _paired_vs_pitch(table, mask, pilot, confidence):
               and table["status"][ours[i]] == "ok" and table["status"][theirs[i]] == "ok"]
     if not usable:
         return None
-    a = table["crashed"][[ours[i] for i in usable]]
-    b = table["crashed"][[theirs[i] for i in usable]]
+    a = lost(table, [ours[i] for i in usable])
+    b = lost(table, [theirs[i] for i in usable])
     result = paired_difference(a, b, confidence)
     result["ci"] = list(result["ci"])
     return result

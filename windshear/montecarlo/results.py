@@ -15,13 +15,16 @@ from pathlib import Path
 
 import numpy as np
 
-SAMPLE_COLUMNS = ("sample", "strategy", "h_c_m", "pilot", "f_r", "f_h", "D_m", "x_c_m", "y_c_m",
-                  "reaction_delay_s", "neuromuscular_lag_s", "altitude_noise_variance_m2",
-                  "pitch_noise_variance_deg2", "motor_noise_variance_deg2", "h_min_m",
-                  "t_escape_s", "escaped", "stall_triggered", "crashed", "landed", "v_min_m_s",
-                  "alpha_max_deg", "t_h_min_s", "status", "delay_clipped")
-_BOOLEAN = {"pilot", "escaped", "stall_triggered", "crashed", "landed", "delay_clipped"}
-_TEXT = {"strategy", "status"}
+from windshear.guidance.outcome import BOOLEAN_COLUMNS, INTEGER_COLUMNS, SUMMARY_COLUMNS, TEXT_COLUMNS
+
+INPUT_COLUMNS = ("sample", "strategy", "h_c_m", "pilot", "f_r", "f_h", "D_m", "x_c_m", "y_c_m",
+                 "reaction_delay_s", "neuromuscular_lag_s", "altitude_noise_variance_m2",
+                 "pitch_noise_variance_deg2", "motor_noise_variance_deg2")
+"""What a row of samples.csv was run with: the case and the sample's parameters."""
+SAMPLE_COLUMNS = INPUT_COLUMNS + SUMMARY_COLUMNS
+_BOOLEAN = {"pilot", *BOOLEAN_COLUMNS}
+_TEXT = {"strategy", *TEXT_COLUMNS}
+_INTEGER = {"sample", *INTEGER_COLUMNS}
 
 
 def atomic_write_text(path, text: str) -> None:
@@ -69,7 +72,7 @@ def read_samples(path) -> dict:
             table[name] = np.array([v == "true" for v in raw], dtype=bool)
         elif name in _TEXT:
             table[name] = np.array(raw, dtype=object)
-        elif name == "sample":
+        elif name in _INTEGER:
             table[name] = np.array([int(v) for v in raw], dtype=int)
         else:
             table[name] = np.array([float(v) if v != "" else np.nan for v in raw])

@@ -27,14 +27,17 @@ def draw_pilot(distributions: dict, uniforms) -> PilotParameters:
 
 
 def draw_sample(config: StudyConfig, index: int) -> dict:
-    """Microburst theta (5,), pilot (PilotParameters) and standard noise (2, M) of sample i."""
+    """Microburst theta (5,), pilot (PilotParameters), standard noise (2, M) of sample i, and the
+    seed of the noise of its extensions past the horizon
+    (:func:`windshear.guidance.noise.extension_noise`)."""
     rng = sample_generator(config.seed, index)
     uniforms = rng.random(10)
     theta = np.array([float(config.microburst[n].from_uniform(u))
                       for n, u in zip(PARAMETER_NAMES, uniforms[:5])])
     pilot = draw_pilot(config.pilot, uniforms[5:])
     noise = rng.standard_normal((2, config.settings.noise_samples))
-    return {"theta": theta, "pilot": pilot, "noise": noise}
+    return {"theta": theta, "pilot": pilot, "noise": noise,
+            "extension_seed": np.random.SeedSequence(config.seed, spawn_key=(int(index), 1))}
 
 
 def sample_pilot(seed: int) -> PilotParameters:

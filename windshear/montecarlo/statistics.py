@@ -56,7 +56,7 @@ def anderson_burstein(successes: int, trials: int, confidence: float = 0.95) -> 
 def empirical_cdf(values, grid, confidence: float = 0.95) -> dict:
     """F(h) = P(h_min <= h) on ``grid`` with pointwise Clopper-Pearson limits."""
     values = np.asarray(values, dtype=float)
-    values = values[np.isfinite(values)]
+    values = values[~np.isnan(values)]  # -inf (a lost aircraft) is below every h
     n = values.size
     sorted_values = np.sort(values)
     counts = np.searchsorted(sorted_values, np.asarray(grid, dtype=float), side="right")

@@ -62,7 +62,8 @@ def encounter_row(index: int, theta, h_c: float, intervals: int) -> dict:
 
 def strategy_regrets(rows: list[dict], name: str, label: str) -> np.ndarray:
     """Regrets of one strategy ("regret_m" or "regret_mean_pilot_m") over the solved encounters
-    whose strategy run ended with status "ok" (not NaN, not out of the model's envelope)."""
+    whose strategy run ended with status "ok" (finite numerics; a lost aircraft counts, with the
+    whole optimum as its regret)."""
     status = "status_mean_pilot" if "pilot" in label else "status"
     values = [r[f"{name}_{label}"] for r in rows
               if r["status"] == "ok" and r.get(f"{name}_{status}") == "ok"]

@@ -75,6 +75,7 @@ def strategy_runs(microburst, h_c: float, settings: GuidanceSettings, airframe: 
             entry[f"crashed{label}"] = summary["crashed"]
             entry[f"stall_triggered{label}"] = summary["stall_triggered"]
             entry[f"status{label}"] = summary["status"]
+            entry[f"outcome{label}"] = summary["outcome"]
         runs[name] = entry
     return runs
 
@@ -110,8 +111,10 @@ def escape_benchmark(microburst=(2.0, 2.0, 2000.0, -1500.0, 0.0), h_c: float = 4
                                    lateral_law=strategies_lateral_law(settings))
     strategies = strategy_runs(theta, h_c, settings, airframe, pilot_seed)
     for entry in strategies.values():
-        entry["regret_m"] = optimal.h_min_m - entry["h_min_m"]
-        entry["regret_mean_pilot_m"] = optimal.h_min_m - entry["h_min_mean_pilot_m"]
+        for label in ("", "_mean_pilot"):
+            # a lost aircraft keeps no altitude: its regret is the whole optimum
+            kept = 0.0 if entry[f"outcome{label}"] == "loss_of_control" else entry[f"h_min{label}_m"]
+            entry[f"regret{label}_m"] = optimal.h_min_m - kept
     return {"microburst": dict(zip(("f_r", "f_h", "D_m", "x_c_m", "y_c_m"), theta)),
             "h_c_m": h_c, "t_escape_s": start.time_s, "horizon_s": horizon,
             **optimal.as_dict(), "strategies": strategies, "pilot_seed": pilot_seed,

@@ -1,21 +1,20 @@
-"""The range of states in which the model means something; a run that leaves it is reported.
+"""The range of states in which the model means something; a run that leaves it is lost.
 
-These are bounds of *meaning*, not of safety: past them the equations no longer describe an
-airliner, so the run's outcome is not evidence about the escape and is excluded from the
-statistics (status "out_of_envelope", counted per case). The bounds:
+Past these bounds the equations no longer describe an airliner in controlled flight: the
+aircraft is out of control (tumbling, inverted, past 90 deg of attack). Such a run is frozen
+there with the outcome "loss_of_control" (:mod:`windshear.guidance.outcome`), and it counts in
+the probability of losing the aircraft, never dropped from its denominator. The bounds:
 
 - |theta| < 85 deg: the Euler 3-2-1 kinematics are singular at 90 deg (Stevens & Lewis 1.4);
 - |phi| < 90 deg: an inverted airliner is outside the longitudinal escape being studied and
   outside every data source of the airframe;
-- |alpha| < 90 deg, |beta| < 45 deg: air data beyond these are tumbling, where the stability
-  derivatives of the data file have no meaning at all;
+- |alpha| < 90 deg, |beta| < 45 deg: air data beyond these are tumbling;
 - airspeed >= 10 m/s (the aerodynamic angles become ill-defined as V -> 0) and Mach <= 0.9 (the
   thrust table ends at Mach 0.6 and the data are incompressible).
 
-Deep stall between alpha_stall and 90 deg stays *inside*: the stall model extrapolates there, but
-such runs are loss of control, nearly all end on the ground, and dropping them would bias the
-crash probability low. They are reported instead (``alpha_max_deg`` per run; the report counts
-the runs beyond the aerodynamic data, alpha > alpha_stall + (alpha_stall - alpha_star)).
+Deep stall between alpha_stall and 90 deg stays *inside*: the post-stall model
+(:mod:`windshear.symbolic.aerodynamics`) is bounded there; such runs are counted (the report's
+``n_beyond_aero_data``: alpha past alpha_stall + (alpha_stall - alpha_star)).
 """
 
 from __future__ import annotations
@@ -49,5 +48,6 @@ class Envelope:
 
 
 def beyond_aerodynamic_data_rad(alpha_star_rad: float, alpha_stall_rad: float) -> float:
-    """alpha where the quadratic stall model's lift is back to its value at alpha_star, rad."""
+    """alpha past which a run is counted as beyond the aerodynamic data, rad: where the data's
+    quadratic stall break would bring lift back to its value at alpha_star."""
     return alpha_stall_rad + (alpha_stall_rad - alpha_star_rad)

@@ -1,0 +1,66 @@
+"""Run outcomes: lost aircraft are counted, undecided escapes are flown on until decided."""
+
+import numpy as np
+import pytest
+
+from windshear.guidance.closed_loop import ClosedLoop
+from windshear.guidance.outcome import summaries_from_states, undecided_mask
+from windshear.guidance.settings import GuidanceSettings
+from windshear.guidance.simulate import simulate
+
+
+def _states(loop, **blocks):
+    z = np.zeros(loop.layout.size)
+    parts = loop.layout.split(z)
+    x = np.zeros(13)
+    x[0] = 70.0
+    x[11] = blocks.pop("h_m", 50.0)
+    x[2] = blocks.pop("w_m_s", 0.0)  # body z velocity: positive is descending at zero pitch
+    values = {name: (np.asarray(parts[name]) if np.ndim(parts[name]) else 0.0)
+              for name in loop.layout.sizes}
+    values.update(aircraft=x, **blocks)
+    return loop.layout.join_numeric(values)
+
+
+def test_outcome_precedence_on_scripted_final_states():
+    loop = ClosedLoop()
+    start = loop.settings.start_altitude_m
+    cases = {
+        "survived": _states(loop, escaped=1.0, h_m=300.0),
+        "undecided": _states(loop, escaped=1.0, h_m=20.0, w_m_s=2.0),
+        "crashed": _states(loop, escaped=1.0, crashed=1.0, h_m=-0.1, w_m_s=5.0),
+        "loss_of_control": _states(loop, escaped=1.0, left_envelope=1.0, h_m=80.0, w_m_s=9.0),
+        "no_alarm": _states(loop, h_m=100.0),
+    }
+    z_end = np.column_stack(list(cases.values()))
+    nan_run = z_end[:, :1].copy()
+    nan_run[0] = np.nan
+    z_end = np.hstack([z_end, nan_run])
+    columns = summaries_from_states(loop.layout, z_end, start, np.zeros(6, bool), np.zeros(6))
+    assert list(columns["outcome"]) == [*cases, ""]
+    assert list(columns["status"]) == ["ok"] * 5 + ["nan"]
+    assert list(columns["loss_of_control"]) == [False, False, False, True, False, False]
+    # climbing below the start height is decided (survived), descending is not
+    climbing = _states(loop, escaped=1.0, h_m=20.0, w_m_s=-2.0)
+    assert not undecided_mask(loop.layout, climbing[:, None], start)[0]
+
+
+@pytest.mark.slow
+def test_an_undecided_escape_flown_on_matches_a_longer_horizon():
+    # the controller alone has no noise, so flying on from the end state must reproduce the
+    # longer run exactly, up to the point where the extended run is decided and stops
+    short = GuidanceSettings(final_time_s=20.0, max_extensions=3)
+    plain = GuidanceSettings(final_time_s=20.0, max_extensions=0)
+    long = GuidanceSettings(final_time_s=80.0, max_extensions=0)
+    cut = simulate("dive", h_c=40.0, pilot=None, settings=plain).summary
+    assert cut["outcome"] == "undecided"
+    extended = simulate("dive", h_c=40.0, pilot=None, settings=short).summary
+    reference = simulate("dive", h_c=40.0, pilot=None, settings=long).summary
+    assert extended["extensions"] >= 1 and extended["outcome"] != "undecided"
+    assert extended["t_end_s"] == pytest.approx(20.0 * (1 + extended["extensions"]))
+    assert extended["h_min_m"] == pytest.approx(reference["h_min_m"], abs=1e-9)
+    assert extended["h_min_m"] < cut["h_min_m"]
+    # the history path flies on in the same way
+    with_history = simulate("dive", h_c=40.0, pilot=None, settings=short, history=True)
+    assert with_history.summary["h_min_m"] == pytest.approx(extended["h_min_m"], abs=1e-9)
+    assert with_history.history["time_s"][-1] == pytest.approx(extended["t_end_s"])

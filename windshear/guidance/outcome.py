@@ -1,0 +1,127 @@
+"""How a run ended: its numerical status, its outcome and its summary columns (one home).
+
+Status (is the run's number evidence at all?):
+
+- ``"ok"``: the numerics stayed finite;
+- ``"nan"``: the run produced non-finite numbers (reported, excluded, never counted as anything);
+- ``"no_trim"``: the approach could not be trimmed at the start point (set by the batch runner).
+
+Outcome of an ``"ok"`` run:
+
+- ``"no_alarm"``: the F-factor alarm never fired; the approach went on (not an escape; ``landed``
+  says whether it reached the runway);
+- ``"crashed"``: ground contact after the alarm;
+- ``"loss_of_control"``: the state left the envelope where the model means something
+  (:mod:`windshear.symbolic.envelope`: tumbling, inverted, alpha past 90 deg); the aircraft is
+  lost, and the run is frozen there;
+- ``"undecided"``: at the end of the (extended) horizon the aircraft is still below the approach's
+  start height and descending; see :data:`windshear.guidance.settings.GuidanceSettings.max_extensions`;
+- ``"survived"``: every other escape.
+
+The probability of losing the aircraft counts ``crashed`` and ``loss_of_control`` over all
+escapes (``escaped``); neither is ever dropped from a denominator.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from windshear.guidance.layout import Layout
+
+SUMMARY_COLUMNS = ("h_min_m", "t_escape_s", "escaped", "stall_triggered", "crashed",
+                   "loss_of_control", "landed", "outcome", "v_min_m_s", "alpha_max_deg", "t_h_min_s",
+                   "t_end_s", "status", "delay_clipped", "extensions")
+"""Per-run summary columns (the outcome part of a study's ``samples.csv``)."""
+
+BOOLEAN_COLUMNS = ("escaped", "stall_triggered", "crashed", "loss_of_control", "landed",
+                   "delay_clipped")
+TEXT_COLUMNS = ("outcome", "status")
+INTEGER_COLUMNS = ("extensions",)
+
+OUTCOMES = ("survived", "crashed", "loss_of_control", "undecided", "no_alarm")
+
+
+def climb_rate_m_s(aircraft_states) -> np.ndarray:
+    """dh/dt (m/s, up positive) of aircraft states (13 x n or 13,), from the body velocity and
+    the Euler angles (third row of the body-to-NED rotation, sign flipped)."""
+    x = np.asarray(aircraft_states, dtype=float)
+    u, v, w, phi, theta = x[0], x[1], x[2], x[6], x[7]
+    return u * np.sin(theta) - v * np.sin(phi) * np.cos(theta) - w * np.cos(phi) * np.cos(theta)
+
+
+def undecided_mask(layout: Layout, z_end, start_altitude_m: float) -> np.ndarray:
+    """Escaped runs, neither crashed nor lost, still below the start height and descending."""
+    z = layout.split(np.asarray(z_end, dtype=float).reshape(layout.size, -1))
+    x = z["aircraft"]
+    with np.errstate(invalid="ignore"):
+        return ((z["escaped"] > 0.5) & (z["crashed"] < 0.5) & (z["left_envelope"] < 0.5)
+                & (x[11] < start_altitude_m) & (climb_rate_m_s(x) < 0.0)
+                & np.all(np.isfinite(z_end.reshape(layout.size, -1)), axis=0))
+
+
+def summaries_from_states(layout: Layout, z_end, start_altitude_m: float, clipped,
+                          extensions) -> dict:
+    """Summary columns (numpy arrays over runs) from final closed-loop states (nz x n)."""
+    z_end = np.asarray(z_end, dtype=float).reshape(layout.size, -1)
+    z = layout.split(z_end)
+    finite = np.all(np.isfinite(z_end), axis=0)
+    escaped = z["escaped"] > 0.5
+    crashed = (z["crashed"] > 0.5) & finite
+    lost = (z["left_envelope"] > 0.5) & finite & ~crashed
+    undecided = undecided_mask(layout, z_end, start_altitude_m)
+    outcome = np.select(
+        [~finite, lost, ~escaped, crashed, undecided],
+        ["", "loss_of_control", "no_alarm", "crashed", "undecided"], "survived").astype(object)
+
+    def over_escape(values):
+        return np.where(escaped, values, np.nan)
+
+    return {
+        "h_min_m": over_escape(z["h_min_m"]),
+        "t_escape_s": over_escape(z["t_escape_s"]),
+        "escaped": escaped,
+        "stall_triggered": z["stall_triggered"] > 0.5,
+        "crashed": crashed,
+        "loss_of_control": lost,
+        "landed": z["landed"] > 0.5,
+        "outcome": outcome,
+        "v_min_m_s": over_escape(z["v_min_m_s"]),
+        "alpha_max_deg": over_escape(np.degrees(z["alpha_max_rad"])),
+        "t_h_min_s": over_escape(z["t_h_min_s"]),
+        "t_end_s": z["time_s"],
+        "status": np.where(finite, "ok", "nan").astype(object),
+        "delay_clipped": np.asarray(clipped, dtype=bool).reshape(-1),
+        "extensions": np.asarray(extensions, dtype=int).reshape(-1),
+    }
+
+
+def failed_columns(n: int, status: str) -> dict:
+    """Summary columns of n runs that never flew (e.g. status "no_trim")."""
+    columns = {name: np.full(n, np.nan) for name in SUMMARY_COLUMNS}
+    for name in BOOLEAN_COLUMNS:
+        columns[name] = np.zeros(n, dtype=bool)
+    columns["outcome"] = np.full(n, "", dtype=object)
+    columns["status"] = np.full(n, status, dtype=object)
+    columns["extensions"] = np.zeros(n, dtype=int)
+    return columns
+
+
+def fly_until_decided(run, z_end, parameters, extension_noise, layout: Layout,
+                      start_altitude_m: float, max_extensions: int):
+    """Fly undecided runs on, one horizon at a time, until decided or ``max_extensions``.
+
+    ``run(z0, noise, p)`` is the (mapped) summary-only run of n columns; ``extension_noise(k,
+    columns)`` gives the standard noise of extension k for those run columns (2 x M*len). Returns
+    (z_end, extensions per run). Runs that are decided are never integrated again, so their
+    numbers are those of the plain horizon.
+    """
+    z_end = np.array(z_end, dtype=float).reshape(layout.size, -1)
+    extensions = np.zeros(z_end.shape[1], dtype=int)
+    for k in range(max_extensions):
+        columns = np.flatnonzero(undecided_mask(layout, z_end, start_altitude_m))
+        if columns.size == 0:
+            break
+        z_end[:, columns] = run(z_end[:, columns], extension_noise(k, columns),
+                                parameters[:, columns])
+        extensions[columns] += 1
+    return z_end, extensions
