@@ -86,3 +86,32 @@ def test_unreadable_file(tmp_path):
     bad.write_text("[mass\n")
     with pytest.raises(AirframeError, match="not valid TOML"):
         load_airframe(bad)
+
+
+def test_trimmed_stall_speed_is_an_equilibrium_of_the_full_model():
+    import casadi as ca
+    import numpy as np
+
+    from windshear.symbolic.aircraft import Aircraft
+    from windshear.symbolic.kinematics import body_to_ned
+    from windshear.symbolic.propulsion import thrust_limits_n
+    from windshear.symbolic.stall_speed import trimmed_stall_speed_m_s
+
+    a = load_airframe()
+    speed = trimmed_stall_speed_m_s(a)
+    # the stabilizer and the trimming elevator take lift away: above the untrimmed CL_max speed
+    assert a.stall_speed_m_s() < speed < 1.05 * a.stall_speed_m_s()
+    alpha = a.alpha_stall_rad
+    idle = float(ca.evalf(thrust_limits_n(a, speed / 340.294, 1.225)[0]))
+    elevator = -(a.pitch_0 + a.pitch_flap + a.pitch_alpha * alpha + a.pitch_stabilizer
+                 * a.stabilizer_rad + idle * a.thrust_line_below_cg_m
+                 / (0.5 * 1.225 * speed**2 * a.wing_area_m2 * a.chord_m)) / a.pitch_elevator
+    x = np.zeros(13)
+    x[0], x[2], x[7], x[12] = speed * math.cos(alpha), speed * math.sin(alpha), alpha, idle
+    u = np.array([elevator, 0.0, 0.0, 0.0])
+    x_dot = np.array(ca.evalf(Aircraft(a).derivatives(ca.DM(x), ca.DM(u), ca.DM.zeros(3),
+                                                      ca.DM.zeros(3, 3), saturate=False))).ravel()
+    acceleration_ned = np.array(ca.evalf(body_to_ned(0.0, alpha, 0.0))) @ x_dot[0:3]
+    assert abs(acceleration_ned[2]) < 1e-6 * 9.81  # level: lift + thrust sin(alpha) = weight
+    assert abs(x_dot[4]) < 1e-9  # trimmed in pitch
+    assert acceleration_ned[0] < 0.0  # at idle it decelerates: a stall, not a cruise

@@ -1,10 +1,13 @@
 """Batch runs: identical results whatever the threads or chunks; C agrees with the VM."""
 
+import math
+
 import numpy as np
 import pytest
 
+from windshear.guidance.closed_loop import ClosedLoop
 from windshear.guidance.settings import GuidanceSettings
-from windshear.guidance.simulate import compiled_loop, simulate
+from windshear.guidance.simulate import compiled_loop, run_function, simulate
 from windshear.montecarlo.batch import BatchRunner
 from windshear.montecarlo.codegen import find_compiler, load_compiled
 from windshear.montecarlo.config import config_from_dict
@@ -12,6 +15,7 @@ from windshear.montecarlo.results import read_samples
 from windshear.montecarlo.sampling import draw_sample
 from windshear.montecarlo.study import run_study
 from windshear.symbolic.airframe import load_airframe
+from windshear.symbolic.envelope import Envelope
 
 SMALL = {"study": {"samples": 6, "seed": 5, "strategies": ["pitch", "altitude"],
                    "commanded_altitudes_m": [30]}}
@@ -79,13 +83,15 @@ def test_a_lost_aircraft_counts_as_a_crash_in_the_denominator():
 
     config = config_from_dict({"study": {"samples": 2, "seed": 5, "strategies": ["pitch"],
                                          "pilot": [False]}})
-    loop, _, run = compiled_loop(load_airframe(), config.settings)
-    runner = BatchRunner(loop, run, threads=1)
+    # a scripted envelope exit: alpha may not pass 17 deg, which the strong outflow of sample 1
+    # forces under pitch guidance (alpha_max 38 deg with the real envelope)
+    loop = ClosedLoop(settings=config.settings, envelope=Envelope(alpha_abs_max_rad=math.radians(17)))
+    runner = BatchRunner(loop, run_function(loop)[1], threads=1)
     samples = [draw_sample(config, i) for i in range(2)]
-    # the tumbling encounter of tests/test_envelope.py, in the batch
     samples[1] = {**samples[1], "theta": np.array([4.006709789541245, 0.24472024932547243,
                                                    1451.4276652789351, -928.9826982775662,
                                                    -72.33621650483678])}
+    samples[0] = {**samples[0], "theta": np.array([1.0, 1.0, 2000.0, -1500.0, 0.0])}
     case = config.cases()[0]
     columns = runner.evaluate(*case, samples, runner.prepare(samples))
     assert list(columns["status"]) == ["ok", "ok"]

@@ -5,7 +5,10 @@ import math
 import numpy as np
 import pytest
 
-from windshear.guidance.simulate import simulate
+from windshear.guidance.closed_loop import ClosedLoop
+from windshear.guidance.run_setup import initial_conditions, run_parameters
+from windshear.guidance.simulate import run_function, simulate, summarize
+from windshear.guidance.strategies import Strategy
 from windshear.symbolic.envelope import Envelope, beyond_aerodynamic_data_rad
 
 INSIDE = dict(phi_rad=0.1, theta_rad=0.2, alpha_rad=0.1, beta_rad=0.0, airspeed_m_s=70.0,
@@ -30,21 +33,28 @@ def test_deep_stall_is_inside_but_beyond_the_aerodynamic_data():
         pytest.approx(math.radians(24.0))
 
 
-def test_a_tumbling_escape_is_a_loss_of_control_frozen_where_it_left():
-    # sample 194 of the paper study (seed 20070301): a strong outflow, f_r = 4, flips the
-    # aircraft under pitch guidance (alpha reaches 174 deg)
+def test_an_escape_that_leaves_the_envelope_is_lost_and_frozen_where_it_left():
+    # scripted exit: an envelope of alpha < 17 deg, which this strong outflow forces under pitch
+    # guidance (alpha_max 38 deg with the real envelope, where it crashes instead)
     theta = (4.006709789541245, 0.24472024932547243, 1451.4276652789351, -928.9826982775662,
              -72.33621650483678)
-    result = simulate("pitch", microburst=theta, pilot=None, history=True)
-    assert result.summary["status"] == "ok"
-    assert result.summary["outcome"] == "loss_of_control" and result.summary["loss_of_control"]
-    history = result.history
-    leaves = (np.abs(history["theta_rad"]) >= math.radians(85.0)) | \
-        (np.abs(history["alpha_rad"]) >= math.pi / 2) | (np.abs(history["phi_rad"]) >= math.pi / 2)
-    assert leaves.any()
-    # frozen: after the step that left the envelope the state no longer changes
-    first = int(np.argmax(leaves))
-    assert np.all(history["h_m"][first + 1:] == history["h_m"][first + 1])
-    assert np.all(np.isfinite(history["h_m"]))
-    # the default encounter stays inside
+    loop = ClosedLoop(envelope=Envelope(alpha_abs_max_rad=math.radians(17.0)))
+    step, run = run_function(loop)
+    z0, trim = initial_conditions(loop, theta, None)
+    p, _ = run_parameters(Strategy.PITCH, 40.0, theta, None, loop.settings, trim.throttle)
+    n = loop.settings.steps
+    noise = np.zeros((2, n))
+    trajectory = np.array(step.mapaccum(n)(z0, noise, np.tile(p[:, None], (1, n))))
+    z = loop.layout.split(trajectory)
+    left = np.flatnonzero(z["left_envelope"] > 0.5)
+    assert left.size and z["escaped"][left[0]] > 0.5
+    # frozen from the step after it left: no state changes any more, nothing overflows
+    frozen = trajectory[:, left[0]:]
+    assert np.all(frozen == frozen[:, :1])
+    summary = summarize(loop, trajectory[:, -1])
+    assert summary["outcome"] == "loss_of_control" and summary["status"] == "ok"
+    assert not summary["crashed"] and summary["loss_of_control"]
+    # with the real envelope the same encounter is flown to the ground instead
+    real = simulate("pitch", microburst=theta, pilot=None).summary
+    assert real["outcome"] == "crashed" and real["alpha_max_deg"] < 90.0
     assert simulate("pitch").summary["outcome"] == "survived"

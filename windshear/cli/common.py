@@ -68,6 +68,20 @@ def output_file(text: str) -> str:
     return text
 
 
+def plot_file(text: str) -> str:
+    """argparse type: a writable figure file whose extension matplotlib can write (checked before
+    any computation, so a typo never costs a finished run)."""
+    from matplotlib.backend_bases import FigureCanvasBase
+
+    formats = FigureCanvasBase.get_supported_filetypes()
+    extension = Path(text).suffix.lstrip(".").lower()
+    if extension not in formats:
+        raise argparse.ArgumentTypeError(
+            f"cannot write a figure as {text!r}; use one of the extensions "
+            f"{', '.join('.' + f for f in sorted(formats))}")
+    return output_file(text)
+
+
 def output_dir(text: str) -> str:
     """argparse type: a folder that exists and is writable, or can be created."""
     path = Path(text)

@@ -8,6 +8,8 @@ import sys
 
 from windshear import __version__
 from windshear.cli import (
+    airframe_command,
+    calibrate_command,
     codegen_command,
     demo_command,
     figure_command,
@@ -18,7 +20,8 @@ from windshear.cli import (
 )
 from windshear.cli.common import input_errors
 
-COMMANDS = (trim_command, simulate_command, figure_command, mc_command, optimal_command,
+COMMANDS = (trim_command, airframe_command, simulate_command, figure_command, mc_command,
+            calibrate_command, optimal_command,
             demo_command, codegen_command)
 
 

@@ -12,6 +12,7 @@ from windshear.cli.common import (
     microburst_from,
     output_dir,
     output_file,
+    plot_file,
     print_json,
 )
 
@@ -32,7 +33,7 @@ def register(subparsers) -> None:
                        help="shooting intervals over the 40 s (default 100)")
     abort.add_argument("--pitch-law", action="store_true",
                        help="also fly the constant 15 deg pitch-attitude law")
-    abort.add_argument("--plot", type=output_file, metavar="FILE", help="write altitude and alpha plots")
+    abort.add_argument("--plot", type=plot_file, metavar="FILE", help="write altitude and alpha plots")
     abort.add_argument("--json", action="store_true", help="print one JSON object")
     abort.set_defaults(handler=run_abort_landing)
 
@@ -49,7 +50,7 @@ def register(subparsers) -> None:
                         help="shooting intervals from the escape start to the end (default 100)")
     escape.add_argument("--pilot-seed", type=SEED, default=0, metavar="N",
                         help="noise seed of the mean pilot (default 0)")
-    escape.add_argument("--plot", type=output_file, metavar="FILE",
+    escape.add_argument("--plot", type=plot_file, metavar="FILE",
                         help="write altitude and alpha against time")
     escape.add_argument("--csv", type=output_file, metavar="FILE",
                         help="write the optimal node history as CSV")

@@ -10,6 +10,7 @@ from windshear.cli.common import (
     finite_float,
     microburst_from,
     output_file,
+    plot_file,
     print_json,
 )
 
@@ -31,7 +32,7 @@ def register(subparsers) -> None:
     parser.add_argument("--dt", type=finite_float, default=0.02, metavar="S",
                         help="time step, s; must divide the 0.1 s noise period (default 0.02)")
     parser.add_argument("--json", action="store_true", help="print one JSON object")
-    parser.add_argument("--plot", type=output_file, metavar="FILE",
+    parser.add_argument("--plot", type=plot_file, metavar="FILE",
                         help="write altitude/airspeed/pitch plots")
     parser.add_argument("--csv", type=output_file, metavar="FILE", help="write the time history as CSV")
     parser.set_defaults(handler=run)

@@ -39,6 +39,7 @@ from windshear.guidance.strategies import Strategy, next_mode
 from windshear.symbolic.aircraft import Aircraft
 from windshear.symbolic.envelope import Envelope
 from windshear.symbolic.integrators import rk4_step
+from windshear.symbolic.stall_speed import trimmed_stall_speed_m_s
 from windshear.symbolic.states import OUTPUT_INDEX
 
 ENVELOPE = Envelope()
@@ -56,6 +57,7 @@ PARAMETER_LAYOUT = Layout([
     ("commanded_altitude_m", 1),  # h_c
     ("pilot_on", 1),              # 1 pilot model, 0 controller alone
     ("trim_throttle", 1),         # feed-forward of the approach autothrottle
+    ("hold_gain_scale", 2),       # (s_pi, s_d) on the altitude-hold gains, altitude_hold.py
 ])
 """Per-run parameters of the closed loop."""
 
@@ -84,13 +86,15 @@ CONTINUOUS_BLOCKS = ("aircraft", "pade_f_factor", "pade_pitch", "elevator_lag_ra
 class ClosedLoop:
     """Builder of the closed-loop step Function for one aircraft and one set of settings."""
 
-    def __init__(self, aircraft: Aircraft | None = None, settings: GuidanceSettings | None = None):
+    def __init__(self, aircraft: Aircraft | None = None, settings: GuidanceSettings | None = None,
+                 envelope: Envelope = ENVELOPE):
         self.aircraft = aircraft if aircraft is not None else Aircraft()
         self.settings = settings if settings is not None else GuidanceSettings()
+        self.envelope = envelope
         self.layout = state_layout(self.settings)
         self.continuous = Layout([(name, self.layout.sizes[name]) for name in CONTINUOUS_BLOCKS])
         self.stall_speed_m_s = (self.settings.stall_speed_factor
-                                * self.aircraft.airframe.stall_speed_m_s())
+                                * trimmed_stall_speed_m_s(self.aircraft.airframe))
         self._ndi_terms = ndi_terms_function(self.aircraft)
         self.outputs_function = self.aircraft.wind_output_function()
         """``outputs(x, u, wind_ned, wind_jacobian_ned)`` of the aircraft (compiled once)."""
@@ -105,7 +109,8 @@ class ClosedLoop:
         x_dot = a.derivatives(x, held["controls"], wind, jacobian)
         tau = held["reaction_delay_s"]
         altitude_error = held["commanded_altitude_m"] - (x[11] + held["altitude_noise_m"])
-        u_c = hold_pid(altitude_error, -x_dot[11], c["hold_integral_m_s"], s)
+        u_c = hold_pid(altitude_error, -x_dot[11], c["hold_integral_m_s"], s,
+                       *held["hold_gain_scale"])
         gate = held["hold_engaged"]
         return ca.vertcat(
             x_dot,
@@ -201,7 +206,8 @@ class ClosedLoop:
         hold_pitch = ca.if_else(hold_engaged, z["hold_pitch_rad"], rate_pitch)
         hold_integral = ca.if_else(
             hold_engaged, z["hold_integral_m_s"],
-            bumpless_integral(rate_pitch, altitude_error, -climb_rate, s))
+            bumpless_integral(rate_pitch, altitude_error, -climb_rate, s,
+                              p["hold_gain_scale"][0], p["hold_gain_scale"][1]))
         escape_pitch = s.escape_pitch_rad
         pitch_by_strategy = ca.if_else(
             is_altitude,
@@ -239,6 +245,7 @@ class ClosedLoop:
             "f_factor": f_factor, "pitch_guidance_rad": pitch_guidance,
             "elevator_input_rad": elevator_input, "hold_engaged": hold_engaged,
             "commanded_altitude_m": h_c, "altitude_noise_m": altitude_noise,
+            "hold_gain_scale": (p["hold_gain_scale"][0], p["hold_gain_scale"][1]),
         }
         zc = self.continuous.join({
             "aircraft": x, "pade_f_factor": z["pade_f_factor"], "pade_pitch": z["pade_pitch"],
@@ -268,7 +275,7 @@ class ClosedLoop:
             "alpha_max_rad": ca.if_else(escaped, ca.fmax(z["alpha_max_rad"], alpha),
                                         z["alpha_max_rad"]),
             "t_h_min_s": ca.if_else(new_low, time_next, z["t_h_min_s"]),
-            "left_envelope": ca.logic_or(z["left_envelope"], ENVELOPE.outside(
+            "left_envelope": ca.logic_or(z["left_envelope"], self.envelope.outside(
                 x[6], x[7], alpha, beta, airspeed, y[OUTPUT_INDEX["mach"]])),
             "time_s": time_next,
         })

@@ -6,16 +6,7 @@ from __future__ import annotations
 from windshear.guidance.pilot import PilotParameters
 from windshear.guidance.run_setup import DEFAULT_MICROBURST
 from windshear.guidance.simulate import simulate
-
-
-def headless_pyplot():
-    """matplotlib.pyplot on the non-interactive Agg backend (files only; works with no screen)."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
+from windshear.symbolic.plotting import headless_pyplot
 
 
 def history_figure(path, result) -> None:

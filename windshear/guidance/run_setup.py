@@ -97,14 +97,20 @@ def initial_conditions(loop: ClosedLoop, theta, pilot: PilotParameters | None, t
 
 
 def run_parameters(strategy: Strategy, h_c: float, theta, pilot: PilotParameters | None,
-                   settings: GuidanceSettings, trim_throttle: float):
+                   settings: GuidanceSettings, trim_throttle: float, hold_gain_scale=(1.0, 1.0)):
     """(p vector, delay_clipped) for one run.
+
+    ``hold_gain_scale`` = (s_pi, s_d) scales the settings' altitude-hold gains for this run
+    (:mod:`windshear.guidance.altitude_hold`); both must be positive.
 
     Pitch guidance has no commanded altitude: its ``h_c`` (NaN in a study's table) is replaced
     by a finite placeholder, because the loop evaluates every strategy's branch and a NaN there
     would reach the altitude-hold states.
     """
     used = _delay_pilot(pilot)
+    scale_pi, scale_d = (float(v) for v in hold_gain_scale)
+    if not (math.isfinite(scale_pi) and math.isfinite(scale_d) and scale_pi > 0 and scale_d >= 0):
+        raise ValueError(f"hold_gain_scale = {hold_gain_scale!r}: need s_pi > 0 and s_d >= 0")
     if strategy is Strategy.PITCH:
         h_c = UNUSED_COMMANDED_ALTITUDE_M
     elif not (math.isfinite(h_c) and h_c > 0.0):
@@ -121,5 +127,6 @@ def run_parameters(strategy: Strategy, h_c: float, theta, pilot: PilotParameters
         "delay_steps": min(steps, settings.register_length - 1),
         "strategy": int(strategy), "commanded_altitude_m": h_c,
         "pilot_on": 0.0 if pilot is None else 1.0, "trim_throttle": trim_throttle,
+        "hold_gain_scale": [scale_pi, scale_d],
     })
     return p, clipped

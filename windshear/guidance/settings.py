@@ -71,9 +71,15 @@ class GuidanceSettings:
     """Largest commanded descent/climb rate of the rate mode (glide slope is 3.9 m/s)."""
     altitude_band_m: float = 2.0
     """The commanded altitude counts as reached within this band."""
-    hold_kp_rad_m: float = 0.01
+    hold_kp_rad_m: float = 0.015
+    """K_ph of eq. (14), rad/m. The paper gives no hold gains; these three are identified from its
+    published outcomes (``windshear calibrate hold-gains``, docs/calibration.md): s_pi = 1.5,
+    s_d = 1 of the reference gains 0.01 / 0.04 / 0.001 of windshear 0.1, which stay selectable
+    in a study's [simulation] table."""
     hold_kd_rad_s_m: float = 0.04
-    hold_ki_rad_m_s: float = 0.001
+    """K_dh of eq. (14), rad s/m."""
+    hold_ki_rad_m_s: float = 0.0015
+    """K_ih of eq. (14), rad/(m s)."""
     hold_filter_gain_1_s: float = 2.0
     """K_uc of eq. (13): first-order filter on the pitch command."""
     exit_f_factor: float = 0.0
@@ -84,7 +90,9 @@ class GuidanceSettings:
     stall_alpha_rad: float = math.radians(15.0)
     """alpha_max of the trigger (between alpha_star 12 deg and alpha_stall 18 deg)."""
     stall_speed_factor: float = 1.0
-    """Trigger speed = this factor times the airframe's 1-g stall speed."""
+    """Trigger speed = this factor times the trimmed 1-g stall speed
+    (:func:`windshear.symbolic.stall_speed.trimmed_stall_speed_m_s`, 59.6 m/s for the 747; the
+    untrimmed CL_max speed, 58.1 m/s, used before version 0.2, is factor 0.975)."""
     stall_pitch_fraction: float = 0.7
     """Pitch is commanded to this fraction of the current pitch (paper: 70 %)."""
 

@@ -79,12 +79,20 @@ class SimulationResult:
 
 @functools.lru_cache(maxsize=8)
 def compiled_loop(airframe: Airframe, settings: GuidanceSettings):
-    """(ClosedLoop, step, run_summary) for an airframe and settings, built once and cached.
+    """(ClosedLoop, step, run_summary) for an airframe and settings, built once and cached
+    (:func:`run_function`)."""
+    loop = ClosedLoop(Aircraft(airframe), settings)
+    step, run = run_function(loop)
+    return loop, step, run
+
+
+def run_function(loop: ClosedLoop) -> tuple:
+    """(step, run_summary) of a closed loop.
 
     ``run_summary(z0, noise[2 x M], p) -> z_end`` folds the step over a whole run:
     ``substeps`` steps per noise sample (noise held), M noise samples.
     """
-    loop = ClosedLoop(Aircraft(airframe), settings)
+    settings = loop.settings
     step = loop.step_function()
     z = ca.MX.sym("z", loop.layout.size)
     noise = ca.MX.sym("noise", 2)
@@ -98,7 +106,7 @@ def compiled_loop(airframe: Airframe, settings: GuidanceSettings):
     noise_run = ca.MX.sym("noise", 2, m)
     run = ca.Function("run_summary", [z, noise_run, p], [outer(z, noise_run, ca.repmat(p, 1, m))],
                       ["z0", "noise", "p"], ["z_end"])
-    return loop, step, run
+    return step, run
 
 
 def summarize(loop: ClosedLoop, z_end: np.ndarray, delay_clipped: bool = False,

@@ -57,25 +57,26 @@ class BatchRunner:
         return trims
 
     def evaluate(self, strategy: Strategy, h_c: float, pilot_on: bool, samples: list[dict],
-                 trims: list) -> dict:
-        """Summary columns (numpy arrays) of one case over the given samples."""
+                 trims: list, hold_gain_scale=(1.0, 1.0)) -> dict:
+        """Summary columns (numpy arrays) of one case over the given samples
+        (``hold_gain_scale``: see :func:`windshear.guidance.run_setup.run_parameters`)."""
         valid = [i for i, trim in enumerate(trims) if trim is not None]
         columns = self._evaluate_valid(strategy, h_c, pilot_on, [samples[i] for i in valid],
-                                       [trims[i] for i in valid]) if valid else None
+                                       [trims[i] for i in valid], hold_gain_scale) if valid else None
         full = failed_columns(len(samples), "no_trim")
         if columns is not None:
             for name in SUMMARY_COLUMNS:
                 full[name][valid] = columns[name]
         return full
 
-    def _evaluate_valid(self, strategy, h_c, pilot_on, samples, trims) -> dict:
+    def _evaluate_valid(self, strategy, h_c, pilot_on, samples, trims, hold_gain_scale) -> dict:
         settings = self.loop.settings
         z0s, ps, noises, clipped = [], [], [], []
         for sample, trim in zip(samples, trims):
             pilot = sample["pilot"] if pilot_on else None
             z0, _ = initial_conditions(self.loop, sample["theta"], pilot, trim=trim)
             p, was_clipped = run_parameters(strategy, float(h_c), sample["theta"], pilot, settings,
-                                            trim.throttle)
+                                            trim.throttle, hold_gain_scale)
             z0s.append(z0)
             ps.append(p)
             noises.append(sample["noise"])

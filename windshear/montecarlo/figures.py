@@ -10,9 +10,9 @@ from pathlib import Path
 
 import numpy as np
 
-from windshear.guidance.figures import headless_pyplot
 from windshear.montecarlo.report import case_masks, case_summaries, escape_h_min
 from windshear.montecarlo.statistics import empirical_cdf
+from windshear.symbolic.plotting import headless_pyplot
 
 STYLES = {"pitch": ("-", "o"), "dive": ("--", "s"), "altitude": ("-.", "^")}
 

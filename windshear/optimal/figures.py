@@ -8,7 +8,7 @@ import numpy as np
 
 def abort_landing_figure(path, solution, pitch_law: dict) -> None:
     """Altitude and angle of attack of the optimum and the constant-pitch law (benchmark units)."""
-    from windshear.guidance.figures import headless_pyplot
+    from windshear.symbolic.plotting import headless_pyplot
 
     plt = headless_pyplot()
     figure, (top, bottom) = plt.subplots(2, 1, figsize=(6.4, 6.0), sharex=True)
@@ -31,10 +31,10 @@ def abort_landing_figure(path, solution, pitch_law: dict) -> None:
 
 def escape_figure(path, benchmark: dict, settings=None) -> None:
     """The optimal escape and pitch/dive/altitude guidance (no pilot) in one encounter."""
-    from windshear.guidance.figures import headless_pyplot
     from windshear.guidance.simulate import simulate
     from windshear.optimal.escape import alpha_function
     from windshear.symbolic.aircraft import Aircraft
+    from windshear.symbolic.plotting import headless_pyplot
 
     plt = headless_pyplot()
     theta = tuple(benchmark["microburst"].values())

@@ -126,7 +126,7 @@ def regret_summary(rows: list[dict]) -> dict:
 
 def regret_figure(rows: list[dict], path) -> None:
     """Empirical CDFs of the regret of each strategy, without (solid) and with the pilot (dashed)."""
-    from windshear.guidance.figures import headless_pyplot
+    from windshear.symbolic.plotting import headless_pyplot
 
     plt = headless_pyplot()
     figure, axes = plt.subplots(figsize=(6.4, 4.2))

@@ -4,6 +4,11 @@ Inputs are the air-relative velocity in body axes and the air-relative angular r
 (body rates minus the rotation the wind gradients impose, see :func:`wind_rotation_body`).
 Derivative data and the stall break are from :mod:`windshear.symbolic.airframe`.
 
+Lift and drag of the wing follow the data sheet to the stall and are blended smoothly (C2) into
+the Viterna-Corrigan post-stall model beyond it (:func:`wing_lift_drag`), so they stay bounded
+and tend to flat-plate values at 90 deg. The pitching moment stays as tabulated (linear in alpha,
+bounded on the envelope |alpha| < 90 deg).
+
 Not modelled (a documented simplification, docs/model.md): the alpha-dot derivatives
 (CL_alphadot, Cm_alphadot; their pitch damping is about 15 % of Cm_q), ground effect, Mach effects
 on the aerodynamics.
@@ -32,23 +37,86 @@ def wind_rotation_body(wind_jacobian_body_1_s):
     return ca.vertcat(j[2, 1], -j[2, 0], j[1, 0])
 
 
-def lift_coefficient(airframe, alpha_rad, elevator_rad, q_hat):
-    """CL with the stall break above alpha_star (``q_hat = q_rel c / (2 V)``)."""
+def smoothstep(t):
+    """Quintic smoothstep of ``t`` clipped to [0, 1]: 0 to 1 with zero first and second
+    derivatives at both ends (C2)."""
+    t = ca.fmin(ca.fmax(t, 0.0), 1.0)
+    return t**3 * (10.0 - 15.0 * t + 6.0 * t**2)
+
+
+def _positive_part(alpha_rad, corner_rad=1e-3):
+    """max(alpha, 0) with a C1 rounded corner of width ``corner_rad``, exact outside it."""
+    inside = (alpha_rad + corner_rad) ** 2 / (4.0 * corner_rad)
+    return ca.if_else(alpha_rad >= corner_rad, alpha_rad,
+                      ca.if_else(alpha_rad <= -corner_rad, 0.0, inside))
+
+
+def data_lift_drag(airframe, alpha_rad):
+    """The data sheet's wing CL and CD (no controls, no rates): linear lift with the quadratic
+    stall break above alpha_star (the form of Miele's windshear studies), drag linear in alpha
+    for alpha >= 0 and held at its alpha = 0 value below."""
     a = airframe
     excess = ca.fmax(alpha_rad - a.alpha_star_rad, 0.0)
-    return (
-        a.lift_0 + a.lift_flap + a.lift_alpha * alpha_rad + a.stall_quadratic * excess**2
-        + a.lift_elevator * elevator_rad + a.lift_stabilizer * a.stabilizer_rad
-        + a.lift_pitch_rate * q_hat
-    )
+    lift = a.lift_0 + a.lift_flap + a.lift_alpha * alpha_rad + a.stall_quadratic * excess**2
+    drag = a.drag_0 + a.drag_flap + a.drag_alpha * _positive_part(alpha_rad)
+    return lift, drag
+
+
+def viterna_lift_drag(alpha_rad, match_alpha_rad, match_lift, match_drag, flat_plate_drag):
+    """Viterna & Corrigan's post-stall CL and CD (NASA CP-2230, 1982), matched to (CL, CD) at
+    ``match_alpha_rad``: ``CL = CD_max sin a cos a + A2 cos^2 a / sin a``,
+    ``CD = CD_max sin^2 a + B2 cos a``. Valid for |alpha| >= |match_alpha| (sin a != 0)."""
+    s0, c0 = ca.sin(match_alpha_rad), ca.cos(match_alpha_rad)
+    a2 = (match_lift - flat_plate_drag * s0 * c0) * s0 / c0**2
+    b2 = (match_drag - flat_plate_drag * s0**2) / c0
+    s, c = ca.sin(alpha_rad), ca.cos(alpha_rad)
+    return flat_plate_drag * s * c + a2 * c**2 / s, flat_plate_drag * s**2 + b2 * c
+
+
+def wing_lift_drag(airframe, alpha_rad):
+    """Wing CL and CD at any alpha in (-90, 90] deg: the data to +-alpha_stall, the Viterna-Corrigan
+    model beyond alpha_stall + blend (and below -alpha_stall - blend), a quintic blend between.
+
+    Bounded (|CL| <= CL_max, 0 < CD <~ CD_max) and C2 in alpha, as the optimiser needs.
+    """
+    a = airframe
+    lift, drag = data_lift_drag(a, alpha_rad)
+    weights, models = [], []
+    for side in (1.0, -1.0):
+        stall = side * a.alpha_stall_rad
+        lift_s, drag_s = data_lift_drag(a, stall)
+        # clamped so the branch that is not used is still finite (both branches are evaluated)
+        clamped = ca.fmax(alpha_rad, stall) if side > 0 else ca.fmin(alpha_rad, stall)
+        models.append(viterna_lift_drag(clamped, stall, lift_s, drag_s, a.flat_plate_drag))
+        weights.append(smoothstep(side * (alpha_rad - stall) / a.post_stall_blend_rad))
+    for weight, (lift_v, drag_v) in zip(weights, models):
+        lift = (1.0 - weight) * lift + weight * lift_v
+        drag = (1.0 - weight) * drag + weight * drag_v
+    return lift, drag
+
+
+def lift_coefficient(airframe, alpha_rad, elevator_rad, q_hat):
+    """CL: the wing's (:func:`wing_lift_drag`) plus elevator, stabilizer and pitch-rate terms
+    (``q_hat = q_rel c / (2 V)``)."""
+    a = airframe
+    wing, _ = wing_lift_drag(a, alpha_rad)
+    return (wing + a.lift_elevator * elevator_rad + a.lift_stabilizer * a.stabilizer_rad
+            + a.lift_pitch_rate * q_hat)
+
+
+def pitch_moment_coefficient(airframe, alpha_rad, elevator_rad, q_hat):
+    """Cm about the reference CG, as tabulated (linear in alpha, elevator, stabilizer, q_hat)."""
+    a = airframe
+    return (a.pitch_0 + a.pitch_flap + a.pitch_alpha * alpha_rad + a.pitch_pitch_rate * q_hat
+            + a.pitch_elevator * elevator_rad + a.pitch_stabilizer * a.stabilizer_rad)
 
 
 def drag_coefficient(airframe, alpha_rad, beta_rad):
-    """CD, linear in alpha and |beta| as tabulated in the source (|beta| with a 1e-3 rad rounded
-    corner, :func:`smooth_abs`)."""
+    """CD: the wing's (:func:`wing_lift_drag`) plus the tabulated |beta| term (with a 1e-3 rad
+    rounded corner, :func:`smooth_abs`)."""
     a = airframe
-    return (a.drag_0 + a.drag_flap + a.drag_alpha * alpha_rad
-            + a.drag_abs_beta * smooth_abs(beta_rad))
+    _, wing = wing_lift_drag(a, alpha_rad)
+    return wing + a.drag_abs_beta * smooth_abs(beta_rad)
 
 
 SMOOTH_ABS_WIDTH_RAD = 1e-3
@@ -82,12 +150,12 @@ def aerodynamic_forces_moments(airframe, density_kg_m3, velocity_air_body_m_s, r
 
     c_lift = lift_coefficient(a, alpha, elevator_rad, q_hat)
     c_drag = drag_coefficient(a, alpha, beta)
+
     c_side = (a.side_beta * beta + a.side_rudder * rudder_rad + a.side_roll_rate * p_hat
               + a.side_yaw_rate * r_hat)
     c_roll = (a.roll_beta * beta + a.roll_roll_rate * p_hat + a.roll_yaw_rate * r_hat
               + a.roll_aileron * aileron_rad + a.roll_rudder * rudder_rad)
-    c_pitch = (a.pitch_0 + a.pitch_flap + a.pitch_alpha * alpha + a.pitch_pitch_rate * q_hat
-               + a.pitch_elevator * elevator_rad + a.pitch_stabilizer * a.stabilizer_rad)
+    c_pitch = pitch_moment_coefficient(a, alpha, elevator_rad, q_hat)
     c_yaw = (a.yaw_beta * beta + a.yaw_roll_rate * p_hat + a.yaw_yaw_rate * r_hat
              + a.yaw_aileron * aileron_rad + a.yaw_rudder * rudder_rad)
 

@@ -56,6 +56,8 @@ class Airframe:
     lift_pitch_rate: float
     alpha_star_rad: float
     alpha_stall_rad: float
+    flat_plate_drag: float
+    post_stall_blend_rad: float
     drag_0: float
     drag_flap: float
     drag_alpha: float
@@ -209,7 +211,8 @@ def _check_physical(a: Airframe, source: str) -> None:
     for field in ("wing_area_m2", "span_m", "chord_m", "mass_kg", "ixx_kg_m2", "iyy_kg_m2",
                   "izz_kg_m2", "static_thrust_per_engine_n", "engine_time_constant_s",
                   "elevator_rate_rad_s", "aileron_rate_rad_s", "rudder_rate_rad_s",
-                  "aileron_max_rad", "rudder_max_rad", "lift_alpha"):
+                  "aileron_max_rad", "rudder_max_rad", "lift_alpha", "flat_plate_drag",
+                  "post_stall_blend_rad"):
         value = getattr(a, field)
         if value <= 0.0:
             fail(field, f"must be positive, got {value:g}")

@@ -1,0 +1,11 @@
+"""The one way windshear opens matplotlib: files only, no screen needed."""
+
+
+def headless_pyplot():
+    """matplotlib.pyplot on the non-interactive Agg backend (files only; works with no screen)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
