@@ -31,7 +31,7 @@ def test_default_loads_in_si():
 
 def test_stall_break_peaks_at_alpha_stall_with_the_sheet_values():
     a = load_airframe()
-    assert a.lift_max == pytest.approx(2.37, abs=0.01)  # aircraft-b747-100.md
+    assert a.lift_max == pytest.approx(2.37, abs=0.01)  # CL_max of the stall break, 2.37 (docs/model.md)
     assert a.stall_speed_m_s() == pytest.approx(58.0, abs=0.5)
 
 
@@ -93,11 +93,13 @@ def test_trimmed_stall_speed_is_an_equilibrium_of_the_full_model():
     import numpy as np
 
     from windshear.symbolic.aircraft import Aircraft
+    from windshear.symbolic.airframe import airframe_with_overrides
     from windshear.symbolic.kinematics import body_to_ned
     from windshear.symbolic.propulsion import thrust_limits_n
     from windshear.symbolic.stall_speed import trimmed_stall_speed_m_s
 
-    a = load_airframe()
+    # at sea-level density, out of ground effect (the state below sits at h = 0)
+    a = airframe_with_overrides({"ground_effect_scale": 0.0})
     speed = trimmed_stall_speed_m_s(a)
     # the stabilizer and the trimming elevator take lift away: above the untrimmed CL_max speed
     assert a.stall_speed_m_s() < speed < 1.05 * a.stall_speed_m_s()
@@ -115,3 +117,33 @@ def test_trimmed_stall_speed_is_an_equilibrium_of_the_full_model():
     assert abs(acceleration_ned[2]) < 1e-6 * 9.81  # level: lift + thrust sin(alpha) = weight
     assert abs(x_dot[4]) < 1e-9  # trimmed in pitch
     assert acceleration_ned[0] < 0.0  # at idle it decelerates: a stall, not a cruise
+
+
+def test_ground_effect_factors_by_hand():
+    import casadi as ca
+
+    from windshear.symbolic.aerodynamics import data_lift_drag, ground_effect_factors
+    from windshear.symbolic.airframe import airframe_with_overrides
+
+    a = load_airframe()
+
+    def factors(height_m, airframe=a):
+        return tuple(float(ca.evalf(v)) for v in ground_effect_factors(airframe, height_m))
+
+    # the data sheet's points: 8 ft and 24 ft, and halfway between 32 and 40 ft (linear)
+    assert factors(8 * 0.3048) == pytest.approx((1.127, 0.515))
+    assert factors(24 * 0.3048) == pytest.approx((1.046, 0.815))
+    assert factors(36 * 0.3048) == pytest.approx(((1.025 + 1.019) / 2, (0.882 + 0.928) / 2))
+    assert factors(30.0) == (1.0, 1.0)  # 98 ft: no ground effect
+    # it acts on the alpha lift and the flap and alpha drag terms only
+    alpha = math.radians(6.0)
+    lift_free, drag_free = (float(ca.evalf(v)) for v in data_lift_drag(a, alpha))
+    lift_low, drag_low = (float(ca.evalf(v)) for v in data_lift_drag(a, alpha, 8 * 0.3048))
+    assert lift_low - lift_free == pytest.approx(0.127 * a.lift_alpha * alpha)
+    assert drag_low - drag_free == pytest.approx(-0.485 * (a.drag_flap + a.drag_alpha * alpha))
+    off = airframe_with_overrides({"ground_effect_scale": 0.0})
+    assert factors(1.0, off) == (1.0, 1.0)
+    with pytest.raises(AirframeError, match="ground_effect_scale"):
+        airframe_with_overrides({"ground_effect_scale": 2.0})
+    with pytest.raises(AirframeError, match="airframe.no_such_field"):
+        airframe_with_overrides({"no_such_field": 1.0})

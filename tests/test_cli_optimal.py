@@ -1,4 +1,4 @@
-"""``windshear optimal``: the commands of issue 5's 'done when', their errors, and resumption."""
+"""``windshear optimal``: the optimal-escape commands, their errors, and resumption."""
 
 import csv
 import json

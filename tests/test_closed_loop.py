@@ -88,7 +88,11 @@ def test_pilot_noise_reaches_the_elevator_with_its_variance():
     a = simulate("pitch", microburst=(0.0, 0.0, 2000.0, -1500.0, 0.0), pilot=quiet, history=True)
     b = simulate("pitch", microburst=(0.0, 0.0, 2000.0, -1500.0, 0.0), pilot=noisy, history=True)
     assert not a.summary["escaped"]  # calm air: no alarm, a pure approach
-    jitter = b.history["elevator_rad"] - a.history["elevator_rad"]
+    # where both approaches are still airborne and out of ground effect (below 80 ft the two
+    # paths part: one lands before the other and freezes)
+    airborne = (a.history["h_m"] > 25.0) & (b.history["h_m"] > 25.0)
+    jitter = (b.history["elevator_rad"] - a.history["elevator_rad"])[airborne]
+    assert airborne.sum() > 1000
     # Noise held for T = 0.1 s through the lag tau_N sampled at T is an AR(1) process with
     # a = exp(-T / tau_N): std = sigma sqrt((1 - a) / (1 + a)) = 0.567 deg for sigma = 1 deg.
     # The pitch loop's reaction to the jitter is small, so 15 % covers it.
@@ -99,10 +103,15 @@ def test_pilot_noise_reaches_the_elevator_with_its_variance():
 
 @pytest.mark.parametrize("strategy", ["pitch", "dive", "altitude"])
 def test_h_min_converges_when_dt_is_halved(strategy):
-    coarse = simulate(strategy, h_c=40.0, microburst=ENCOUNTER, pilot=None)
-    fine = simulate(strategy, h_c=40.0, microburst=ENCOUNTER, pilot=None,
-                    settings=GuidanceSettings(time_step_s=0.01))
-    assert abs(coarse.summary["h_min_m"] - fine.summary["h_min_m"]) < 0.1
+    """Converges as dt halves from 0.01 to 0.005 s (within 0.1 m), and the default 0.02 s is
+    within 0.3 m of the 0.005 s result. The bound is the discrete logic's: pitch guidance's
+    stall-prevention release comes as the airspeed crosses the trigger speed at a shallow slope,
+    and its time is quantised to dt (docs/validation.md)."""
+    h_min = {dt: simulate(strategy, h_c=40.0, microburst=ENCOUNTER, pilot=None,
+                          settings=GuidanceSettings(time_step_s=dt)).summary["h_min_m"]
+             for dt in (0.02, 0.01, 0.005)}
+    assert abs(h_min[0.01] - h_min[0.005]) < 0.1
+    assert abs(h_min[0.02] - h_min[0.005]) < 0.3
 
 
 @pytest.mark.parametrize("strategy", ["pitch", "dive", "altitude"])

@@ -9,9 +9,10 @@ from windshear.guidance.pilot import PilotParameters
 from windshear.symbolic.integrators import rk4_step
 
 
-def _swept_response(plant, omega, amplitude_rad=np.radians(0.2), dt=0.01, periods=12):
+def _swept_response(plant, omega, amplitude_deg=0.2, dt=0.01, periods=12):
     """P(j omega) measured on the *nonlinear* plant: a small sinusoid on theta_c, h fitted by a
     sinusoid plus a quadratic trend over the last half of the run."""
+    amplitude_rad = np.radians(amplitude_deg)
     n_x = 13
     z = ca.SX.sym("z", n_x + plant.extra_trim.size)
     u = ca.SX.sym("theta_c")

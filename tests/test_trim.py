@@ -21,8 +21,12 @@ def test_residual_below_1e_9(aircraft, speed, wind):
 
 
 def test_matches_the_data_sheet_check_point(aircraft):
-    # aircraft-b747-100.md: alpha ~ 5.3 deg, CL ~ 1.41, elevator ~ -3.3 deg, ~33 % thrust
-    trim = trim_glide_path(aircraft, 75.0, math.radians(-3.0))
+    # the data sheet's own trim check (free air, sea-level density): alpha ~ 5.3 deg, CL ~ 1.41,
+    # elevator ~ -3.3 deg, ~33 % thrust
+    from windshear.symbolic.aircraft import Aircraft
+
+    free_air = Aircraft(aircraft.airframe, ground_effect=False)
+    trim = trim_glide_path(free_air, 75.0, math.radians(-3.0))
     assert math.degrees(trim.alpha_rad) == pytest.approx(5.3, abs=0.1)
     assert math.degrees(trim.elevator_rad) == pytest.approx(-3.3, abs=0.1)
     assert trim.state[12] == pytest.approx(0.33 * 4 * 193497.6 * 0.94, rel=0.05)
@@ -56,14 +60,14 @@ def test_trimmed_aircraft_holds_its_glide_path_for_60_s(aircraft, dynamics, outp
 
 def test_below_stall_speed_is_a_clear_error(aircraft):
     with pytest.raises(TrimError, match="exceeds CL_max"):
-        trim_glide_path(aircraft, 40.0)
+        trim_glide_path(aircraft, 40.0, altitude_m=300.0)
 
 
 def test_thrust_out_of_range_is_a_clear_error(aircraft):
     with pytest.raises(TrimError, match="thrust out of range"):
-        trim_glide_path(aircraft, 150.0)
+        trim_glide_path(aircraft, 200.0, altitude_m=300.0)  # drag about 1.3 MN, thrust 0.73
     with pytest.raises(TrimError, match="thrust out of range"):
-        trim_glide_path(aircraft, 75.0, math.radians(12.0))
+        trim_glide_path(aircraft, 75.0, math.radians(12.0), altitude_m=300.0)
 
 
 @pytest.mark.parametrize("theta", [[2.0, 2.0, 2000.0, -1500.0, 0.0],

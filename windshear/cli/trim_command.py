@@ -11,7 +11,8 @@ def register(subparsers) -> None:
     parser = subparsers.add_parser(
         "trim", help="trim the airliner on a straight glide path",
         description="Trim the airliner on a straight glide path (wings level, zero sideslip) at a "
-                    "given airspeed, in still air or a steady uniform wind.",
+                    "given airspeed, in still air or a steady uniform wind; in free air (no "
+                    "ground effect) at the density of --altitude.",
     )
     parser.add_argument("--speed", type=finite_float, required=True, metavar="M_S",
                         help="true airspeed, m/s (stall is about 58 m/s for the default 747)")
@@ -35,7 +36,7 @@ def run(args) -> int:
     bounded("--speed", args.speed, 0.0, 400.0, low_open=True)
     bounded("--gamma", args.gamma, -20.0, 20.0)
     bounded("--altitude", args.altitude, 0.0, 11000.0)
-    aircraft = Aircraft(load_airframe(args.airframe))
+    aircraft = Aircraft(load_airframe(args.airframe), ground_effect=False)
     north, east, up = args.wind
     result = trim_glide_path(aircraft, args.speed, math.radians(args.gamma), args.altitude,
                              wind_ned_m_s=(north, east, -up))

@@ -70,6 +70,8 @@ def figure_11(path, h_c_m: float = 50.0, settings=None, pilot_seed=0):
             h = result.history
             ax.plot(h["time_s"], h["h_m"], style, color="k", label=label)
         ax.axhline(h_c_m, color="0.6", lw=0.8)
+        ax.annotate(f"h_c = {h_c_m:g} m", (1.0, h_c_m), xytext=(0, 3), textcoords="offset points",
+                    color="0.4", fontsize=8)
         ax.set_title(f"f_r = {f_r:g}, f_h = {f_h:g}")
         ax.set_xlabel("time, s")
         ax.grid(alpha=0.3)

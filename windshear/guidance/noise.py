@@ -1,6 +1,6 @@
 """Observation and motor noise, drawn in numpy from a seed and fed to the loop as inputs.
 
-White noise only has a variance with a sample time (paper-notes): each run gets standard-normal
+White noise only has a variance with a sample time (docs/paper-errata.md): each run gets standard-normal
 samples at the fixed noise period ``GuidanceSettings.noise_period_s``, held between samples, and
 the loop scales them by the pilot's standard deviations. The noise path therefore does not
 change when the integration step changes, and strategies can share it (common random numbers).

@@ -1,7 +1,7 @@
 """Parameters of one human pilot, K = [tau, tau_N, n_oa | n_ot, n_m] (27), Table 1.
 
 Variances are stored in SI (rad^2 for pitch and elevator noise, m^2 for altitude noise); the
-table gives the pitch and elevator variances in deg^2. Errata applied (paper-notes): the second
+table gives the pitch and elevator variances in deg^2. Errata applied (docs/paper-errata.md): the second
 n_ot row of Table 1 is the motor noise n_m, and the mean pitch-noise variance is 0.16 deg^2 (the
 2 % rule), not the 1.6 deg^2 of the text; eq. (29)'s "1.6 pi/180" converts by (pi/180)^2.
 """

@@ -1,6 +1,6 @@
 """Every constant of the guidance, the pilot model's implementation and the simulation.
 
-The paper leaves these open (paper-notes, "What it leaves open"); each default is stated here
+The paper leaves these open (docs/paper-errata.md, "Gaps"); each default is stated here
 with its reason, and docs/model.md repeats them. None was tuned to match a figure of the paper.
 """
 
@@ -44,7 +44,7 @@ class GuidanceSettings:
     """Reference approach speed, about 1.3 V_s (1-g stall 58 m/s)."""
     glide_slope_rad: float = math.radians(3.0)
     start_altitude_m: float = 180.0
-    """Start height on the glide path (paper-notes: about 3.2 km out, 180 m up)."""
+    """Start height on the glide path (docs/paper-errata.md: about 3.2 km out, 180 m up)."""
     aim_point_x_m: float = 300.0
     """Glide-path touchdown aim point past the threshold (typical ILS aim point)."""
     glide_path_gain_1_s: float = 0.2
@@ -54,7 +54,7 @@ class GuidanceSettings:
 
     # --- escape ----------------------------------------------------------------------------
     f_factor_threshold: float = 0.1
-    """F-factor alarm threshold (paper-notes default)."""
+    """F-factor alarm threshold (docs/paper-errata.md)."""
     escape_pitch_rad: float = math.radians(15.0)
     """Target pitch of pitch guidance and of the climb modes (FAA Windshear Training Aid)."""
     dive_pitch_rad: float = 0.0

@@ -56,7 +56,7 @@ def gain_sweep_figure(result: dict, path) -> Path:
                 color="tab:red", ms=9)
     ax.plot(grid_pi.index(chosen["scale_pi"]), grid_d.index(chosen["scale_d"]), "*",
             color="tab:red", ms=14, label="chosen")
-    ax.legend(frameon=False, fontsize=7, loc="upper right")
+    ax.legend(frameon=True, fontsize=7, loc="lower left")
     ax.set_title("log10 misfit; circles: consistent with the targets", fontsize=9)
     fig.colorbar(image, ax=ax)
     fig.tight_layout()

@@ -38,13 +38,13 @@ class ChunkTask:
 
 
 @functools.lru_cache(maxsize=4)
-def process_runner(settings, use_c: bool, threads: int) -> tuple:
-    """(BatchRunner, backend name) of this process, built once per settings and backend."""
+def process_runner(airframe, settings, use_c: bool, threads: int) -> tuple:
+    """(BatchRunner, backend name) of this process, built once per airframe, settings and
+    backend."""
     from windshear.guidance.simulate import compiled_loop
     from windshear.montecarlo.codegen import compiled_or_vm
-    from windshear.symbolic.airframe import load_airframe
 
-    loop, _, run = compiled_loop(load_airframe(), settings)
+    loop, _, run = compiled_loop(airframe, settings)
     function, backend = compiled_or_vm(run, use_c)
     if use_c and backend != "c":
         raise RuntimeError("C backend requested but this process cannot compile it")
@@ -53,7 +53,8 @@ def process_runner(settings, use_c: bool, threads: int) -> tuple:
 
 def compute_chunk(task: ChunkTask) -> dict:
     """CSV text of each case of the task, keyed by the case tuple's index in ``task.cases``."""
-    runner, _ = process_runner(task.config.settings, task.use_c, task.threads)
+    runner, _ = process_runner(task.config.airframe, task.config.settings, task.use_c,
+                               task.threads)
     samples = [draw_sample(task.config, i) for i in range(task.start, task.stop)]
     trims = runner.prepare(samples)
     texts = {}

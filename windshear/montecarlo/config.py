@@ -12,6 +12,7 @@ from windshear.guidance.pilot import TABLE_1
 from windshear.guidance.settings import GuidanceSettings
 from windshear.guidance.strategies import Strategy
 from windshear.montecarlo.distributions import ShiftedRayleigh, Uniform
+from windshear.symbolic.airframe import Airframe, AirframeError, airframe_with_overrides, load_airframe
 from windshear.symbolic.microburst import PARAMETER_NAMES
 from windshear.symbolic.toml_file import read_toml
 
@@ -39,6 +40,8 @@ class StudyConfig:
     pilot: dict
     settings: GuidanceSettings
     raw: dict = field(default_factory=dict, compare=False, repr=False)
+    airframe: Airframe = field(default_factory=load_airframe)
+    """The airliner: the packaged 747-100 with the configuration's [airframe] overrides."""
 
     def cases(self) -> list[tuple[Strategy, float, bool]]:
         """(strategy, h_c, pilot_on) of every case; pitch guidance has no h_c (NaN)."""
@@ -140,10 +143,11 @@ def _check_support(field_name, distribution, low, high):
 
 
 def config_from_dict(raw: dict) -> StudyConfig:
-    unknown = set(raw) - {"study", "microburst", "pilot", "simulation"}
+    unknown = set(raw) - {"study", "microburst", "pilot", "simulation", "airframe"}
     if unknown:
         name = sorted(unknown)[0]
-        _fail(name, raw[name], "unknown section; allowed: study, microburst, pilot, simulation")
+        _fail(name, raw[name], "unknown section; allowed: study, microburst, pilot, simulation, "
+                               "airframe")
     study = _table(raw, "study", ("samples", "seed", "strategies", "commanded_altitudes_m",
                                   "pilot"))
     samples = _number("study.samples", study.get("samples", 500), low=1, high=10_000_000,
@@ -211,5 +215,12 @@ def config_from_dict(raw: dict) -> StudyConfig:
         settings = GuidanceSettings(**changes)
     except (ValueError, TypeError) as error:
         raise ConfigError(f"simulation: {error}") from None
+    overrides = raw.get("airframe", {})
+    if not isinstance(overrides, dict):
+        _fail("[airframe]", overrides, "must be a table of data-file fields to override")
+    try:
+        airframe = airframe_with_overrides(overrides) if overrides else load_airframe()
+    except AirframeError as error:
+        raise ConfigError(f"airframe: {error}") from None
     return StudyConfig(samples, seed, strategies, altitudes, tuple(pilot_cases), microburst,
-                       pilot, settings, raw)
+                       pilot, settings, raw, airframe)

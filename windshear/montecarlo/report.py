@@ -1,6 +1,6 @@
 """Per-case statistics of a study: P(crash), P(stall), CDF of h_min, with their limits.
 
-Which runs each statistic is over (paper-notes; docs/results.md): h_min is the minimum altitude
+Which runs each statistic is over (docs/paper-errata.md; docs/results.md): h_min is the minimum altitude
 *during the escape*, so every statistic is over the runs whose alarm fired (``n``) and whose
 numerics stayed finite. An aircraft that is lost is never dropped from that denominator:
 ``p_crash`` counts ground contact *and* loss of control (the state left the model's envelope,

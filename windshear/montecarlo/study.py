@@ -27,7 +27,6 @@ from windshear.montecarlo.executors import LocalExecutor
 from windshear.montecarlo.interrupt import deferred_interrupt
 from windshear.montecarlo.plan import claim_folder
 from windshear.montecarlo.results import atomic_write_text, read_samples, write_json
-from windshear.symbolic.airframe import load_airframe
 
 
 def case_key(strategy, h_c, pilot_on) -> str:
@@ -105,7 +104,7 @@ def run_study(config: StudyConfig, out_dir, threads: int = 1, chunk_size: int = 
     started = time.perf_counter()
     executor = executor if executor is not None else LocalExecutor()
     # decide the backend here, once, so every worker computes with the same one
-    loop, _, run = compiled_loop(load_airframe(), config.settings)
+    loop, _, run = compiled_loop(config.airframe, config.settings)
     _, backend = compiled_or_vm(run, use_c)
     build_s = time.perf_counter() - started
     cases = config.cases()

@@ -9,12 +9,18 @@ the Viterna-Corrigan post-stall model beyond it (:func:`wing_lift_drag`), so the
 and tend to flat-plate values at 90 deg. The pitching moment stays as tabulated (linear in alpha,
 bounded on the envelope |alpha| < 90 deg).
 
+Ground effect (the data sheet's factors on the alpha lift and on the flap and alpha drag terms)
+acts when the height above ground is given (:func:`ground_effect_factors`).
+
 Not modelled (a documented simplification, docs/model.md): the alpha-dot derivatives
-(CL_alphadot, Cm_alphadot; their pitch damping is about 15 % of Cm_q), ground effect, Mach effects
-on the aerodynamics.
+(CL_alphadot, Cm_alphadot; their pitch damping is about 15 % of Cm_q), Mach effects on the
+aerodynamics.
 """
 
 import casadi as ca
+
+from windshear.symbolic.tables import piecewise_linear
+from windshear.symbolic.units import FOOT_M
 
 
 def air_data(velocity_air_body_m_s):
@@ -51,14 +57,29 @@ def _positive_part(alpha_rad, corner_rad=1e-3):
                       ca.if_else(alpha_rad <= -corner_rad, 0.0, inside))
 
 
-def data_lift_drag(airframe, alpha_rad):
+def ground_effect_factors(airframe, height_m):
+    """(lift factor, drag factor) of the data sheet at ``height_m`` above ground (1, 1 when
+    ``height_m`` is None: no ground in the problem)."""
+    a = airframe
+    if height_m is None:
+        return 1.0, 1.0
+    height_ft = ca.fmax(height_m, 0.0) / FOOT_M
+    lift = piecewise_linear(height_ft, a.ground_effect_height_ft, a.ground_effect_lift)
+    drag = piecewise_linear(height_ft, a.ground_effect_drag_height_ft, a.ground_effect_drag)
+    return 1.0 + a.ground_effect_scale * (lift - 1.0), 1.0 + a.ground_effect_scale * (drag - 1.0)
+
+
+def data_lift_drag(airframe, alpha_rad, height_m=None, factors=None):
     """The data sheet's wing CL and CD (no controls, no rates): linear lift with the quadratic
     stall break above alpha_star (the form of Miele's windshear studies), drag linear in alpha
-    for alpha >= 0 and held at its alpha = 0 value below."""
+    for alpha >= 0 and held at its alpha = 0 value below; ground effect on the alpha lift and
+    the flap and alpha drag terms (``factors`` when already computed for ``height_m``)."""
     a = airframe
+    lift_factor, drag_factor = factors if factors is not None else ground_effect_factors(a, height_m)
     excess = ca.fmax(alpha_rad - a.alpha_star_rad, 0.0)
-    lift = a.lift_0 + a.lift_flap + a.lift_alpha * alpha_rad + a.stall_quadratic * excess**2
-    drag = a.drag_0 + a.drag_flap + a.drag_alpha * _positive_part(alpha_rad)
+    lift = (a.lift_0 + a.lift_flap + lift_factor * a.lift_alpha * alpha_rad
+            + a.stall_quadratic * excess**2)
+    drag = a.drag_0 + drag_factor * (a.drag_flap + a.drag_alpha * _positive_part(alpha_rad))
     return lift, drag
 
 
@@ -73,18 +94,19 @@ def viterna_lift_drag(alpha_rad, match_alpha_rad, match_lift, match_drag, flat_p
     return flat_plate_drag * s * c + a2 * c**2 / s, flat_plate_drag * s**2 + b2 * c
 
 
-def wing_lift_drag(airframe, alpha_rad):
+def wing_lift_drag(airframe, alpha_rad, height_m=None):
     """Wing CL and CD at any alpha in (-90, 90] deg: the data to +-alpha_stall, the Viterna-Corrigan
     model beyond alpha_stall + blend (and below -alpha_stall - blend), a quintic blend between.
 
     Bounded (|CL| <= CL_max, 0 < CD <~ CD_max) and C2 in alpha, as the optimiser needs.
     """
     a = airframe
-    lift, drag = data_lift_drag(a, alpha_rad)
+    factors = ground_effect_factors(a, height_m)
+    lift, drag = data_lift_drag(a, alpha_rad, factors=factors)
     weights, models = [], []
     for side in (1.0, -1.0):
         stall = side * a.alpha_stall_rad
-        lift_s, drag_s = data_lift_drag(a, stall)
+        lift_s, drag_s = data_lift_drag(a, stall, factors=factors)
         # clamped so the branch that is not used is still finite (both branches are evaluated)
         clamped = ca.fmax(alpha_rad, stall) if side > 0 else ca.fmin(alpha_rad, stall)
         models.append(viterna_lift_drag(clamped, stall, lift_s, drag_s, a.flat_plate_drag))
@@ -95,11 +117,11 @@ def wing_lift_drag(airframe, alpha_rad):
     return lift, drag
 
 
-def lift_coefficient(airframe, alpha_rad, elevator_rad, q_hat):
-    """CL: the wing's (:func:`wing_lift_drag`) plus elevator, stabilizer and pitch-rate terms
-    (``q_hat = q_rel c / (2 V)``)."""
+def lift_coefficient(airframe, alpha_rad, elevator_rad, q_hat, height_m=None, wing=None):
+    """CL: the wing's (:func:`wing_lift_drag`, or ``wing`` when already computed) plus elevator,
+    stabilizer and pitch-rate terms (``q_hat = q_rel c / (2 V)``)."""
     a = airframe
-    wing, _ = wing_lift_drag(a, alpha_rad)
+    wing = wing if wing is not None else wing_lift_drag(a, alpha_rad, height_m)[0]
     return (wing + a.lift_elevator * elevator_rad + a.lift_stabilizer * a.stabilizer_rad
             + a.lift_pitch_rate * q_hat)
 
@@ -111,11 +133,11 @@ def pitch_moment_coefficient(airframe, alpha_rad, elevator_rad, q_hat):
             + a.pitch_elevator * elevator_rad + a.pitch_stabilizer * a.stabilizer_rad)
 
 
-def drag_coefficient(airframe, alpha_rad, beta_rad):
-    """CD: the wing's (:func:`wing_lift_drag`) plus the tabulated |beta| term (with a 1e-3 rad
-    rounded corner, :func:`smooth_abs`)."""
+def drag_coefficient(airframe, alpha_rad, beta_rad, height_m=None, wing=None):
+    """CD: the wing's (:func:`wing_lift_drag`, or ``wing`` when already computed) plus the
+    tabulated |beta| term (with a 1e-3 rad rounded corner, :func:`smooth_abs`)."""
     a = airframe
-    _, wing = wing_lift_drag(a, alpha_rad)
+    wing = wing if wing is not None else wing_lift_drag(a, alpha_rad, height_m)[1]
     return wing + a.drag_abs_beta * smooth_abs(beta_rad)
 
 
@@ -135,8 +157,9 @@ def smooth_abs(value, width=SMOOTH_ABS_WIDTH_RAD):
 
 
 def aerodynamic_forces_moments(airframe, density_kg_m3, velocity_air_body_m_s, rates_air_rad_s,
-                               elevator_rad, aileron_rad, rudder_rad):
-    """Aerodynamic force (N) and moment (N m) about the CG, both in body axes.
+                               elevator_rad, aileron_rad, rudder_rad, height_m=None):
+    """Aerodynamic force (N) and moment (N m) about the CG, both in body axes (ground effect
+    when ``height_m`` above ground is given).
 
     Drag acts against the air-relative velocity, lift perpendicular to it in the stability
     x-z plane, side force along body y.
@@ -148,8 +171,9 @@ def aerodynamic_forces_moments(airframe, density_kg_m3, velocity_air_body_m_s, r
     r_hat = rates_air_rad_s[2] * a.span_m / (2.0 * airspeed)
     dynamic_pressure_s = 0.5 * density_kg_m3 * airspeed**2 * a.wing_area_m2
 
-    c_lift = lift_coefficient(a, alpha, elevator_rad, q_hat)
-    c_drag = drag_coefficient(a, alpha, beta)
+    wing_lift, wing_drag = wing_lift_drag(a, alpha, height_m)
+    c_lift = lift_coefficient(a, alpha, elevator_rad, q_hat, wing=wing_lift)
+    c_drag = drag_coefficient(a, alpha, beta, wing=wing_drag)
 
     c_side = (a.side_beta * beta + a.side_rudder * rudder_rad + a.side_roll_rate * p_hat
               + a.side_yaw_rate * r_hat)

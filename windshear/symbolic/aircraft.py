@@ -50,11 +50,16 @@ class Aircraft:
     aerodynamics, thrust, gravity : bool
         Switch the corresponding forces and moments off for verification (torque-free body,
         ballistic flight). All on by default.
+    ground_effect : bool
+        Ground effect at the height h (the state x[11]) above the runway. Off for free-air
+        checks at sea-level density, such as the data sheet's trim point (h = 0 would be on
+        the ground).
     """
 
     def __init__(self, airframe: Airframe | None = None, aerodynamics: bool = True,
-                 thrust: bool = True, gravity: bool = True):
+                 thrust: bool = True, gravity: bool = True, ground_effect: bool = True):
         self.airframe = airframe if airframe is not None else load_airframe()
+        self.ground_effect = ground_effect
         self.aerodynamics = aerodynamics
         self.thrust = thrust
         self.gravity = gravity
@@ -97,8 +102,8 @@ class Aircraft:
         moment = ca.SX.zeros(3)
         if self.aerodynamics:
             f_aero, m_aero = aerodynamic_forces_moments(
-                a, density_kg_m3(x[11]), velocity_air, rates_air, u[0], u[1], u[2]
-            )
+                a, density_kg_m3(x[11]), velocity_air, rates_air, u[0], u[1], u[2],
+                height_m=x[11] if self.ground_effect else None)
             force += f_aero
             moment += m_aero
         if self.thrust:

@@ -58,6 +58,11 @@ class Airframe:
     alpha_stall_rad: float
     flat_plate_drag: float
     post_stall_blend_rad: float
+    ground_effect_height_ft: tuple
+    ground_effect_lift: tuple
+    ground_effect_drag_height_ft: tuple
+    ground_effect_drag: tuple
+    ground_effect_scale: float
     drag_0: float
     drag_flap: float
     drag_alpha: float
@@ -133,7 +138,9 @@ class Airframe:
 
 
 _SECTIONS = ("geometry", "mass", "aerodynamics", "controls", "propulsion")
-_ARRAYS = ("max_thrust_mach", "max_thrust_fraction", "idle_thrust_mach", "idle_thrust_fraction")
+_ARRAYS = ("max_thrust_mach", "max_thrust_fraction", "idle_thrust_mach", "idle_thrust_fraction",
+           "ground_effect_height_ft", "ground_effect_lift", "ground_effect_drag_height_ft",
+           "ground_effect_drag")
 
 
 def default_airframe_path() -> Path:
@@ -151,6 +158,24 @@ def load_airframe(path: str | Path | None = None) -> Airframe:
     """
     path = Path(path) if path is not None else default_airframe_path()
     return airframe_from_dict(read_toml(path, AirframeError, "airframe file"), source=str(path))
+
+
+def airframe_with_overrides(overrides: dict, path: str | Path | None = None) -> Airframe:
+    """The airframe of ``path`` (default: the 747-100 file) with some fields replaced.
+
+    ``overrides`` maps field names as written in the data file (e.g. ``engine_time_constant_s``,
+    ``ground_effect_scale``, angles in ``*_deg``) to new values; an unknown field or a
+    non-physical value raises :class:`AirframeError` naming it.
+    """
+    path = Path(path) if path is not None else default_airframe_path()
+    raw = read_toml(path, AirframeError, "airframe file")
+    for key, value in overrides.items():
+        sections = [name for name in _SECTIONS if isinstance(raw.get(name), dict)
+                    and key in raw[name]]
+        if not sections:
+            raise AirframeError(f"airframe.{key}: unknown field (see {path.name})")
+        raw[sections[0]][key] = value
+    return airframe_from_dict(raw, source=f"{path} with overrides")
 
 
 def airframe_from_dict(raw: dict, source: str = "<dict>") -> Airframe:
@@ -236,6 +261,17 @@ def _check_physical(a: Airframe, source: str) -> None:
             fail(mach, "must be non-negative and strictly increasing")
         if any(y < 0.0 or y > 1.5 for y in ys):
             fail(fraction, "must lie in [0, 1.5] (fractions of static thrust)")
+    for height, factor in (("ground_effect_height_ft", "ground_effect_lift"),
+                           ("ground_effect_drag_height_ft", "ground_effect_drag")):
+        xs, ys = getattr(a, height), getattr(a, factor)
+        if len(xs) < 2 or len(xs) != len(ys):
+            fail(factor, f"must have as many entries (>= 2) as '{height}'")
+        if any(x1 <= x0 for x0, x1 in zip(xs, xs[1:])) or xs[0] < 0.0:
+            fail(height, "must be non-negative and strictly increasing")
+        if any(y <= 0.0 or y > 2.0 for y in ys) or ys[-1] != 1.0:
+            fail(factor, "must lie in (0, 2] and end at 1.0 (no ground effect far up)")
+    if not 0.0 <= a.ground_effect_scale <= 1.0:
+        fail("ground_effect_scale", f"must lie in [0, 1], got {a.ground_effect_scale:g}")
     max_at_idle_grid = np.interp(a.idle_thrust_mach, a.max_thrust_mach, a.max_thrust_fraction)
     if np.any(np.asarray(a.idle_thrust_fraction) >= max_at_idle_grid):
         fail("idle_thrust_fraction", "must be below max_thrust_fraction at the same Mach number")

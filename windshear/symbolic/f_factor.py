@@ -1,6 +1,6 @@
 """The F-factor of Bowles: the wind's loss of specific excess thrust along the flight path.
 
-``F = (dW_x/dt) / g - W_h / V`` (paper-notes; Bowles, NASA TM-102640, 1990), with W_x the
+``F = (dW_x/dt) / g - W_h / V`` (docs/paper-errata.md; Bowles, NASA TM-102640, 1990), with W_x the
 tailwind component along the ground track, W_h the vertical wind (up positive) and V the
 airspeed. The rate dW_x/dt is the rate the aircraft experiences in the stationary field, the
 spatial Jacobian times the ground velocity: ``dW/dt = J_ned v_ned``. Positive F means lost

@@ -10,14 +10,7 @@ its command with the time constant ``engine_time_constant_s`` (an assumption, se
 import casadi as ca
 
 from windshear.symbolic.atmosphere import SEA_LEVEL_DENSITY_KG_M3
-
-
-def piecewise_linear(x, xs, ys):
-    """Linear interpolation of the table (xs, ys) at x, constant outside; pure CasADi algebra."""
-    value = ys[0]
-    for x0, x1, y0, y1 in zip(xs, xs[1:], ys, ys[1:]):
-        value = value + (y1 - y0) / (x1 - x0) * ca.fmin(ca.fmax(x - x0, 0.0), x1 - x0)
-    return value
+from windshear.symbolic.tables import piecewise_linear
 
 
 def thrust_limits_n(airframe, mach, density_kg_m3):
