@@ -103,13 +103,29 @@ def test_mc_run_and_report(tmp_path, capsys):
     assert any(figures.glob("fig05*.png"))
 
 
+def _commands(parser, prefix=()):
+    """Every command path of the parser, found by walking its subparsers."""
+    import argparse
+
+    for action in parser._actions:  # argparse exposes subcommands no other way
+        if isinstance(action, argparse._SubParsersAction):
+            for name, sub in action.choices.items():
+                yield (*prefix, name)
+                yield from _commands(sub, (*prefix, name))
+
+
 def test_every_command_has_help(capsys):
-    for argv in (["trim"], ["simulate"], ["figure"], ["mc"], ["mc", "run"], ["mc", "report"],
-                 ["mc", "paper"], ["demo"], ["codegen"]):
+    from windshear.cli.main import build_parser
+
+    commands = list(_commands(build_parser()))
+    for expected in (("optimal", "escape"), ("airframe", "polar"), ("calibrate", "hold-gains"),
+                     ("mc", "paper")):
+        assert expected in commands
+    for argv in commands:
         with pytest.raises(SystemExit) as info:
             main([*argv, "--help"])
-        assert info.value.code == 0
-    capsys.readouterr()
+        assert info.value.code == 0, argv
+        assert "usage:" in capsys.readouterr().out
 
 
 def test_codegen_json(tmp_path, capsys):
@@ -120,3 +136,15 @@ def test_codegen_json(tmp_path, capsys):
     assert main(["codegen", "--out", str(tmp_path), "--json"]) == 0
     payload = json.loads(capsys.readouterr().out)
     assert payload["library"].endswith(".so") and payload["source_bytes"] > 1000
+
+
+def test_json_is_strict_and_python_m_windshear_works():
+    import subprocess
+    import sys
+
+    run = subprocess.run([sys.executable, "-m", "windshear", "simulate", "--strategy", "pitch",
+                          "--fr", "0", "--fh", "0", "--pilot", "none", "--json"],
+                         capture_output=True, text=True, check=True)
+    assert "NaN" not in run.stdout and "Infinity" not in run.stdout
+    payload = json.loads(run.stdout, parse_constant=lambda c: pytest.fail(f"non-JSON {c}"))
+    assert payload["escaped"] is False and payload["h_min_m"] is None
