@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: install test lint demo bench clean
+.PHONY: install test test-fast lint demo bench clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -17,6 +17,10 @@ install: $(STAMP)
 test: $(STAMP)
 	$(BIN)/ruff check windshear tests benchmarks examples notebooks
 	$(BIN)/python -m pytest -q
+
+# the fast lane while developing: every test but those marked slow (under a minute)
+test-fast: $(STAMP)
+	$(BIN)/python -m pytest -q -m "not slow"
 
 lint: $(STAMP)
 	$(BIN)/ruff check windshear tests benchmarks examples notebooks

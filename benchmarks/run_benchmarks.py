@@ -16,12 +16,12 @@ import time
 
 import numpy as np
 
+from windshear.guidance.compiled_run import compiled_loop
 from windshear.guidance.settings import GuidanceSettings
-from windshear.guidance.simulate import compiled_loop
 from windshear.montecarlo.batch import BatchRunner
 from windshear.montecarlo.codegen import find_compiler, load_compiled
-from windshear.montecarlo.config import config_from_dict
-from windshear.montecarlo.sampling import draw_sample
+from windshear.study.config import config_from_dict
+from windshear.study.sampling import draw_sample
 from windshear.symbolic.airframe import load_airframe
 
 
@@ -138,7 +138,7 @@ def peak_memory(samples: int) -> float:
     """Peak resident memory (MB) of a fresh process running one chunked case over ``samples``."""
     code = (
         "import resource\n"
-        "from windshear.montecarlo.config import config_from_dict\n"
+        "from windshear.study.config import config_from_dict\n"
         "from windshear.montecarlo.study import run_study\n"
         "import tempfile\n"
         f"c = config_from_dict({{'study': {{'samples': {samples}, 'strategies': ['pitch'],"

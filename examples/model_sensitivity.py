@@ -18,10 +18,10 @@ from pathlib import Path
 
 import numpy as np
 
-from windshear.montecarlo.config import load_config
 from windshear.montecarlo.report import case_masks, lost
 from windshear.montecarlo.statistics import paired_difference
 from windshear.montecarlo.study import load_study, run_study
+from windshear.study.config import load_config
 
 HERE = Path(__file__).parent
 

@@ -20,6 +20,7 @@ def test_wind_shapes_are_continuously_differentiable_at_the_joins(shape, join):
     assert left[1] == pytest.approx(right[1], abs=1e-5)
 
 
+@pytest.mark.slow
 def test_solves_and_refines_consistently():
     coarse = solve_abort_landing(1.0, intervals=50)
     fine = solve_abort_landing(1.0, intervals=100)
@@ -34,6 +35,7 @@ def test_solves_and_refines_consistently():
     assert fine.h_min_between_nodes_ft == pytest.approx(fine.h_min_ft, abs=0.5)
 
 
+@pytest.mark.slow
 def test_constant_pitch_law_is_below_the_optimum_and_free_of_its_gain():
     law = simulate_pitch_attitude_law(1.0)
     stiffer = simulate_pitch_attitude_law(1.0, gain_1_s=20.0)
@@ -48,11 +50,13 @@ def test_constant_pitch_law_is_below_the_optimum_and_free_of_its_gain():
     assert abs(math.degrees(pitch[-1]) - 15.0) < 0.5 or law["states"][4, -1] >= math.radians(17.19)
 
 
+@pytest.mark.slow
 def test_stronger_wind_lowers_the_optimum():
     weaker, stronger = (solve_abort_landing(k, intervals=40).h_min_ft for k in (0.95, 1.05))
     assert stronger < weaker
 
 
+@pytest.mark.slow
 def test_table_example_runs():
     import subprocess
     import sys

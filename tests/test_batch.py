@@ -10,10 +10,10 @@ from windshear.guidance.settings import GuidanceSettings
 from windshear.guidance.simulate import compiled_loop, run_function, simulate
 from windshear.montecarlo.batch import BatchRunner
 from windshear.montecarlo.codegen import find_compiler, load_compiled
-from windshear.montecarlo.config import config_from_dict
 from windshear.montecarlo.results import read_samples
-from windshear.montecarlo.sampling import draw_sample
 from windshear.montecarlo.study import run_study
+from windshear.study.config import config_from_dict
+from windshear.study.sampling import draw_sample
 from windshear.symbolic.airframe import load_airframe
 from windshear.symbolic.envelope import Envelope
 
@@ -21,6 +21,7 @@ SMALL = {"study": {"samples": 6, "seed": 5, "strategies": ["pitch", "altitude"],
                    "commanded_altitudes_m": [30]}}
 
 
+@pytest.mark.slow
 def test_same_seed_same_table_whatever_threads_and_chunks(tmp_path):
     config = config_from_dict(SMALL)
     run_study(config, tmp_path / "a", threads=1, chunk_size=6, use_c=False, progress=False)
@@ -46,6 +47,7 @@ def test_batch_equals_single_simulation():
         assert columns["crashed"][i] == reference.summary["crashed"]
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(find_compiler() is None, reason="no C compiler")
 def test_generated_c_agrees_with_the_vm(tmp_path):
     loop, _, run = compiled_loop(load_airframe(), GuidanceSettings())

@@ -75,6 +75,7 @@ def test_simulate_json_records_what_reproduces_it(capsys):
     assert payload["windshear_version"] and payload["casadi_version"]
 
 
+@pytest.mark.slow
 def test_figure_4(tmp_path, capsys):
     out = tmp_path / "fig4.png"
     assert main(["figure", "4", "--out", str(out), "--json"]) == 0
@@ -82,6 +83,7 @@ def test_figure_4(tmp_path, capsys):
     assert set(payload["runs"]) == {"pitch", "dive", "altitude"} and out.exists()
 
 
+@pytest.mark.slow
 def test_mc_run_and_report(tmp_path, capsys):
     config = tmp_path / "small.toml"
     config.write_text('[study]\nsamples = 4\nseed = 2\nstrategies = ["pitch", "dive"]\n'
@@ -128,6 +130,7 @@ def test_every_command_has_help(capsys):
         assert "usage:" in capsys.readouterr().out
 
 
+@pytest.mark.slow
 def test_codegen_json(tmp_path, capsys):
     from windshear.montecarlo.codegen import find_compiler
 

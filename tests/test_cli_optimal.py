@@ -6,10 +6,11 @@ import json
 import pytest
 
 from windshear.cli.main import main
-from windshear.montecarlo.config import config_from_dict
 from windshear.optimal import regret
+from windshear.study.config import config_from_dict
 
 
+@pytest.mark.slow
 def test_abort_landing_json(capsys):
     assert main(["optimal", "abort-landing", "--k", "1.0", "--intervals", "40", "--json"]) == 0
     payload = json.loads(capsys.readouterr().out)
@@ -18,6 +19,7 @@ def test_abort_landing_json(capsys):
     assert payload["status"] == "Solve_Succeeded" and 480.0 < payload["h_min_ft"] < 520.0
 
 
+@pytest.mark.slow
 def test_escape_json_and_plot(tmp_path, capsys):
     plot, table = tmp_path / "escape.png", tmp_path / "escape.csv"
     assert main(["optimal", "escape", "--fr", "2", "--fh", "2", "--intervals", "40", "--json",
@@ -50,6 +52,7 @@ def test_arguments_are_refused_before_any_computation(argv):
     assert info.value.code == 2
 
 
+@pytest.mark.slow
 def test_regret_study_resumes_from_its_saved_encounters(tmp_path, monkeypatch):
     config = config_from_dict({"study": {"seed": 11}})
     first = regret.run_regret_study(config, 2, tmp_path, intervals=30, progress=False)
@@ -67,7 +70,7 @@ def test_regret_study_resumes_from_its_saved_encounters(tmp_path, monkeypatch):
     summary = json.loads((tmp_path / "metadata.json").read_text())["summary"]
     assert summary["encounters"] == 2
     # a rerun with another mesh would mix two studies: refused before computing
-    from windshear.montecarlo.plan import StudyFolderError
+    from windshear.study.plan import StudyFolderError
 
     with pytest.raises(StudyFolderError, match="intervals"):
         regret.run_regret_study(config, 2, tmp_path, intervals=40, progress=False)

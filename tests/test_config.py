@@ -4,7 +4,7 @@ import pytest
 
 
 def test_airframe_overrides_reach_the_study_and_bad_ones_name_the_field():
-    from windshear.montecarlo.config import ConfigError, config_from_dict
+    from windshear.study.config import ConfigError, config_from_dict
 
     config = config_from_dict({"airframe": {"engine_time_constant_s": 4.0}})
     assert config.airframe.engine_time_constant_s == 4.0

@@ -11,8 +11,8 @@ import pytest
 from windshear.cli.main import main
 from windshear.montecarlo import study
 from windshear.montecarlo.codegen import find_compiler
-from windshear.montecarlo.config import config_from_dict
 from windshear.montecarlo.executors import DaskExecutor, LocalExecutor
+from windshear.study.config import config_from_dict
 
 pytest.importorskip("distributed")
 # the faulty task functions below live in this test module, which workers cannot import
@@ -24,6 +24,7 @@ TOML = ('[study]\nsamples = 6\nseed = 4\nstrategies = ["pitch", "dive"]\n'
         'commanded_altitudes_m = [40]\npilot = [true]\n')
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("backend", ["vm", "c"])
 def test_local_cluster_gives_the_in_process_table(tmp_path, capsys, monkeypatch, backend):
     if backend == "c" and find_compiler() is None:
@@ -55,6 +56,7 @@ def always_fails(task):
     raise ValueError(f"bad chunk {task}")
 
 
+@pytest.mark.slow
 def test_dask_retries_a_dead_workers_task_and_reports_a_failing_one(tmp_path):
     executor = DaskExecutor(workers=2, retries=2)
     try:
@@ -83,16 +85,17 @@ def test_local_executor_retries_then_reports():
     assert result is None and "bad chunk y" in error
 
 
+@pytest.mark.slow
 def test_failing_chunk_is_reported_and_resume_completes_it(tmp_path, monkeypatch):
     config = config_from_dict(CONFIG)
     reference = tmp_path / "reference"
     study.run_study(config, reference, chunk_size=2, use_c=False, progress=False)
     real = study.compute_chunk
 
-    def fails_on_samples_2_3(task):
+    def fails_on_samples_2_3(task, on_case=None):
         if task.start == 2:
             raise MemoryError("worker ran out of memory")
-        return real(task)
+        return real(task, on_case)
 
     out = tmp_path / "partial"
     monkeypatch.setattr(study, "compute_chunk", fails_on_samples_2_3)

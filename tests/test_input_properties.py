@@ -8,14 +8,14 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from windshear.cli.main import main
-from windshear.montecarlo.config import (
+from windshear.study.config import (
     MICROBURST_BOUNDS,
     PILOT_UPPER_BOUNDS,
     ConfigError,
     config_from_dict,
     load_config,
 )
-from windshear.montecarlo.distributions import Uniform
+from windshear.study.distributions import Uniform
 
 SECTIONS = {
     "study": ["samples", "seed", "strategies", "commanded_altitudes_m", "pilot"],
@@ -105,6 +105,7 @@ def malformed_commands(draw):
     return head + [draw(st.sampled_from(float_options)), draw(bad_numbers)]
 
 
+@pytest.mark.slow
 @settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(malformed_commands())
 def test_malformed_arguments_exit_2_without_a_traceback(capsys, argv):

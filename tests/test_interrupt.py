@@ -30,6 +30,7 @@ def wait_for_chunks(folder, count, process, timeout_s=120.0):
     pytest.fail("no chunk appeared in time")
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("signal_number", [signal.SIGINT, signal.SIGKILL])
 def test_interrupted_study_resumes_to_the_uninterrupted_table(tmp_path, signal_number):
     config = tmp_path / "study.toml"
@@ -55,7 +56,7 @@ def test_interrupted_study_resumes_to_the_uninterrupted_table(tmp_path, signal_n
 
 
 def test_deferred_interrupt_sets_a_flag_and_a_second_one_raises():
-    from windshear.montecarlo.interrupt import deferred_interrupt
+    from windshear.study.interrupt import deferred_interrupt
 
     before = signal.getsignal(signal.SIGINT)
     with deferred_interrupt() as interrupted:

@@ -19,6 +19,9 @@ from windshear.symbolic.airframe import load_airframe
 from windshear.symbolic.integrators import rk4_step_function
 from windshear.symbolic.states import N_STATES
 
+# one optimal solve (about 10 s) is shared by the module through its fixture
+pytestmark = pytest.mark.slow
+
 MICROBURST = (2.0, 2.0, 2000.0, -1500.0, 0.0)
 
 
@@ -27,6 +30,7 @@ def benchmark():
     return escape_benchmark(MICROBURST, intervals=50)
 
 
+@pytest.mark.slow
 def test_optimum_is_an_upper_bound_of_the_strategies(benchmark):
     assert benchmark["status"] == "Solve_Succeeded"
     for name, entry in benchmark["strategies"].items():

@@ -4,9 +4,9 @@ import numpy as np
 import pytest
 from scipy import stats
 
-from windshear.montecarlo.config import ConfigError, config_from_dict, load_config
-from windshear.montecarlo.distributions import ShiftedRayleigh, rayleigh_sigma_from_mean
-from windshear.montecarlo.sampling import draw_sample
+from windshear.study.config import ConfigError, config_from_dict, load_config
+from windshear.study.distributions import ShiftedRayleigh, rayleigh_sigma_from_mean
+from windshear.study.sampling import draw_sample
 
 
 @pytest.mark.parametrize("shift, mean, sigma", [(0.05, 0.225, 0.1396), (0.03, 0.15, 0.0957),

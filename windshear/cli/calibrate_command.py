@@ -57,13 +57,13 @@ def run_hold_gains(args) -> int:
     from pathlib import Path
 
     import windshear
-    from windshear.guidance.simulate import compiled_loop
+    from windshear.guidance.compiled_run import compiled_loop
     from windshear.montecarlo.batch import BatchRunner
     from windshear.montecarlo.calibration import reference_settings, run_calibration
     from windshear.montecarlo.calibration_figures import gain_sweep_figure
     from windshear.montecarlo.codegen import compiled_or_vm
-    from windshear.montecarlo.config import config_from_dict
-    from windshear.montecarlo.results import write_json
+    from windshear.study.config import config_from_dict
+    from windshear.study.files import write_json
     from windshear.symbolic.airframe import load_airframe
 
     config = config_from_dict({"study": {"samples": args.samples, "seed": args.seed}})

@@ -20,8 +20,8 @@ def register(subparsers) -> None:
 
 
 def run(args) -> int:
+    from windshear.guidance.compiled_run import compiled_loop
     from windshear.guidance.settings import GuidanceSettings
-    from windshear.guidance.simulate import compiled_loop
     from windshear.montecarlo.codegen import cache_directory, compile_function, find_compiler
     from windshear.symbolic.airframe import load_airframe
 

@@ -16,12 +16,13 @@ class UserError(Exception):
 
 def input_errors() -> tuple:
     """Library exception types that mean bad input or an impossible request (not a bug)."""
-    from windshear.montecarlo.config import ConfigError
-    from windshear.montecarlo.plan import StudyFolderError
+    from windshear.montecarlo.codegen import CompilerError
+    from windshear.study.config import ConfigError
+    from windshear.study.plan import StudyFolderError
     from windshear.symbolic.airframe import AirframeError
     from windshear.symbolic.trim import TrimError
 
-    return (UserError, AirframeError, TrimError, ConfigError, StudyFolderError)
+    return (UserError, AirframeError, TrimError, ConfigError, StudyFolderError, CompilerError)
 
 
 def finite_float(text: str) -> float:
@@ -134,30 +135,11 @@ def microburst_from(args) -> tuple:
 
 def print_json(payload) -> None:
     """Print one JSON object on stdout: strict JSON, so NaN and infinities become null."""
-    json.dump(strict_json(payload), sys.stdout, indent=2, sort_keys=False, default=_json_default,
+    from windshear.study.files import json_ready
+
+    json.dump(json_ready(payload), sys.stdout, indent=2, sort_keys=False, default=_json_default,
               allow_nan=False)
     sys.stdout.write("\n")
-
-
-def strict_json(value):
-    """``value`` with every non-finite float (and numpy scalar or array) replaced so that it is
-    valid JSON: NaN and +-inf become None."""
-    try:
-        import numpy as np
-
-        if isinstance(value, np.ndarray):
-            value = value.tolist()
-        elif isinstance(value, np.generic):
-            value = value.item()
-    except ImportError:  # pragma: no cover
-        pass
-    if isinstance(value, float):
-        return value if math.isfinite(value) else None
-    if isinstance(value, dict):
-        return {k: strict_json(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [strict_json(v) for v in value]
-    return value
 
 
 def _json_default(value):

@@ -22,10 +22,10 @@ def register(subparsers) -> None:
 
 def run(args) -> int:
     from windshear.guidance.figures import figure_4, figure_11
-    from windshear.montecarlo.config import config_from_dict
     from windshear.montecarlo.figures import write_figures
     from windshear.montecarlo.report import case_summaries
     from windshear.montecarlo.study import load_study, run_study
+    from windshear.study.config import config_from_dict
 
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)

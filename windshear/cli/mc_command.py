@@ -71,7 +71,7 @@ def _common(parser) -> None:
 
 
 def _load(path):
-    from windshear.montecarlo.config import ConfigError, load_config
+    from windshear.study.config import ConfigError, load_config
 
     try:
         return load_config(path)
@@ -105,6 +105,9 @@ def _execute(config, args) -> int:
         return 1
     finally:
         executor.close()
+    for entry in metadata.get("recomputed_chunks", []):
+        print(f"windshear mc: chunk {entry['chunk']} was recomputed: {entry['problem']}",
+              file=sys.stderr)
     table, _ = load_study(args.out)
     cases = case_summaries(table)
     _emit(cases, metadata, args.json, Path(args.out))
@@ -161,9 +164,9 @@ def run_handler(args) -> int:
 
 
 def paper_handler(args) -> int:
-    from windshear.montecarlo.config import config_from_dict
     from windshear.montecarlo.figures import write_figures
     from windshear.montecarlo.study import load_study
+    from windshear.study.config import config_from_dict
 
     config = _load(args.config) if args.config else config_from_dict({})
     config = _override(config, args)
@@ -182,6 +185,10 @@ def report_handler(args) -> int:
 
     folder = Path(args.dir)
     if not (folder / "samples.csv").exists() or not (folder / "metadata.json").exists():
+        if (folder / "chunks" / "plan.json").exists():
+            raise UserError(f"the study in {folder} is not finished (interrupted, or some chunks "
+                            f"failed): run the same 'windshear mc run ... --out {folder}' again "
+                            f"with --resume")
         raise UserError(f"{folder} has no samples.csv and metadata.json; run 'windshear mc run'")
     table, metadata = load_study(folder)
     cases = case_summaries(table)

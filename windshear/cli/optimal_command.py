@@ -154,8 +154,8 @@ def run_escape(args) -> int:
 def run_regret(args) -> int:
     from pathlib import Path
 
-    from windshear.montecarlo.config import config_from_dict, load_config
     from windshear.optimal.regret import regret_figure, regret_summary, run_regret_study
+    from windshear.study.config import config_from_dict, load_config
 
     bounded("--hc", args.hc, 0.0, 1000.0, low_open=True)
     config = load_config(args.config) if args.config else config_from_dict({})

@@ -28,7 +28,8 @@ def register(subparsers) -> None:
                         help="no pilot (controller alone), the mean pilot of Table 1, or a pilot "
                              "sampled from Table 1's distributions (default none)")
     parser.add_argument("--pilot-seed", type=SEED, default=0, metavar="N",
-                        help="seed of the pilot's noise (and of the sampled pilot)")
+                        help="seed of the pilot's noise and of the sampled pilot (default 0: "
+                             "the same pilot every time; give another N for another pilot)")
     parser.add_argument("--dt", type=finite_float, default=0.02, metavar="S",
                         help="time step, s; must divide the 0.1 s noise period (default 0.02)")
     parser.add_argument("--json", action="store_true", help="print one JSON object")
@@ -53,7 +54,7 @@ def run(args) -> int:
     except ValueError as error:
         raise UserError(str(error)) from None
     if args.pilot == "sample":
-        from windshear.montecarlo.sampling import sample_pilot
+        from windshear.study.sampling import sample_pilot
 
         pilot = sample_pilot(args.pilot_seed)
     else:
@@ -70,6 +71,9 @@ def run(args) -> int:
         print_json(payload)
     else:
         s = result.summary
+        if args.pilot != "none":
+            print(f"pilot: {'sampled from Table 1' if args.pilot == 'sample' else 'Table 1 means'}, "
+                  f"noise seed {args.pilot_seed} (--pilot-seed N for another)")
         if s["status"] != "ok":
             print(f"{args.strategy}: the run produced non-finite numbers (status {s['status']})")
         elif s["escaped"]:

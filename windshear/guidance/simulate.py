@@ -7,7 +7,6 @@ Summary-only runs fold the step over time and never build the history.
 
 from __future__ import annotations
 
-import functools
 import math
 from dataclasses import dataclass, field
 
@@ -15,7 +14,8 @@ import casadi as ca
 import numpy as np
 
 import windshear
-from windshear.guidance.closed_loop import PARAMETER_LAYOUT, ClosedLoop
+from windshear.guidance.closed_loop import ClosedLoop
+from windshear.guidance.compiled_run import compiled_loop, run_function  # noqa: F401 (API)
 from windshear.guidance.history import history_table
 from windshear.guidance.noise import extension_base, extension_noise, standard_noise
 from windshear.guidance.outcome import (
@@ -35,7 +35,6 @@ from windshear.guidance.run_setup import (
 )
 from windshear.guidance.settings import GuidanceSettings
 from windshear.guidance.strategies import Strategy
-from windshear.symbolic.aircraft import Aircraft
 from windshear.symbolic.airframe import Airframe, load_airframe
 from windshear.symbolic.microburst import PARAMETER_NAMES
 from windshear.symbolic.states import STATE_NAMES
@@ -70,43 +69,12 @@ class SimulationResult:
             "pilot_seed": None if self.pilot is None else self.pilot_seed,
             "time_step_s": self.settings.time_step_s,
             "strategy": self.strategy.label,
-            "h_c_m": self.commanded_altitude_m,
+            # pitch guidance has no commanded altitude
+            "h_c_m": None if self.strategy is Strategy.PITCH else self.commanded_altitude_m,
             "microburst": dict(zip(PARAMETER_NAMES, self.microburst)),
             "pilot": None if self.pilot is None else self.pilot.as_dict(),
             **self.summary,
         }
-
-
-@functools.lru_cache(maxsize=8)
-def compiled_loop(airframe: Airframe, settings: GuidanceSettings):
-    """(ClosedLoop, step, run_summary) for an airframe and settings, built once and cached
-    (:func:`run_function`)."""
-    loop = ClosedLoop(Aircraft(airframe), settings)
-    step, run = run_function(loop)
-    return loop, step, run
-
-
-def run_function(loop: ClosedLoop) -> tuple:
-    """(step, run_summary) of a closed loop.
-
-    ``run_summary(z0, noise[2 x M], p) -> z_end`` folds the step over a whole run:
-    ``substeps`` steps per noise sample (noise held), M noise samples.
-    """
-    settings = loop.settings
-    step = loop.step_function()
-    z = ca.MX.sym("z", loop.layout.size)
-    noise = ca.MX.sym("noise", 2)
-    p = ca.MX.sym("p", PARAMETER_LAYOUT.size)
-    k = settings.substeps
-    inner = step.fold(k)
-    held = ca.Function("noise_period", [z, noise, p],
-                       [inner(z, ca.repmat(noise, 1, k), ca.repmat(p, 1, k))])
-    m = settings.noise_samples
-    outer = held.fold(m)
-    noise_run = ca.MX.sym("noise", 2, m)
-    run = ca.Function("run_summary", [z, noise_run, p], [outer(z, noise_run, ca.repmat(p, 1, m))],
-                      ["z0", "noise", "p"], ["z_end"])
-    return step, run
 
 
 def summarize(loop: ClosedLoop, z_end: np.ndarray, delay_clipped: bool = False,

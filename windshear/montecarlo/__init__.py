@@ -1,4 +1,5 @@
-"""Monte Carlo over pilots and microbursts: sampling, batch runs, statistics, figures.
+"""Monte Carlo over pilots and microbursts: batch runs, statistics, figures, calibration.
 
-Builds on :mod:`windshear.symbolic` and :mod:`windshear.guidance`.
+Builds on :mod:`windshear.symbolic`, :mod:`windshear.guidance` and :mod:`windshear.study`
+(configuration and sampling live there, shared with :mod:`windshear.optimal`).
 """

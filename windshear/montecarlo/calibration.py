@@ -42,7 +42,7 @@ from windshear.guidance.noise import extension_base, standard_noise
 from windshear.guidance.pilot import PilotParameters
 from windshear.guidance.run_setup import DEFAULT_MICROBURST
 from windshear.guidance.strategies import Strategy
-from windshear.montecarlo.sampling import draw_sample
+from windshear.study.sampling import draw_sample
 
 REFERENCE_GAINS = {"hold_kp_rad_m": 0.01, "hold_kd_rad_s_m": 0.04, "hold_ki_rad_m_s": 0.001}
 """The gains the scales multiply: windshear 0.1's defaults, chosen by hand (soft, stable)."""

@@ -13,9 +13,9 @@ from dataclasses import dataclass
 
 from windshear.guidance.outcome import SUMMARY_COLUMNS
 from windshear.montecarlo.batch import BatchRunner
-from windshear.montecarlo.config import StudyConfig
 from windshear.montecarlo.results import rows_to_csv
-from windshear.montecarlo.sampling import draw_sample
+from windshear.study.config import StudyConfig
+from windshear.study.sampling import draw_sample
 
 
 @dataclass(frozen=True)
@@ -41,7 +41,7 @@ class ChunkTask:
 def process_runner(airframe, settings, use_c: bool, threads: int) -> tuple:
     """(BatchRunner, backend name) of this process, built once per airframe, settings and
     backend."""
-    from windshear.guidance.simulate import compiled_loop
+    from windshear.guidance.compiled_run import compiled_loop
     from windshear.montecarlo.codegen import compiled_or_vm
 
     loop, _, run = compiled_loop(airframe, settings)
@@ -51,8 +51,11 @@ def process_runner(airframe, settings, use_c: bool, threads: int) -> tuple:
     return BatchRunner(loop, function, threads), backend
 
 
-def compute_chunk(task: ChunkTask) -> dict:
-    """CSV text of each case of the task, keyed by the case tuple's index in ``task.cases``."""
+def compute_chunk(task: ChunkTask, on_case=None) -> dict:
+    """CSV text of each case of the task, keyed by the case tuple's index in ``task.cases``.
+
+    ``on_case(runs)``, when given (in-process runs), is called after each case: progress finer
+    than a chunk."""
     runner, _ = process_runner(task.config.airframe, task.config.settings, task.use_c,
                                task.threads)
     samples = [draw_sample(task.config, i) for i in range(task.start, task.stop)]
@@ -63,6 +66,8 @@ def compute_chunk(task: ChunkTask) -> dict:
         rows = [sample_row(task.start + j, strategy, h_c, pilot_on, sample, columns, j)
                 for j, sample in enumerate(samples)]
         texts[k] = rows_to_csv(rows)
+        if on_case is not None:
+            on_case(len(samples))
     return texts
 
 

@@ -13,8 +13,8 @@ import hashlib
 import os
 import shutil
 import subprocess
+import sys
 import tempfile
-import warnings
 from pathlib import Path
 
 import casadi as ca
@@ -26,10 +26,21 @@ def cache_directory() -> Path:
     return Path(os.environ.get("WINDSHEAR_CACHE", Path.home() / ".cache" / "windshear"))
 
 
+class CompilerError(RuntimeError):
+    """No usable C compiler, or compiling the generated code failed (the message says which)."""
+
+
 def find_compiler() -> str | None:
-    """The system C compiler (``$CC``, cc, gcc or clang), or None."""
-    for candidate in (os.environ.get("CC"), "cc", "gcc", "clang"):
-        if candidate and shutil.which(candidate):
+    """The C compiler: ``$CC`` when set (a ``$CC`` that does not exist is an error, never
+    silently replaced), else cc, gcc or clang; None when there is none."""
+    chosen = os.environ.get("CC")
+    if chosen:
+        found = shutil.which(chosen)
+        if found is None:
+            raise CompilerError(f"CC={chosen} is not an executable on PATH; fix or unset CC")
+        return found
+    for candidate in ("cc", "gcc", "clang"):
+        if shutil.which(candidate):
             return shutil.which(candidate)
     return None
 
@@ -49,7 +60,7 @@ def compile_function(function: ca.Function, out_dir=None, compiler: str | None =
     """
     compiler = compiler or find_compiler()
     if compiler is None:
-        raise RuntimeError("no C compiler found (set CC or install gcc)")
+        raise CompilerError("no C compiler found (set CC or install gcc)")
     out_dir = Path(out_dir) if out_dir is not None else cache_directory()
     out_dir.mkdir(parents=True, exist_ok=True)
     key = function_hash(function)
@@ -67,7 +78,11 @@ def compile_function(function: ca.Function, out_dir=None, compiler: str | None =
         command = [compiler, *COMPILER_FLAGS, str(source), "-o", str(partial), "-lm"]
         run = subprocess.run(command, capture_output=True, text=True)
         if run.returncode != 0:
-            raise RuntimeError(f"compiling {source_name} failed: {run.stderr.strip()[:2000]}")
+            printed = (run.stderr.strip() or run.stdout.strip()).splitlines()
+            reason = (printed[0][:300] + (f" (+{len(printed) - 1} more lines)" if len(printed) > 1
+                                          else "")) if printed else \
+                f"{compiler} exited with status {run.returncode} and printed nothing"
+            raise CompilerError(f"compiling {source_name} with {compiler} failed: {reason}")
         shutil.copy(source, out_dir / source_name)
         os.replace(partial, library)  # atomic: a half-written library is never loaded
     return library
@@ -90,7 +105,9 @@ def compiled_or_vm(function: ca.Function, use_c: bool | None = None) -> tuple[ca
         return load_compiled(function), "c"
     except (RuntimeError, OSError) as error:
         if use_c:
-            raise
-        warnings.warn(f"C code generation unavailable ({error}); using CasADi's virtual "
-                      f"machine, several times slower", RuntimeWarning, stacklevel=2)
+            raise CompilerError(f"--backend c: {error}") from None
+        first_line = str(error).strip().splitlines()[0] if str(error).strip() else type(error).__name__
+        # one readable line on stderr, not a RuntimeWarning with a source path
+        print(f"windshear: C code generation unavailable ({first_line}); using CasADi's virtual "
+              f"machine, several times slower", file=sys.stderr)
         return function, "vm"

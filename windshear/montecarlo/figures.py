@@ -1,7 +1,9 @@
 """Figures of the Monte Carlo study, after the paper's Figs. 5-10 and 12.
 
-Probabilities are drawn against the commanded altitude with their 95 % limits as thin dashed
-lines (pitch guidance, which has no h_c, as a constant line); CDFs with I bars.
+Probabilities are drawn against the commanded altitude with their 95 % Clopper-Pearson limits as
+thin dotted lines (pitch guidance, which has no h_c, as a constant line). CDFs are the empirical
+step function of every escape, with pointwise 95 % limits, over the whole range of h_min; a lost
+aircraft counts below every altitude. Every figure states n and the confidence level.
 """
 
 from __future__ import annotations
@@ -40,26 +42,48 @@ def _probability_plot(ax, cases, key, strategies, pilot_values, altitudes):
                     ms=4)
             for i in (0, 1):
                 ax.plot(xs, [c[key + "_ci"][i] for c in rows], ":", color=colour, lw=0.7)
+    ax.plot([], [], ":", color="k", lw=0.7, label="95 % limits (Clopper-Pearson)")
     ax.set_xlabel("commanded altitude h_c, m")
     ax.set_ylim(bottom=0.0)
     ax.grid(alpha=0.3)
     ax.legend(frameon=False, fontsize=8)
 
 
-def _cdf_plot(ax, table, selections, grid):
+def _cdf_plot(ax, table, selections):
+    """Empirical CDFs of h_min (a step at every escape) with pointwise 95 % limits."""
+    ns, lowest, highest = [], np.inf, -np.inf
+    curves = []
     for (strategy, h_c, pilot), label, style in selections:
         for s, h, p, mask in case_masks(table):
             if s == strategy and p == pilot and (h == h_c or (h is None and h_c is None)):
-                cdf = empirical_cdf(escape_h_min(table, mask), grid)
-                ax.step(cdf["h_m"], cdf["cdf"], where="post", color="k", ls=style, label=label)
-                ax.errorbar(cdf["h_m"], cdf["cdf"],
-                            yerr=[cdf["cdf"] - cdf["lower"], cdf["upper"] - cdf["cdf"]],
-                            fmt="none", ecolor="0.5", capsize=2, lw=0.7)
-    ax.set_xlabel("h, m")
+                values = np.sort(escape_h_min(table, mask))
+                finite = values[np.isfinite(values)]
+                if finite.size:
+                    lowest, highest = min(lowest, finite[0]), max(highest, finite[-1])
+                curves.append((values, label, style))
+                ns.append(values.size)
+    if not curves:
+        return
+    start = min(lowest, 0.0) - 5.0
+    for values, label, style in curves:
+        steps = np.concatenate([[start], np.clip(values, start, None), [highest + 5.0]])
+        cdf = empirical_cdf(values, steps)
+        ax.step(steps, cdf["cdf"], where="post", color="k", ls=style, label=f"{label}")
+        for bound in ("lower", "upper"):
+            ax.step(steps, cdf[bound], where="post", color="0.6", ls=style, lw=0.6)
+    ax.plot([], [], color="0.6", lw=0.6, label="95 % limits (pointwise)")
+    ax.axvline(0.0, color="0.5", lw=0.6)
+    ax.set_xlabel("minimum altitude h, m")
     ax.set_ylabel("P(h_min <= h)")
     ax.set_ylim(0.0, 1.02)
+    ax.set_xlim(start, highest + 5.0)
     ax.grid(alpha=0.3)
-    ax.legend(frameon=False, fontsize=8)
+    ax.legend(frameon=False, fontsize=8, loc="lower right")
+    return min(ns), max(ns)
+
+
+def _n_text(low, high):
+    return f"n = {low}" if low == high else f"n = {low}-{high}"
 
 
 def write_figures(table: dict, out_dir) -> list[Path]:
@@ -95,25 +119,26 @@ def write_figures(table: dict, out_dir) -> list[Path]:
             continue
         fig, ax = plt.subplots(figsize=(5.6, 4.0))
         _probability_plot(ax, cases, key, strats, pilot_values, altitudes)
+        ns = [c["n"] for c in cases if c["strategy"] in strats and c["pilot"] in pilot_values]
         ax.set_ylabel("probability")
-        ax.set_title(title)
+        ax.set_title(f"{title} ({_n_text(min(ns), max(ns))} escapes per case, 95 %)", fontsize=9)
         save(fig, name)
 
-    finite = table["h_min_m"][np.isfinite(table["h_min_m"])]
-    top = float(np.percentile(finite, 99)) if finite.size else 150.0
-    grid = np.linspace(0.0, max(top, 20.0), 16)
     if True in pilots:
         fig, ax = plt.subplots(figsize=(5.6, 4.0))
         chosen = [(("pitch", None, True), "pitch", "-"), (("dive", 40.0, True), "dive 40 m", "--"),
                   (("altitude", 30.0, True), "altitude 30 m", "-."),
                   (("altitude", 100.0, True), "altitude 100 m", ":")]
-        _cdf_plot(ax, table, chosen, grid)
-        ax.set_title("CDF of h_min, pilots flying")
-        save(fig, "fig06_cdf_pilot.png")
+        counts = _cdf_plot(ax, table, chosen)
+        if counts:
+            ax.set_title(f"CDF of h_min, pilots flying ({_n_text(*counts)} escapes)", fontsize=9)
+            save(fig, "fig06_cdf_pilot.png")
+        else:
+            plt.close(fig)
     if {True, False} <= set(pilots) and "pitch" in strategies:
         fig, ax = plt.subplots(figsize=(5.6, 4.0))
-        _cdf_plot(ax, table, [(("pitch", None, True), "with pilot", "-"),
-                              (("pitch", None, False), "without pilot", "--")], grid)
-        ax.set_title("pitch guidance: CDF of h_min")
+        counts = _cdf_plot(ax, table, [(("pitch", None, True), "with pilot", "-"),
+                                       (("pitch", None, False), "without pilot", "--")])
+        ax.set_title(f"pitch guidance: CDF of h_min ({_n_text(*counts)} escapes)", fontsize=9)
         save(fig, "fig08_cdf_pitch.png")
     return written

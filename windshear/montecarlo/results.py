@@ -1,21 +1,18 @@
-"""Result files of a study: one CSV row per run, and a JSON metadata file.
+"""The per-run table of a study, ``samples.csv``: its columns, writing and reading.
 
 CSV, not Parquet: every tool reads it (spreadsheets, R, pandas, awk) with no extra dependency,
-and a study's table is small (21,000 rows is about 4 MB). Files are written atomically (a
-temporary file renamed into place), so an interrupted run never leaves a half-written file.
+and a study's table is small (21,000 rows is about 4 MB). Files are written atomically
+(:mod:`windshear.study.files`), so an interrupted run never leaves a half-written file.
 """
 
 from __future__ import annotations
 
 import csv
-import json
-import os
-import tempfile
-from pathlib import Path
 
 import numpy as np
 
 from windshear.guidance.outcome import BOOLEAN_COLUMNS, INTEGER_COLUMNS, SUMMARY_COLUMNS, TEXT_COLUMNS
+from windshear.study.files import atomic_write_text, csv_text, write_json  # noqa: F401 (re-exported)
 
 INPUT_COLUMNS = ("sample", "strategy", "h_c_m", "pilot", "f_r", "f_h", "D_m", "x_c_m", "y_c_m",
                  "reaction_delay_s", "neuromuscular_lag_s", "altitude_noise_variance_m2",
@@ -27,38 +24,9 @@ _TEXT = {"strategy", *TEXT_COLUMNS}
 _INTEGER = {"sample", *INTEGER_COLUMNS}
 
 
-def atomic_write_text(path, text: str) -> None:
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(handle, "w", newline="") as stream:
-            stream.write(text)
-        os.replace(temporary, path)
-    except BaseException:
-        if os.path.exists(temporary):
-            os.unlink(temporary)
-        raise
-
-
 def rows_to_csv(rows: list[dict], columns=SAMPLE_COLUMNS) -> str:
-    """CSV text of ``rows`` (booleans true/false, NaN as an empty field)."""
-    import io
-
-    buffer = io.StringIO()
-    writer = csv.DictWriter(buffer, fieldnames=columns, lineterminator="\n")
-    writer.writeheader()
-    for row in rows:
-        writer.writerow({k: _format(row[k]) for k in columns})
-    return buffer.getvalue()
-
-
-def _format(value):
-    if isinstance(value, (bool, np.bool_)):
-        return "true" if value else "false"
-    if isinstance(value, (float, np.floating)):
-        return "" if not np.isfinite(value) else repr(float(value))
-    return str(value)
+    """CSV text of per-run rows in the samples.csv schema (:func:`windshear.study.files.csv_text`)."""
+    return csv_text(rows, columns)
 
 
 def read_samples(path) -> dict:
@@ -77,15 +45,3 @@ def read_samples(path) -> dict:
         else:
             table[name] = np.array([float(v) if v != "" else np.nan for v in raw])
     return table
-
-
-def write_json(path, payload) -> None:
-    atomic_write_text(path, json.dumps(payload, indent=2, default=_json_default) + "\n")
-
-
-def _json_default(value):
-    if isinstance(value, np.generic):
-        return value.item()
-    if isinstance(value, np.ndarray):
-        return value.tolist()
-    raise TypeError(type(value).__name__)

@@ -9,9 +9,9 @@ the configuration, seed, versions, backend and timings.
 
 from __future__ import annotations
 
+import functools
 import math
 import platform
-import sys
 import time
 from pathlib import Path
 
@@ -19,43 +19,22 @@ import casadi as ca
 import numpy as np
 
 import windshear
-from windshear.guidance.simulate import compiled_loop
+from windshear.guidance.compiled_run import compiled_loop
+from windshear.montecarlo.chunk_files import chunk_problem, write_chunk
 from windshear.montecarlo.chunks import ChunkTask, compute_chunk
 from windshear.montecarlo.codegen import compiled_or_vm
-from windshear.montecarlo.config import StudyConfig
 from windshear.montecarlo.executors import LocalExecutor
-from windshear.montecarlo.interrupt import deferred_interrupt
-from windshear.montecarlo.plan import claim_folder
-from windshear.montecarlo.results import atomic_write_text, read_samples, write_json
+from windshear.montecarlo.results import read_samples
+from windshear.study.config import StudyConfig
+from windshear.study.files import atomic_write_text, write_json
+from windshear.study.interrupt import deferred_interrupt
+from windshear.study.plan import StudyFolderError, claim_folder
+from windshear.study.progress import Progress
 
 
 def case_key(strategy, h_c, pilot_on) -> str:
     altitude = "na" if math.isnan(h_c) else f"{h_c:g}"
     return f"{strategy.label}_hc{altitude}_{'pilot' if pilot_on else 'nopilot'}"
-
-
-class Progress:
-    """One self-overwriting line on stderr: runs done, rate, time left."""
-
-    def __init__(self, total: int, enabled: bool = True, unit: str = "runs"):
-        self.total, self.done, self.start = total, 0, time.perf_counter()
-        self.unit = unit
-        self.enabled = enabled and total > 0
-
-    def advance(self, n: int, label: str = "") -> None:
-        self.done += n
-        if not self.enabled:
-            return
-        elapsed = time.perf_counter() - self.start
-        rate = self.done / elapsed if elapsed > 0 else 0.0
-        left = (self.total - self.done) / rate if rate > 0 else math.inf
-        width = 30
-        filled = int(width * self.done / self.total)
-        sys.stderr.write(f"\r[{'#' * filled}{'.' * (width - filled)}] {self.done}/{self.total} "
-                         f"{self.unit}, {rate:.3g}/s, {left:.0f} s left {label:<28s}")
-        sys.stderr.flush()
-        if self.done >= self.total:
-            sys.stderr.write("\n")
 
 
 class StudyIncomplete(RuntimeError):
@@ -73,15 +52,24 @@ class StudyIncomplete(RuntimeError):
 
 
 def plan_tasks(config: StudyConfig, chunks_dir: Path, chunk_size: int, use_c: bool,
-               threads: int, resume: bool) -> list:
-    """One task per block of samples, holding only the cases whose chunk file is missing."""
+               threads: int, resume: bool, invalid: list | None = None) -> list:
+    """One task per block of samples, holding only the cases whose chunk is not computed and
+    intact (:func:`windshear.montecarlo.chunk_files.chunk_problem`). A chunk file that exists
+    but fails its check is recomputed and listed in ``invalid`` (file name, problem)."""
     tasks = []
     for start in range(0, config.samples, chunk_size):
         stop = min(start + chunk_size, config.samples)
-        cases = tuple(case for case in config.cases()
-                      if not (resume and chunk_path(chunks_dir, start, case).exists()))
+        cases = []
+        for case in config.cases():
+            path = chunk_path(chunks_dir, start, case)
+            problem = chunk_problem(path, stop - start) if resume else "missing"
+            if problem is None:
+                continue
+            if problem != "missing" and invalid is not None:
+                invalid.append({"chunk": path.name, "problem": problem})
+            cases.append(case)
         if cases:
-            tasks.append(ChunkTask(config, start, stop, cases, use_c, threads))
+            tasks.append(ChunkTask(config, start, stop, tuple(cases), use_c, threads))
     return tasks
 
 
@@ -108,23 +96,41 @@ def run_study(config: StudyConfig, out_dir, threads: int = 1, chunk_size: int = 
     _, backend = compiled_or_vm(run, use_c)
     build_s = time.perf_counter() - started
     cases = config.cases()
+    foreign = [name for name in ("samples.csv", "metadata.json") if (out_dir / name).exists()]
+    if foreign and not (chunks_dir / "plan.json").exists():
+        raise StudyFolderError(
+            f"{out_dir} already holds {' and '.join(foreign)} that this study did not write "
+            f"(no {chunks_dir}/plan.json); choose another output folder")
     claim_folder(chunks_dir, {
         "windshear_version": windshear.__version__, "seed": config.seed,
         "samples": config.samples, "chunk_size": chunk_size, "backend": backend,
         "configuration": config.raw, "settings": config.settings.as_dict(),
         "cases": [case_key(*case) for case in cases]}, resume)
-    tasks = plan_tasks(config, chunks_dir, chunk_size, backend == "c", threads, resume)
+    invalid = []
+    tasks = plan_tasks(config, chunks_dir, chunk_size, backend == "c", threads, resume, invalid)
     bar = Progress(sum(t.runs for t in tasks), progress)
     compute_started = time.perf_counter()
     failures = []
-    with deferred_interrupt() as interrupted:
-        for task, texts, error in executor.run(compute_chunk, tasks):
+    # in this process each finished case advances the bar; a cluster reports whole chunks
+    in_process = isinstance(executor, LocalExecutor)
+    counted = {"runs": 0}
+
+    def case_done(runs):
+        counted["runs"] += runs
+        bar.advance(runs)
+
+    work = functools.partial(compute_chunk, on_case=case_done) if in_process else compute_chunk
+    with bar, deferred_interrupt() as interrupted:
+        for task, texts, error in executor.run(work, tasks):
             if error is not None:
                 failures.append({"samples": f"{task.start}-{task.stop - 1}", "error": error})
             else:
                 for k, case in enumerate(task.cases):
-                    atomic_write_text(chunk_path(chunks_dir, task.start, case), texts[k])
-            bar.advance(task.runs, task.label())
+                    write_chunk(chunk_path(chunks_dir, task.start, case), texts[k],
+                                task.stop - task.start)
+            # the rest of the task's runs (all of them from a cluster, or a failed attempt's)
+            bar.advance(max(0, task.runs - counted["runs"]), task.label())
+            counted["runs"] = 0
             if interrupted():
                 raise KeyboardInterrupt("interrupted")
     compute_s = time.perf_counter() - compute_started
@@ -143,6 +149,7 @@ def run_study(config: StudyConfig, out_dir, threads: int = 1, chunk_size: int = 
         "retries": executor.retries,
         "retried_tasks": executor.retried,
         "failed_chunks": failures,
+        "recomputed_chunks": invalid,
         "configuration": config.raw,
         "settings": config.settings.as_dict(),
         "cases": len(cases),
@@ -153,28 +160,35 @@ def run_study(config: StudyConfig, out_dir, threads: int = 1, chunk_size: int = 
     if failures:
         write_json(out_dir / "metadata.json", {**metadata, "complete": False})
         raise StudyIncomplete(out_dir, failures)
-    metadata["runs"] = len(merge_chunks(chunks_dir, cases))
+    metadata["runs"] = len(merge_chunks(chunks_dir, cases, config.samples, chunk_size))
     metadata["complete"] = True
     write_json(out_dir / "metadata.json", metadata)
     return metadata
 
 
-def merge_chunks(chunks_dir: Path, cases) -> list:
-    """Merge the chunk files into samples.csv, ordered by case then sample."""
-    lines_by_case = {case_key(*c): [] for c in cases}
-    header = None
-    for path in sorted(chunks_dir.glob("chunk*.csv")):
-        key = path.stem.split("_", 1)[1]
-        if key not in lines_by_case:
-            continue
-        lines = path.read_text().splitlines()
-        header = lines[0]
-        lines_by_case[key].extend(lines[1:])
-    merged = []
+def merge_chunks(chunks_dir: Path, cases, samples: int, chunk_size: int) -> list:
+    """Merge the planned chunk files into samples.csv, ordered by case then sample.
+
+    Every planned chunk must be present and verify; otherwise nothing is merged
+    (:class:`StudyFolderError` names the chunk), so samples.csv never holds a partial study.
+    """
+    merged, header = [], None
     for case in cases:
-        rows = lines_by_case[case_key(*case)]
+        rows = []
+        for start in range(0, samples, chunk_size):
+            path = chunk_path(chunks_dir, start, case)
+            problem = chunk_problem(path, min(start + chunk_size, samples) - start)
+            if problem is not None:
+                raise StudyFolderError(f"chunk {path} is not usable ({problem}); run again with "
+                                       f"--resume to recompute it")
+            lines = path.read_text().splitlines()
+            header = lines[0]
+            rows.extend(lines[1:])
         rows.sort(key=lambda line: int(line.split(",", 1)[0]))
         merged.extend(rows)
+    if len(merged) != samples * len(cases):
+        raise StudyFolderError(f"{chunks_dir} holds {len(merged)} runs where "
+                               f"{samples * len(cases)} were planned")
     if header is not None:
         atomic_write_text(chunks_dir.parent / "samples.csv", header + "\n" + "\n".join(merged)
                           + "\n")

@@ -1,4 +1,6 @@
 """Optimal escapes (CasADi Opti + IPOPT): the benchmark for the guidance strategies.
 
-Builds on :mod:`windshear.symbolic` (and on the others only to compare).
+Builds on :mod:`windshear.symbolic`, on :mod:`windshear.guidance` to compare with the
+strategies, and on :mod:`windshear.study` for the regret study's samples and folder; never on
+:mod:`windshear.montecarlo`.
 """

@@ -19,23 +19,37 @@ import numpy as np
 from windshear.optimal.homotopy import solve_with_homotopy
 from windshear.optimal.problem import MaxMinAltitudeProblem, OptimalSolution
 
+# Units as in the sources: ft, s, slug, lbf, rad.
 G_FT_S2 = 32.172
 MASS_SLUG = 4662.0
 RHO_SLUG_FT3 = 0.2203e-2
 AREA_FT2 = 1560.0
 A0, A1, A2 = 44564.0, -23.98, 0.01442
+"""Thrust at full power ``A0 + A1 V + A2 V^2``: lbf, lbf s/ft, lbf s^2/ft^2."""
 B0, B1, B2 = 0.1552333, 0.12369148, 2.4202651
+"""Drag coefficient ``B0 + B1 alpha + B2 alpha^2``: dimensionless, 1/rad, 1/rad^2."""
 C0, C1, C2 = 0.7125, 6.0876766, -9.0277175
+"""Lift coefficient ``C0 + C1 alpha`` (+ ``C2 (alpha - alpha*)^2`` past alpha*): 1, 1/rad, 1/rad^2."""
 ALPHA_STAR = math.radians(12.0)
+"""alpha* of the lift break, rad."""
 ALPHA_MAX = math.radians(17.2)
+"""Largest angle of attack, rad."""
 DELTA = math.radians(2.0)
+"""Thrust inclination to the body axis, rad."""
 BETA0, BETA0_DOT = 0.3825, 0.2
+"""Power setting at t = 0 (fraction of full) and its rate until full power, 1/s."""
 H_STAR = 1000.0
+"""Height scale of the downdraft, ft."""
 WA, WB = 6e-8, -4e-11
+"""Shape of the horizontal wind A(x) in its transition zones: ft/s per ft^3, per ft^4."""
 WC = -math.log(25.0 / 30.6) * 1e-12
+"""Shape of the downdraft's core, 1/ft^4."""
 WD, WE = -8.028808625e-8, 6.280834899e-11
+"""Shape of the vertical wind B(x) in its transition zones: ft/s per ft^3, per ft^4."""
 X0 = (0.0, 600.0, 239.7, math.radians(-2.249), math.radians(7.353))
+"""Initial state: x (ft), h (ft), V (ft/s), gamma (rad), alpha (rad)."""
 GAMMA_FINAL = math.radians(7.431)
+"""Flight-path angle at the end, rad."""
 T_FINAL_S = 40.0
 
 
@@ -88,6 +102,7 @@ def dynamics_function(k: float) -> ca.Function:
 STATE_SCALE = (1e4, 1e3, 1e2, 0.1, 0.1)
 """Typical magnitudes of x (ft), h (ft), V (ft/s), gamma, alpha (rad)."""
 RATE_LIMIT_RAD_S = math.radians(3.0)
+"""Bound of the control u = d(alpha)/dt, rad/s."""
 
 
 @dataclass

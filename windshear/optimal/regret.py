@@ -2,7 +2,7 @@
 the optimal escape, for microbursts drawn from the Monte Carlo's distribution (eq. 26, 28).
 
 Encounter i draws its microburst exactly as sample i of a Monte Carlo study with the same
-configuration (:func:`windshear.montecarlo.sampling.draw_sample`), so the two can be joined on
+configuration (:func:`windshear.study.sampling.draw_sample`), so the two can be joined on
 the sample index. The pilot is the mean pilot of Table 1 with noise seed i. Each encounter is
 written to ``DIR/encounters/NNNNNN.json`` as it finishes (atomically), so an interrupted study
 resumes where it stopped; ``regret.csv`` and the figure are rebuilt from those files.
@@ -18,14 +18,14 @@ import casadi as ca
 import numpy as np
 
 import windshear
-from windshear.montecarlo.config import StudyConfig
-from windshear.montecarlo.interrupt import deferred_interrupt
-from windshear.montecarlo.plan import claim_folder
-from windshear.montecarlo.results import atomic_write_text, rows_to_csv, write_json
-from windshear.montecarlo.sampling import draw_sample
-from windshear.montecarlo.study import Progress
 from windshear.optimal.problem import SolverFailure
 from windshear.optimal.strategy_benchmark import STRATEGY_NAMES, NoEscape, escape_benchmark
+from windshear.study.config import StudyConfig
+from windshear.study.files import atomic_write_text, csv_text, write_json
+from windshear.study.interrupt import deferred_interrupt
+from windshear.study.plan import claim_folder
+from windshear.study.progress import Progress
+from windshear.study.sampling import draw_sample
 from windshear.symbolic.microburst import PARAMETER_NAMES
 from windshear.symbolic.trim import TrimError
 
@@ -82,7 +82,7 @@ def run_regret_study(config: StudyConfig, samples: int, out_dir, h_c: float = 40
                  resume=True, pieces="*.json")
     meter = Progress(samples, progress, unit="encounters")
     rows = []
-    with deferred_interrupt() as interrupted:
+    with meter, deferred_interrupt() as interrupted:
         for index in range(samples):
             path = folder / f"{index:06d}.json"
             if path.exists():
@@ -95,7 +95,7 @@ def run_regret_study(config: StudyConfig, samples: int, out_dir, h_c: float = 40
             if interrupted():
                 raise KeyboardInterrupt(f"interrupted; the finished encounters are in {folder}: "
                                         "run the same command again to resume")
-    atomic_write_text(out / "regret.csv", rows_to_csv(rows, REGRET_COLUMNS))
+    atomic_write_text(out / "regret.csv", csv_text(rows, REGRET_COLUMNS))
     write_json(out / "metadata.json", {
         "windshear_version": windshear.__version__, "casadi_version": ca.__version__,
         "seed": config.seed, "samples": samples, "configuration": config.raw,

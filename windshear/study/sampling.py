@@ -12,7 +12,7 @@ from __future__ import annotations
 import numpy as np
 
 from windshear.guidance.pilot import PilotParameters
-from windshear.montecarlo.config import PILOT_FIELDS, StudyConfig, config_from_dict
+from windshear.study.config import PILOT_FIELDS, StudyConfig, config_from_dict
 from windshear.symbolic.microburst import PARAMETER_NAMES
 
 

@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 from windshear.guidance.pilot import TABLE_1
 from windshear.guidance.settings import GuidanceSettings
 from windshear.guidance.strategies import Strategy
-from windshear.montecarlo.distributions import ShiftedRayleigh, Uniform
+from windshear.study.distributions import ShiftedRayleigh, Uniform
 from windshear.symbolic.airframe import Airframe, AirframeError, airframe_with_overrides, load_airframe
 from windshear.symbolic.microburst import PARAMETER_NAMES
 from windshear.symbolic.toml_file import read_toml
@@ -169,6 +169,14 @@ def config_from_dict(raw: dict) -> StudyConfig:
     if not isinstance(pilot_cases, list) or not pilot_cases or not all(
             isinstance(v, bool) for v in pilot_cases):
         _fail("study.pilot", pilot_cases, "must be a list of true (pilot) and/or false (no pilot)")
+    # a repeated entry would run its cases twice and count every sample twice in the report
+    for name, values in (("study.strategies", strategies), ("study.commanded_altitudes_m", altitudes),
+                         ("study.pilot", pilot_cases)):
+        repeated = sorted({getattr(v, "label", f"{v:g}" if isinstance(v, float) else str(v))
+                           for v in values if list(values).count(v) > 1})
+        if repeated:
+            _fail(name, study.get(name.split(".")[1]), f"lists {', '.join(repeated)} more than once; "
+                  f"each entry must appear once")
 
     microburst_raw = _table(raw, "microburst", PARAMETER_NAMES)
     defaults_microburst = {

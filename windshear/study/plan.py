@@ -13,7 +13,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from windshear.montecarlo.results import atomic_write_text
+from windshear.study.files import atomic_write_text
 
 PLAN_FILE = "plan.json"
 
@@ -25,6 +25,20 @@ class StudyFolderError(ValueError):
 def _normalise(plan: dict) -> dict:
     # a JSON round trip, so that tuples and lists compare equal
     return json.loads(json.dumps(plan, sort_keys=True, default=str))
+
+
+def plan_differences(saved, wanted, prefix: str = "") -> list:
+    """(dotted field, saved value, current value) of every leaf where two plans differ."""
+    if isinstance(saved, dict) and isinstance(wanted, dict):
+        differences = []
+        for key in sorted(set(saved) | set(wanted)):
+            name = f"{prefix}.{key}" if prefix else str(key)
+            if key not in saved or key not in wanted:
+                differences.append((name, saved.get(key, "(absent)"), wanted.get(key, "(absent)")))
+            else:
+                differences.extend(plan_differences(saved[key], wanted[key], name))
+        return differences
+    return [] if saved == wanted else [(prefix, saved, wanted)]
 
 
 def claim_folder(folder, plan: dict, resume: bool, pieces: str = "chunk*.csv") -> None:
@@ -39,12 +53,13 @@ def claim_folder(folder, plan: dict, resume: bool, pieces: str = "chunk*.csv") -
             raise StudyFolderError(
                 f"{folder} already holds a study: add --resume to continue it, or choose "
                 f"another output folder")
-        differing = sorted(k for k in set(saved) | set(wanted) if saved.get(k) != wanted.get(k))
+        differing = plan_differences(saved, wanted)
         if differing:
-            details = "; ".join(f"{k}: saved {saved.get(k)!r}, now {wanted.get(k)!r}"
-                                for k in differing[:4])
+            shown = "; ".join(f"{k}: saved {a!r}, now {b!r}" for k, a, b in differing[:6])
+            more = f" and {len(differing) - 6} more" if len(differing) > 6 else ""
             raise StudyFolderError(f"cannot resume {folder}: its pieces were computed with a "
-                                   f"different plan ({details}); choose another output folder")
+                                   f"different plan ({shown}{more}); choose another output "
+                                   f"folder")
         return
     if existing_pieces:
         raise StudyFolderError(f"{folder} holds pieces of a study without its {PLAN_FILE}; "

@@ -1,0 +1,48 @@
+"""The closed loop compiled into one run: the step folded over a whole run, built once.
+
+``compiled_loop(airframe, settings)`` is what the simulator, the batch runner, the calibration
+and the optimal-escape benchmark all evaluate; it is cached per airframe and settings.
+"""
+
+from __future__ import annotations
+
+import functools
+
+import casadi as ca
+
+from windshear.guidance.closed_loop import PARAMETER_LAYOUT, ClosedLoop
+from windshear.guidance.settings import GuidanceSettings
+from windshear.symbolic.aircraft import Aircraft
+from windshear.symbolic.airframe import Airframe
+
+
+@functools.lru_cache(maxsize=8)
+def compiled_loop(airframe: Airframe, settings: GuidanceSettings):
+    """(ClosedLoop, step, run_summary) for an airframe and settings, built once and cached
+    (:func:`run_function`)."""
+    loop = ClosedLoop(Aircraft(airframe), settings)
+    step, run = run_function(loop)
+    return loop, step, run
+
+
+def run_function(loop: ClosedLoop) -> tuple:
+    """(step, run_summary) of a closed loop.
+
+    ``run_summary(z0, noise[2 x M], p) -> z_end`` folds the step over a whole run:
+    ``substeps`` steps per noise sample (noise held), M noise samples.
+    """
+    settings = loop.settings
+    step = loop.step_function()
+    z = ca.MX.sym("z", loop.layout.size)
+    noise = ca.MX.sym("noise", 2)
+    p = ca.MX.sym("p", PARAMETER_LAYOUT.size)
+    k = settings.substeps
+    inner = step.fold(k)
+    held = ca.Function("noise_period", [z, noise, p],
+                       [inner(z, ca.repmat(noise, 1, k), ca.repmat(p, 1, k))])
+    m = settings.noise_samples
+    outer = held.fold(m)
+    noise_run = ca.MX.sym("noise", 2, m)
+    run = ca.Function("run_summary", [z, noise_run, p], [outer(z, noise_run, ca.repmat(p, 1, m))],
+                      ["z0", "noise", "p"], ["z_end"])
+    return step, run

@@ -1,0 +1,47 @@
+"""Chunk files of a study folder, each with a check file: trusted only when it verifies.
+
+A chunk (one case over one block of samples) is a CSV file written atomically, then a small
+``.check`` file beside it with its row count and SHA-256. A chunk counts as computed only when
+both exist and agree with the file, so a truncated or edited chunk (a disk that filled up, a
+copy that stopped half way) is recomputed on ``--resume`` and never merged into samples.csv.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from pathlib import Path
+
+from windshear.study.files import atomic_write_text
+
+CHECK_SUFFIX = ".check"
+
+
+def _digest(text: str) -> str:
+    return hashlib.sha256(text.encode()).hexdigest()
+
+
+def write_chunk(path: Path, text: str, rows: int) -> None:
+    """Write the chunk's CSV text and then its check file (both atomically)."""
+    atomic_write_text(path, text)
+    atomic_write_text(Path(str(path) + CHECK_SUFFIX),
+                      json.dumps({"rows": rows, "sha256": _digest(text)}) + "\n")
+
+
+def chunk_problem(path: Path, rows: int) -> str | None:
+    """None when the chunk at ``path`` is complete and intact; otherwise what is wrong."""
+    check = Path(str(path) + CHECK_SUFFIX)
+    if not path.exists():
+        return "missing"
+    if not check.exists():
+        return "no check file (written by an interrupted or older run)"
+    try:
+        expected = json.loads(check.read_text())
+        text = path.read_text()
+    except (OSError, ValueError, UnicodeDecodeError) as error:
+        return f"unreadable ({error})"
+    if not isinstance(expected, dict) or expected.get("sha256") != _digest(text):
+        return "its contents do not match its checksum (truncated or changed)"
+    if expected.get("rows") != rows or len(text.splitlines()) != rows + 1:
+        return f"it holds {len(text.splitlines()) - 1} rows where {rows} were planned"
+    return None

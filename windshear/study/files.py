@@ -1,0 +1,71 @@
+"""Files of a study: written atomically, so an interrupted run never leaves half a file.
+
+Every file goes to a temporary name in the same folder and is renamed into place
+(``os.replace`` is atomic on POSIX and Windows). CSV text uses ``true``/``false`` for booleans
+and an empty field for NaN; JSON is strict (NaN and infinities become null).
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import math
+import os
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+
+def atomic_write_text(path, text: str) -> None:
+    """Write ``text`` to ``path`` through a temporary file renamed into place."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(handle, "w", newline="") as stream:
+            stream.write(text)
+        os.replace(temporary, path)
+    except BaseException:
+        if os.path.exists(temporary):
+            os.unlink(temporary)
+        raise
+
+
+def csv_text(rows: list[dict], columns) -> str:
+    """CSV text of ``rows`` with the given columns (booleans true/false, NaN as an empty field)."""
+    buffer = io.StringIO()
+    writer = csv.DictWriter(buffer, fieldnames=columns, lineterminator="\n")
+    writer.writeheader()
+    for row in rows:
+        writer.writerow({k: _format(row[k]) for k in columns})
+    return buffer.getvalue()
+
+
+def _format(value):
+    if isinstance(value, (bool, np.bool_)):
+        return "true" if value else "false"
+    if isinstance(value, (float, np.floating)):
+        return "" if not np.isfinite(value) else repr(float(value))
+    return str(value)
+
+
+def json_ready(value):
+    """``value`` as strict JSON data: numpy scalars and arrays converted, NaN and +-inf None."""
+    if isinstance(value, np.ndarray):
+        value = value.tolist()
+    elif isinstance(value, np.generic):
+        value = value.item()
+    if isinstance(value, float):
+        return value if math.isfinite(value) else None
+    if isinstance(value, dict):
+        return {k: json_ready(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [json_ready(v) for v in value]
+    return value
+
+
+def write_json(path, payload) -> None:
+    """Write ``payload`` as indented strict JSON, atomically."""
+    atomic_write_text(path, json.dumps(json_ready(payload), indent=2, allow_nan=False) + "\n")
