@@ -25,7 +25,9 @@ def test_solves_and_refines_consistently():
     coarse = solve_abort_landing(1.0, intervals=50)
     fine = solve_abort_landing(1.0, intervals=100)
     assert coarse.status == fine.status == "Solve_Succeeded"
-    assert abs(coarse.h_min_ft - fine.h_min_ft) < 10.0
+    # halving the mesh moves h_min by about 0.1 ft (docs/optimal.md); 0.5 ft leaves room for
+    # IPOPT's tolerance, while a formulation error would move it by tens of feet
+    assert abs(coarse.h_min_ft - fine.h_min_ft) < 0.5
     # the epigraph bound is attained: h_low equals the lowest node altitude
     assert fine.h_min_ft == pytest.approx(fine.states[1].min(), abs=1e-4)
     assert fine.states[4].max() <= math.radians(17.2) + 1e-8

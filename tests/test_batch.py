@@ -62,8 +62,13 @@ def test_generated_c_agrees_with_the_vm(tmp_path):
         b = c.evaluate(*case, samples, trims)
         for name in ("h_min_m", "v_min_m_s", "alpha_max_deg", "t_escape_s"):
             np.testing.assert_allclose(b[name], a[name], rtol=1e-9, atol=1e-9)
-    # the cache returns the same library without recompiling
-    assert load_compiled(run, tmp_path) is not None
+    # the cache returns the same library without recompiling (same file, not rewritten)
+    from windshear.montecarlo.codegen import compile_function
+
+    library = compile_function(run, tmp_path)
+    written = library.stat().st_mtime_ns
+    assert compile_function(run, tmp_path) == library
+    assert library.stat().st_mtime_ns == written
     assert len(list(tmp_path.glob("*.so"))) == 1
 
 

@@ -96,7 +96,12 @@ def test_mc_run_and_report(tmp_path, capsys):
     for key in ("strategy", "h_c_m", "pilot", "n", "p_crash", "p_crash_ci", "p_stall",
                 "p_stall_ci", "crash_vs_pitch"):
         assert key in case
-    assert payload["cases"][0]["crash_vs_pitch"]["difference"] == 0.0  # pitch against itself
+    # dive against pitch, paired over the samples both escaped: the discordant counts make it
+    pitch, dive = payload["cases"][0], payload["cases"][1]
+    paired = dive["crash_vs_pitch"]
+    assert dive["strategy"] == "dive" and paired["n"] <= min(pitch["n"], dive["n"])
+    assert paired["difference"] == pytest.approx((paired["only_a"] - paired["only_b"]) / paired["n"])
+    assert paired["ci"][0] <= paired["difference"] <= paired["ci"][1]
     metadata = json.loads((out / "metadata.json").read_text())
     assert metadata["seed"] == 2 and "casadi_version" in metadata
     figures = tmp_path / "figs"

@@ -19,8 +19,9 @@ def test_trim_json(capsys):
     payload = json.loads(capsys.readouterr().out)
     for key in ("airspeed_m_s", "alpha_deg", "theta_deg", "elevator_deg", "throttle", "residual"):
         assert key in payload
-    assert payload["residual"] < 1e-9
     assert payload["airspeed_m_s"] == pytest.approx(75.0)
+    # in calm air, wings level: theta - alpha is the flight-path angle the command asked for
+    assert payload["theta_deg"] - payload["alpha_deg"] == pytest.approx(-3.0, abs=1e-6)
 
 
 def test_trim_below_stall_fails_with_one_line():

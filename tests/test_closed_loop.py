@@ -6,7 +6,6 @@ import numpy as np
 import pytest
 
 from windshear.guidance.history import mode_sequence
-from windshear.guidance.noise import standard_noise
 from windshear.guidance.pilot import PilotParameters
 from windshear.guidance.settings import GuidanceSettings
 from windshear.guidance.simulate import compiled_loop, simulate
@@ -70,16 +69,6 @@ def test_pilot_acts_on_the_stall_flag_after_the_reaction_delay():
     acted = np.argmax(h["stall_active"] > 0.5)
     assert raw > 0
     assert acted - raw == round(pilot.reaction_delay_s / 0.02)
-
-
-def test_standard_noise_statistics_and_scaling():
-    noise = standard_noise(12345, 200_000)
-    assert noise.mean(axis=1) == pytest.approx([0.0, 0.0], abs=0.01)
-    assert noise.var(axis=1) == pytest.approx([1.0, 1.0], rel=0.01)
-    assert np.array_equal(noise, standard_noise(12345, 200_000))
-    pilot = PilotParameters.mean()
-    motor = math.sqrt(pilot.motor_noise_variance_rad2) * noise[1]
-    assert motor.var() == pytest.approx(pilot.motor_noise_variance_rad2, rel=0.01)
 
 
 def test_pilot_noise_reaches_the_elevator_with_its_variance():

@@ -1,7 +1,6 @@
 """Property-based tests (hypothesis): malformed configurations and command lines always end in
 one clear error that names the field, never in a traceback and never after computing."""
 
-import math
 
 import pytest
 from hypothesis import HealthCheck, given, settings
@@ -126,7 +125,7 @@ def test_out_of_range_microburst_names_the_field_and_range(capsys, option, value
     assert main(["simulate", "--strategy", "dive", f"{option}={value!r}"]) == 2
     err = capsys.readouterr().err
     name = "f_r" if option == "--fr" else "f_h"
-    assert name in err and "allowed [0, 10]" in err and not math.isnan(value)
+    assert name in err and "allowed [0, 10]" in err and "Traceback" not in err
 
 
 toml_fragments = st.lists(st.sampled_from([

@@ -3,7 +3,6 @@ import numpy as np
 import pytest
 
 from windshear.guidance.pade import (
-    pade_coefficients,
     pade_derivative,
     pade_output,
     pade_steady_state,
@@ -32,17 +31,19 @@ def test_first_order_frequency_response_is_eq_1(tau):
         assert abs(implemented) == pytest.approx(1.0)  # all-pass
 
 
-@pytest.mark.parametrize("order", [2, 3])
+@pytest.mark.parametrize("order", [2, 3, 5])
 def test_higher_orders_match_the_pade_formula_and_approach_the_delay(order):
+    # the reference is python-control's own Pade approximation, not our coefficients
+    import control
+
     tau = 0.3
     a, b, c, d = state_space(order, tau)
-    coefficients = pade_coefficients(order)
+    numerator, denominator = control.pade(tau, order)
     for omega in (0.5, 2.0, 8.0):
         s = 1j * omega
         implemented = (c @ np.linalg.solve(s * np.eye(order) - a, b) + d).item()
-        numerator = sum(ck * (-tau * s) ** k for k, ck in enumerate(coefficients))
-        denominator = sum(ck * (tau * s) ** k for k, ck in enumerate(coefficients))
-        assert implemented == pytest.approx(numerator / denominator, rel=1e-10)
+        assert implemented == pytest.approx(np.polyval(numerator, s) / np.polyval(denominator, s),
+                                            rel=1e-10)
     # at low frequency the phase approaches that of exp(-tau s)
     s = 1j * 2.0
     implemented = (c @ np.linalg.solve(s * np.eye(order) - a, b) + d).item()

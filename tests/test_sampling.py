@@ -35,10 +35,16 @@ def test_samples_are_keyed_by_index():
 
 
 def test_default_distributions_have_the_paper_means():
-    config = config_from_dict({"study": {"samples": 4000, "seed": 11}})
-    thetas = np.array([draw_sample(config, i)["theta"] for i in range(4000)])
-    np.testing.assert_allclose(thetas.mean(axis=0), [2.0, 2.0, 2000.0, -1500.0, 0.0],
-                               rtol=0.05, atol=20.0)
+    n = 4000
+    config = config_from_dict({"study": {"samples": n, "seed": 11}})
+    thetas = np.array([draw_sample(config, i)["theta"] for i in range(n)])
+    # each mean within 4 standard errors, from each distribution's exact standard deviation:
+    # Rayleigh sigma sqrt((4 - pi) / 2) for f_r, f_h; (high - low) / sqrt(12) for the uniforms
+    sigma = 2.0 / math.sqrt(math.pi / 2)
+    deviations = np.array([sigma * math.sqrt((4 - math.pi) / 2)] * 2
+                          + [2000.0 / math.sqrt(12), 2000.0 / math.sqrt(12), 1000.0 / math.sqrt(12)])
+    error = np.abs(thetas.mean(axis=0) - [2.0, 2.0, 2000.0, -1500.0, 0.0])
+    assert np.all(error < 4 * deviations / math.sqrt(n)), error
 
 
 def test_paper_config_loads_with_42_cases():

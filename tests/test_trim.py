@@ -12,11 +12,24 @@ CALM = [0.0, 0.0, 2000.0, 0.0, 0.0]
 
 @pytest.mark.parametrize("speed, wind", [(75.0, (0.0, 0.0, 0.0)), (68.0, (-9.0, 3.0, 0.6)),
                                          (90.0, (5.0, 0.0, -1.0))])
-def test_residual_below_1e_9(aircraft, speed, wind):
+def test_trim_is_an_equilibrium_of_the_model(aircraft, speed, wind):
+    # checked on the model itself, not on the solver's own residual: the body accelerations and
+    # rates vanish, and the ground path descends at 3 deg
+    import casadi as ca
+
+    from windshear.symbolic.kinematics import body_to_ned
+
     trim = trim_glide_path(aircraft, speed, math.radians(-3.0), altitude_m=180.0,
                            wind_ned_m_s=wind)
-    assert trim.residual < 1e-9
-    assert trim.airspeed_m_s == pytest.approx(speed, abs=1e-9)
+    x_dot = np.array(ca.evalf(aircraft.derivatives(
+        ca.DM(trim.state), ca.DM(trim.controls), ca.DM(wind), ca.DM.zeros(3, 3)))).ravel()
+    assert np.max(np.abs(x_dot[0:6])) < 1e-7
+    assert x_dot[12] == pytest.approx(0.0, abs=1e-6)  # thrust at its command
+    velocity_ned = np.array(ca.evalf(body_to_ned(*trim.state[6:9]))) @ trim.state[0:3]
+    ground_gamma = math.atan2(-velocity_ned[2], math.hypot(velocity_ned[0], velocity_ned[1]))
+    assert ground_gamma == pytest.approx(math.radians(-3.0), abs=1e-9)
+    air = trim.state[0:3] - np.array(ca.evalf(body_to_ned(*trim.state[6:9]))).T @ np.array(wind)
+    assert np.linalg.norm(air) == pytest.approx(speed, abs=1e-9)
     assert 0.0 < trim.throttle < 1.0
 
 

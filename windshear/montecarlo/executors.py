@@ -71,6 +71,11 @@ class DaskExecutor:
         self.retried = 0
         self._cluster = None
         if workers is not None:
+            import logging
+
+            # a worker that dies is rescheduled and reported by the study; the nanny's own
+            # warning would only repeat it as a raw log line
+            logging.getLogger("distributed.nanny").setLevel(logging.ERROR)
             with dask.config.set({"distributed.scheduler.allowed-failures": retries}):
                 self._cluster = LocalCluster(n_workers=workers, threads_per_worker=1,
                                              processes=True, dashboard_address=None)
