@@ -16,7 +16,12 @@ def test_abort_landing_json(capsys):
     payload = json.loads(capsys.readouterr().out)
     for key in ("k", "h_min_ft", "status", "iterations", "solve_time_s"):
         assert key in payload
-    assert payload["status"] == "Solve_Succeeded" and 480.0 < payload["h_min_ft"] < 520.0
+    assert payload["status"] == "Solve_Succeeded"
+    # the command reports the library's solution of the same problem
+    from windshear.optimal.abort_landing import solve_abort_landing
+
+    assert payload["h_min_ft"] == pytest.approx(solve_abort_landing(1.0, intervals=40).h_min_ft,
+                                                abs=1e-6)
 
 
 @pytest.mark.slow

@@ -64,3 +64,21 @@ def test_an_undecided_escape_flown_on_matches_a_longer_horizon():
     with_history = simulate("dive", h_c=40.0, pilot=None, settings=short, history=True)
     assert with_history.summary["h_min_m"] == pytest.approx(extended["h_min_m"], abs=1e-9)
     assert with_history.history["time_s"][-1] == pytest.approx(extended["t_end_s"])
+
+
+def test_a_start_clear_of_the_outflow_is_on_the_glide_path_at_the_asked_distance():
+    import math
+
+    from windshear.guidance.run_setup import start_position
+
+    fixed = GuidanceSettings()
+    clear = GuidanceSettings(start_clear_of_outflow=2.0)
+    nominal = start_position(fixed, (2, 2, 2000, -1500, 0))
+    assert nominal == pytest.approx((300.0 - 180.0 / math.tan(math.radians(3.0)), 180.0))
+    for theta in ((2, 2, 2000, -1500, 0), (2, 2, 3000, -2500, 400)):
+        x0, h0 = start_position(clear, theta)
+        assert math.hypot(x0 - theta[3], theta[4]) == pytest.approx(theta[2], rel=1e-12)
+        assert x0 < theta[3]  # upwind of the centre: the aircraft flies into the outflow
+        assert h0 == pytest.approx((300.0 - x0) * math.tan(math.radians(3.0)))
+    # an approach already clear of the outflow keeps the fixed start
+    assert start_position(clear, (2, 2, 1000, -500, 0)) == pytest.approx(nominal)

@@ -88,7 +88,7 @@ def _override(config, args):
     return config.replace(**changes) if changes else config
 
 
-def _execute(config, args) -> int:
+def _execute(config, args, figures_dir=None) -> int:
     from windshear.montecarlo.report import case_summaries
     from windshear.montecarlo.study import StudyIncomplete, load_study, run_study
 
@@ -110,6 +110,12 @@ def _execute(config, args) -> int:
               file=sys.stderr)
     table, _ = load_study(args.out)
     cases = case_summaries(table)
+    if figures_dir is not None:
+        from windshear.montecarlo.figures import write_figures
+
+        written = write_figures(table, figures_dir, cases)
+        if not args.json:
+            print(f"figures: {', '.join(str(p) for p in written)}")
     _emit(cases, metadata, args.json, Path(args.out))
     return 0
 
@@ -164,18 +170,12 @@ def run_handler(args) -> int:
 
 
 def paper_handler(args) -> int:
-    from windshear.montecarlo.figures import write_figures
-    from windshear.montecarlo.study import load_study
     from windshear.study.config import config_from_dict
 
     config = _load(args.config) if args.config else config_from_dict({})
     config = _override(config, args)
-    status = _execute(config, args)
-    table, _ = load_study(args.out)
-    written = write_figures(table, Path(args.out) / "figures")
-    if not args.json:
-        print(f"figures: {', '.join(str(p) for p in written)}")
-    return status
+    # the study is read back once, for the report and the figures alike
+    return _execute(config, args, figures_dir=Path(args.out) / "figures")
 
 
 def report_handler(args) -> int:
@@ -193,6 +193,6 @@ def report_handler(args) -> int:
     table, metadata = load_study(folder)
     cases = case_summaries(table)
     if args.figures:
-        write_figures(table, args.figures)
+        write_figures(table, args.figures, cases)
     _emit(cases, metadata, args.json, folder)
     return 0

@@ -2,17 +2,18 @@
 
 ``step(z, noise[2], p) -> z_next`` advances the closed loop by one time step dt:
 
-1. the pilot observes the aircraft (observation noise on pitch or altitude) and the F-factor;
-2. the discrete logic runs once per step at its start (sampled-data, like a flight computer):
-   escape trigger on the Pade-delayed F-factor, stall-prevention latch and the pure delay of
-   its flag, the strategy's mode switches (delayed flags for altitude guidance);
-3. the guidance gives a pitch command, delayed by the Pade filter (pilot) or not (no pilot);
-   the NDI law (2)-(3) turns it into an elevator command, motor noise is added and the
+1. observations: the pilot observes the aircraft (observation noise on pitch or altitude) and
+   the F-factor;
+2. escape trigger and flags, once per step at its start (sampled-data, like a flight computer):
+   the escape on the Pade-delayed F-factor, the stall-prevention latch and the pure delay of its
+   flag, the altitude-guidance flags (delayed likewise);
+3. modes (Fig. 3) and the guidance's pitch command, delayed by the Pade filter (pilot) or not;
+4. the NDI law (2)-(3) turns it into an elevator command, motor noise is added and the
    neuromuscular lag (15) filters it; actuators apply their rate and position limits;
-4. RK4 integrates all continuous states (aircraft, Pade filters, neuromuscular lag, altitude-hold
+5. RK4 integrates all continuous states (aircraft, Pade filters, neuromuscular lag, altitude-hold
    filter and integrator) over dt with the step's commands held (zero-order hold);
-5. summaries accumulate in the state (h_min over the escape, minimum airspeed, maximum alpha,
-   stall, crash), so a summary-only run needs no history.
+6. summaries accumulate in the state (h_min over the escape, minimum airspeed, maximum alpha,
+   stall, crash, envelope), so a summary-only run needs no history.
 
 A run freezes once its outcome is decided: ground contact, or loss of control (the state left
 the envelope of :mod:`windshear.symbolic.envelope`, past which the equations stop meaning

@@ -44,11 +44,29 @@ def validate_microburst(theta) -> tuple:
     return values
 
 
+def start_position(settings: GuidanceSettings, theta) -> tuple:
+    """(x0, h0) in m: where the approach starts on the glide path.
+
+    By default ``start_altitude_m`` up the path, whatever the microburst. With
+    ``start_clear_of_outflow`` = c > 0, an approach that would start within c D/2 of the
+    microburst's centre (horizontally) starts farther out and higher on the same path, on that
+    circle's upwind side, so that it always flies into the outflow from outside.
+    """
+    s = settings
+    tan_gamma = math.tan(s.glide_slope_rad)
+    x0 = s.aim_point_x_m - s.start_altitude_m / tan_gamma
+    clearance = s.start_clear_of_outflow * float(theta[2]) / 2.0
+    x_c, y_c = float(theta[3]), float(theta[4])
+    if clearance > 0.0 and abs(y_c) < clearance and math.hypot(x0 - x_c, y_c) < clearance:
+        x0 = x_c - math.sqrt(clearance**2 - y_c**2)
+    return x0, (s.aim_point_x_m - x0) * tan_gamma
+
+
 def _start_point(settings: GuidanceSettings, theta):
-    """Start position on the glide path and the microburst's wind and Jacobian there."""
-    x0 = settings.aim_point_x_m - settings.start_altitude_m / math.tan(settings.glide_slope_rad)
-    wind, jacobian = microburst_function()([x0, 0.0, -settings.start_altitude_m], theta)
-    return x0, np.array(wind).ravel(), jacobian
+    """Start position (x0, h0) and the microburst's wind and Jacobian there."""
+    x0, h0 = start_position(settings, theta)
+    wind, jacobian = microburst_function()([x0, 0.0, -h0], theta)
+    return (x0, h0), np.array(wind).ravel(), jacobian
 
 
 def start_trim(loop: ClosedLoop, theta):
@@ -58,9 +76,9 @@ def start_trim(loop: ClosedLoop, theta):
     once per sample. Raises TrimError when the local wind makes the approach untrimmable.
     """
     s = loop.settings
-    x0, wind, _ = _start_point(s, theta)
+    (x0, h0), wind, _ = _start_point(s, theta)
     return trim_glide_path(loop.aircraft, s.approach_airspeed_m_s, -s.glide_slope_rad,
-                           s.start_altitude_m, x_m=x0, wind_ned_m_s=wind)
+                           h0, x_m=x0, wind_ned_m_s=wind)
 
 
 def _delay_pilot(pilot: PilotParameters | None) -> PilotParameters:

@@ -45,6 +45,11 @@ class GuidanceSettings:
     glide_slope_rad: float = math.radians(3.0)
     start_altitude_m: float = 180.0
     """Start height on the glide path (docs/paper-errata.md: about 3.2 km out, 180 m up)."""
+    start_clear_of_outflow: float = 0.0
+    """0: every approach starts at ``start_altitude_m`` (the paper notes' fixed start; 15 % of the
+    paper study's escapes then fire within 2 s, the aircraft starting inside the outflow). c > 0:
+    an approach that would start within c D/2 of the microburst's centre starts farther out on
+    the glide path (:func:`windshear.guidance.run_setup.start_position`); docs/results.md."""
     aim_point_x_m: float = 300.0
     """Glide-path touchdown aim point past the threshold (typical ILS aim point)."""
     glide_path_gain_1_s: float = 0.2
@@ -163,6 +168,7 @@ SETTING_RANGES = {
     "approach_airspeed_m_s": (30.0, 150.0, False, False),
     "glide_slope_rad": (0.0, 10.0 * _DEG, True, False),
     "start_altitude_m": (0.0, 2000.0, True, False),
+    "start_clear_of_outflow": (0.0, 5.0, False, False),
     "aim_point_x_m": (-3000.0, 3000.0, False, False),
     "glide_path_gain_1_s": (0.0, 10.0, False, False),
     "autothrottle_gain_1_m_s": (0.0, 10.0, False, False),

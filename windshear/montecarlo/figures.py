@@ -86,12 +86,13 @@ def _n_text(low, high):
     return f"n = {low}" if low == high else f"n = {low}-{high}"
 
 
-def write_figures(table: dict, out_dir) -> list[Path]:
-    """Write the counterparts of Figs. 5-10 and 12 that the table's cases allow."""
+def write_figures(table: dict, out_dir, cases: list | None = None) -> list[Path]:
+    """Write the counterparts of Figs. 5-10 and 12 that the table's cases allow (``cases``: the
+    table's :func:`~windshear.montecarlo.report.case_summaries` when already computed)."""
     plt = headless_pyplot()
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
-    cases = case_summaries(table)
+    cases = cases if cases is not None else case_summaries(table)
     altitudes = sorted({c["h_c_m"] for c in cases if c["h_c_m"] is not None}) or [0.0, 1.0]
     strategies = [s for s in ("pitch", "dive", "altitude") if any(c["strategy"] == s
                                                                   for c in cases)]

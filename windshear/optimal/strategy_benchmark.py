@@ -18,7 +18,7 @@ import math
 import numpy as np
 
 from windshear.guidance.lateral import aileron_command, rudder_command
-from windshear.guidance.run_setup import validate_microburst
+from windshear.guidance.run_setup import DEFAULT_MICROBURST, validate_microburst
 from windshear.guidance.settings import GuidanceSettings
 from windshear.guidance.simulate import simulate
 from windshear.guidance.strategies import Strategy
@@ -80,7 +80,7 @@ def strategy_runs(microburst, h_c: float, settings: GuidanceSettings, airframe: 
     return runs
 
 
-def escape_benchmark(microburst=(2.0, 2.0, 2000.0, -1500.0, 0.0), h_c: float = 40.0,
+def escape_benchmark(microburst=DEFAULT_MICROBURST, h_c: float = 40.0,
                      intervals: int = 100, settings: GuidanceSettings | None = None,
                      airframe: Airframe | None = None, pilot_seed: int = 0) -> dict:
     """The optimal escape and the strategies for one encounter.
