@@ -63,6 +63,7 @@ def test_dask_retries_a_dead_workers_task_and_reports_a_failing_one(tmp_path):
         marker = str(tmp_path / "died")
         done = list(executor.run(die_once_then_square, [(marker, 7)]))
         assert done == [((marker, 7), 49, None)] and os.path.exists(marker)
+        assert executor.retried == 1  # the dead worker's task, run again elsewhere
         failed = list(executor.run(always_fails, ["x"]))
         assert failed[0][1] is None and "bad chunk x" in failed[0][2]
     finally:

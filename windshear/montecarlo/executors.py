@@ -69,6 +69,8 @@ class DaskExecutor:
             raise ValueError("give exactly one of scheduler and workers")
         self.retries = retries
         self.retried = 0
+        """Tasks Dask ran again (dead worker or retried failure), counted on the scheduler;
+        None when the scheduler could not count them."""
         self._cluster = None
         if workers is not None:
             import logging
@@ -84,6 +86,18 @@ class DaskExecutor:
         else:
             self._client = Client(scheduler, timeout="30s")
             self.name = f"dask scheduler {scheduler}"
+        self._counting = self._register_counter()
+
+    def _register_counter(self) -> bool:
+        """Install the reschedule counter on the scheduler; False if the scheduler refuses it
+        (a remote scheduler without windshear installed): then ``retried`` stays unknown."""
+        from windshear.montecarlo.dask_reschedules import RescheduleCounter
+
+        try:
+            self._client.register_plugin(RescheduleCounter())
+        except Exception:  # noqa: BLE001 - any refusal only costs the count
+            return False
+        return True
 
     def run(self, function, tasks):
         from distributed import as_completed
@@ -101,6 +115,18 @@ class DaskExecutor:
         finally:
             for future in futures:
                 future.cancel()
+            self._count_reschedules()
+
+    def _count_reschedules(self) -> None:
+        from windshear.montecarlo.dask_reschedules import reschedules
+
+        if not self._counting:
+            self.retried = None
+            return
+        try:
+            self.retried = int(self._client.run_on_scheduler(reschedules))
+        except Exception:  # noqa: BLE001 - a lost scheduler only costs the count
+            self.retried = None
 
     def close(self) -> None:
         self._client.close()
