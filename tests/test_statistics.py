@@ -57,3 +57,25 @@ def test_paired_difference_uses_discordant_pairs():
     assert result["only_a"] == 2 and result["only_b"] == 1
     assert result["difference"] == pytest.approx(0.1)
     assert result["ci"][0] < 0.1 < result["ci"][1]
+
+
+def test_case_masks_select_exactly_each_case_in_first_appearance_order():
+    from windshear.montecarlo.report import case_masks
+
+    rng = np.random.default_rng(5)
+    n = 2000
+    strategy = rng.choice(["pitch", "dive", "altitude"], n).astype(object)
+    h_c = np.where(strategy == "pitch", np.nan, rng.choice([10.0, 40.0, 100.0], n))
+    pilot = rng.random(n) < 0.5
+    table = {"strategy": strategy, "h_c_m": h_c, "pilot": pilot}
+    found = list(case_masks(table))
+    seen = []  # the definition, row by row
+    for s, h, p in zip(strategy, h_c, pilot):
+        key = (s, None if np.isnan(h) else float(h), bool(p))
+        if key not in seen:
+            seen.append(key)
+    assert [(s, h, p) for s, h, p, _ in found] == seen
+    for s, h, p, mask in found:
+        expected = (strategy == s) & (np.isnan(h_c) if h is None else h_c == h) & (pilot == p)
+        assert np.array_equal(mask, expected)
+    assert sum(int(m.sum()) for *_, m in found) == n

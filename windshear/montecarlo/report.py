@@ -21,19 +21,23 @@ from windshear.montecarlo.statistics import anderson_burstein, clopper_pearson, 
 
 
 def case_masks(table: dict):
-    """Yield (strategy, h_c, pilot, mask) for each case in the table, in table order."""
-    seen = []
-    for s, h, p in zip(table["strategy"], table["h_c_m"], table["pilot"]):
-        key = (s, None if np.isnan(h) else float(h), bool(p))
-        if key not in seen:
-            seen.append(key)
-    for s, h, p in seen:
-        h_match = np.isnan(table["h_c_m"]) if h is None else table["h_c_m"] == h
-        yield s, h, p, (table["strategy"] == s) & h_match & (table["pilot"] == p)
+    """Yield (strategy, h_c, pilot, mask) for each case in the table, in the order in which the
+    cases first appear; one pass over the table (np.unique), whatever the number of cases."""
+    strategies, strategy_codes = np.unique(np.asarray(table["strategy"], dtype=str),
+                                           return_inverse=True)
+    h_c = np.asarray(table["h_c_m"], dtype=float)
+    keys = np.column_stack([strategy_codes, np.where(np.isnan(h_c), -1.0, h_c),  # h_c > 0 always
+                            np.asarray(table["pilot"], dtype=float)])
+    unique, first, inverse = np.unique(keys, axis=0, return_index=True, return_inverse=True)
+    inverse = inverse.ravel()
+    for k in np.argsort(first):
+        code, h, pilot = unique[k]
+        yield (str(strategies[int(code)]), None if h < 0 else float(h), bool(pilot),
+               inverse == k)
 
 
-def _pitch_reference(table, pilot):
-    for strategy, _, p, mask in case_masks(table):
+def _pitch_reference(cases, pilot):
+    for strategy, _, p, mask in cases:
         if strategy == "pitch" and p == pilot:
             return mask
     return None
@@ -84,7 +88,8 @@ def case_summaries(table: dict, confidence: float = 0.95,
         beyond_aero_data_deg = float(np.degrees(beyond_aerodynamic_data_rad(a.alpha_star_rad,
                                                                             a.alpha_stall_rad)))
     cases = []
-    for strategy, h_c, pilot, mask in case_masks(table):
+    masks = list(case_masks(table))
+    for strategy, h_c, pilot, mask in masks:
         ok = table["status"][mask] == "ok"
         escaped = table["escaped"][mask] & ok
         n = int(np.sum(escaped))
@@ -121,13 +126,13 @@ def case_summaries(table: dict, confidence: float = 0.95,
             # empirical quantiles (no interpolation: lost aircraft are -inf)
             "h_min_median_m": _quantile(h_min, 0.5),
             "h_min_p10_m": _quantile(h_min, 0.1),
-            "crash_vs_pitch": _paired_vs_pitch(table, mask, pilot, confidence),
+            "crash_vs_pitch": _paired_vs_pitch(table, mask, _pitch_reference(masks, pilot),
+                                               confidence),
         })
     return cases
 
 
-def _paired_vs_pitch(table, mask, pilot, confidence):
-    reference = _pitch_reference(table, pilot)
+def _paired_vs_pitch(table, mask, reference, confidence):
     if reference is None:
         return None
     ours = {int(i): k for i, k in zip(table["sample"][mask], np.flatnonzero(mask))}
