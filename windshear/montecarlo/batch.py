@@ -25,6 +25,22 @@ from windshear.guidance.strategies import Strategy
 from windshear.symbolic.trim import TrimError
 
 
+class PreparedStart:
+    """A sample's trimmed start and its initial closed-loop states, built once per pilot switch
+    (they depend on the sample and on whether the pilot flies, not on the case)."""
+
+    def __init__(self, trim):
+        self.trim = trim
+        self._states = {}
+
+    def initial_state(self, loop: ClosedLoop, sample: dict, pilot_on: bool) -> np.ndarray:
+        if pilot_on not in self._states:
+            pilot = sample["pilot"] if pilot_on else None
+            self._states[pilot_on] = initial_conditions(loop, sample["theta"], pilot,
+                                                        trim=self.trim)[0]
+        return self._states[pilot_on]
+
+
 class BatchRunner:
     """Evaluates cases over chunks of samples with one mapped Function per chunk size."""
 
@@ -45,16 +61,17 @@ class BatchRunner:
     def prepare(self, samples: list[dict]) -> list:
         """Trim once per sample (it depends only on the microburst); reused by every case.
 
-        A sample whose start point cannot be trimmed (e.g. a downdraft there that needs more
-        than maximum thrust) gets None: its runs are reported with status "no_trim".
+        Returns one :class:`PreparedStart` per sample, or None where the start point cannot be
+        trimmed (e.g. a downdraft there that needs more than maximum thrust): its runs are
+        reported with status "no_trim".
         """
-        trims = []
+        starts = []
         for sample in samples:
             try:
-                trims.append(start_trim(self.loop, sample["theta"]))
+                starts.append(PreparedStart(start_trim(self.loop, sample["theta"])))
             except TrimError:
-                trims.append(None)
-        return trims
+                starts.append(None)
+        return starts
 
     def evaluate(self, strategy: Strategy, h_c: float, pilot_on: bool, samples: list[dict],
                  trims: list, hold_gain_scale=(1.0, 1.0)) -> dict:
@@ -72,11 +89,11 @@ class BatchRunner:
     def _evaluate_valid(self, strategy, h_c, pilot_on, samples, trims, hold_gain_scale) -> dict:
         settings = self.loop.settings
         z0s, ps, noises, clipped = [], [], [], []
-        for sample, trim in zip(samples, trims):
+        for sample, start in zip(samples, trims):
             pilot = sample["pilot"] if pilot_on else None
-            z0, _ = initial_conditions(self.loop, sample["theta"], pilot, trim=trim)
+            z0 = start.initial_state(self.loop, sample, pilot_on)
             p, was_clipped = run_parameters(strategy, float(h_c), sample["theta"], pilot, settings,
-                                            trim.throttle, hold_gain_scale)
+                                            start.trim.throttle, hold_gain_scale)
             z0s.append(z0)
             ps.append(p)
             noises.append(sample["noise"])
