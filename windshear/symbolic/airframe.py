@@ -252,24 +252,21 @@ def _check_physical(a: Airframe, source: str) -> None:
         fail("alpha_star_deg", "must satisfy 0 < alpha_star_deg < alpha_stall_deg < 40 deg")
     if not a.elevator_min_rad < 0.0 < a.elevator_max_rad:
         fail("elevator_min_deg", "must satisfy elevator_min_deg < 0 < elevator_max_deg")
-    for mach, fraction in (("max_thrust_mach", "max_thrust_fraction"),
-                           ("idle_thrust_mach", "idle_thrust_fraction")):
-        xs, ys = getattr(a, mach), getattr(a, fraction)
+    thrust = ("[0, 1.5] (fractions of static thrust)", 0.0, 1.5, False)
+    ground = ("(0, 2] and end at 1.0 (no ground effect far up)", 0.0, 2.0, True)
+    tables = (("max_thrust_mach", "max_thrust_fraction", thrust),
+              ("idle_thrust_mach", "idle_thrust_fraction", thrust),
+              ("ground_effect_height_ft", "ground_effect_lift", ground),
+              ("ground_effect_drag_height_ft", "ground_effect_drag", ground))
+    for argument, value, (allowed, low, high, ends_at_one) in tables:
+        xs, ys = getattr(a, argument), getattr(a, value)
         if len(xs) < 2 or len(xs) != len(ys):
-            fail(fraction, f"must have as many entries (>= 2) as '{mach}'")
+            fail(value, f"must have as many entries (>= 2) as '{argument}'")
         if any(x1 <= x0 for x0, x1 in zip(xs, xs[1:])) or xs[0] < 0.0:
-            fail(mach, "must be non-negative and strictly increasing")
-        if any(y < 0.0 or y > 1.5 for y in ys):
-            fail(fraction, "must lie in [0, 1.5] (fractions of static thrust)")
-    for height, factor in (("ground_effect_height_ft", "ground_effect_lift"),
-                           ("ground_effect_drag_height_ft", "ground_effect_drag")):
-        xs, ys = getattr(a, height), getattr(a, factor)
-        if len(xs) < 2 or len(xs) != len(ys):
-            fail(factor, f"must have as many entries (>= 2) as '{height}'")
-        if any(x1 <= x0 for x0, x1 in zip(xs, xs[1:])) or xs[0] < 0.0:
-            fail(height, "must be non-negative and strictly increasing")
-        if any(y <= 0.0 or y > 2.0 for y in ys) or ys[-1] != 1.0:
-            fail(factor, "must lie in (0, 2] and end at 1.0 (no ground effect far up)")
+            fail(argument, "must be non-negative and strictly increasing")
+        below = any(y <= low for y in ys) if ends_at_one else any(y < low for y in ys)
+        if below or any(y > high for y in ys) or (ends_at_one and ys[-1] != 1.0):
+            fail(value, f"must lie in {allowed}")
     if not 0.0 <= a.ground_effect_scale <= 1.0:
         fail("ground_effect_scale", f"must lie in [0, 1], got {a.ground_effect_scale:g}")
     max_at_idle_grid = np.interp(a.idle_thrust_mach, a.max_thrust_mach, a.max_thrust_fraction)
