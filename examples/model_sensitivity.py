@@ -18,7 +18,8 @@ from pathlib import Path
 
 import numpy as np
 
-from windshear.montecarlo.report import case_masks, lost
+from windshear.guidance.outcome import lost
+from windshear.montecarlo.report import case_masks
 from windshear.montecarlo.statistics import paired_difference
 from windshear.montecarlo.study import load_study, run_study
 from windshear.study.config import load_config

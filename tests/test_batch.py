@@ -6,8 +6,9 @@ import numpy as np
 import pytest
 
 from windshear.guidance.closed_loop import ClosedLoop
+from windshear.guidance.compiled_run import compiled_loop, run_function
 from windshear.guidance.settings import GuidanceSettings
-from windshear.guidance.simulate import compiled_loop, run_function, simulate
+from windshear.guidance.simulate import simulate
 from windshear.montecarlo.batch import BatchRunner
 from windshear.montecarlo.codegen import find_compiler, load_compiled
 from windshear.montecarlo.results import read_samples

@@ -5,10 +5,11 @@ import math
 import numpy as np
 import pytest
 
+from windshear.guidance.compiled_run import compiled_loop
 from windshear.guidance.history import mode_sequence
 from windshear.guidance.pilot import PilotParameters
 from windshear.guidance.settings import GuidanceSettings
-from windshear.guidance.simulate import compiled_loop, simulate
+from windshear.guidance.simulate import simulate
 from windshear.symbolic.airframe import load_airframe
 
 ENCOUNTER = (2.0, 2.0, 2000.0, -1500.0, 0.0)

@@ -6,8 +6,9 @@ import numpy as np
 import pytest
 
 from windshear.guidance.closed_loop import ClosedLoop
+from windshear.guidance.compiled_run import run_function
 from windshear.guidance.run_setup import initial_conditions, run_parameters
-from windshear.guidance.simulate import run_function, simulate, summarize
+from windshear.guidance.simulate import simulate, summarize
 from windshear.guidance.strategies import Strategy
 from windshear.symbolic.envelope import Envelope, beyond_aerodynamic_data_rad
 

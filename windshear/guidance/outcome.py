@@ -95,6 +95,27 @@ def summaries_from_states(layout: Layout, z_end, start_altitude_m: float, clippe
     }
 
 
+def lost(columns: dict, rows=slice(None)) -> np.ndarray:
+    """Ground contact or loss of control: the aircraft is lost (rows of summary columns)."""
+    return np.asarray(columns["crashed"])[rows] | np.asarray(columns["loss_of_control"])[rows]
+
+
+def escapes(columns: dict, rows=slice(None)) -> np.ndarray:
+    """Indices, among ``rows``, of the runs that escaped with finite numerics: the runs every
+    escape statistic is over."""
+    index = np.arange(len(columns["escaped"]))[rows]
+    keep = np.asarray(columns["escaped"])[index] & (np.asarray(columns["status"])[index] == "ok")
+    return index[keep]
+
+
+def escape_h_min(columns: dict, rows=slice(None)) -> np.ndarray:
+    """h_min of the escapes among ``rows``, with -inf for a lost aircraft out of control (it
+    reaches any altitude below it), so that the CDF at 0 equals P(crash)."""
+    index = escapes(columns, rows)
+    return np.where(np.asarray(columns["loss_of_control"])[index], -np.inf,
+                    np.asarray(columns["h_min_m"])[index])
+
+
 def failed_columns(n: int, status: str) -> dict:
     """Summary columns of n runs that never flew (e.g. status "no_trim")."""
     columns = {name: np.full(n, np.nan) for name in SUMMARY_COLUMNS}

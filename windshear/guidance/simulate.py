@@ -15,7 +15,7 @@ import numpy as np
 
 import windshear
 from windshear.guidance.closed_loop import ClosedLoop
-from windshear.guidance.compiled_run import compiled_loop, run_function  # noqa: F401 (API)
+from windshear.guidance.compiled_run import compiled_loop
 from windshear.guidance.history import history_table
 from windshear.guidance.noise import extension_base, extension_noise, standard_noise
 from windshear.guidance.outcome import (
@@ -24,7 +24,6 @@ from windshear.guidance.outcome import (
     TEXT_COLUMNS,
     fly_until_decided,
     summaries_from_states,
-    undecided_mask,
 )
 from windshear.guidance.pilot import PilotParameters
 from windshear.guidance.run_setup import (
@@ -119,7 +118,8 @@ def simulate(strategy="pitch", h_c: float = 40.0, microburst=DEFAULT_MICROBURST,
     settings : GuidanceSettings, optional
     airframe : Airframe, optional
     history : bool
-        Also return the full time history (costs memory; summaries never need it).
+        Also return the full time history: the same run integrated again, recording every
+        step (costs memory; summaries never need it).
     """
     strategy = Strategy.parse(strategy)
     if not (isinstance(h_c, (int, float)) and math.isfinite(h_c) and h_c > 0.0):
@@ -138,32 +138,22 @@ def simulate(strategy="pitch", h_c: float = 40.0, microburst=DEFAULT_MICROBURST,
     z0, trim = initial_conditions(loop, theta, pilot)
     p, clipped = run_parameters(strategy, float(h_c), theta, pilot, settings, trim.throttle)
     noise = standard_noise(pilot_seed, settings.noise_samples)
+    z_end, flown_on = fly_until_decided(
+        lambda z, w, q: np.array(run(z, w, q)), np.array(run(z0, noise, p)), p[:, None],
+        lambda k, _: extension_noise(extension_base(pilot_seed), k, settings.noise_samples),
+        loop.layout, settings.start_altitude_m, settings.max_extensions)
+    z_end, extensions = z_end.ravel(), int(flown_on[0])
     recorded = None
     if history:
-        n = settings.steps
-        steps = step.mapaccum(n)
-        trajectory = [z0[:, None]]
-        extensions, noise_k = 0, noise
-        while True:
-            noise_steps = np.repeat(noise_k, settings.substeps, axis=1)
-            segment = np.array(steps(trajectory[-1][:, -1], noise_steps,
-                                     np.tile(p[:, None], (1, n))))
-            trajectory.append(segment)
-            if extensions == settings.max_extensions or not undecided_mask(
-                    loop.layout, segment[:, -1], settings.start_altitude_m)[0]:
-                break
-            noise_k = extension_noise(extension_base(pilot_seed), extensions,
-                                      settings.noise_samples)
-            extensions += 1
-        trajectory = np.hstack(trajectory)
-        z_end = trajectory[:, -1]
+        # the same noise the summary run used, horizon after horizon, through one mapaccum
+        noise = np.hstack([noise] + [extension_noise(extension_base(pilot_seed), k,
+                                                     settings.noise_samples)
+                                     for k in range(extensions)])
+        n = settings.steps * (1 + extensions)
+        trajectory = np.array(step.mapaccum(n)(z0, np.repeat(noise, settings.substeps, axis=1),
+                                               np.tile(p[:, None], (1, n))))
+        trajectory = np.hstack([z0[:, None], trajectory])
         recorded = history_table(loop, trajectory, p)
-    else:
-        z_end, flown_on = fly_until_decided(
-            lambda z, w, q: np.array(run(z, w, q)), np.array(run(z0, noise, p)), p[:, None],
-            lambda k, _: extension_noise(extension_base(pilot_seed), k, settings.noise_samples),
-            loop.layout, settings.start_altitude_m, settings.max_extensions)
-        z_end, extensions = z_end.ravel(), int(flown_on[0])
     return SimulationResult(strategy, float(h_c), theta, pilot, settings,
                             summarize(loop, z_end, clipped, extensions), recorded,
                             pilot_seed if isinstance(pilot_seed, (int, np.integer)) else None)

@@ -39,6 +39,7 @@ import numpy as np
 from scipy import stats
 
 from windshear.guidance.noise import extension_base, standard_noise
+from windshear.guidance.outcome import escape_h_min, escapes, lost
 from windshear.guidance.pilot import PilotParameters
 from windshear.guidance.run_setup import DEFAULT_MICROBURST
 from windshear.guidance.strategies import Strategy
@@ -145,10 +146,8 @@ def evaluate_candidate(runner, candidate: Candidate, samples, trims, fig11_sampl
     fig11 = {"pilot_crash_fraction": {}, "no_pilot_crashed": {}, "noise_seeds": seeds}
     for k, (f_r, f_h) in enumerate(FIG11_ENCOUNTERS):
         rows = slice(k * seeds, (k + 1) * seeds)
-        lost = pilot["crashed"][rows] | pilot["loss_of_control"][rows]
-        fig11["pilot_crash_fraction"][f"{f_r:g},{f_h:g}"] = float(np.mean(lost))
-        fig11["no_pilot_crashed"][f"{f_r:g},{f_h:g}"] = float(
-            alone["crashed"][k * seeds] | alone["loss_of_control"][k * seeds])
+        fig11["pilot_crash_fraction"][f"{f_r:g},{f_h:g}"] = float(np.mean(lost(pilot, rows)))
+        fig11["no_pilot_crashed"][f"{f_r:g},{f_h:g}"] = float(lost(alone, k * seeds))
     record["fig11"] = fig11
     record["misfit"] = misfit(record)
     return record
@@ -156,12 +155,10 @@ def evaluate_candidate(runner, candidate: Candidate, samples, trims, fig11_sampl
 
 def case_record(columns: dict) -> dict:
     """n, P(crash) (ground or loss of control) and P(h_min < 40 m) over the escapes."""
-    escaped = columns["escaped"] & (columns["status"] == "ok")
-    n = int(np.sum(escaped))
-    lost = (columns["crashed"] | columns["loss_of_control"])[escaped]
-    h_min = np.where(columns["loss_of_control"][escaped], -np.inf, columns["h_min_m"][escaped])
-    return {"n": n, "p_crash": float(np.mean(lost)) if n else math.nan,
-            "p_below_40": float(np.mean(h_min < 40.0)) if n else math.nan}
+    index = escapes(columns)
+    n = index.size
+    return {"n": n, "p_crash": float(np.mean(lost(columns, index))) if n else math.nan,
+            "p_below_40": float(np.mean(escape_h_min(columns) < 40.0)) if n else math.nan}
 
 
 def identify(records: list[dict]) -> dict:

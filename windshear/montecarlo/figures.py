@@ -12,7 +12,8 @@ from pathlib import Path
 
 import numpy as np
 
-from windshear.montecarlo.report import case_masks, case_summaries, escape_h_min
+from windshear.guidance.outcome import escape_h_min
+from windshear.montecarlo.report import case_masks, case_summaries
 from windshear.montecarlo.statistics import empirical_cdf
 from windshear.symbolic.plotting import headless_pyplot
 

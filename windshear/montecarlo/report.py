@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from windshear.guidance.outcome import escape_h_min, lost
 from windshear.montecarlo.statistics import anderson_burstein, clopper_pearson, paired_difference
 
 
@@ -41,25 +42,6 @@ def _pitch_reference(cases, pilot):
         if strategy == "pitch" and p == pilot:
             return mask
     return None
-
-
-def lost(table: dict, mask=slice(None)) -> np.ndarray:
-    """Ground contact or loss of control (the aircraft is lost) of the rows in ``mask``."""
-    return table["crashed"][mask] | table["loss_of_control"][mask]
-
-
-def escape_h_min(table: dict, mask=slice(None)) -> np.ndarray:
-    """h_min of the escapes in ``mask`` (finite numerics), with -inf for a lost aircraft (it
-    reaches any altitude below it), so that the CDF at 0 equals P(crash)."""
-    rows = np.flatnonzero(_as_mask(table, mask))
-    rows = rows[table["escaped"][rows] & (table["status"][rows] == "ok")]
-    return np.where(table["loss_of_control"][rows], -np.inf, table["h_min_m"][rows])
-
-
-def _as_mask(table, mask):
-    full = np.zeros(len(table["sample"]), dtype=bool)
-    full[mask] = True
-    return full
 
 
 def _quantile(values, q):
