@@ -4,13 +4,19 @@ from __future__ import annotations
 
 import numpy as np
 
-from windshear.cli.common import bounded, finite_float, output_file, plot_file, print_json
+from windshear.cli.common import (
+    bounded,
+    command_group,
+    finite_float,
+    output_file,
+    plot_file,
+    print_json,
+)
 
 
 def register(subparsers) -> None:
-    parser = subparsers.add_parser("airframe", help="inspect the airframe data",
-                                   description="Inspect the airframe's data and aerodynamic model.")
-    commands = parser.add_subparsers(title="airframe commands", metavar="COMMAND")
+    commands = command_group(subparsers, "airframe", "inspect the airframe data",
+                             "Inspect the airframe's data and aerodynamic model.")
     polar = commands.add_parser(
         "polar", help="CL, CD and Cm against alpha from the data sheet through the stall",
         description="CL, CD and Cm against the angle of attack at zero elevator, sideslip and "
@@ -27,7 +33,6 @@ def register(subparsers) -> None:
     polar.add_argument("--csv", type=output_file, metavar="FILE", help="write the table as CSV")
     polar.add_argument("--json", action="store_true", help="print one JSON object")
     polar.set_defaults(handler=run_polar)
-    parser.set_defaults(handler=lambda args: parser.print_help() or 2)
 
 
 def run_polar(args) -> int:

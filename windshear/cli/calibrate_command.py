@@ -5,7 +5,14 @@ from __future__ import annotations
 import math
 import sys
 
-from windshear.cli.common import SEED, THREADS, integer_in, output_dir, print_json
+from windshear.cli.common import (
+    SEED,
+    THREADS,
+    command_group,
+    integer_in,
+    output_dir,
+    print_json,
+)
 
 
 def _scales(text: str) -> list:
@@ -23,10 +30,9 @@ def _scales(text: str) -> list:
 
 
 def register(subparsers) -> None:
-    parser = subparsers.add_parser(
-        "calibrate", help="identify parameters the paper does not give from its outcomes",
-        description="Identify parameters the paper does not publish from the outcomes it does.")
-    commands = parser.add_subparsers(title="calibrate commands", metavar="COMMAND")
+    commands = command_group(
+        subparsers, "calibrate", "identify parameters the paper does not give from its outcomes",
+        "Identify parameters the paper does not publish from the outcomes it does.")
     hold = commands.add_parser(
         "hold-gains", help="the altitude-hold gains, from Figs. 6, 10 and 11",
         description="Fly every candidate (s_pi, s_d) of the reference hold gains (0.01 rad/m, "
@@ -50,7 +56,6 @@ def register(subparsers) -> None:
                       help="write calibration.json and hold_gain_sweep.png here")
     hold.add_argument("--json", action="store_true", help="print one JSON object")
     hold.set_defaults(handler=run_hold_gains)
-    parser.set_defaults(handler=lambda args: parser.print_help() or 2)
 
 
 def run_hold_gains(args) -> int:

@@ -25,6 +25,14 @@ def input_errors() -> tuple:
     return (UserError, AirframeError, TrimError, ConfigError, StudyFolderError, CompilerError)
 
 
+def command_group(subparsers, name: str, help: str, description: str):
+    """A command with subcommands (``windshear NAME COMMAND``); given alone it prints its help
+    and exits with status 2. Returns the group's subparsers."""
+    parser = subparsers.add_parser(name, help=help, description=description)
+    parser.set_defaults(handler=lambda args: parser.print_help() or 2)
+    return parser.add_subparsers(title=f"{name} commands", metavar="COMMAND")
+
+
 def finite_float(text: str) -> float:
     """argparse type: a finite float."""
     try:

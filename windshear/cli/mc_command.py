@@ -6,7 +6,15 @@ import math
 import sys
 from pathlib import Path
 
-from windshear.cli.common import SEED, THREADS, UserError, integer_in, output_dir, print_json
+from windshear.cli.common import (
+    SEED,
+    THREADS,
+    UserError,
+    command_group,
+    integer_in,
+    output_dir,
+    print_json,
+)
 
 
 class StudyInterrupted(KeyboardInterrupt):
@@ -18,9 +26,8 @@ class StudyInterrupted(KeyboardInterrupt):
 
 
 def register(subparsers) -> None:
-    parser = subparsers.add_parser("mc", help="Monte Carlo over pilots and microbursts",
-                                   description="Monte Carlo studies (paper Secs. V-VI).")
-    sub = parser.add_subparsers(title="mc commands", metavar="MC_COMMAND")
+    sub = command_group(subparsers, "mc", "Monte Carlo over pilots and microbursts",
+                        "Monte Carlo studies (paper Secs. V-VI).")
 
     run = sub.add_parser("run", help="run a study from a TOML configuration",
                          description="Run every case (strategy x h_c x pilot) of CONFIG over "
@@ -43,7 +50,6 @@ def register(subparsers) -> None:
     paper.add_argument("--config", metavar="CONFIG", help="override the built-in paper setup")
     _common(paper)
     paper.set_defaults(handler=paper_handler)
-    parser.set_defaults(handler=lambda args: parser.print_help() or 2)
 
 
 def _common(parser) -> None:

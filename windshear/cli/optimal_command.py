@@ -7,6 +7,7 @@ from windshear.cli.common import (
     UserError,
     add_microburst_arguments,
     bounded,
+    command_group,
     finite_float,
     integer_in,
     microburst_from,
@@ -18,11 +19,10 @@ from windshear.cli.common import (
 
 
 def register(subparsers) -> None:
-    parser = subparsers.add_parser(
-        "optimal", help="optimal escapes: abort-landing benchmark, one encounter, regret",
-        description="Optimal control (CasADi Opti + IPOPT, direct multiple shooting, max-min "
-                    "altitude by an epigraph variable).")
-    commands = parser.add_subparsers(title="optimal commands", metavar="COMMAND")
+    commands = command_group(
+        subparsers, "optimal", "optimal escapes: abort-landing benchmark, one encounter, regret",
+        "Optimal control (CasADi Opti + IPOPT, direct multiple shooting, max-min altitude by an "
+        "epigraph variable).")
 
     abort = commands.add_parser(
         "abort-landing", help="the Boeing 727 abort-landing benchmark (Miele; Bulirsch et al.)",
@@ -76,7 +76,6 @@ def register(subparsers) -> None:
     regret.add_argument("--quiet", action="store_true", help="no progress line")
     regret.add_argument("--json", action="store_true", help="print the summary as JSON")
     regret.set_defaults(handler=run_regret)
-    parser.set_defaults(handler=lambda args: (parser.print_help(), 2)[1])
 
 
 def _failure_payload(failure) -> dict:
