@@ -191,7 +191,9 @@ def report_handler(args) -> int:
 
     folder = Path(args.dir)
     if not (folder / "samples.csv").exists() or not (folder / "metadata.json").exists():
-        if (folder / "chunks" / "plan.json").exists():
+        from windshear.study.plan import PLAN_FILE
+
+        if (folder / "chunks" / PLAN_FILE).exists():
             raise UserError(f"the study in {folder} is not finished (interrupted, or some chunks "
                             f"failed): run the same 'windshear mc run ... --out {folder}' again "
                             f"with --resume")

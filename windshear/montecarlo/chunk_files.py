@@ -28,20 +28,26 @@ def write_chunk(path: Path, text: str, rows: int) -> None:
                       json.dumps({"rows": rows, "sha256": _digest(text)}) + "\n")
 
 
-def chunk_problem(path: Path, rows: int) -> str | None:
-    """None when the chunk at ``path`` is complete and intact; otherwise what is wrong."""
+def read_chunk(path: Path, rows: int) -> tuple[str | None, str | None]:
+    """(text, None) when the chunk at ``path`` is complete and intact, else (None, what is
+    wrong); the file is read once."""
     check = Path(str(path) + CHECK_SUFFIX)
     if not path.exists():
-        return "missing"
+        return None, "missing"
     if not check.exists():
-        return "no check file (written by an interrupted or older run)"
+        return None, "no check file (written by an interrupted or older run)"
     try:
         expected = json.loads(check.read_text())
         text = path.read_text()
     except (OSError, ValueError, UnicodeDecodeError) as error:
-        return f"unreadable ({error})"
+        return None, f"unreadable ({error})"
     if not isinstance(expected, dict) or expected.get("sha256") != _digest(text):
-        return "its contents do not match its checksum (truncated or changed)"
+        return None, "its contents do not match its checksum (truncated or changed)"
     if expected.get("rows") != rows or len(text.splitlines()) != rows + 1:
-        return f"it holds {len(text.splitlines()) - 1} rows where {rows} were planned"
-    return None
+        return None, f"it holds {len(text.splitlines()) - 1} rows where {rows} were planned"
+    return text, None
+
+
+def chunk_problem(path: Path, rows: int) -> str | None:
+    """None when the chunk at ``path`` is complete and intact; otherwise what is wrong."""
+    return read_chunk(path, rows)[1]

@@ -20,7 +20,7 @@ import numpy as np
 
 import windshear
 from windshear.guidance.compiled_run import compiled_loop
-from windshear.montecarlo.chunk_files import chunk_problem, write_chunk
+from windshear.montecarlo.chunk_files import chunk_problem, read_chunk, write_chunk
 from windshear.montecarlo.chunks import ChunkTask, compute_chunk
 from windshear.montecarlo.codegen import compiled_or_vm
 from windshear.montecarlo.executors import LocalExecutor
@@ -28,7 +28,7 @@ from windshear.montecarlo.results import read_samples
 from windshear.study.config import StudyConfig
 from windshear.study.files import atomic_write_text, write_json
 from windshear.study.interrupt import deferred_interrupt
-from windshear.study.plan import StudyFolderError, claim_folder
+from windshear.study.plan import PLAN_FILE, StudyFolderError, claim_folder
 from windshear.study.progress import Progress
 
 
@@ -97,10 +97,10 @@ def run_study(config: StudyConfig, out_dir, threads: int = 1, chunk_size: int = 
     build_s = time.perf_counter() - started
     cases = config.cases()
     foreign = [name for name in ("samples.csv", "metadata.json") if (out_dir / name).exists()]
-    if foreign and not (chunks_dir / "plan.json").exists():
+    if foreign and not (chunks_dir / PLAN_FILE).exists():
         raise StudyFolderError(
             f"{out_dir} already holds {' and '.join(foreign)} that this study did not write "
-            f"(no {chunks_dir}/plan.json); choose another output folder")
+            f"(no {chunks_dir / PLAN_FILE}); choose another output folder")
     claim_folder(chunks_dir, {
         "windshear_version": windshear.__version__, "seed": config.seed,
         "samples": config.samples, "chunk_size": chunk_size, "backend": backend,
@@ -177,11 +177,11 @@ def merge_chunks(chunks_dir: Path, cases, samples: int, chunk_size: int) -> list
         rows = []
         for start in range(0, samples, chunk_size):
             path = chunk_path(chunks_dir, start, case)
-            problem = chunk_problem(path, min(start + chunk_size, samples) - start)
+            text, problem = read_chunk(path, min(start + chunk_size, samples) - start)
             if problem is not None:
                 raise StudyFolderError(f"chunk {path} is not usable ({problem}); run again with "
                                        f"--resume to recompute it")
-            lines = path.read_text().splitlines()
+            lines = text.splitlines()
             header = lines[0]
             rows.extend(lines[1:])
         rows.sort(key=lambda line: int(line.split(",", 1)[0]))
