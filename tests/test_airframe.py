@@ -138,7 +138,8 @@ def test_ground_effect_factors_by_hand():
     # it acts on the alpha lift and the flap and alpha drag terms only
     alpha = math.radians(6.0)
     lift_free, drag_free = (float(ca.evalf(v)) for v in data_lift_drag(a, alpha))
-    lift_low, drag_low = (float(ca.evalf(v)) for v in data_lift_drag(a, alpha, 8 * 0.3048))
+    lift_low, drag_low = (float(ca.evalf(v)) for v in data_lift_drag(
+        a, alpha, ground_effect_factors(a, 8 * 0.3048)))
     assert lift_low - lift_free == pytest.approx(0.127 * a.lift_alpha * alpha)
     assert drag_low - drag_free == pytest.approx(-0.485 * (a.drag_flap + a.drag_alpha * alpha))
     off = airframe_with_overrides({"ground_effect_scale": 0.0})

@@ -69,13 +69,13 @@ def ground_effect_factors(airframe, height_m):
     return 1.0 + a.ground_effect_scale * (lift - 1.0), 1.0 + a.ground_effect_scale * (drag - 1.0)
 
 
-def data_lift_drag(airframe, alpha_rad, height_m=None, factors=None):
+def data_lift_drag(airframe, alpha_rad, factors=(1.0, 1.0)):
     """The data sheet's wing CL and CD (no controls, no rates): linear lift with the quadratic
     stall break above alpha_star (the form of Miele's windshear studies), drag linear in alpha
-    for alpha >= 0 and held at its alpha = 0 value below; ground effect on the alpha lift and
-    the flap and alpha drag terms (``factors`` when already computed for ``height_m``)."""
+    for alpha >= 0 and held at its alpha = 0 value below; the ground-effect ``factors``
+    (:func:`ground_effect_factors`) act on the alpha lift and the flap and alpha drag terms."""
     a = airframe
-    lift_factor, drag_factor = factors if factors is not None else ground_effect_factors(a, height_m)
+    lift_factor, drag_factor = factors
     excess = ca.fmax(alpha_rad - a.alpha_star_rad, 0.0)
     lift = (a.lift_0 + a.lift_flap + lift_factor * a.lift_alpha * alpha_rad
             + a.stall_quadratic * excess**2)
@@ -117,12 +117,11 @@ def wing_lift_drag(airframe, alpha_rad, height_m=None):
     return lift, drag
 
 
-def lift_coefficient(airframe, alpha_rad, elevator_rad, q_hat, height_m=None, wing=None):
-    """CL: the wing's (:func:`wing_lift_drag`, or ``wing`` when already computed) plus elevator,
-    stabilizer and pitch-rate terms (``q_hat = q_rel c / (2 V)``)."""
+def lift_coefficient(airframe, wing_lift, elevator_rad, q_hat):
+    """CL: the wing's lift (:func:`wing_lift_drag`) plus the elevator, stabilizer and pitch-rate
+    terms (``q_hat = q_rel c / (2 V)``)."""
     a = airframe
-    wing = wing if wing is not None else wing_lift_drag(a, alpha_rad, height_m)[0]
-    return (wing + a.lift_elevator * elevator_rad + a.lift_stabilizer * a.stabilizer_rad
+    return (wing_lift + a.lift_elevator * elevator_rad + a.lift_stabilizer * a.stabilizer_rad
             + a.lift_pitch_rate * q_hat)
 
 
@@ -133,12 +132,10 @@ def pitch_moment_coefficient(airframe, alpha_rad, elevator_rad, q_hat):
             + a.pitch_elevator * elevator_rad + a.pitch_stabilizer * a.stabilizer_rad)
 
 
-def drag_coefficient(airframe, alpha_rad, beta_rad, height_m=None, wing=None):
-    """CD: the wing's (:func:`wing_lift_drag`, or ``wing`` when already computed) plus the
-    tabulated |beta| term (with a 1e-3 rad rounded corner, :func:`smooth_abs`)."""
-    a = airframe
-    wing = wing if wing is not None else wing_lift_drag(a, alpha_rad, height_m)[1]
-    return wing + a.drag_abs_beta * smooth_abs(beta_rad)
+def drag_coefficient(airframe, wing_drag, beta_rad):
+    """CD: the wing's drag (:func:`wing_lift_drag`) plus the tabulated |beta| term (with a
+    1e-3 rad rounded corner, :func:`smooth_abs`)."""
+    return wing_drag + airframe.drag_abs_beta * smooth_abs(beta_rad)
 
 
 SMOOTH_ABS_WIDTH_RAD = 1e-3
@@ -172,8 +169,8 @@ def aerodynamic_forces_moments(airframe, density_kg_m3, velocity_air_body_m_s, r
     dynamic_pressure_s = 0.5 * density_kg_m3 * airspeed**2 * a.wing_area_m2
 
     wing_lift, wing_drag = wing_lift_drag(a, alpha, height_m)
-    c_lift = lift_coefficient(a, alpha, elevator_rad, q_hat, wing=wing_lift)
-    c_drag = drag_coefficient(a, alpha, beta, wing=wing_drag)
+    c_lift = lift_coefficient(a, wing_lift, elevator_rad, q_hat)
+    c_drag = drag_coefficient(a, wing_drag, beta)
 
     c_side = (a.side_beta * beta + a.side_rudder * rudder_rad + a.side_roll_rate * p_hat
               + a.side_yaw_rate * r_hat)

@@ -16,8 +16,8 @@ def polar_function(airframe: Airframe) -> ca.Function:
     """``polar(alpha_rad) -> (CL, CD, Cm)`` at zero elevator, sideslip and rates, stabilizer as
     set in the airframe."""
     alpha = ca.SX.sym("alpha_rad")
-    _, drag = wing_lift_drag(airframe, alpha)
-    return ca.Function("polar", [alpha], [lift_coefficient(airframe, alpha, 0.0, 0.0), drag,
+    lift, drag = wing_lift_drag(airframe, alpha)
+    return ca.Function("polar", [alpha], [lift_coefficient(airframe, lift, 0.0, 0.0), drag,
                                           pitch_moment_coefficient(airframe, alpha, 0.0, 0.0)],
                        ["alpha_rad"], ["CL", "CD", "Cm"])
 
