@@ -33,9 +33,6 @@ class ChunkTask:
     def runs(self) -> int:
         return (self.stop - self.start) * len(self.cases)
 
-    def label(self) -> str:
-        return f"samples {self.start}-{self.stop - 1}"
-
 
 @functools.lru_cache(maxsize=4)
 def process_runner(airframe, settings, use_c: bool, threads: int) -> tuple:

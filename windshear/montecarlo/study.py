@@ -114,6 +114,7 @@ def run_study(config: StudyConfig, out_dir, threads: int = 1, chunk_size: int = 
     # in this process each finished case advances the bar; a cluster reports whole chunks
     in_process = isinstance(executor, LocalExecutor)
     counted = {"runs": 0}
+    finished = 0
 
     def case_done(runs):
         counted["runs"] += runs
@@ -129,7 +130,8 @@ def run_study(config: StudyConfig, out_dir, threads: int = 1, chunk_size: int = 
                     write_chunk(chunk_path(chunks_dir, task.start, case), texts[k],
                                 task.stop - task.start)
             # the rest of the task's runs (all of them from a cluster, or a failed attempt's)
-            bar.advance(max(0, task.runs - counted["runs"]), task.label())
+            finished += 1
+            bar.advance(max(0, task.runs - counted["runs"]), f"{finished}/{len(tasks)} chunks done")
             counted["runs"] = 0
             if interrupted():
                 raise KeyboardInterrupt("interrupted")
