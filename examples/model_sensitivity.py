@@ -31,9 +31,9 @@ def run(config_path: Path, out: Path, samples: int | None, threads: int):
     config = load_config(config_path)
     if samples is not None:
         config = config.replace(samples=samples)
-    done = (out / "metadata.json").exists()
-    if not done:
-        run_study(config, out, threads=threads, resume=(out / "chunks").exists())
+    # resuming checks the folder's plan: a finished study is reused only if it is this variant's
+    # (a changed variant file is refused by name), and only missing chunks are computed
+    run_study(config, out, threads=threads, resume=(out / "chunks").exists())
     return load_study(out)[0]
 
 

@@ -65,7 +65,7 @@ def test_the_command_reproduces_its_identification(tmp_path, capsys):
     saved = json.loads((tmp_path / "a" / "calibration.json").read_text())
     assert saved["identification"] == first["identification"]
     assert (tmp_path / "a" / "hold_gain_sweep.png").exists()
-    # the candidates fly the same encounters: the no-pilot trend's samples are identical
+    # every candidate is scored over the same escapes (the same encounters, whatever the gains)
     assert {r["pilot"]["30"]["n"] for r in first["records"]} == {first["records"][0]["pilot"]["30"]["n"]}
 
 

@@ -42,3 +42,12 @@ def test_the_example_runs_and_writes_its_table(tmp_path, capsys):
     rows = result["climb_out_f_0_05"]
     assert {r["strategy"] for r in rows} == {"altitude"} and len(rows) == 20
     assert "| climb_out_f_0_05 | altitude |" in capsys.readouterr().out
+    # a rerun reuses the finished studies; a changed variant is refused, never reused silently
+    assert _module().main(["--out", str(tmp_path), "--samples", "2", "--threads", "1",
+                           "--variants", "climb_out_f_0_05"]) == 0
+    assert json.loads((tmp_path / "sensitivity.json").read_text()) == result
+    from windshear.study.plan import StudyFolderError
+
+    with pytest.raises(StudyFolderError, match="different plan"):
+        _module().main(["--out", str(tmp_path), "--samples", "3", "--threads", "1",
+                        "--variants", "climb_out_f_0_05"])
