@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: install test test-fast lint demo bench clean
+.PHONY: install test test-fast lint docs demo bench clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -15,7 +15,7 @@ $(STAMP): pyproject.toml
 install: $(STAMP)
 
 test: $(STAMP)
-	$(BIN)/ruff check windshear tests benchmarks examples notebooks
+	$(BIN)/ruff check windshear tests benchmarks examples notebooks docs/api
 	$(BIN)/python -m pytest -q
 
 # the fast lane while developing: every test but those marked slow (under a minute)
@@ -23,7 +23,12 @@ test-fast: $(STAMP)
 	$(BIN)/python -m pytest -q -m "not slow"
 
 lint: $(STAMP)
-	$(BIN)/ruff check windshear tests benchmarks examples notebooks
+	$(BIN)/ruff check windshear tests benchmarks examples notebooks docs/api
+
+# the HTML API reference from the numpydoc docstrings; any Sphinx warning fails the build
+docs: $(STAMP)
+	$(BIN)/python -m sphinx -E -q -W --keep-going -b html docs/api build/docs
+	@echo "API reference: build/docs/index.html"
 
 demo: $(STAMP)
 	$(BIN)/windshear demo --out demo-output

@@ -49,8 +49,8 @@ def main(samples: int = 40, threads: int = 2) -> dict:
         results["c_map"] = timed(lambda: c.evaluate(*case, batch_samples, trims)) / samples
     from windshear.guidance.run_setup import initial_conditions, run_parameters
 
-    z0, trim = initial_conditions(loop, batch_samples[0]["theta"], batch_samples[0]["pilot"])
-    p, _ = run_parameters(case[0], case[1], batch_samples[0]["theta"], batch_samples[0]["pilot"],
+    z0, trim = initial_conditions(loop, batch_samples[0]["microburst"], batch_samples[0]["pilot"])
+    p, _ = run_parameters(case[0], case[1], batch_samples[0]["microburst"], batch_samples[0]["pilot"],
                           settings, trim.throttle)
     noise = np.repeat(batch_samples[0]["noise"], settings.substeps, axis=1)
 
@@ -125,11 +125,11 @@ def scipy_reference(loop, trim) -> float:
     from scipy.integrate import solve_ivp
 
     f = loop.aircraft.dynamics_function()
-    theta = [2.0, 2.0, 2000.0, -1500.0, 0.0]
+    microburst = [2.0, 2.0, 2000.0, -1500.0, 0.0]
     controls = np.concatenate([trim.controls[:3], [1.0]])
 
     def rhs(_, x):
-        return np.array(f(x, controls, theta)).ravel()
+        return np.array(f(x, controls, microburst)).ravel()
 
     return timed(lambda: solve_ivp(rhs, (0.0, 60.0), trim.state, rtol=1e-6, atol=1e-6))
 

@@ -68,4 +68,9 @@ def test_table_example_runs():
     out = subprocess.run([sys.executable, str(script), "--k", "1.0", "--intervals", "20", "40"],
                          capture_output=True, text=True, check=True).stdout
     row = out.strip().splitlines()[-1].split("|")
-    assert row[1].strip() == "1.00" and 480.0 < float(row[3]) < 520.0
+    # the table prints the library's optimum at each mesh, to the 0.1 ft it shows
+    assert row[1].strip() == "1.00"
+    for column, intervals in ((2, 20), (3, 40)):
+        expected = solve_abort_landing(1.0, intervals=intervals).h_min_ft
+        assert float(row[column]) == pytest.approx(expected, abs=0.051)
+    assert float(row[7]) == pytest.approx(simulate_pitch_attitude_law(1.0)["h_min_ft"], abs=0.051)

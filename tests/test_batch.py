@@ -25,8 +25,8 @@ SMALL = {"study": {"samples": 6, "seed": 5, "strategies": ["pitch", "altitude"],
 @pytest.mark.slow
 def test_same_seed_same_table_whatever_threads_and_chunks(tmp_path):
     config = config_from_dict(SMALL)
-    run_study(config, tmp_path / "a", threads=1, chunk_size=6, use_c=False, progress=False)
-    run_study(config, tmp_path / "b", threads=2, chunk_size=4, use_c=False, progress=False)
+    run_study(config, tmp_path / "a", threads=1, chunk_size=6, backend="vm", progress=False)
+    run_study(config, tmp_path / "b", threads=2, chunk_size=4, backend="vm", progress=False)
     a = (tmp_path / "a" / "samples.csv").read_text()
     b = (tmp_path / "b" / "samples.csv").read_text()
     assert a == b
@@ -42,7 +42,7 @@ def test_batch_equals_single_simulation():
     columns = runner.evaluate(config.cases()[-1][0], 30.0, False, samples,
                               runner.prepare(samples))
     for i, sample in enumerate(samples):
-        reference = simulate("altitude", h_c=30.0, microburst=sample["theta"], pilot=None)
+        reference = simulate("altitude", h_c=30.0, microburst=sample["microburst"], pilot=None)
         if reference.summary["escaped"]:
             assert columns["h_min_m"][i] == pytest.approx(reference.summary["h_min_m"], abs=1e-9)
         assert columns["crashed"][i] == reference.summary["crashed"]
@@ -78,7 +78,7 @@ def test_untrimmable_start_is_reported_not_counted():
     loop, _, run = compiled_loop(load_airframe(), config.settings)
     runner = BatchRunner(loop, run, threads=1)
     samples = [draw_sample(config, i) for i in range(2)]
-    samples[1] = {**samples[1], "theta": np.array([6.0, 9.0, 3000.0, -3000.0, 0.0])}
+    samples[1] = {**samples[1], "microburst": np.array([6.0, 9.0, 3000.0, -3000.0, 0.0])}
     trims = runner.prepare(samples)
     assert trims[0] is not None and trims[1] is None
     columns = runner.evaluate(*config.cases()[0], samples, trims)
@@ -96,10 +96,10 @@ def test_a_lost_aircraft_counts_as_a_crash_in_the_denominator():
     loop = ClosedLoop(settings=config.settings, envelope=Envelope(alpha_abs_max_rad=math.radians(17)))
     runner = BatchRunner(loop, run_function(loop)[1], threads=1)
     samples = [draw_sample(config, i) for i in range(2)]
-    samples[1] = {**samples[1], "theta": np.array([4.006709789541245, 0.24472024932547243,
+    samples[1] = {**samples[1], "microburst": np.array([4.006709789541245, 0.24472024932547243,
                                                    1451.4276652789351, -928.9826982775662,
                                                    -72.33621650483678])}
-    samples[0] = {**samples[0], "theta": np.array([1.0, 1.0, 2000.0, -1500.0, 0.0])}
+    samples[0] = {**samples[0], "microburst": np.array([1.0, 1.0, 2000.0, -1500.0, 0.0])}
     case = config.cases()[0]
     columns = runner.evaluate(*case, samples, runner.prepare(samples))
     assert list(columns["status"]) == ["ok", "ok"]

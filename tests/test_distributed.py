@@ -32,7 +32,7 @@ def test_local_cluster_gives_the_in_process_table(tmp_path, capsys, monkeypatch,
     monkeypatch.setenv("WINDSHEAR_CACHE", str(tmp_path / "cache"))  # workers inherit it
     reference = tmp_path / "reference"
     study.run_study(config_from_dict(CONFIG), reference, threads=2, chunk_size=3,
-                    use_c=backend == "c", progress=False)
+                    backend=backend, progress=False)
     config = tmp_path / "study.toml"
     config.write_text(TOML)
     out = tmp_path / "dask"
@@ -90,7 +90,7 @@ def test_local_executor_retries_then_reports():
 def test_failing_chunk_is_reported_and_resume_completes_it(tmp_path, monkeypatch):
     config = config_from_dict(CONFIG)
     reference = tmp_path / "reference"
-    study.run_study(config, reference, chunk_size=2, use_c=False, progress=False)
+    study.run_study(config, reference, chunk_size=2, backend="vm", progress=False)
     real = study.compute_chunk
 
     def fails_on_samples_2_3(task, on_case=None):
@@ -101,12 +101,12 @@ def test_failing_chunk_is_reported_and_resume_completes_it(tmp_path, monkeypatch
     out = tmp_path / "partial"
     monkeypatch.setattr(study, "compute_chunk", fails_on_samples_2_3)
     with pytest.raises(study.StudyIncomplete, match="samples 2-3|2-3") as info:
-        study.run_study(config, out, chunk_size=2, use_c=False, progress=False)
+        study.run_study(config, out, chunk_size=2, backend="vm", progress=False)
     assert info.value.failures[0]["samples"] == "2-3"
     metadata = json.loads((out / "metadata.json").read_text())
     assert metadata["complete"] is False and metadata["retried_tasks"] == 2
     assert not (out / "samples.csv").exists()
     assert len(list((out / "chunks").glob("chunk*.csv"))) == 4   # samples 0-1 and 4-5, 2 cases
     monkeypatch.setattr(study, "compute_chunk", real)
-    study.run_study(config, out, chunk_size=2, use_c=False, progress=False, resume=True)
+    study.run_study(config, out, chunk_size=2, backend="vm", progress=False, resume=True)
     assert (out / "samples.csv").read_text() == (reference / "samples.csv").read_text()

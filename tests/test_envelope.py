@@ -37,12 +37,12 @@ def test_deep_stall_is_inside_but_beyond_the_aerodynamic_data():
 def test_an_escape_that_leaves_the_envelope_is_lost_and_frozen_where_it_left():
     # scripted exit: an envelope of alpha < 17 deg, which this strong outflow forces under pitch
     # guidance (alpha_max 38 deg with the real envelope, where it crashes instead)
-    theta = (4.006709789541245, 0.24472024932547243, 1451.4276652789351, -928.9826982775662,
+    microburst = (4.006709789541245, 0.24472024932547243, 1451.4276652789351, -928.9826982775662,
              -72.33621650483678)
     loop = ClosedLoop(envelope=Envelope(alpha_abs_max_rad=math.radians(17.0)))
     step, run = run_function(loop)
-    z0, trim = initial_conditions(loop, theta, None)
-    p, _ = run_parameters(Strategy.PITCH, 40.0, theta, None, loop.settings, trim.throttle)
+    z0, trim = initial_conditions(loop, microburst, None)
+    p, _ = run_parameters(Strategy.PITCH, 40.0, microburst, None, loop.settings, trim.throttle)
     n = loop.settings.steps
     noise = np.zeros((2, n))
     trajectory = np.array(step.mapaccum(n)(z0, noise, np.tile(p[:, None], (1, n))))
@@ -56,6 +56,6 @@ def test_an_escape_that_leaves_the_envelope_is_lost_and_frozen_where_it_left():
     assert summary["outcome"] == "loss_of_control" and summary["status"] == "ok"
     assert not summary["crashed"] and summary["loss_of_control"]
     # with the real envelope the same encounter is flown to the ground instead
-    real = simulate("pitch", microburst=theta, pilot=None).summary
+    real = simulate("pitch", microburst=microburst, pilot=None).summary
     assert real["outcome"] == "crashed" and real["alpha_max_deg"] < 90.0
     assert simulate("pitch").summary["outcome"] == "survived"

@@ -7,7 +7,7 @@ import pytest
 
 from windshear.symbolic.microburst import microburst_function
 
-THETA = [2.0, 2.0, 2000.0, -1500.0, 0.0]
+MICROBURST = [2.0, 2.0, 2000.0, -1500.0, 0.0]
 
 
 def hand_wind(x, y, h, f_r, f_h, d, x_c, y_c):
@@ -25,8 +25,8 @@ def wind():
     return microburst_function()
 
 
-def evaluate(wind, x, y, h, theta=THETA):
-    w, j = wind([x, y, -h], theta)
+def evaluate(wind, x, y, h, microburst=MICROBURST):
+    w, j = wind([x, y, -h], microburst)
     return np.array(w).ravel(), np.array(j)
 
 
@@ -41,10 +41,10 @@ def test_hand_values_at_the_peak_outflow_ring(wind):
 
 @pytest.mark.parametrize("point", [(-2200.0, 300.0, 150.0), (-300.0, -450.0, 40.0),
                                    (700.0, 20.0, 5.0), (-1500.0, 800.0, 80.0)])
-@pytest.mark.parametrize("theta", [THETA, [3.1, 0.7, 1200.0, -900.0, 250.0]])
-def test_matches_paper_formula(wind, point, theta):
-    w, _ = evaluate(wind, *point, theta)
-    np.testing.assert_allclose(w, hand_wind(*point, *theta), rtol=1e-12, atol=1e-12)
+@pytest.mark.parametrize("microburst", [MICROBURST, [3.1, 0.7, 1200.0, -900.0, 250.0]])
+def test_matches_paper_formula(wind, point, microburst):
+    w, _ = evaluate(wind, *point, microburst)
+    np.testing.assert_allclose(w, hand_wind(*point, *microburst), rtol=1e-12, atol=1e-12)
 
 
 def test_centre_is_smooth_calm_horizontally_and_strongest_downdraft(wind):
@@ -61,7 +61,7 @@ def test_no_vertical_wind_at_the_ground(wind):
 
 
 def test_axisymmetry(wind):
-    x_c, y_c = THETA[3], THETA[4]
+    x_c, y_c = MICROBURST[3], MICROBURST[4]
     r, h = 850.0, 60.0
     reference = None
     for angle in np.linspace(0.0, 2.0 * math.pi, 7, endpoint=False):
@@ -87,7 +87,7 @@ def test_symbolic_jacobian_against_central_differences(wind, point):
     for k in range(3):
         dp = np.zeros(3)
         dp[k] = step
-        plus = np.array(wind(base + dp, THETA)[0]).ravel()
-        minus = np.array(wind(base - dp, THETA)[0]).ravel()
+        plus = np.array(wind(base + dp, MICROBURST)[0]).ravel()
+        minus = np.array(wind(base - dp, MICROBURST)[0]).ravel()
         numeric[:, k] = (plus - minus) / (2 * step)
     np.testing.assert_allclose(jacobian, numeric, rtol=1e-6, atol=1e-9)

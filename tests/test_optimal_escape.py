@@ -46,7 +46,7 @@ def test_optimal_trajectory_respects_the_limits(benchmark):
     assert np.all(states[N_STATES] <= airframe.elevator_max_rad + 1e-8)
     assert np.all(states[N_STATES] >= airframe.elevator_min_rad - 1e-8)
     assert rates.shape[0] == 1 and np.all(np.abs(rates[0]) <= airframe.elevator_rate_rad_s + 1e-8)
-    alpha = np.array(alpha_function(Aircraft(airframe), MICROBURST).map(states.shape[1])(states))
+    alpha = np.array(alpha_function(Aircraft(airframe)).map(states.shape[1])(states, MICROBURST))
     assert alpha.max() <= GuidanceSettings().stall_alpha_rad + 1e-6
     assert benchmark["alpha_limit_deg"] == pytest.approx(15.0)
 

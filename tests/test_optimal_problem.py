@@ -9,12 +9,14 @@ from windshear.optimal.problem import MaxMinAltitudeProblem, SolverFailure
 
 
 def falling_mass(h0=10.0, v0=-5.0, horizon=10.0, intervals=20):
-    """h'' = u, |u| <= 1: the best is u = +1 throughout, so min h = h0 - v0^2 / 2 at t = -v0."""
-    x, u, t = ca.SX.sym("x", 2), ca.SX.sym("u"), ca.SX.sym("t")
-    f = ca.Function("f", [x, u, t], [ca.vertcat(x[1], u)])
-    problem = MaxMinAltitudeProblem(f, horizon, intervals, altitude_row=0,
+    """h'' = u + a, |u| <= 1, a a parameter (0 here): the best is u = +1 throughout, so
+    min h = h0 - v0^2 / (2 (1 + a)) at t = -v0 / (1 + a)."""
+    x, u, t, a = ca.SX.sym("x", 2), ca.SX.sym("u"), ca.SX.sym("t"), ca.SX.sym("a")
+    f = ca.Function("f", [x, u, t, a], [ca.vertcat(x[1], u + a)])
+    problem = MaxMinAltitudeProblem(f, intervals, altitude_row=0,
                                     state_scale=(10.0, 5.0), control_scale=(1.0,), substeps=1)
-    problem.fix_initial_state([h0, v0])
+    problem.set_start([h0, v0], horizon)
+    problem.set_parameters([0.0])
     problem.bound_control(0, -1.0, 1.0)
     times = np.linspace(0.0, horizon, intervals + 1)
     problem.set_initial_guess(np.vstack([h0 + v0 * times, v0 + 0 * times]),
@@ -31,6 +33,30 @@ def test_max_min_altitude_of_a_falling_mass_is_the_analytic_one():
     check = solution.between_nodes(refine=8, altitude_row=0)
     assert np.max(check["node_error"]) < 1e-9
     assert check["min_altitude"] == pytest.approx(-2.5, abs=1e-6)
+
+
+def test_one_problem_solves_new_starts_and_parameters_without_a_rebuild():
+    problem = falling_mass()
+    problem.solve()
+    nlp_variables = problem.opti.nx
+    # a = 0.25, v0 = -5: t = 4 s (a node), min h = 10 - 25 / 2.5 = 0
+    problem.set_parameters([0.25])
+    solution = problem.solve()
+    assert solution.min_altitude == pytest.approx(0.0, abs=1e-6)
+    # a later start and a shorter horizon: the node times follow, the optimum is the same motion
+    problem.set_start([10.0, -4.0], 8.0, t0_s=3.0)
+    problem.set_parameters([0.0])
+    solution = problem.solve()
+    assert solution.min_altitude == pytest.approx(10.0 - 8.0, abs=1e-6)
+    np.testing.assert_allclose(solution.time_s, 3.0 + np.linspace(0.0, 8.0, 21))
+    assert problem.opti.nx == nlp_variables
+    check = solution.between_nodes(refine=4, altitude_row=0)
+    assert np.max(check["node_error"]) < 1e-9
+
+
+def test_parameters_of_the_wrong_size_are_refused():
+    with pytest.raises(ValueError, match="parameter values"):
+        falling_mass().set_parameters([0.0, 1.0])
 
 
 def test_min_between_nodes_can_be_lower_than_at_the_nodes():

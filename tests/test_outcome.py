@@ -75,10 +75,10 @@ def test_a_start_clear_of_the_outflow_is_on_the_glide_path_at_the_asked_distance
     clear = GuidanceSettings(start_clear_of_outflow=2.0)
     nominal = start_position(fixed, (2, 2, 2000, -1500, 0))
     assert nominal == pytest.approx((300.0 - 180.0 / math.tan(math.radians(3.0)), 180.0))
-    for theta in ((2, 2, 2000, -1500, 0), (2, 2, 3000, -2500, 400)):
-        x0, h0 = start_position(clear, theta)
-        assert math.hypot(x0 - theta[3], theta[4]) == pytest.approx(theta[2], rel=1e-12)
-        assert x0 < theta[3]  # upwind of the centre: the aircraft flies into the outflow
+    for microburst in ((2, 2, 2000, -1500, 0), (2, 2, 3000, -2500, 400)):
+        x0, h0 = start_position(clear, microburst)
+        assert math.hypot(x0 - microburst[3], microburst[4]) == pytest.approx(microburst[2], rel=1e-12)
+        assert x0 < microburst[3]  # upwind of the centre: the aircraft flies into the outflow
         assert h0 == pytest.approx((300.0 - x0) * math.tan(math.radians(3.0)))
     # an approach already clear of the outflow keeps the fixed start
     assert start_position(clear, (2, 2, 1000, -500, 0)) == pytest.approx(nominal)

@@ -30,14 +30,14 @@ def test_samples_are_keyed_by_index():
     a = draw_sample(config, 7)
     b = draw_sample(config, 7)
     c = draw_sample(config, 8)
-    assert np.array_equal(a["theta"], b["theta"]) and np.array_equal(a["noise"], b["noise"])
-    assert not np.array_equal(a["theta"], c["theta"])
+    assert np.array_equal(a["microburst"], b["microburst"]) and np.array_equal(a["noise"], b["noise"])
+    assert not np.array_equal(a["microburst"], c["microburst"])
 
 
 def test_default_distributions_have_the_paper_means():
     n = 4000
     config = config_from_dict({"study": {"samples": n, "seed": 11}})
-    thetas = np.array([draw_sample(config, i)["theta"] for i in range(n)])
+    thetas = np.array([draw_sample(config, i)["microburst"] for i in range(n)])
     # each mean within 4 standard errors, from each distribution's exact standard deviation:
     # Rayleigh sigma sqrt((4 - pi) / 2) for f_r, f_h; (high - low) / sqrt(12) for the uniforms
     sigma = 2.0 / math.sqrt(math.pi / 2)

@@ -14,7 +14,7 @@ SMALL = {"study": {"samples": 4, "seed": 3, "strategies": ["pitch", "dive"],
 
 
 def _run(folder, raw=SMALL, **options):
-    return run_study(config_from_dict(raw), folder, threads=1, chunk_size=2, use_c=False,
+    return run_study(config_from_dict(raw), folder, threads=1, chunk_size=2, backend="vm",
                      progress=False, **options)
 
 

@@ -83,9 +83,9 @@ def test_thrust_out_of_range_is_a_clear_error(aircraft):
         trim_glide_path(aircraft, 75.0, math.radians(12.0), altitude_m=300.0)
 
 
-@pytest.mark.parametrize("theta", [[2.0, 2.0, 2000.0, -1500.0, 0.0],
+@pytest.mark.parametrize("microburst", [[2.0, 2.0, 2000.0, -1500.0, 0.0],
                                    [3.0, 1.0, 1500.0, -2600.0, 300.0]])
-def test_symbolic_jacobians_against_finite_differences(aircraft, dynamics, theta):
+def test_symbolic_jacobians_against_finite_differences(aircraft, dynamics, microburst):
     import casadi as ca
 
     trim = trim_glide_path(aircraft, 75.0, math.radians(-3.0), altitude_m=150.0,
@@ -94,7 +94,8 @@ def test_symbolic_jacobians_against_finite_differences(aircraft, dynamics, theta
                                 0.0, 30.0, 0.0, 5000.0])
     u0 = trim.controls + np.array([0.01, 0.02, -0.01, 0.1])
     x, u = ca.SX.sym("x", 13), ca.SX.sym("u", 4)
-    jac = ca.Function("dynamics_jacobian", [x, u], [ca.jacobian(dynamics(x, u, theta), ca.vertcat(x, u))])
+    jac = ca.Function("dynamics_jacobian", [x, u],
+                      [ca.jacobian(dynamics(x, u, microburst), ca.vertcat(x, u))])
     analytic = np.array(jac(x0, u0))
     z0 = np.concatenate([x0, u0])
     scale = np.maximum(np.abs(z0), 1.0) * 1e-6
@@ -102,7 +103,7 @@ def test_symbolic_jacobians_against_finite_differences(aircraft, dynamics, theta
     for k in range(z0.size):
         dz = np.zeros_like(z0)
         dz[k] = scale[k]
-        plus = np.array(dynamics((z0 + dz)[:13], (z0 + dz)[13:], theta)).ravel()
-        minus = np.array(dynamics((z0 - dz)[:13], (z0 - dz)[13:], theta)).ravel()
+        plus = np.array(dynamics((z0 + dz)[:13], (z0 + dz)[13:], microburst)).ravel()
+        minus = np.array(dynamics((z0 - dz)[:13], (z0 - dz)[13:], microburst)).ravel()
         numeric[:, k] = (plus - minus) / (2.0 * scale[k])
     np.testing.assert_allclose(analytic, numeric, rtol=1e-5, atol=1e-7 * np.abs(analytic).max())

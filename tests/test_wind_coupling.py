@@ -42,23 +42,23 @@ def test_uniform_wind_changes_ground_speed_not_air_relative_motion(aircraft):
 
 def test_force_free_ground_velocity_constant_and_airspeed_is_ground_minus_local_wind():
     body = Aircraft(aerodynamics=False, thrust=False, gravity=False)
-    theta = [2.5, 1.5, 1800.0, -1500.0, 150.0]
+    microburst = [2.5, 1.5, 1800.0, -1500.0, 150.0]
     step = rk4_step_function(body.dynamics_function(), 0.05)
     x0 = np.zeros(13)
     x0[0:3] = [72.0, 0.0, 3.5]
     x0[9:12] = [-3200.0, 0.0, 180.0]
-    history = simulate_fixed_step(step, x0, 600, np.zeros(4), theta)  # 30 s through the burst
+    history = simulate_fixed_step(step, x0, 600, np.zeros(4), microburst)  # 30 s through the burst
     outputs = body.output_function()
     v_ned = rotation(x0) @ x0[0:3]
     for k in range(0, 601, 60):
         x = history[k]
         np.testing.assert_allclose(x[0:3], x0[0:3], atol=1e-12)
-        wind = hand_wind(x[9], x[10], x[11], *theta)
-        airspeed = float(outputs(x, np.zeros(4), theta)[V_INDEX])
+        wind = hand_wind(x[9], x[10], x[11], *microburst)
+        airspeed = float(outputs(x, np.zeros(4), microburst)[V_INDEX])
         assert airspeed == pytest.approx(np.linalg.norm(v_ned - wind), rel=1e-12)
     # the run crossed a wind change of several m/s, so the check covered a varying field
-    start = hand_wind(*history[0, 9:12], *theta)
-    end = hand_wind(*history[-1, 9:12], *theta)
+    start = hand_wind(*history[0, 9:12], *microburst)
+    end = hand_wind(*history[-1, 9:12], *microburst)
     assert np.linalg.norm(end - start) > 10.0
 
 

@@ -75,7 +75,7 @@ def run_hold_gains(args) -> int:
     settings = reference_settings(config.settings)
     config = config.replace(settings=settings)
     loop, _, run = compiled_loop(load_airframe(), settings)
-    function, backend = compiled_or_vm(run, {"auto": None, "c": True, "vm": False}[args.backend])
+    function, backend = compiled_or_vm(run, args.backend)
     runner = BatchRunner(loop, function, args.threads)
     total = len(args.grid_pi) * len(args.grid_d)
     done = []

@@ -9,6 +9,8 @@ import os
 import sys
 from pathlib import Path
 
+from windshear.symbolic.ranges import check_number
+
 
 class UserError(Exception):
     """A problem with the user's input or request: printed as one line, exit status 2."""
@@ -109,18 +111,11 @@ THREADS = integer_in(1, 256)
 def bounded(name: str, value: float, low: float | None = None, high: float | None = None,
             low_open: bool = False) -> float:
     """Check ``low <= value <= high`` (``low < value`` if ``low_open``); raise UserError otherwise."""
-    too_low = low is not None and (value <= low if low_open else value < low)
-    too_high = high is not None and value > high
-    if too_low or too_high:
-        left = "(" if low_open else "["
-        low_text = "-inf" if low is None else f"{low:g}"
-        high_text = "inf" if high is None else f"{high:g}"
-        raise UserError(f"{name} = {value:g} is out of range; allowed {left}{low_text}, {high_text}]")
-    return value
+    return check_number(name, value, low, high, low_open=low_open, error=UserError)
 
 
 def add_microburst_arguments(parser) -> None:
-    """--fr --fh --D --xc --yc: the microburst theta of eq. (26), defaults at the means (28)."""
+    """--fr --fh --D --xc --yc: the microburst parameters of eq. (26), defaults at the means (28)."""
     parser.add_argument("--fr", type=finite_float, default=2.0, help="radial intensity (default 2)")
     parser.add_argument("--fh", type=finite_float, default=2.0, help="downdraft intensity (default 2)")
     parser.add_argument("--D", type=finite_float, default=2000.0, metavar="M", dest="diameter",
@@ -132,7 +127,7 @@ def add_microburst_arguments(parser) -> None:
 
 
 def microburst_from(args) -> tuple:
-    """The validated theta of :func:`add_microburst_arguments`' options (UserError if out of range)."""
+    """The validated microburst of :func:`add_microburst_arguments`' options (UserError if out of range)."""
     from windshear.guidance.run_setup import validate_microburst
 
     try:

@@ -98,12 +98,11 @@ def _execute(config, args, figures_dir=None) -> int:
     from windshear.montecarlo.report import case_summaries
     from windshear.montecarlo.study import StudyIncomplete, load_study, run_study
 
-    use_c = {"auto": None, "c": True, "vm": False}[args.backend]
     executor = _executor(args)
     threads = args.threads or (2 if args.workers is None and args.scheduler is None else 1)
     try:
         metadata = run_study(config, args.out, threads=threads, chunk_size=args.chunk,
-                             use_c=use_c, resume=args.resume, progress=True, executor=executor)
+                             backend=args.backend, resume=args.resume, progress=True, executor=executor)
     except KeyboardInterrupt:
         raise StudyInterrupted(args.out) from None
     except StudyIncomplete as error:

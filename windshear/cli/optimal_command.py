@@ -119,10 +119,10 @@ def run_escape(args) -> int:
     from windshear.optimal.problem import SolverFailure
     from windshear.optimal.strategy_benchmark import NoEscape, escape_benchmark
 
-    theta = microburst_from(args)
+    microburst = microburst_from(args)
     bounded("--hc", args.hc, 0.0, 1000.0, low_open=True)
     try:
-        result = escape_benchmark(theta, h_c=args.hc, intervals=args.intervals,
+        result = escape_benchmark(microburst, h_c=args.hc, intervals=args.intervals,
                                   pilot_seed=args.pilot_seed)
     except NoEscape as error:
         raise UserError(str(error)) from None

@@ -48,7 +48,7 @@ def run(args) -> int:
 
     bounded("--hc", args.hc, 0.0, 1000.0, low_open=True)
     bounded("--dt", args.dt, 0.0, 0.1, low_open=True)
-    theta = microburst_from(args)
+    microburst = microburst_from(args)
     try:
         settings = GuidanceSettings(time_step_s=args.dt)
     except ValueError as error:
@@ -60,7 +60,7 @@ def run(args) -> int:
     else:
         pilot = PilotParameters.mean() if args.pilot == "mean" else None
     want_history = bool(args.plot or args.csv)
-    result = simulate(args.strategy, h_c=args.hc, microburst=theta, pilot=pilot,
+    result = simulate(args.strategy, h_c=args.hc, microburst=microburst, pilot=pilot,
                       pilot_seed=args.pilot_seed, settings=settings, history=want_history)
     if args.csv:
         write_history_csv(args.csv, result.history)

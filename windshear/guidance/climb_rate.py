@@ -8,6 +8,15 @@ def climb_rate_pitch_command(alpha_rad, airspeed_m_s, climb_rate_command_m_s):
 
     The ratio is clipped to [-0.5, 0.5] (30 deg of flight path) so that the arcsine exists
     when the airspeed collapses.
+
+    Parameters
+    ----------
+    alpha_rad : casadi.SX
+        Angle of attack, rad.
+    airspeed_m_s : casadi.SX
+        Airspeed, m/s.
+    climb_rate_command_m_s : casadi.SX
+        Commanded climb rate h_dot_c, m/s.
     """
     ratio = ca.fmin(ca.fmax(climb_rate_command_m_s / airspeed_m_s, -0.5), 0.5)
     return alpha_rad + ca.asin(ratio)
@@ -18,5 +27,14 @@ def scheduled_climb_rate(altitude_error_m, gain_1_s, max_rate_m_s):
 
     The commanded rate shrinks as the altitude approaches h_c and is zero at h_c; the same law
     climbs back to h_c after a stall-prevention dip.
+
+    Parameters
+    ----------
+    altitude_error_m : casadi.SX
+        h_c minus the observed altitude, m.
+    gain_1_s : float
+        K, 1/s.
+    max_rate_m_s : float
+        Largest commanded rate, m/s.
     """
     return ca.fmin(ca.fmax(gain_1_s * altitude_error_m, -max_rate_m_s), max_rate_m_s)

@@ -48,14 +48,14 @@ ENVELOPE = Envelope()
 "loss_of_control", :mod:`windshear.guidance.outcome`)."""
 
 PARAMETER_LAYOUT = Layout([
-    ("theta", 5),                 # microburst [f_r, f_h, D_m, x_c_m, y_c_m]
+    ("microburst", 5),            # [f_r, f_h, D_m, x_c_m, y_c_m]
     ("reaction_delay_s", 1),      # tau
     ("neuromuscular_lag_s", 1),   # tau_N
     ("observation_std", 1),       # sqrt(n_ot) rad (pitch, dive) or sqrt(n_oa) m (altitude)
     ("motor_std_rad", 1),         # sqrt(n_m)
     ("delay_steps", 1),           # round(tau / dt), clipped to the register
     ("strategy", 1),              # Strategy code
-    ("commanded_altitude_m", 1),  # h_c
+    ("h_c_m", 1),                 # commanded altitude h_c
     ("pilot_on", 1),              # 1 pilot model, 0 controller alone
     ("trim_throttle", 1),         # feed-forward of the approach autothrottle
     ("hold_gain_scale", 2),       # (s_pi, s_d) on the altitude-hold gains, altitude_hold.py
@@ -63,17 +63,23 @@ PARAMETER_LAYOUT = Layout([
 """Per-run parameters of the closed loop."""
 
 def state_layout(settings: GuidanceSettings) -> Layout:
-    """Layout of the closed-loop state z for the given settings."""
+    """Layout of the closed-loop state z for the given settings.
+
+    Parameters
+    ----------
+    settings : GuidanceSettings
+        The Pade order and the delay registers' length depend on it.
+    """
     n = settings.pade_order
     registers = settings.register_length
     return Layout([
         ("aircraft", 13),
         ("pade_f_factor", n), ("pade_pitch", n),
-        ("elevator_lag_rad", 1), ("hold_pitch_rad", 1), ("hold_integral_m_s", 1),
+        ("elevator_lag_rad", 1), ("hold_pitch_rad", 1), ("hold_integral_m_times_s", 1),
         ("actuators_rad", 3),       # elevator, aileron, rudder positions
         ("mode", 1), ("stall_latch", 1), ("stall_active", 1), ("stall_pitch_rad", 1),
         ("register_stall", registers), ("register_reached", registers),
-        ("register_out", registers),
+        ("register_shear_exited", registers),
         ("h_min_m", 1), ("t_escape_s", 1), ("escaped", 1), ("stall_triggered", 1),
         ("crashed", 1), ("landed", 1), ("v_min_m_s", 1), ("alpha_max_rad", 1),
         ("t_h_min_s", 1), ("left_envelope", 1), ("time_s", 1),
@@ -81,11 +87,21 @@ def state_layout(settings: GuidanceSettings) -> Layout:
 
 
 CONTINUOUS_BLOCKS = ("aircraft", "pade_f_factor", "pade_pitch", "elevator_lag_rad",
-                     "hold_pitch_rad", "hold_integral_m_s")
+                     "hold_pitch_rad", "hold_integral_m_times_s")
 
 
 class ClosedLoop:
-    """Builder of the closed-loop step Function for one aircraft and one set of settings."""
+    """Builder of the closed-loop step Function for one aircraft and one set of settings.
+
+    Parameters
+    ----------
+    aircraft : windshear.symbolic.aircraft.Aircraft, optional
+        The symbolic aircraft (default: the 747-100 with its data).
+    settings : GuidanceSettings, optional
+        Guidance, pilot-model and simulation constants (default: the documented defaults).
+    envelope : windshear.symbolic.envelope.Envelope
+        Bounds of the meaningful states; a run that leaves them is frozen and counted as lost.
+    """
 
     def __init__(self, aircraft: Aircraft | None = None, settings: GuidanceSettings | None = None,
                  envelope: Envelope = ENVELOPE):
@@ -106,11 +122,11 @@ class ClosedLoop:
         s, a = self.settings, self.aircraft
         c = self.continuous.split(zc)
         x = c["aircraft"]
-        wind, jacobian = a.microburst_wind(x, held["theta"])
+        wind, jacobian = a.microburst_wind(x, held["microburst"])
         x_dot = a.derivatives(x, held["controls"], wind, jacobian)
         tau = held["reaction_delay_s"]
-        altitude_error = held["commanded_altitude_m"] - (x[11] + held["altitude_noise_m"])
-        u_c = hold_pid(altitude_error, -x_dot[11], c["hold_integral_m_s"], s,
+        altitude_error = held["h_c_m"] - (x[11] + held["altitude_noise_m"])
+        u_c = hold_pid(altitude_error, -x_dot[11], c["hold_integral_m_times_s"], s,
                        *held["hold_gain_scale"])
         gate = held["hold_engaged"]
         return ca.vertcat(
@@ -125,71 +141,95 @@ class ClosedLoop:
 
     # -- one step ----------------------------------------------------------------------------
     def step_function(self) -> ca.Function:
-        """``step(z, noise[2], p) -> z_next`` (SX)."""
-        s, a = self.settings, self.aircraft
-        airframe = a.airframe
-        dt = s.time_step_s
+        """``step(z, noise[2], p) -> z_next`` (SX): the six parts of the module docstring.
+
+        Returns
+        -------
+        casadi.Function
+            ``closed_loop_step(z, noise, p) -> z_next``; a run whose outcome is decided is
+            returned unchanged (frozen).
+        """
         z_sym = ca.SX.sym("z", self.layout.size)
         noise = ca.SX.sym("noise", 2)
         p_sym = ca.SX.sym("p", PARAMETER_LAYOUT.size)
         z = self.layout.split(z_sym)
         p = PARAMETER_LAYOUT.split(p_sym)
+        seen = self._observe(z, p, noise)
+        flags = self._flags(z, p, seen)
+        pitch = self._pitch_command(z, p, seen, flags)
+        controls = self._actuators(z, p, seen, flags, pitch, noise)
+        zc_next = self._integrate(z, p, seen, pitch, controls)
+        z_next = self._summaries(z, seen, flags, pitch, controls, zc_next)
+        finished = ca.logic_or(ca.logic_or(z["crashed"], z["landed"]), z["left_envelope"])
+        z_next = ca.if_else(finished, z_sym, z_next)
+        return ca.Function("closed_loop_step", [z_sym, noise, p_sym], [z_next],
+                           ["z", "noise", "p"], ["z_next"])
+
+    def _observe(self, z, p, noise) -> dict:
+        """1. What the aircraft does and what the pilot sees of it (observation noise)."""
+        a = self.aircraft
         x = z["aircraft"]
         pilot = p["pilot_on"]
-        strategy = p["strategy"]
-        is_altitude = strategy == int(Strategy.ALTITUDE)
-        is_dive = strategy == int(Strategy.DIVE)
-        h_c = p["commanded_altitude_m"]
-        delay_steps = p["delay_steps"]
-        tau = p["reaction_delay_s"]
-
-        # 1. observations ---------------------------------------------------------------
-        wind, jacobian = a.microburst_wind(x, p["theta"])
+        is_altitude = p["strategy"] == int(Strategy.ALTITUDE)
+        wind, jacobian = a.microburst_wind(x, p["microburst"])
         controls_now = ca.vertcat(z["actuators_rad"], 0.0)
         y = self.outputs_function(x, controls_now, wind, jacobian)
-        airspeed = y[OUTPUT_INDEX["airspeed_m_s"]]
-        alpha = y[OUTPUT_INDEX["alpha_rad"]]
-        beta = y[OUTPUT_INDEX["beta_rad"]]
-        f_factor = y[OUTPUT_INDEX["f_factor"]]
         observation = pilot * p["observation_std"] * noise[0]
         altitude_noise = ca.if_else(is_altitude, observation, 0.0)
         pitch_noise = ca.if_else(is_altitude, 0.0, observation)
-        theta_observed = x[7] + pitch_noise
-        h_observed = x[11] + altitude_noise
-        theta_dot = x[4] * ca.cos(x[6]) - x[5] * ca.sin(x[6])
+        return {
+            "x": x, "y": y, "wind": wind, "controls_now": controls_now, "pilot": pilot,
+            "is_altitude": is_altitude, "is_dive": p["strategy"] == int(Strategy.DIVE),
+            "airspeed": y[OUTPUT_INDEX["airspeed_m_s"]], "alpha": y[OUTPUT_INDEX["alpha_rad"]],
+            "beta": y[OUTPUT_INDEX["beta_rad"]], "f_factor": y[OUTPUT_INDEX["f_factor"]],
+            "altitude_noise": altitude_noise,
+            "theta_observed": x[7] + pitch_noise, "h_observed": x[11] + altitude_noise,
+            "theta_dot": x[4] * ca.cos(x[6]) - x[5] * ca.sin(x[6]),
+        }
 
-        # 2. escape trigger (Pade-delayed F-factor) -------------------------------------------
-        f_seen = ca.if_else(pilot, pade_output(z["pade_f_factor"], f_factor, tau, s.pade_order),
-                            f_factor)
+    def _flags(self, z, p, seen) -> dict:
+        """2. Escape trigger (Pade-delayed F-factor), stall latch and altitude-guidance flags,
+        the flags delayed by the pilot's pure delay; then the mode (Fig. 3)."""
+        s = self.settings
+        pilot, delay_steps, h_c = seen["pilot"], p["delay_steps"], p["h_c_m"]
+        f_factor, h_observed = seen["f_factor"], seen["h_observed"]
+        f_seen = ca.if_else(pilot, pade_output(z["pade_f_factor"], f_factor, p["reaction_delay_s"],
+                                               s.pade_order), f_factor)
         escaped = ca.logic_or(z["escaped"], f_seen > s.f_factor_threshold)
         just_escaped = ca.logic_and(escaped, 1 - z["escaped"])
-        t_escape = ca.if_else(just_escaped, z["time_s"], z["t_escape_s"])
-
         # stall prevention: raw latch, then the pilot's pure delay on the flag
-        latch = escaped * stall_latch(z["stall_latch"], airspeed, alpha, self.stall_speed_m_s,
-                                      s.stall_alpha_rad)
+        latch = escaped * stall_latch(z["stall_latch"], seen["airspeed"], seen["alpha"],
+                                      self.stall_speed_m_s, s.stall_alpha_rad)
         register_stall = push(z["register_stall"], latch)
         stall_now = ca.if_else(pilot, delayed(register_stall, delay_steps), latch)
         stall_rising = ca.logic_and(stall_now, 1 - z["stall_active"])
         stall_falling = ca.logic_and(1 - stall_now, z["stall_active"])
-        stall_pitch = ca.if_else(stall_rising, s.stall_pitch_fraction * theta_observed,
+        stall_pitch = ca.if_else(stall_rising, s.stall_pitch_fraction * seen["theta_observed"],
                                  z["stall_pitch_rad"])
-
         # altitude-guidance flags, delayed like the stall flag
         reached_raw = ca.fabs(h_observed - h_c) <= s.altitude_band_m
-        out_raw = f_factor < s.exit_f_factor
+        shear_exited_raw = f_factor < s.exit_f_factor
         register_reached = push(z["register_reached"], reached_raw)
-        register_out = push(z["register_out"], out_raw)
+        register_shear_exited = push(z["register_shear_exited"], shear_exited_raw)
         reached = ca.if_else(pilot, delayed(register_reached, delay_steps), reached_raw)
-        out = ca.if_else(pilot, delayed(register_out, delay_steps), out_raw)
-
-        # 3. modes ------------------------------------------------------------------------------
-        mode = next_mode(z["mode"], escaped, just_escaped, is_dive, is_altitude,
-                         below_h_c=h_observed <= h_c, reached=reached, out=out,
+        shear_exited = ca.if_else(pilot, delayed(register_shear_exited, delay_steps),
+                                  shear_exited_raw)
+        mode = next_mode(z["mode"], escaped, just_escaped, seen["is_dive"], seen["is_altitude"],
+                         below_h_c=h_observed <= h_c, reached=reached, shear_exited=shear_exited,
                          stall_now=stall_now, stall_falling=stall_falling,
                          below_band=h_observed < h_c - s.altitude_band_m)
+        return {"escaped": escaped, "t_escape": ca.if_else(just_escaped, z["time_s"],
+                                                           z["t_escape_s"]),
+                "latch": latch, "stall_now": stall_now, "stall_pitch": stall_pitch,
+                "register_stall": register_stall, "register_reached": register_reached,
+                "register_shear_exited": register_shear_exited, "mode": mode}
 
-        # guidance pitch commands
+    def _pitch_command(self, z, p, seen, flags) -> dict:
+        """3. The guidance's pitch command for the mode, delayed by the Pade filter (pilot)."""
+        s = self.settings
+        x, y, h_c, mode = seen["x"], seen["y"], p["h_c_m"], flags["mode"]
+        alpha, airspeed, h_observed = seen["alpha"], seen["airspeed"], seen["h_observed"]
+        is_altitude = seen["is_altitude"]
         ground_speed = y[OUTPUT_INDEX["ground_speed_m_s"]]
         gamma_ground = y[OUTPUT_INDEX["gamma_ground_rad"]]
         horizontal_ground_speed = ground_speed * ca.cos(gamma_ground)
@@ -201,75 +241,90 @@ class ClosedLoop:
         rate_pitch = climb_rate_pitch_command(
             alpha, airspeed, scheduled_climb_rate(h_c - h_observed, s.rate_schedule_gain_1_s,
                                                   s.rate_schedule_max_m_s))
-        hold_engaged = ca.logic_and(ca.logic_and(is_altitude, mode == 2), 1 - stall_now)
+        hold_engaged = ca.logic_and(ca.logic_and(is_altitude, mode == 2), 1 - flags["stall_now"])
         # bumpless hold: until engaged its filter and integrator track the rate mode
         altitude_error = h_c - h_observed
         hold_pitch = ca.if_else(hold_engaged, z["hold_pitch_rad"], rate_pitch)
         hold_integral = ca.if_else(
-            hold_engaged, z["hold_integral_m_s"],
+            hold_engaged, z["hold_integral_m_times_s"],
             bumpless_integral(rate_pitch, altitude_error, -climb_rate, s,
                               p["hold_gain_scale"][0], p["hold_gain_scale"][1]))
         escape_pitch = s.escape_pitch_rad
         pitch_by_strategy = ca.if_else(
             is_altitude,
             ca.if_else(mode == 1, rate_pitch, ca.if_else(mode == 2, hold_pitch, escape_pitch)),
-            ca.if_else(ca.logic_and(is_dive, mode == 1), s.dive_pitch_rad, escape_pitch))
-        pitch_guidance = ca.if_else(escaped, pitch_by_strategy, approach_pitch)
+            ca.if_else(ca.logic_and(seen["is_dive"], mode == 1), s.dive_pitch_rad, escape_pitch))
+        pitch_guidance = ca.if_else(flags["escaped"], pitch_by_strategy, approach_pitch)
         pitch_delayed = ca.if_else(
-            pilot, pade_output(z["pade_pitch"], pitch_guidance, tau, s.pade_order),
+            seen["pilot"], pade_output(z["pade_pitch"], pitch_guidance, p["reaction_delay_s"],
+                                       s.pade_order),
             pitch_guidance)
-        pitch_command = ca.if_else(stall_now, stall_pitch, pitch_delayed)
+        return {"guidance": pitch_guidance, "hold_engaged": hold_engaged,
+                "hold_pitch": hold_pitch, "hold_integral": hold_integral,
+                "command": ca.if_else(flags["stall_now"], flags["stall_pitch"], pitch_delayed)}
 
-        # 4. NDI elevator, pilot's hand, actuators -------------------------------------------
-        f_theta0, f_theta_e = self._ndi_terms(x, controls_now, wind)
-        elevator_ndi = ndi_elevator_command(f_theta0, f_theta_e, theta_observed, theta_dot,
-                                            pitch_command, s.ndi_k_theta1_1_s,
-                                            s.ndi_k_theta2_1_s2)
+    def _actuators(self, z, p, seen, flags, pitch, noise) -> dict:
+        """4. NDI elevator (2)-(3), the pilot's hand (motor noise, lag 15), actuator limits,
+        lateral loops and throttle."""
+        s, a = self.settings, self.aircraft
+        airframe, x, pilot, dt = a.airframe, seen["x"], seen["pilot"], s.time_step_s
+        f_theta0, f_theta_e = self._ndi_terms(x, seen["controls_now"], seen["wind"])
+        elevator_ndi = ndi_elevator_command(f_theta0, f_theta_e, seen["theta_observed"],
+                                            seen["theta_dot"], pitch["command"],
+                                            s.ndi_k_theta1_1_s, s.ndi_k_theta2_1_s2)
         elevator_ndi = ca.fmin(ca.fmax(elevator_ndi, airframe.elevator_min_rad),
                                airframe.elevator_max_rad)
-        elevator_input = elevator_ndi + pilot * p["motor_std_rad"] * noise[1]
         elevator_target = ca.if_else(pilot, z["elevator_lag_rad"], elevator_ndi)
         targets = ca.vertcat(elevator_target, aileron_command(x[6], x[3], s),
-                             rudder_command(x[5], beta, s))
+                             rudder_command(x[5], seen["beta"], s))
         rates = ca.vertcat(airframe.elevator_rate_rad_s, airframe.aileron_rate_rad_s,
                            airframe.rudder_rate_rad_s)
         change = ca.fmin(ca.fmax(targets - z["actuators_rad"], -rates * dt), rates * dt)
         actuators = a.saturate_controls(ca.vertcat(z["actuators_rad"] + change, 0.0))[0:3]
-        throttle = ca.if_else(escaped, 1.0, ca.fmin(ca.fmax(
-            p["trim_throttle"] + s.autothrottle_gain_1_m_s * (s.approach_airspeed_m_s - airspeed),
+        throttle = ca.if_else(flags["escaped"], 1.0, ca.fmin(ca.fmax(
+            p["trim_throttle"]
+            + s.autothrottle_gain_1_m_s * (s.approach_airspeed_m_s - seen["airspeed"]),
             0.0), 1.0))
+        return {"actuators": actuators, "throttle": throttle,
+                "elevator_input": elevator_ndi + pilot * p["motor_std_rad"] * noise[1]}
 
-        # 5. integrate the continuous states -------------------------------------------------
+    def _integrate(self, z, p, seen, pitch, controls) -> dict:
+        """5. RK4 over dt of every continuous state with the step's commands held (ZOH)."""
         held = {
-            "controls": ca.vertcat(actuators, throttle), "theta": p["theta"],
-            "reaction_delay_s": tau, "neuromuscular_lag_s": p["neuromuscular_lag_s"],
-            "f_factor": f_factor, "pitch_guidance_rad": pitch_guidance,
-            "elevator_input_rad": elevator_input, "hold_engaged": hold_engaged,
-            "commanded_altitude_m": h_c, "altitude_noise_m": altitude_noise,
+            "controls": ca.vertcat(controls["actuators"], controls["throttle"]),
+            "microburst": p["microburst"],
+            "reaction_delay_s": p["reaction_delay_s"], "neuromuscular_lag_s": p["neuromuscular_lag_s"],
+            "f_factor": seen["f_factor"], "pitch_guidance_rad": pitch["guidance"],
+            "elevator_input_rad": controls["elevator_input"], "hold_engaged": pitch["hold_engaged"],
+            "h_c_m": p["h_c_m"], "altitude_noise_m": seen["altitude_noise"],
             "hold_gain_scale": (p["hold_gain_scale"][0], p["hold_gain_scale"][1]),
         }
         zc = self.continuous.join({
-            "aircraft": x, "pade_f_factor": z["pade_f_factor"], "pade_pitch": z["pade_pitch"],
-            "elevator_lag_rad": z["elevator_lag_rad"], "hold_pitch_rad": hold_pitch,
-            "hold_integral_m_s": hold_integral,
+            "aircraft": seen["x"], "pade_f_factor": z["pade_f_factor"],
+            "pade_pitch": z["pade_pitch"], "elevator_lag_rad": z["elevator_lag_rad"],
+            "hold_pitch_rad": pitch["hold_pitch"], "hold_integral_m_times_s": pitch["hold_integral"],
         })
-        zc_next = self.continuous.split(rk4_step(
-            lambda state: self._continuous_derivative(state, held), zc, dt))
-        h_next = zc_next["aircraft"][11]
+        return self.continuous.split(rk4_step(
+            lambda state: self._continuous_derivative(state, held), zc, self.settings.time_step_s))
 
-        # 6. summaries over the escape ---------------------------------------------------------
+    def _summaries(self, z, seen, flags, pitch, controls, zc_next):
+        """6. The next state: integrated states, discrete states and the run's summaries."""
+        x, escaped, airspeed, alpha = seen["x"], flags["escaped"], seen["airspeed"], seen["alpha"]
+        h_next = zc_next["aircraft"][11]
         h_low = ca.fmin(x[11], h_next)
         new_low = ca.logic_and(escaped, h_low < z["h_min_m"])
-        time_next = z["time_s"] + dt
-        z_next = self.layout.join({
+        time_next = z["time_s"] + self.settings.time_step_s
+        return self.layout.join({
             **zc_next,
-            "actuators_rad": actuators, "mode": mode, "stall_latch": latch,
-            "stall_active": stall_now, "stall_pitch_rad": stall_pitch,
-            "register_stall": register_stall, "register_reached": register_reached,
-            "register_out": register_out,
+            "actuators_rad": controls["actuators"], "mode": flags["mode"],
+            "stall_latch": flags["latch"], "stall_active": flags["stall_now"],
+            "stall_pitch_rad": flags["stall_pitch"],
+            "register_stall": flags["register_stall"],
+            "register_reached": flags["register_reached"],
+            "register_shear_exited": flags["register_shear_exited"],
             "h_min_m": ca.if_else(new_low, h_low, z["h_min_m"]),
-            "t_escape_s": t_escape, "escaped": escaped,
-            "stall_triggered": ca.logic_or(z["stall_triggered"], stall_now),
+            "t_escape_s": flags["t_escape"], "escaped": escaped,
+            "stall_triggered": ca.logic_or(z["stall_triggered"], flags["stall_now"]),
             "crashed": ca.logic_or(z["crashed"], ca.logic_and(escaped, h_next <= 0.0)),
             "landed": ca.logic_or(z["landed"], ca.logic_and(1 - escaped, h_next <= 0.0)),
             "v_min_m_s": ca.if_else(escaped, ca.fmin(z["v_min_m_s"], airspeed), z["v_min_m_s"]),
@@ -277,10 +332,6 @@ class ClosedLoop:
                                         z["alpha_max_rad"]),
             "t_h_min_s": ca.if_else(new_low, time_next, z["t_h_min_s"]),
             "left_envelope": ca.logic_or(z["left_envelope"], self.envelope.outside(
-                x[6], x[7], alpha, beta, airspeed, y[OUTPUT_INDEX["mach"]])),
+                x[6], x[7], alpha, seen["beta"], airspeed, seen["y"][OUTPUT_INDEX["mach"]])),
             "time_s": time_next,
         })
-        finished = ca.logic_or(ca.logic_or(z["crashed"], z["landed"]), z["left_envelope"])
-        z_next = ca.if_else(finished, z_sym, z_next)
-        return ca.Function("closed_loop_step", [z_sym, noise, p_sym], [z_next],
-                           ["z", "noise", "p"], ["z_next"])

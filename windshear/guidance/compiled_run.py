@@ -30,6 +30,11 @@ def run_function(loop: ClosedLoop) -> tuple:
 
     ``run_summary(z0, noise[2 x M], p) -> z_end`` folds the step over a whole run:
     ``substeps`` steps per noise sample (noise held), M noise samples.
+
+    Parameters
+    ----------
+    loop : ClosedLoop
+        The closed loop to fold.
     """
     settings = loop.settings
     step = loop.step_function()

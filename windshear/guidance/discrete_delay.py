@@ -10,10 +10,26 @@ import casadi as ca
 
 
 def push(register, value):
-    """Shift the register by one step and insert the newest value at position 0."""
+    """Shift the register by one step and insert the newest value at position 0.
+
+    Parameters
+    ----------
+    register : casadi.SX (n,)
+        The last n samples, newest first.
+    value : casadi.SX
+        The newest sample.
+    """
     return ca.vertcat(value, register[0:register.shape[0] - 1])
 
 
 def delayed(register, delay_steps):
-    """Element ``delay_steps`` of the register (delay_steps may be symbolic, integer-valued)."""
+    """Element ``delay_steps`` of the register (delay_steps may be symbolic, integer-valued).
+
+    Parameters
+    ----------
+    register : casadi.SX (n,)
+        The last n samples, newest first.
+    delay_steps : casadi.SX or int
+        How many steps back, 0 to n - 1.
+    """
     return sum(ca.if_else(delay_steps == k, register[k], 0.0) for k in range(register.shape[0]))

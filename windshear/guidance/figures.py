@@ -10,7 +10,15 @@ from windshear.symbolic.plotting import headless_pyplot
 
 
 def history_figure(path, result) -> None:
-    """Altitude, airspeed, pitch and angle of attack of one run with history."""
+    """Altitude, airspeed, pitch and angle of attack of one run with history.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        Image file to write (its suffix names the format).
+    result : SimulationResult
+        A run simulated with ``history=True``.
+    """
     plt = headless_pyplot()
     h = result.history
     fig, axes = plt.subplots(4, 1, figsize=(7, 8), sharex=True)
@@ -26,17 +34,29 @@ def history_figure(path, result) -> None:
     plt.close(fig)
 
 
-def figure_4(path, h_c_m: float = 40.0, microburst=DEFAULT_MICROBURST, settings=None):
-    """Fig. 4: altitude histories of pitch, dive and altitude guidance, no pilot."""
+def figure_4(path, h_c: float = 40.0, microburst=DEFAULT_MICROBURST, settings=None):
+    """Fig. 4: altitude histories of pitch, dive and altitude guidance, no pilot.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        Image file to write.
+    h_c : float
+        Commanded altitude of dive and altitude guidance, m.
+    microburst : sequence of 5 float
+        [f_r, f_h, D_m, x_c_m, y_c_m], eq. (26).
+    settings : GuidanceSettings, optional
+        Default: the documented defaults.
+    """
     plt = headless_pyplot()
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
     results = {}
     for strategy, style in (("pitch", "-"), ("dive", "--"), ("altitude", "-.")):
-        result = simulate(strategy, h_c=h_c_m, microburst=microburst, pilot=None,
+        result = simulate(strategy, h_c=h_c, microburst=microburst, pilot=None,
                           settings=settings, history=True)
         results[strategy] = result
         h = result.history
-        label = strategy if strategy == "pitch" else f"{strategy} (h_c = {h_c_m:g} m)"
+        label = strategy if strategy == "pitch" else f"{strategy} (h_c = {h_c:g} m)"
         ax.plot(h["time_s"], h["h_m"], style, color="k", label=label)
     t_escape = results["pitch"].summary["t_escape_s"]
     ax.axvline(t_escape, color="0.6", lw=0.8)
@@ -53,24 +73,36 @@ def figure_4(path, h_c_m: float = 40.0, microburst=DEFAULT_MICROBURST, settings=
     return results
 
 
-def figure_11(path, h_c_m: float = 50.0, settings=None, pilot_seed=0):
+def figure_11(path, h_c: float = 50.0, settings=None, pilot_seed=0):
     """Fig. 11: altitude guidance at h_c = 50 m, three encounters, without and with the pilot
-    at the mean parameters of Table 1."""
+    at the mean parameters of Table 1.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        Image file to write.
+    h_c : float
+        Commanded altitude, m.
+    settings : GuidanceSettings, optional
+        Default: the documented defaults.
+    pilot_seed : int
+        Noise seed of the pilot runs.
+    """
     plt = headless_pyplot()
     encounters = ((2.0, 2.0), (2.0, 3.0), (3.0, 2.0))
     fig, axes = plt.subplots(1, 3, figsize=(11.0, 3.6), sharey=True)
     results = {}
     for ax, (f_r, f_h) in zip(axes, encounters):
-        theta = (f_r, f_h) + tuple(DEFAULT_MICROBURST[2:])
+        microburst = (f_r, f_h) + tuple(DEFAULT_MICROBURST[2:])
         for pilot, style, label in ((None, "--", "without pilot"),
                                     (PilotParameters.mean(), "-", "with pilot")):
-            result = simulate("altitude", h_c=h_c_m, microburst=theta, pilot=pilot,
+            result = simulate("altitude", h_c=h_c, microburst=microburst, pilot=pilot,
                               pilot_seed=pilot_seed, settings=settings, history=True)
             results[(f_r, f_h, label)] = result
             h = result.history
             ax.plot(h["time_s"], h["h_m"], style, color="k", label=label)
-        ax.axhline(h_c_m, color="0.6", lw=0.8)
-        ax.annotate(f"h_c = {h_c_m:g} m", (1.0, h_c_m), xytext=(0, 3), textcoords="offset points",
+        ax.axhline(h_c, color="0.6", lw=0.8)
+        ax.annotate(f"h_c = {h_c:g} m", (1.0, h_c), xytext=(0, 3), textcoords="offset points",
                     color="0.4", fontsize=8)
         ax.set_title(f"f_r = {f_r:g}, f_h = {f_h:g}")
         ax.set_xlabel("time, s")

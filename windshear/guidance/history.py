@@ -13,12 +13,22 @@ from windshear.symbolic.states import OUTPUT_NAMES, STATE_NAMES
 
 
 def history_table(loop: ClosedLoop, trajectory: np.ndarray, p: np.ndarray) -> dict:
-    """Named time histories (SI; ``*_deg`` in degrees) from a state trajectory (nz x N)."""
+    """Named time histories (SI; ``*_deg`` in degrees) from a state trajectory (nz x N).
+
+    Parameters
+    ----------
+    loop : ClosedLoop
+        The loop that produced the trajectory.
+    trajectory : numpy.ndarray (nz, N)
+        Closed-loop states over time.
+    p : numpy.ndarray
+        The run's parameter vector (:data:`windshear.guidance.closed_loop.PARAMETER_LAYOUT`).
+    """
     z = loop.layout.split(trajectory)
-    theta = PARAMETER_LAYOUT.split(p)["theta"]
+    microburst = PARAMETER_LAYOUT.split(p)["microburst"]
     outputs = loop.aircraft.output_function().map(trajectory.shape[1])
     controls = np.vstack([z["actuators_rad"], np.zeros((1, trajectory.shape[1]))])
-    y = np.array(outputs(z["aircraft"], controls, np.asarray(theta)))
+    y = np.array(outputs(z["aircraft"], controls, np.asarray(microburst)))
     table = {"time_s": z["time_s"]}
     for i, name in enumerate(STATE_NAMES):
         table[name] = z["aircraft"][i]
@@ -37,7 +47,15 @@ def history_table(loop: ClosedLoop, trajectory: np.ndarray, p: np.ndarray) -> di
 
 
 def write_history_csv(path, history: dict) -> None:
-    """Write a run's time history as CSV, one column per named series (units in the names)."""
+    """Write a run's time history as CSV, one column per named series (units in the names).
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        CSV file to write.
+    history : dict
+        Series name to 1-D array, all of one length.
+    """
     names = list(history)
     with open(path, "w", newline="") as stream:
         writer = csv.writer(stream)
@@ -47,7 +65,13 @@ def write_history_csv(path, history: dict) -> None:
 
 
 def mode_sequence(result) -> list[str]:
-    """Names of the modes visited, in order (needs a history)."""
+    """Names of the modes visited, in order (needs a history).
+
+    Parameters
+    ----------
+    result : SimulationResult
+        A run simulated with ``history=True``.
+    """
     if result.history is None:
         raise ValueError("mode_sequence needs a result simulated with history=True")
     names = MODE_NAMES[result.strategy]

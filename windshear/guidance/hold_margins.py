@@ -107,7 +107,13 @@ class HoldLoopPlant:
         self.C[0, LONGITUDINAL.index(11)] = 1.0
 
     def frequency_response(self, omega_rad_s) -> np.ndarray:
-        """P(j omega), m/rad, at the given frequencies."""
+        """P(j omega), m/rad, at the given frequencies.
+
+        Parameters
+        ----------
+        omega_rad_s : array_like
+            Angular frequencies, rad/s.
+        """
         n = self.A.shape[0]
         return np.array([(self.C @ np.linalg.solve(1j * w * np.eye(n) - self.A, self.B))[0, 0]
                          for w in np.atleast_1d(omega_rad_s)])
@@ -120,7 +126,15 @@ class HoldLoopPlant:
 
 
 def hold_controller(settings: GuidanceSettings, scale_pi: float = 1.0, scale_d: float = 1.0):
-    """C(s) of eqs. (13)-(14) from -h to theta_c (python-control TransferFunction)."""
+    """C(s) of eqs. (13)-(14) from -h to theta_c (python-control TransferFunction).
+
+    Parameters
+    ----------
+    settings : GuidanceSettings
+        The hold gains and the filter gain.
+    scale_pi, scale_d : float
+        Factors on K_ph, K_ih and on K_dh.
+    """
     import control
 
     s = settings
@@ -138,6 +152,13 @@ def hold_loop_margins(plant: HoldLoopPlant, scale_pi: float = 1.0, scale_d: floa
     at 1.3 V_s: pitch up, lose speed, descend), so the closed hold loop keeps one slow real pole
     of order +0.01 1/s (a speed divergence over minutes, which the throttle removes in flight).
     The margins at the crossovers describe the fast, oscillatory part that decides an escape.
+
+    Parameters
+    ----------
+    plant : HoldLoopPlant
+        The linearised plant theta_c -> h.
+    scale_pi, scale_d : float
+        Factors on K_ph, K_ih and on K_dh.
     """
     import control
 
@@ -157,7 +178,17 @@ def hold_loop_margins(plant: HoldLoopPlant, scale_pi: float = 1.0, scale_d: floa
 
 def margin_table(settings: GuidanceSettings | None = None, scales=(0.5, 0.75, 1.0, 1.5, 2.0),
                  pilots=None) -> list[dict]:
-    """Margins against the gain scale (s_pi = s_d) for the controller alone and each pilot."""
+    """Margins against the gain scale (s_pi = s_d) for the controller alone and each pilot.
+
+    Parameters
+    ----------
+    settings : GuidanceSettings, optional
+        Default: the documented defaults.
+    scales : sequence of float
+        Gain scales to tabulate.
+    pilots : dict, optional
+        Label to PilotParameters (default: none and the mean pilot).
+    """
     settings = settings if settings is not None else GuidanceSettings()
     pilots = pilots if pilots is not None else {"no pilot": None, "mean pilot": PilotParameters.mean()}
     rows = []

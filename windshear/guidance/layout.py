@@ -7,7 +7,13 @@ import numpy as np
 
 
 class Layout:
-    """An ordered set of named blocks with sizes."""
+    """An ordered set of named blocks with sizes.
+
+    Parameters
+    ----------
+    blocks : sequence of (str, int)
+        Block names and sizes, in order.
+    """
 
     def __init__(self, blocks):
         self.sizes = dict(blocks)
@@ -19,7 +25,13 @@ class Layout:
         self.size = start
 
     def split(self, vector) -> dict:
-        """Dictionary of the blocks of a CasADi or numpy vector (scalars for size-1 blocks)."""
+        """Dictionary of the blocks of a CasADi or numpy vector (scalars for size-1 blocks).
+
+        Parameters
+        ----------
+        vector : casadi.SX, casadi.MX or numpy.ndarray
+            A vector of the layout's total size (a numpy array may have columns).
+        """
         parts = {}
         for name, part in self.slices.items():
             block = vector[part]
@@ -27,13 +39,26 @@ class Layout:
         return parts
 
     def join(self, parts: dict):
-        """Flat CasADi vector from a dictionary of blocks (all names required)."""
+        """Flat CasADi vector from a dictionary of blocks (all names required).
+
+        Parameters
+        ----------
+        parts : dict
+            Block name to value (CasADi or numbers).
+        """
         missing = set(self.sizes) - set(parts)
         if missing:
             raise KeyError(f"missing blocks: {sorted(missing)}")
         return ca.vertcat(*[parts[name] for name in self.sizes])
 
     def join_numeric(self, parts: dict) -> np.ndarray:
+        """Flat numpy vector from a dictionary of blocks (all names required).
+
+        Parameters
+        ----------
+        parts : dict
+            Block name to number or array.
+        """
         vector = np.zeros(self.size)
         for name, part in self.slices.items():
             vector[part] = np.asarray(parts[name], dtype=float).ravel()

@@ -25,7 +25,21 @@ from windshear.symbolic.kinematics import euler_rates
 
 
 def pitch_acceleration(aircraft: Aircraft, x, u, wind_ned, wind_jacobian_ned):
-    """theta_ddot (rad/s^2) of the full model, as a CasADi expression."""
+    """theta_ddot (rad/s^2) of the full model, as a CasADi expression.
+
+    Parameters
+    ----------
+    aircraft : windshear.symbolic.aircraft.Aircraft
+        The symbolic aircraft.
+    x : casadi.SX (13,)
+        Aircraft state.
+    u : casadi.SX (4,)
+        Controls.
+    wind_ned : casadi.SX (3,)
+        Wind at the aircraft, NED, m/s.
+    wind_jacobian_ned : casadi.SX (3, 3)
+        Its gradient, 1/s.
+    """
     x_dot = aircraft.derivatives(x, u, wind_ned, wind_jacobian_ned, saturate=False)
     phi, p, q, r = x[6], x[3], x[4], x[5]
     phi_dot, _, _ = euler_rates(phi, x[7], p, q, r)
@@ -36,6 +50,11 @@ def ndi_terms_function(aircraft: Aircraft) -> ca.Function:
     """``ndi_terms(x, u, wind_ned) -> (f_theta0, f_theta_e)`` with the wind gradients unknown (0).
 
     u[0] (the elevator) is ignored: the terms are evaluated at delta_e = 0 and differentiated.
+
+    Parameters
+    ----------
+    aircraft : windshear.symbolic.aircraft.Aircraft
+        The symbolic aircraft whose pitch acceleration is inverted.
     """
     x = ca.SX.sym("x", 13)
     u = ca.SX.sym("u", 4)
@@ -52,7 +71,25 @@ def ndi_terms_function(aircraft: Aircraft) -> ca.Function:
 
 def ndi_elevator_command(f_theta0, f_theta_e, theta_rad, theta_dot_rad_s, theta_c_rad,
                          k_theta1, k_theta2, theta_c_dot=0.0, theta_c_ddot=0.0):
-    """Elevator command (rad) of eqs. (2)-(3)."""
+    """Elevator command (rad) of eqs. (2)-(3).
+
+    Parameters
+    ----------
+    f_theta0 : casadi.SX
+        theta_ddot at zero elevator, rad/s^2.
+    f_theta_e : casadi.SX
+        d theta_ddot / d elevator, 1/s^2.
+    theta_rad, theta_dot_rad_s : casadi.SX
+        Observed pitch (rad) and pitch rate (rad/s).
+    theta_c_rad : casadi.SX
+        Pitch command, rad.
+    k_theta1 : float
+        K_theta1, 1/s.
+    k_theta2 : float
+        K_theta2, 1/s^2.
+    theta_c_dot, theta_c_ddot : casadi.SX or float
+        Rate (rad/s) and acceleration (rad/s^2) of the command (feedforward).
+    """
     u_theta = (theta_c_ddot - k_theta1 * (theta_dot_rad_s - theta_c_dot)
                - k_theta2 * (theta_rad - theta_c_rad))
     return (u_theta - f_theta0) / f_theta_e

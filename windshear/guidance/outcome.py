@@ -43,14 +43,30 @@ OUTCOMES = ("survived", "crashed", "loss_of_control", "undecided", "no_alarm")
 
 def climb_rate_m_s(aircraft_states) -> np.ndarray:
     """dh/dt (m/s, up positive) of aircraft states (13 x n or 13,), from the body velocity and
-    the Euler angles (third row of the body-to-NED rotation, sign flipped)."""
+    the Euler angles (third row of the body-to-NED rotation, sign flipped).
+
+    Parameters
+    ----------
+    aircraft_states : numpy.ndarray (13,) or (13, n)
+        Aircraft states (:mod:`windshear.symbolic.states`).
+    """
     x = np.asarray(aircraft_states, dtype=float)
     u, v, w, phi, theta = x[0], x[1], x[2], x[6], x[7]
     return u * np.sin(theta) - v * np.sin(phi) * np.cos(theta) - w * np.cos(phi) * np.cos(theta)
 
 
 def undecided_mask(layout: Layout, z_end, start_altitude_m: float) -> np.ndarray:
-    """Escaped runs, neither crashed nor lost, still below the start height and descending."""
+    """Escaped runs, neither crashed nor lost, still below the start height and descending.
+
+    Parameters
+    ----------
+    layout : Layout
+        The closed-loop state layout.
+    z_end : numpy.ndarray (nz, n)
+        Final closed-loop states.
+    start_altitude_m : float
+        Start height of the approach, m.
+    """
     z = layout.split(np.asarray(z_end, dtype=float).reshape(layout.size, -1))
     x = z["aircraft"]
     with np.errstate(invalid="ignore"):
@@ -61,7 +77,21 @@ def undecided_mask(layout: Layout, z_end, start_altitude_m: float) -> np.ndarray
 
 def summaries_from_states(layout: Layout, z_end, start_altitude_m: float, clipped,
                           extensions) -> dict:
-    """Summary columns (numpy arrays over runs) from final closed-loop states (nz x n)."""
+    """Summary columns (numpy arrays over runs) from final closed-loop states (nz x n).
+
+    Parameters
+    ----------
+    layout : Layout
+        The closed-loop state layout.
+    z_end : numpy.ndarray (nz, n)
+        Final closed-loop states.
+    start_altitude_m : float
+        Start height of the approach, m.
+    clipped : array_like of bool (n,)
+        Whether each run's reaction delay was clipped to the register span.
+    extensions : array_like of int (n,)
+        Horizons each run was flown on (:func:`fly_until_decided`).
+    """
     z_end = np.asarray(z_end, dtype=float).reshape(layout.size, -1)
     z = layout.split(z_end)
     finite = np.all(np.isfinite(z_end), axis=0)
@@ -96,13 +126,29 @@ def summaries_from_states(layout: Layout, z_end, start_altitude_m: float, clippe
 
 
 def lost(columns: dict, rows=slice(None)) -> np.ndarray:
-    """Ground contact or loss of control: the aircraft is lost (rows of summary columns)."""
+    """Ground contact or loss of control: the aircraft is lost (rows of summary columns).
+
+    Parameters
+    ----------
+    columns : dict
+        Summary columns (:data:`SUMMARY_COLUMNS`).
+    rows : slice or index array
+        The runs to look at.
+    """
     return np.asarray(columns["crashed"])[rows] | np.asarray(columns["loss_of_control"])[rows]
 
 
 def escapes(columns: dict, rows=slice(None)) -> np.ndarray:
     """Indices, among ``rows``, of the runs that escaped with finite numerics: the runs every
-    escape statistic is over."""
+    escape statistic is over.
+
+    Parameters
+    ----------
+    columns : dict
+        Summary columns.
+    rows : slice or index array
+        The runs to look at.
+    """
     index = np.arange(len(columns["escaped"]))[rows]
     keep = np.asarray(columns["escaped"])[index] & (np.asarray(columns["status"])[index] == "ok")
     return index[keep]
@@ -110,14 +156,30 @@ def escapes(columns: dict, rows=slice(None)) -> np.ndarray:
 
 def escape_h_min(columns: dict, rows=slice(None)) -> np.ndarray:
     """h_min of the escapes among ``rows``, with -inf for a lost aircraft out of control (it
-    reaches any altitude below it), so that the CDF at 0 equals P(crash)."""
+    reaches any altitude below it), so that the CDF at 0 equals P(crash).
+
+    Parameters
+    ----------
+    columns : dict
+        Summary columns.
+    rows : slice or index array
+        The runs to look at.
+    """
     index = escapes(columns, rows)
     return np.where(np.asarray(columns["loss_of_control"])[index], -np.inf,
                     np.asarray(columns["h_min_m"])[index])
 
 
 def failed_columns(n: int, status: str) -> dict:
-    """Summary columns of n runs that never flew (e.g. status "no_trim")."""
+    """Summary columns of n runs that never flew (e.g. status "no_trim").
+
+    Parameters
+    ----------
+    n : int
+        Number of runs.
+    status : str
+        Their status.
+    """
     columns = {name: np.full(n, np.nan) for name in SUMMARY_COLUMNS}
     for name in BOOLEAN_COLUMNS:
         columns[name] = np.zeros(n, dtype=bool)
@@ -135,6 +197,23 @@ def fly_until_decided(run, z_end, parameters, extension_noise, layout: Layout,
     columns)`` gives the standard noise of extension k for those run columns (2 x M*len). Returns
     (z_end, extensions per run). Runs that are decided are never integrated again, so their
     numbers are those of the plain horizon.
+
+    Parameters
+    ----------
+    run : casadi.Function
+        ``run(z0, noise, p) -> z_end`` over columns of runs.
+    z_end : numpy.ndarray (nz, n)
+        Final states of the plain horizon.
+    parameters : numpy.ndarray (np, n)
+        The runs' parameter vectors.
+    extension_noise : callable
+        ``extension_noise(k, columns) -> (2, M * len(columns))`` standard noise of extension k.
+    layout : Layout
+        The closed-loop state layout.
+    start_altitude_m : float
+        Start height of the approach, m.
+    max_extensions : int
+        Largest number of further horizons.
     """
     z_end = np.array(z_end, dtype=float).reshape(layout.size, -1)
     extensions = np.zeros(z_end.shape[1], dtype=int)

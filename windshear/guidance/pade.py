@@ -23,7 +23,13 @@ import casadi as ca
 
 
 def pade_coefficients(order: int) -> list[float]:
-    """Coefficients c_0..c_n of P_n (c_0 = 1)."""
+    """Coefficients c_0..c_n of P_n (c_0 = 1).
+
+    Parameters
+    ----------
+    order : int
+        Order n of the Pade approximant.
+    """
     if order < 1:
         raise ValueError(f"Pade order must be at least 1, got {order}")
     n = order
@@ -40,7 +46,19 @@ def _monic(order, tau_s):
 
 
 def pade_derivative(state, u, tau_s, order: int):
-    """Time derivative of the delay's states (order,) for input u."""
+    """Time derivative of the delay's states (order,) for input u.
+
+    Parameters
+    ----------
+    state : casadi.SX (order,)
+        The delay's states.
+    u : casadi.SX
+        Input signal.
+    tau_s : casadi.SX
+        Delay, s.
+    order : int
+        Pade order.
+    """
     d, _ = _monic(order, tau_s)
     derivatives = [state[i + 1] for i in range(order - 1)]
     derivatives.append(u - sum(d[i] * state[i] for i in range(order)))
@@ -48,12 +66,34 @@ def pade_derivative(state, u, tau_s, order: int):
 
 
 def pade_output(state, u, tau_s, order: int):
-    """Delayed signal y for states and input u."""
+    """Delayed signal y for states and input u.
+
+    Parameters
+    ----------
+    state : casadi.SX (order,)
+        The delay's states.
+    u : casadi.SX
+        Input signal.
+    tau_s : casadi.SX
+        Delay, s.
+    order : int
+        Pade order.
+    """
     d, e = _monic(order, tau_s)
     return (-1) ** order * (u + sum((e[i] - d[i]) * state[i] for i in range(order)))
 
 
 def pade_steady_state(u, tau_s, order: int):
-    """States at rest with constant input u (then y = u): x_1 = u / d_0, others 0."""
+    """States at rest with constant input u (then y = u): x_1 = u / d_0, others 0.
+
+    Parameters
+    ----------
+    u : casadi.SX or float
+        Constant input.
+    tau_s : casadi.SX or float
+        Delay, s.
+    order : int
+        Pade order.
+    """
     d, _ = _monic(order, tau_s)
     return ca.vertcat(u / d[0], *([0.0] * (order - 1)))

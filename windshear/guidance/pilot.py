@@ -66,7 +66,13 @@ class PilotParameters:
 
     @classmethod
     def from_table_units(cls, values: dict) -> PilotParameters:
-        """From values keyed as in :data:`TABLE_1` (pitch and motor variances in deg^2)."""
+        """From values keyed as in :data:`TABLE_1` (pitch and motor variances in deg^2).
+
+        Parameters
+        ----------
+        values : dict
+            The five parameters keyed as in :data:`TABLE_1`.
+        """
         return cls(
             reaction_delay_s=values["reaction_delay_s"],
             neuromuscular_lag_s=values["neuromuscular_lag_s"],
@@ -76,6 +82,7 @@ class PilotParameters:
         )
 
     def as_dict(self) -> dict:
+        """The five parameters by field name (SI)."""
         return {
             "reaction_delay_s": self.reaction_delay_s,
             "neuromuscular_lag_s": self.neuromuscular_lag_s,

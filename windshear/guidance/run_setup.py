@@ -16,67 +16,92 @@ from windshear.guidance.pilot import PilotParameters
 from windshear.guidance.settings import GuidanceSettings
 from windshear.guidance.strategies import Strategy
 from windshear.symbolic.microburst import PARAMETER_NAMES, microburst_function
+from windshear.symbolic.ranges import check_number
 from windshear.symbolic.states import OUTPUT_INDEX
 from windshear.symbolic.trim import trim_glide_path
 
 DEFAULT_MICROBURST = (2.0, 2.0, 2000.0, -1500.0, 0.0)
-"""theta = [f_r, f_h, D_m, x_c_m, y_c_m] at the means of eq. (28)."""
+"""microburst = [f_r, f_h, D_m, x_c_m, y_c_m] at the means of eq. (28)."""
+MICROBURST_RANGES = {"f_r": (0.0, 10.0), "f_h": (0.0, 10.0), "D_m": (100.0, 10000.0)}
+"""Range the simulator accepts for the intensities (dimensionless) and the diameter (m); the
+centre x_c_m, y_c_m may be anywhere."""
 
 UNUSED_COMMANDED_ALTITUDE_M = 1.0
 """Placeholder h_c of pitch guidance, which has none (see :func:`run_parameters`)."""
 
 
-def validate_microburst(theta) -> tuple:
-    """Check theta = [f_r, f_h, D, x_c, y_c]; raise ValueError naming the field."""
-    values = tuple(float(v) for v in theta)
+def validate_microburst(microburst) -> tuple:
+    """Check microburst = [f_r, f_h, D, x_c, y_c]; raise ValueError naming the field.
+
+    Parameters
+    ----------
+    microburst : sequence of 5 float
+        [f_r, f_h, D_m, x_c_m, y_c_m], eq. (26).
+
+    Returns
+    -------
+    tuple of 5 float
+    """
+    values = tuple(float(v) for v in microburst)
     if len(values) != 5:
         raise ValueError(f"microburst needs 5 parameters {PARAMETER_NAMES}, got {len(values)}")
     for name, value in zip(PARAMETER_NAMES, values):
-        if not math.isfinite(value):
-            raise ValueError(f"microburst {name} = {value} must be finite")
-    f_r, f_h, diameter, _, _ = values
-    if not 0.0 <= f_r <= 10.0:
-        raise ValueError(f"microburst f_r = {f_r:g} is out of range; allowed [0, 10]")
-    if not 0.0 <= f_h <= 10.0:
-        raise ValueError(f"microburst f_h = {f_h:g} is out of range; allowed [0, 10]")
-    if not 100.0 <= diameter <= 10000.0:
-        raise ValueError(f"microburst D = {diameter:g} m is out of range; allowed [100, 10000] m")
+        low, high = MICROBURST_RANGES.get(name, (None, None))
+        check_number(f"microburst {name}", value, low, high)
     return values
 
 
-def start_position(settings: GuidanceSettings, theta) -> tuple:
+def start_position(settings: GuidanceSettings, microburst) -> tuple:
     """(x0, h0) in m: where the approach starts on the glide path.
 
     By default ``start_altitude_m`` up the path, whatever the microburst. With
     ``start_clear_of_outflow`` = c > 0, an approach that would start within c D/2 of the
     microburst's centre (horizontally) starts farther out and higher on the same path, on that
     circle's upwind side, so that it always flies into the outflow from outside.
+
+    Parameters
+    ----------
+    settings : GuidanceSettings
+        Start height, glide slope, aim point and ``start_clear_of_outflow``.
+    microburst : sequence of 5 float
+        [f_r, f_h, D_m, x_c_m, y_c_m].
     """
     s = settings
     tan_gamma = math.tan(s.glide_slope_rad)
     x0 = s.aim_point_x_m - s.start_altitude_m / tan_gamma
-    clearance = s.start_clear_of_outflow * float(theta[2]) / 2.0
-    x_c, y_c = float(theta[3]), float(theta[4])
+    clearance = s.start_clear_of_outflow * float(microburst[2]) / 2.0
+    x_c, y_c = float(microburst[3]), float(microburst[4])
     if clearance > 0.0 and abs(y_c) < clearance and math.hypot(x0 - x_c, y_c) < clearance:
         x0 = x_c - math.sqrt(clearance**2 - y_c**2)
     return x0, (s.aim_point_x_m - x0) * tan_gamma
 
 
-def _start_point(settings: GuidanceSettings, theta):
+def _start_point(settings: GuidanceSettings, microburst):
     """Start position (x0, h0) and the microburst's wind and Jacobian there."""
-    x0, h0 = start_position(settings, theta)
-    wind, jacobian = microburst_function()([x0, 0.0, -h0], theta)
+    x0, h0 = start_position(settings, microburst)
+    wind, jacobian = microburst_function()([x0, 0.0, -h0], microburst)
     return (x0, h0), np.array(wind).ravel(), jacobian
 
 
-def start_trim(loop: ClosedLoop, theta):
-    """Trim on the glide path at the start point in the local wind of the microburst theta.
+def start_trim(loop: ClosedLoop, microburst):
+    """Trim on the glide path at the start point in the local wind of the microburst.
 
     Depends on the microburst only (not on the pilot or the strategy), so a study computes it
     once per sample. Raises TrimError when the local wind makes the approach untrimmable.
+
+    Parameters
+    ----------
+    loop : ClosedLoop
+        The closed loop (its aircraft and settings).
+    microburst : sequence of 5 float
+        [f_r, f_h, D_m, x_c_m, y_c_m].
+
+    Returns
+    -------
+    windshear.symbolic.trim.TrimResult
     """
     s = loop.settings
-    (x0, h0), wind, _ = _start_point(s, theta)
+    (x0, h0), wind, _ = _start_point(s, microburst)
     return trim_glide_path(loop.aircraft, s.approach_airspeed_m_s, -s.glide_slope_rad,
                            h0, x_m=x0, wind_ned_m_s=wind)
 
@@ -87,15 +112,26 @@ def _delay_pilot(pilot: PilotParameters | None) -> PilotParameters:
     return pilot if pilot is not None else PilotParameters.mean()
 
 
-def initial_conditions(loop: ClosedLoop, theta, pilot: PilotParameters | None, trim=None):
+def initial_conditions(loop: ClosedLoop, microburst, pilot: PilotParameters | None, trim=None):
     """(z0, trim) on the glide path at the start point, trimmed in the local wind.
 
     ``trim`` may be passed in when already known for this microburst (:func:`start_trim`).
+
+    Parameters
+    ----------
+    loop : ClosedLoop
+        The closed loop.
+    microburst : sequence of 5 float
+        [f_r, f_h, D_m, x_c_m, y_c_m].
+    pilot : PilotParameters or None
+        The pilot (None: no pilot model).
+    trim : windshear.symbolic.trim.TrimResult, optional
+        The start trim, if already computed.
     """
     s = loop.settings
-    _, wind, jacobian = _start_point(s, theta)
+    _, wind, jacobian = _start_point(s, microburst)
     if trim is None:
-        trim = start_trim(loop, theta)
+        trim = start_trim(loop, microburst)
     y = np.array(loop.outputs_function(trim.state, trim.controls, wind, jacobian)).ravel()
     f_factor = y[OUTPUT_INDEX["f_factor"]]
     tau = _delay_pilot(pilot).reaction_delay_s
@@ -104,17 +140,17 @@ def initial_conditions(loop: ClosedLoop, theta, pilot: PilotParameters | None, t
     z0 = loop.layout.join_numeric({
         "aircraft": trim.state, "pade_f_factor": pade(f_factor),
         "pade_pitch": pade(trim.theta_rad), "elevator_lag_rad": trim.elevator_rad,
-        "hold_pitch_rad": 0.0, "hold_integral_m_s": 0.0, "actuators_rad": trim.controls[0:3],
+        "hold_pitch_rad": 0.0, "hold_integral_m_times_s": 0.0, "actuators_rad": trim.controls[0:3],
         "mode": 0.0, "stall_latch": 0.0, "stall_active": 0.0, "stall_pitch_rad": 0.0,
         "register_stall": np.zeros(n_reg), "register_reached": np.zeros(n_reg),
-        "register_out": np.zeros(n_reg), "h_min_m": 1e9, "t_escape_s": -1.0, "escaped": 0.0,
+        "register_shear_exited": np.zeros(n_reg), "h_min_m": 1e9, "t_escape_s": -1.0, "escaped": 0.0,
         "stall_triggered": 0.0, "crashed": 0.0, "landed": 0.0, "v_min_m_s": 1e9,
         "alpha_max_rad": -1e9, "t_h_min_s": -1.0, "left_envelope": 0.0, "time_s": 0.0,
     })
     return z0, trim
 
 
-def run_parameters(strategy: Strategy, h_c: float, theta, pilot: PilotParameters | None,
+def run_parameters(strategy: Strategy, h_c: float, microburst, pilot: PilotParameters | None,
                    settings: GuidanceSettings, trim_throttle: float, hold_gain_scale=(1.0, 1.0)):
     """(p vector, delay_clipped) for one run.
 
@@ -124,6 +160,23 @@ def run_parameters(strategy: Strategy, h_c: float, theta, pilot: PilotParameters
     Pitch guidance has no commanded altitude: its ``h_c`` (NaN in a study's table) is replaced
     by a finite placeholder, because the loop evaluates every strategy's branch and a NaN there
     would reach the altitude-hold states.
+
+    Parameters
+    ----------
+    strategy : Strategy
+        Escape strategy.
+    h_c : float
+        Commanded altitude, m (ignored by pitch guidance).
+    microburst : sequence of 5 float
+        [f_r, f_h, D_m, x_c_m, y_c_m].
+    pilot : PilotParameters or None
+        The pilot (None: no pilot model).
+    settings : GuidanceSettings
+        The loop's settings.
+    trim_throttle : float
+        Throttle of the start trim, 0..1.
+    hold_gain_scale : (float, float)
+        (s_pi, s_d).
     """
     used = _delay_pilot(pilot)
     scale_pi, scale_d = (float(v) for v in hold_gain_scale)
@@ -138,12 +191,12 @@ def run_parameters(strategy: Strategy, h_c: float, theta, pilot: PilotParameters
     observation_variance = (used.altitude_noise_variance_m2 if strategy is Strategy.ALTITUDE
                             else used.pitch_noise_variance_rad2)
     p = PARAMETER_LAYOUT.join_numeric({
-        "theta": theta, "reaction_delay_s": used.reaction_delay_s,
+        "microburst": microburst, "reaction_delay_s": used.reaction_delay_s,
         "neuromuscular_lag_s": used.neuromuscular_lag_s,
         "observation_std": math.sqrt(observation_variance),
         "motor_std_rad": math.sqrt(used.motor_noise_variance_rad2),
         "delay_steps": min(steps, settings.register_length - 1),
-        "strategy": int(strategy), "commanded_altitude_m": h_c,
+        "strategy": int(strategy), "h_c_m": h_c,
         "pilot_on": 0.0 if pilot is None else 1.0, "trim_throttle": trim_throttle,
         "hold_gain_scale": [scale_pi, scale_d],
     })

@@ -9,6 +9,8 @@ from __future__ import annotations
 import math
 from dataclasses import asdict, dataclass, fields
 
+from windshear.symbolic.ranges import check_number, range_text
+
 
 @dataclass(frozen=True)
 class GuidanceSettings:
@@ -43,6 +45,7 @@ class GuidanceSettings:
     approach_airspeed_m_s: float = 75.0
     """Reference approach speed, about 1.3 V_s (1-g stall 58 m/s)."""
     glide_slope_rad: float = math.radians(3.0)
+    """Glide-path angle below the horizon, rad (the standard 3 deg ILS slope)."""
     start_altitude_m: float = 180.0
     """Start height on the glide path (docs/paper-errata.md: about 3.2 km out, 180 m up)."""
     start_clear_of_outflow: float = 0.0
@@ -67,7 +70,9 @@ class GuidanceSettings:
 
     # --- NDI pitch controller, eqs. (2)-(11) -----------------------------------------------
     ndi_k_theta1_1_s: float = 3.2
+    """K_theta1 of eq. (3), 1/s: 2 zeta omega of the pitch response (11)."""
     ndi_k_theta2_1_s2: float = 4.0
+    """K_theta2 of eq. (3), 1/s^2: omega^2 of the pitch response (11)."""
 
     # --- altitude guidance: descent-rate schedule, hold (13)-(14), climb -------------------
     rate_schedule_gain_1_s: float = 0.25
@@ -105,6 +110,7 @@ class GuidanceSettings:
     roll_gain: float = 2.0
     """Aileron per rad of bank, rad/rad (wings level)."""
     roll_rate_gain_s: float = 1.0
+    """Aileron per rad/s of roll rate, s (roll damping)."""
     yaw_rate_gain_s: float = 1.0
     """Rudder per rad/s of yaw rate (yaw damper)."""
     sideslip_gain: float = 0.5
@@ -135,6 +141,7 @@ class GuidanceSettings:
 
     @property
     def steps(self) -> int:
+        """Integration steps per run."""
         return self.substeps * self.noise_samples
 
     @property
@@ -143,6 +150,13 @@ class GuidanceSettings:
         return int(math.ceil(self.max_reaction_delay_s / self.time_step_s)) + 1
 
     def replace(self, **changes) -> GuidanceSettings:
+        """A copy with some settings changed (each checked against its range).
+
+        Parameters
+        ----------
+        **changes
+            Setting name to new value.
+        """
         values = asdict(self)
         unknown = set(changes) - {f.name for f in fields(self)}
         if unknown:
@@ -151,6 +165,7 @@ class GuidanceSettings:
         return GuidanceSettings(**values)
 
     def as_dict(self) -> dict:
+        """Every setting by name."""
         return asdict(self)
 
 
@@ -200,16 +215,19 @@ INTEGER_SETTINGS = ("pade_order", "max_extensions")
 
 
 def check_setting(name: str, value) -> None:
-    """Raise ValueError naming the setting, its value and its allowed range."""
+    """Raise ValueError naming the setting, its value and its allowed range.
+
+    Parameters
+    ----------
+    name : str
+        Setting name (a key of :data:`SETTING_RANGES`).
+    value : int or float
+        Its value.
+    """
     low, high, low_open, high_open = SETTING_RANGES[name]
-    integer = name in INTEGER_SETTINGS
-    if isinstance(value, bool) or not isinstance(value, int if integer else (int, float)) or (
-            not integer and not math.isfinite(value)):
-        raise ValueError(f"setting {name} = {value!r} must be "
-                         f"{'an integer' if integer else 'a finite number'}")
-    if (value <= low if low_open else value < low) or (value >= high if high_open else value > high):
-        unit = f" (= {value / _DEG:g} deg; allowed in deg: {low / _DEG:g} to {high / _DEG:g})" \
-            if name.endswith("_rad") else ""
-        raise ValueError(f"setting {name} = {value!r} is out of range; allowed "
-                         f"{'(' if low_open else '['}{low:g}, {high:g}{')' if high_open else ']'}"
-                         f"{unit}")
+    note = ""
+    if name.endswith("_rad") and isinstance(value, (int, float)) and not isinstance(value, bool):
+        note = (f" (= {value / _DEG:g} deg; allowed in deg: "
+                f"{range_text(low / _DEG, high / _DEG, low_open, high_open)})")
+    check_number(f"setting {name}", value, low, high, low_open=low_open, high_open=high_open,
+                 integer=name in INTEGER_SETTINGS, note=note)

@@ -49,10 +49,29 @@ class SimulationResult:
     loss_of_control, undecided or no_alarm; ``status`` "ok" or "nan"; ``extensions`` how many
     horizons an undecided run was flown on), and end_state (13 states, SI).
     ``history`` (when requested): dict of 1-D arrays over time, names with units.
+
+    Attributes
+    ----------
+    strategy : Strategy
+        The escape strategy flown.
+    h_c_m : float
+        h_c, m (None in the JSON for pitch guidance, which does not use it).
+    microburst : tuple of 5 float
+        [f_r, f_h, D_m, x_c_m, y_c_m].
+    pilot : PilotParameters or None
+        The pilot, None without the pilot model.
+    settings : GuidanceSettings
+        The settings of the run.
+    summary : dict
+        As above.
+    history : dict or None
+        As above.
+    pilot_seed : int or None
+        The noise seed used (None without a pilot).
     """
 
     strategy: Strategy
-    commanded_altitude_m: float
+    h_c_m: float
     microburst: tuple
     pilot: PilotParameters | None
     settings: GuidanceSettings
@@ -69,7 +88,7 @@ class SimulationResult:
             "time_step_s": self.settings.time_step_s,
             "strategy": self.strategy.label,
             # pitch guidance has no commanded altitude
-            "h_c_m": None if self.strategy is Strategy.PITCH else self.commanded_altitude_m,
+            "h_c_m": None if self.strategy is Strategy.PITCH else self.h_c_m,
             "microburst": dict(zip(PARAMETER_NAMES, self.microburst)),
             "pilot": None if self.pilot is None else self.pilot.as_dict(),
             **self.summary,
@@ -79,7 +98,19 @@ class SimulationResult:
 def summarize(loop: ClosedLoop, z_end: np.ndarray, delay_clipped: bool = False,
               extensions: int = 0) -> dict:
     """Summary dictionary of one run from its final closed-loop state
-    (:func:`windshear.guidance.outcome.summaries_from_states`, one column)."""
+    (:func:`windshear.guidance.outcome.summaries_from_states`, one column).
+
+    Parameters
+    ----------
+    loop : ClosedLoop
+        The loop that flew the run.
+    z_end : numpy.ndarray (nz,)
+        Final closed-loop state.
+    delay_clipped : bool
+        Whether the reaction delay was clipped.
+    extensions : int
+        Further horizons flown.
+    """
     columns = summaries_from_states(loop.layout, np.asarray(z_end, dtype=float).reshape(-1, 1),
                                     loop.settings.start_altitude_m, [delay_clipped], [extensions])
     summary = {}
@@ -124,7 +155,7 @@ def simulate(strategy="pitch", h_c: float = 40.0, microburst=DEFAULT_MICROBURST,
     strategy = Strategy.parse(strategy)
     if not (isinstance(h_c, (int, float)) and math.isfinite(h_c) and h_c > 0.0):
         raise ValueError(f"h_c = {h_c!r} must be a positive number of metres")
-    theta = validate_microburst(microburst)
+    microburst = validate_microburst(microburst)
     if isinstance(pilot, str):
         if pilot not in ("mean", "none"):
             raise ValueError(f"pilot = {pilot!r}; allowed: 'mean', 'none' or PilotParameters")
@@ -135,8 +166,8 @@ def simulate(strategy="pitch", h_c: float = 40.0, microburst=DEFAULT_MICROBURST,
     settings = settings if settings is not None else GuidanceSettings()
     airframe = airframe if airframe is not None else load_airframe()
     loop, step, run = compiled_loop(airframe, settings)
-    z0, trim = initial_conditions(loop, theta, pilot)
-    p, clipped = run_parameters(strategy, float(h_c), theta, pilot, settings, trim.throttle)
+    z0, trim = initial_conditions(loop, microburst, pilot)
+    p, clipped = run_parameters(strategy, float(h_c), microburst, pilot, settings, trim.throttle)
     noise = standard_noise(pilot_seed, settings.noise_samples)
     z_end, flown_on = fly_until_decided(
         lambda z, w, q: np.array(run(z, w, q)), np.array(run(z0, noise, p)), p[:, None],
@@ -154,7 +185,7 @@ def simulate(strategy="pitch", h_c: float = 40.0, microburst=DEFAULT_MICROBURST,
                                                np.tile(p[:, None], (1, n))))
         trajectory = np.hstack([z0[:, None], trajectory])
         recorded = history_table(loop, trajectory, p)
-    return SimulationResult(strategy, float(h_c), theta, pilot, settings,
+    return SimulationResult(strategy, float(h_c), microburst, pilot, settings,
                             summarize(loop, z_end, clipped, extensions), recorded,
                             pilot_seed if isinstance(pilot_seed, (int, np.integer)) else None)
 

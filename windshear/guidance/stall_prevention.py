@@ -10,7 +10,21 @@ import casadi as ca
 
 
 def stall_latch(previous_latch, airspeed_m_s, alpha_rad, stall_speed_m_s, alpha_max_rad):
-    """New latch value: set when both conditions hold, cleared when neither holds."""
+    """New latch value: set when both conditions hold, cleared when neither holds.
+
+    Parameters
+    ----------
+    previous_latch : casadi.SX
+        The latch (0/1) before this step.
+    airspeed_m_s : casadi.SX
+        Observed airspeed, m/s.
+    alpha_rad : casadi.SX
+        Observed angle of attack, rad.
+    stall_speed_m_s : float
+        Trigger speed, m/s.
+    alpha_max_rad : float
+        Trigger angle of attack, rad.
+    """
     both = ca.logic_and(airspeed_m_s < stall_speed_m_s, alpha_rad > alpha_max_rad)
     neither = ca.logic_and(airspeed_m_s >= stall_speed_m_s, alpha_rad <= alpha_max_rad)
     return ca.if_else(both, 1.0, ca.if_else(neither, 0.0, previous_latch))

@@ -29,6 +29,18 @@ class Strategy(enum.IntEnum):
 
     @classmethod
     def parse(cls, name) -> Strategy:
+        """The strategy named ``name`` (case-insensitive), or ``name`` itself if it is one.
+
+        Parameters
+        ----------
+        name : str or Strategy
+            "pitch", "dive" or "altitude".
+
+        Raises
+        ------
+        ValueError
+            Naming the allowed strategies.
+        """
         if isinstance(name, Strategy):
             return name
         try:
@@ -39,10 +51,12 @@ class Strategy(enum.IntEnum):
 
     @property
     def label(self) -> str:
+        """Lower-case name, as on the command line and in results."""
         return self.name.lower()
 
     @property
     def needs_commanded_altitude(self) -> bool:
+        """True for dive and altitude guidance, which fly to h_c."""
         return self is not Strategy.PITCH
 
 
@@ -53,14 +67,30 @@ MODE_NAMES = {
 }
 
 
-def next_mode(mode, escaped, just_escaped, is_dive, is_altitude, below_h_c, reached, out,
+def next_mode(mode, escaped, just_escaped, is_dive, is_altitude, below_h_c, reached, shear_exited,
               stall_now, stall_falling, below_band):
     """The ``mode`` after one step (Fig. 3), as a CasADi expression of flags (0/1).
 
-    ``below_h_c``: observed h <= h_c; ``reached``, ``out``: the (delayed) altitude-reached and
-    out-of-microburst flags; ``below_band``: observed h below h_c minus the altitude band. The
-    altitude strategy's own switches wait while stall prevention acts (``stall_now``), and a
+    ``below_h_c``: observed h <= h_c; ``reached`` and ``shear_exited``: the (delayed)
+    altitude-reached and out-of-the-shear flags (observed F-factor below ``exit_f_factor``);
+    ``below_band``: observed h below h_c minus the altitude band. The altitude strategy's own
+    switches wait while stall prevention acts (``stall_now``), and a
     stall-prevention dip below the band hands the hold back to the rate mode.
+
+    Parameters
+    ----------
+    mode : casadi.SX
+        Current mode (Fig. 3; names in :data:`MODE_NAMES`).
+    escaped, just_escaped : casadi.SX
+        The escape has started / started this step.
+    is_dive, is_altitude : casadi.SX
+        Strategy flags.
+    below_h_c, reached, shear_exited : casadi.SX
+        As above.
+    stall_now, stall_falling : casadi.SX
+        Stall prevention acts / has just released.
+    below_band : casadi.SX
+        As above.
     """
     mode = ca.if_else(just_escaped, 1.0, mode)
     mode = ca.if_else(ca.logic_and(ca.logic_and(is_dive, mode == 1), below_h_c), 2.0, mode)
@@ -68,6 +98,6 @@ def next_mode(mode, escaped, just_escaped, is_dive, is_altitude, below_h_c, reac
     altitude = ca.if_else(ca.logic_and(ca.logic_and(mode == 1, reached), free), 2.0, mode)
     altitude = ca.if_else(ca.logic_and(ca.logic_and(altitude == 2, stall_falling), below_band),
                           1.0, altitude)
-    altitude = ca.if_else(ca.logic_and(ca.logic_or(altitude == 1, altitude == 2), out), 3.0,
+    altitude = ca.if_else(ca.logic_and(ca.logic_or(altitude == 1, altitude == 2), shear_exited), 3.0,
                           altitude)
     return ca.if_else(ca.logic_and(is_altitude, escaped), altitude, mode)

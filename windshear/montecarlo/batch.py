@@ -27,22 +27,49 @@ from windshear.symbolic.trim import TrimError
 
 class PreparedStart:
     """A sample's trimmed start and its initial closed-loop states, built once per pilot switch
-    (they depend on the sample and on whether the pilot flies, not on the case)."""
+    (they depend on the sample and on whether the pilot flies, not on the case).
+
+    Parameters
+    ----------
+    trim : windshear.symbolic.trim.TrimResult
+        The trimmed start of the sample's approach.
+    """
 
     def __init__(self, trim):
         self.trim = trim
         self._states = {}
 
     def initial_state(self, loop: ClosedLoop, sample: dict, pilot_on: bool) -> np.ndarray:
+        """The closed-loop initial state z0 of the sample, with or without the pilot (cached).
+
+        Parameters
+        ----------
+        loop : ClosedLoop
+            The closed loop.
+        sample : dict
+            The sample (:func:`windshear.study.sampling.draw_sample`).
+        pilot_on : bool
+            Whether the pilot model flies.
+        """
         if pilot_on not in self._states:
             pilot = sample["pilot"] if pilot_on else None
-            self._states[pilot_on] = initial_conditions(loop, sample["theta"], pilot,
+            self._states[pilot_on] = initial_conditions(loop, sample["microburst"], pilot,
                                                         trim=self.trim)[0]
         return self._states[pilot_on]
 
 
 class BatchRunner:
-    """Evaluates cases over chunks of samples with one mapped Function per chunk size."""
+    """Evaluates cases over chunks of samples with one mapped Function per chunk size.
+
+    Parameters
+    ----------
+    loop : ClosedLoop
+        The closed loop.
+    run : casadi.Function
+        Its summary-only run (compiled C or the VM), ``run(z0, noise, p) -> z_end``.
+    threads : int
+        Threads of the CasADi map.
+    """
 
     def __init__(self, loop: ClosedLoop, run: ca.Function, threads: int = 1):
         if threads < 1:
@@ -64,11 +91,16 @@ class BatchRunner:
         Returns one :class:`PreparedStart` per sample, or None where the start point cannot be
         trimmed (e.g. a downdraft there that needs more than maximum thrust): its runs are
         reported with status "no_trim".
+
+        Parameters
+        ----------
+        samples : list of dict
+            Samples of :func:`windshear.study.sampling.draw_sample`.
         """
         starts = []
         for sample in samples:
             try:
-                starts.append(PreparedStart(start_trim(self.loop, sample["theta"])))
+                starts.append(PreparedStart(start_trim(self.loop, sample["microburst"])))
             except TrimError:
                 starts.append(None)
         return starts
@@ -76,7 +108,23 @@ class BatchRunner:
     def evaluate(self, strategy: Strategy, h_c: float, pilot_on: bool, samples: list[dict],
                  trims: list, hold_gain_scale=(1.0, 1.0)) -> dict:
         """Summary columns (numpy arrays) of one case over the given samples
-        (``hold_gain_scale``: see :func:`windshear.guidance.run_setup.run_parameters`)."""
+        (``hold_gain_scale``: see :func:`windshear.guidance.run_setup.run_parameters`).
+
+        Parameters
+        ----------
+        strategy : Strategy
+            Escape strategy.
+        h_c : float
+            Commanded altitude, m (NaN for pitch guidance).
+        pilot_on : bool
+            Whether the pilot model flies.
+        samples : list of dict
+            The samples.
+        trims : list
+            :meth:`prepare`'s result for those samples.
+        hold_gain_scale : (float, float)
+            (s_pi, s_d) of the altitude hold.
+        """
         valid = [i for i, trim in enumerate(trims) if trim is not None]
         columns = self._evaluate_valid(strategy, h_c, pilot_on, [samples[i] for i in valid],
                                        [trims[i] for i in valid], hold_gain_scale) if valid else None
@@ -92,7 +140,7 @@ class BatchRunner:
         for sample, start in zip(samples, trims):
             pilot = sample["pilot"] if pilot_on else None
             z0 = start.initial_state(self.loop, sample, pilot_on)
-            p, was_clipped = run_parameters(strategy, float(h_c), sample["theta"], pilot, settings,
+            p, was_clipped = run_parameters(strategy, float(h_c), sample["microburst"], pilot, settings,
                                             start.trim.throttle, hold_gain_scale)
             z0s.append(z0)
             ps.append(p)
@@ -111,7 +159,17 @@ class BatchRunner:
 
     def run_columns(self, z0: np.ndarray, noise: np.ndarray, parameters: np.ndarray) -> np.ndarray:
         """Final states of n runs (columns of z0 and parameters; noise 2 x n*M side by side),
-        padded to a multiple of the thread count as the thread map needs."""
+        padded to a multiple of the thread count as the thread map needs.
+
+        Parameters
+        ----------
+        z0 : numpy.ndarray (nz, n)
+            Initial states.
+        noise : numpy.ndarray (2, n * M)
+            Standard noise of the runs, side by side.
+        parameters : numpy.ndarray (np, n)
+            Run parameters.
+        """
         n = z0.shape[1]
         padded = int(math.ceil(n / self.threads) * self.threads)
         m = noise.shape[1] // n

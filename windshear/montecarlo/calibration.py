@@ -18,7 +18,7 @@ A candidate is a pair of scales (s_pi on K_ph and K_ih, s_d on K_dh) of the *ref
 (0.01 rad/m, 0.04 rad s/m, 0.001 rad/(m s), windshear 0.1). Its misfit, every term in units of a
 squared standard score, so that the terms add:
 
-- Fig. 11: 4 x (sum over the six outcomes of |crash fraction - target|): a wrong outcome costs as
+- Fig. 11: 4 x (sum over the six outcomes of abs(crash fraction - target)): a wrong outcome costs as
   much as missing a probability by two standard errors;
 - Fig. 6: ((p - p*) / se)^2 summed over the two targets, se from the binomial with the
   Agresti-Coull-style (k + 1) / (n + 2) estimate (finite at p = 0 or 1);
@@ -64,6 +64,15 @@ CONSISTENT_DELTA = float(stats.chi2.ppf(0.95, 2))
 
 @dataclass(frozen=True)
 class Candidate:
+    """One point of the calibration grid: scale factors on the reference hold gains.
+
+    Parameters
+    ----------
+    scale_pi : float
+        s_pi, the factor on K_ph and K_ih.
+    scale_d : float
+        s_d, the factor on K_dh.
+    """
     scale_pi: float
     scale_d: float
 
@@ -76,16 +85,22 @@ class Candidate:
 
 
 def reference_settings(settings):
-    """The settings with the reference gains, on which the candidates' scales act."""
+    """The settings with the reference gains, on which the candidates' scales act.
+
+    Parameters
+    ----------
+    settings : GuidanceSettings
+        Any settings; only the three hold gains are replaced.
+    """
     return settings.replace(**REFERENCE_GAINS)
 
 
 def _fig11_samples(noise_seeds: int, noise_samples: int) -> list[dict]:
     samples = []
     for f_r, f_h in FIG11_ENCOUNTERS:
-        theta = np.array((f_r, f_h) + tuple(DEFAULT_MICROBURST[2:]))
+        microburst = np.array((f_r, f_h) + tuple(DEFAULT_MICROBURST[2:]))
         for seed in range(noise_seeds):
-            samples.append({"theta": theta, "pilot": PilotParameters.mean(),
+            samples.append({"microburst": microburst, "pilot": PilotParameters.mean(),
                             "noise": standard_noise(seed, noise_samples),
                             "extension_seed": extension_base(seed)})
     return samples
@@ -107,7 +122,13 @@ def _slope(altitudes, probabilities, n):
 
 
 def misfit(record: dict) -> dict:
-    """The misfit terms and total of one candidate's record (see the module docstring)."""
+    """The misfit terms and total of one candidate's record (see the module docstring).
+
+    Parameters
+    ----------
+    record : dict
+        A candidate's record (:func:`evaluate_candidate`).
+    """
     fig11 = FIG11_WEIGHT * sum(
         abs(record["fig11"]["pilot_crash_fraction"][f"{f_r:g},{f_h:g}"] - target)
         + record["fig11"]["no_pilot_crashed"][f"{f_r:g},{f_h:g}"]
@@ -124,7 +145,19 @@ def misfit(record: dict) -> dict:
 
 def evaluate_candidate(runner, candidate: Candidate, samples, trims, fig11_samples,
                        fig11_trims) -> dict:
-    """Fly one candidate through every target case; its record (JSON-ready)."""
+    """Fly one candidate through every target case; its record (JSON-ready).
+
+    Parameters
+    ----------
+    runner : BatchRunner
+        Built on :func:`reference_settings`.
+    candidate : Candidate
+        The gain scales.
+    samples, trims : list
+        The Fig. 6 and Fig. 10 samples and their trims.
+    fig11_samples, fig11_trims : list
+        The Fig. 11 encounters (one per noise seed) and their trims.
+    """
     scale = (candidate.scale_pi, candidate.scale_d)
     record = {"scale_pi": candidate.scale_pi, "scale_d": candidate.scale_d,
               "gains": candidate.gains(), "pilot": {}, "no_pilot": {}}
@@ -154,7 +187,13 @@ def evaluate_candidate(runner, candidate: Candidate, samples, trims, fig11_sampl
 
 
 def case_record(columns: dict) -> dict:
-    """n, P(crash) (ground or loss of control) and P(h_min < 40 m) over the escapes."""
+    """n, P(crash) (ground or loss of control) and P(h_min < 40 m) over the escapes.
+
+    Parameters
+    ----------
+    columns : dict
+        Summary columns of one case.
+    """
     index = escapes(columns)
     n = index.size
     return {"n": n, "p_crash": float(np.mean(lost(columns, index))) if n else math.nan,
@@ -162,7 +201,13 @@ def case_record(columns: dict) -> dict:
 
 
 def identify(records: list[dict]) -> dict:
-    """The chosen candidate (least misfit) and the range of the consistent ones."""
+    """The chosen candidate (least misfit) and the range of the consistent ones.
+
+    Parameters
+    ----------
+    records : list of dict
+        The candidates' records.
+    """
     totals = np.array([r["misfit"]["total"] for r in records])
     best = records[int(np.argmin(totals))]
     consistent = [r for r in records if r["misfit"]["total"] <= totals.min() + CONSISTENT_DELTA]
@@ -178,7 +223,15 @@ def identify(records: list[dict]) -> dict:
 
 
 def gain_free_targets(runner, samples, trims) -> dict:
-    """Fig. 6's P(h_min < 40 m) for pitch and for dive at 40 m, which no hold gain changes."""
+    """Fig. 6's P(h_min < 40 m) for pitch and for dive at 40 m, which no hold gain changes.
+
+    Parameters
+    ----------
+    runner : BatchRunner
+        The batch runner.
+    samples, trims : list
+        The samples and their trims.
+    """
     pitch = case_record(runner.evaluate(Strategy.PITCH, math.nan, True, samples, trims))
     dive = case_record(runner.evaluate(Strategy.DIVE, 40.0, True, samples, trims))
     return {"pitch": {"paper": FIG6_GAIN_FREE["pitch"], "ours": pitch["p_below_40"],
@@ -190,7 +243,21 @@ def gain_free_targets(runner, samples, trims) -> dict:
 def run_calibration(config, runner, grid_pi, grid_d, noise_seeds: int = 5,
                     progress=None) -> dict:
     """Fly every candidate of the grid; the records, the identification and the gain-free
-    Fig. 6 values. ``runner`` is a BatchRunner built on :func:`reference_settings`."""
+    Fig. 6 values. ``runner`` is a BatchRunner built on :func:`reference_settings`.
+
+    Parameters
+    ----------
+    config : StudyConfig
+        Distributions and seed of the samples.
+    runner : BatchRunner
+        Built on :func:`reference_settings`.
+    grid_pi, grid_d : sequence of float
+        Values of s_pi and s_d.
+    noise_seeds : int
+        Noise seeds per Fig. 11 encounter.
+    progress : windshear.study.progress.Progress, optional
+        Advanced once per candidate.
+    """
     samples = [draw_sample(config, i) for i in range(config.samples)]
     trims = runner.prepare(samples)
     fig11_samples = _fig11_samples(noise_seeds, config.settings.noise_samples)

@@ -11,7 +11,15 @@ from windshear.symbolic.plotting import headless_pyplot
 
 def gain_sweep_figure(result: dict, path) -> Path:
     """P(crash) of altitude guidance against the gain scale (s_pi = s_d, the grid's diagonal),
-    with and without the pilot, beside pitch and dive guidance (which no hold gain changes)."""
+    with and without the pilot, beside pitch and dive guidance (which no hold gain changes).
+
+    Parameters
+    ----------
+    result : dict
+        :func:`windshear.montecarlo.calibration.run_calibration`'s result.
+    path : str or pathlib.Path
+        Image file to write.
+    """
     plt = headless_pyplot()
     diagonal = sorted((r for r in result["records"] if r["scale_pi"] == r["scale_d"]),
                       key=lambda r: r["scale_pi"])

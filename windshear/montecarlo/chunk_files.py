@@ -22,7 +22,17 @@ def _digest(text: str) -> str:
 
 
 def write_chunk(path: Path, text: str, rows: int) -> None:
-    """Write the chunk's CSV text and then its check file (both atomically)."""
+    """Write the chunk's CSV text and then its check file (both atomically).
+
+    Parameters
+    ----------
+    path : pathlib.Path
+        The chunk's CSV file.
+    text : str
+        Its CSV text.
+    rows : int
+        Its number of data rows.
+    """
     atomic_write_text(path, text)
     atomic_write_text(Path(str(path) + CHECK_SUFFIX),
                       json.dumps({"rows": rows, "sha256": _digest(text)}) + "\n")
@@ -30,7 +40,15 @@ def write_chunk(path: Path, text: str, rows: int) -> None:
 
 def read_chunk(path: Path, rows: int) -> tuple[str | None, str | None]:
     """(text, None) when the chunk at ``path`` is complete and intact, else (None, what is
-    wrong); the file is read once."""
+    wrong); the file is read once.
+
+    Parameters
+    ----------
+    path : pathlib.Path
+        The chunk's CSV file.
+    rows : int
+        The number of rows the plan expects.
+    """
     check = Path(str(path) + CHECK_SUFFIX)
     if not path.exists():
         return None, "missing"
@@ -49,5 +67,13 @@ def read_chunk(path: Path, rows: int) -> tuple[str | None, str | None]:
 
 
 def chunk_problem(path: Path, rows: int) -> str | None:
-    """None when the chunk at ``path`` is complete and intact; otherwise what is wrong."""
+    """None when the chunk at ``path`` is complete and intact; otherwise what is wrong.
+
+    Parameters
+    ----------
+    path : pathlib.Path
+        The chunk's CSV file.
+    rows : int
+        The number of rows the plan expects.
+    """
     return read_chunk(path, rows)[1]

@@ -20,40 +20,73 @@ from windshear.study.sampling import draw_sample
 
 @dataclass(frozen=True)
 class ChunkTask:
-    """Samples ``start <= i < stop`` of ``config``, for ``cases`` (strategy, h_c, pilot_on)."""
+    """Samples ``start <= i < stop`` of ``config``, for ``cases`` (strategy, h_c, pilot_on).
+
+    Parameters
+    ----------
+    config : StudyConfig
+        The study (its seed decides every number).
+    start, stop : int
+        The sample range.
+    cases : tuple of (Strategy, float, bool)
+        The cases to run.
+    backend : str
+        ``"c"`` or ``"vm"``, as the parent decided.
+    threads : int
+        Threads of the CasADi map.
+    """
 
     config: StudyConfig
     start: int
     stop: int
     cases: tuple
-    use_c: bool
+    backend: str
     threads: int = 1
 
     @property
     def runs(self) -> int:
+        """Number of runs in the task."""
         return (self.stop - self.start) * len(self.cases)
 
 
 @functools.lru_cache(maxsize=4)
-def process_runner(airframe, settings, use_c: bool, threads: int) -> tuple:
-    """(BatchRunner, backend name) of this process, built once per airframe, settings and
-    backend."""
+def process_runner(airframe, settings, backend: str, threads: int) -> tuple:
+    """(BatchRunner, backend used) of this process, built once per airframe, settings, backend
+    and thread count.
+
+    Parameters
+    ----------
+    airframe : windshear.symbolic.airframe.Airframe
+        The airframe of the study.
+    settings : GuidanceSettings
+        Its guidance settings.
+    backend : str
+        ``"auto"``, ``"c"`` or ``"vm"`` (:data:`windshear.montecarlo.codegen.BACKENDS`).
+    threads : int
+        Threads of the CasADi map.
+    """
     from windshear.guidance.compiled_run import compiled_loop
     from windshear.montecarlo.codegen import compiled_or_vm
 
     loop, _, run = compiled_loop(airframe, settings)
-    function, backend = compiled_or_vm(run, use_c)
-    if use_c and backend != "c":
-        raise RuntimeError("C backend requested but this process cannot compile it")
-    return BatchRunner(loop, function, threads), backend
+    function, used = compiled_or_vm(run, backend)
+    return BatchRunner(loop, function, threads), used
 
 
 def compute_chunk(task: ChunkTask, on_case=None) -> dict:
     """CSV text of each case of the task, keyed by the case tuple's index in ``task.cases``.
 
     ``on_case(runs)``, when given (in-process runs), is called after each case: progress finer
-    than a chunk."""
-    runner, _ = process_runner(task.config.airframe, task.config.settings, task.use_c,
+    than a chunk.
+
+    Parameters
+    ----------
+    task : ChunkTask
+        The work.
+    on_case : callable, optional
+        Progress callback.
+    """
+    runner, _ = process_runner(task.config.airframe, task.config.settings, task.backend,
                                task.threads)
     samples = [draw_sample(task.config, i) for i in range(task.start, task.stop)]
     trims = runner.prepare(samples)
@@ -69,12 +102,30 @@ def compute_chunk(task: ChunkTask, on_case=None) -> dict:
 
 
 def sample_row(index, strategy, h_c, pilot_on, sample, columns, j) -> dict:
-    """One row of samples.csv: the sample's parameters and the run's outcome."""
+    """One row of samples.csv: the sample's parameters and the run's outcome.
+
+    Parameters
+    ----------
+    index : int
+        Sample index.
+    strategy : Strategy
+        Escape strategy.
+    h_c : float
+        Commanded altitude, m.
+    pilot_on : bool
+        Whether the pilot flew.
+    sample : dict
+        The sample.
+    columns : dict
+        The case's summary columns.
+    j : int
+        The run's column in them.
+    """
     pilot = sample["pilot"].as_dict()
-    theta = sample["theta"]
+    microburst = sample["microburst"]
     row = {"sample": index, "strategy": strategy.label, "h_c_m": h_c, "pilot": pilot_on,
-           "f_r": theta[0], "f_h": theta[1], "D_m": theta[2], "x_c_m": theta[3],
-           "y_c_m": theta[4], **pilot}
+           "f_r": microburst[0], "f_h": microburst[1], "D_m": microburst[2], "x_c_m": microburst[3],
+           "y_c_m": microburst[4], **pilot}
     for name in SUMMARY_COLUMNS:
         row[name] = columns[name][j]
     return row

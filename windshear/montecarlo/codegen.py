@@ -23,6 +23,7 @@ COMPILER_FLAGS = ("-O3", "-fPIC", "-shared")
 
 
 def cache_directory() -> Path:
+    """Folder of the compiled libraries: ``$WINDSHEAR_CACHE`` or ``~/.cache/windshear``."""
     return Path(os.environ.get("WINDSHEAR_CACHE", Path.home() / ".cache" / "windshear"))
 
 
@@ -46,6 +47,13 @@ def find_compiler() -> str | None:
 
 
 def function_hash(function: ca.Function) -> str:
+    """Cache key of a Function: its serialisation, the compiler flags and the CasADi version.
+
+    Parameters
+    ----------
+    function : casadi.Function
+        The function to compile.
+    """
     digest = hashlib.sha256()
     digest.update(function.serialize().encode())
     digest.update(" ".join(COMPILER_FLAGS).encode())
@@ -57,6 +65,15 @@ def compile_function(function: ca.Function, out_dir=None, compiler: str | None =
     """Generate C for ``function``, compile it to a shared library and return its path.
 
     Reuses a cached library with the same hash. Raises RuntimeError if compilation fails.
+
+    Parameters
+    ----------
+    function : casadi.Function
+        The function to compile.
+    out_dir : str or pathlib.Path, optional
+        Library folder (default: :func:`cache_directory`).
+    compiler : str, optional
+        Compiler executable (default: :func:`find_compiler`).
     """
     compiler = compiler or find_compiler()
     if compiler is None:
@@ -89,22 +106,53 @@ def compile_function(function: ca.Function, out_dir=None, compiler: str | None =
 
 
 def load_compiled(function: ca.Function, out_dir=None) -> ca.Function:
-    """The compiled version of ``function`` (same inputs and outputs)."""
+    """The compiled version of ``function`` (same inputs and outputs).
+
+    Parameters
+    ----------
+    function : casadi.Function
+        The function to compile.
+    out_dir : str or pathlib.Path, optional
+        Library folder (default: :func:`cache_directory`).
+    """
     library = compile_function(function, out_dir)
     return ca.external(function.name(), str(library))
 
 
-def compiled_or_vm(function: ca.Function, use_c: bool | None = None) -> tuple[ca.Function, str]:
-    """(function to evaluate, backend name): compiled C when possible, else the VM with a warning.
+BACKENDS = ("auto", "c", "vm")
+"""The backends a user can ask for: ``"c"`` (compiled C, an error without a compiler), ``"vm"``
+(CasADi's virtual machine) or ``"auto"`` (C when it compiles, else the VM with one line on
+stderr). What a study computed with is always ``"c"`` or ``"vm"``."""
 
-    ``use_c``: True requires C (errors propagate), False forces the VM, None chooses.
+
+def compiled_or_vm(function: ca.Function, backend: str = "auto") -> tuple[ca.Function, str]:
+    """(function to evaluate, backend used): compiled C when possible, else the VM.
+
+    Parameters
+    ----------
+    function : casadi.Function
+        The function to compile.
+    backend : str
+        One of :data:`BACKENDS`.
+
+    Returns
+    -------
+    (casadi.Function, str)
+        The function to evaluate and the backend it uses, ``"c"`` or ``"vm"``.
+
+    Raises
+    ------
+    CompilerError
+        If ``backend`` is ``"c"`` and the C code cannot be compiled or loaded.
     """
-    if use_c is False:
+    if backend not in BACKENDS:
+        raise ValueError(f"backend = {backend!r}; allowed: {', '.join(BACKENDS)}")
+    if backend == "vm":
         return function, "vm"
     try:
         return load_compiled(function), "c"
     except (RuntimeError, OSError) as error:
-        if use_c:
+        if backend == "c":
             raise CompilerError(f"--backend c: {error}") from None
         first_line = str(error).strip().splitlines()[0] if str(error).strip() else type(error).__name__
         # one readable line on stderr, not a RuntimeWarning with a source path

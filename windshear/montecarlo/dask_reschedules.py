@@ -21,11 +21,30 @@ class RescheduleCounter(SchedulerPlugin):
         self.count = 0
 
     def transition(self, key, start, finish, *args, stimulus_id=None, **kwargs):
+        """Count a transition from processing back to waiting or released (a task to run again).
+
+        Parameters
+        ----------
+        key : str
+            The task.
+        start, finish : str
+            Its states before and after.
+        *args, **kwargs
+            What the scheduler passes besides (unused).
+        stimulus_id : str, optional
+            The scheduler's cause of the transition (unused).
+        """
         if start == "processing" and finish in ("waiting", "released"):
             self.count += 1
 
 
 def reschedules(dask_scheduler) -> int:
-    """The counter's value on the scheduler (run with ``client.run_on_scheduler``)."""
+    """The counter's value on the scheduler (run with ``client.run_on_scheduler``).
+
+    Parameters
+    ----------
+    dask_scheduler : distributed.Scheduler
+        Passed in by ``run_on_scheduler``.
+    """
     plugin = dask_scheduler.plugins.get(PLUGIN_NAME)
     return plugin.count if plugin is not None else 0

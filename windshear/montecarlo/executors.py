@@ -17,7 +17,13 @@ import traceback
 
 
 class LocalExecutor:
-    """Runs tasks one after the other in this process (each uses CasADi's thread map)."""
+    """Runs tasks one after the other in this process (each uses CasADi's thread map).
+
+    Parameters
+    ----------
+    retries : int
+        Retries of a task that raises.
+    """
 
     name = "in-process"
 
@@ -26,6 +32,15 @@ class LocalExecutor:
         self.retried = 0
 
     def run(self, function, tasks):
+        """Run ``function`` on each task; yield (task, result, None) or (task, None, error text).
+
+        Parameters
+        ----------
+        function : callable
+            ``function(task) -> result``.
+        tasks : list
+            The tasks.
+        """
         for task in tasks:
             for attempt in range(self.retries + 1):
                 try:
@@ -41,6 +56,7 @@ class LocalExecutor:
                 break
 
     def close(self) -> None:
+        """Nothing to release (present so both executors are used alike)."""
         pass
 
 
@@ -100,6 +116,15 @@ class DaskExecutor:
         return True
 
     def run(self, function, tasks):
+        """Submit every task; yield (task, result, None) or (task, None, error text) as they finish.
+
+        Parameters
+        ----------
+        function : callable
+            ``function(task) -> result``, pickled to the workers.
+        tasks : list
+            The tasks.
+        """
         from distributed import as_completed
 
         futures = {self._client.submit(function, task, retries=self.retries, pure=False): task
@@ -129,6 +154,7 @@ class DaskExecutor:
             self.retried = None
 
     def close(self) -> None:
+        """Close the client and, if this executor started it, the local cluster."""
         self._client.close()
         if self._cluster is not None:
             self._cluster.close()

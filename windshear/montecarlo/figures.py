@@ -89,7 +89,17 @@ def _n_text(low, high):
 
 def write_figures(table: dict, out_dir, cases: list | None = None) -> list[Path]:
     """Write the counterparts of Figs. 5-10 and 12 that the table's cases allow (``cases``: the
-    table's :func:`~windshear.montecarlo.report.case_summaries` when already computed)."""
+    table's :func:`~windshear.montecarlo.report.case_summaries` when already computed).
+
+    Parameters
+    ----------
+    table : dict
+        The per-run table (:func:`windshear.montecarlo.results.read_samples`).
+    out_dir : str or pathlib.Path
+        Folder for the figures.
+    cases : list, optional
+        The case summaries, if computed.
+    """
     plt = headless_pyplot()
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)

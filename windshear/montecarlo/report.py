@@ -23,7 +23,13 @@ from windshear.montecarlo.statistics import anderson_burstein, clopper_pearson, 
 
 def case_masks(table: dict):
     """Yield (strategy, h_c, pilot, mask) for each case in the table, in the order in which the
-    cases first appear; one pass over the table (np.unique), whatever the number of cases."""
+    cases first appear; one pass over the table (np.unique), whatever the number of cases.
+
+    Parameters
+    ----------
+    table : dict
+        The per-run table.
+    """
     strategies, strategy_codes = np.unique(np.asarray(table["strategy"], dtype=str),
                                            return_inverse=True)
     h_c = np.asarray(table["h_c_m"], dtype=float)
@@ -61,6 +67,15 @@ def case_summaries(table: dict, confidence: float = 0.95,
 
     ``beyond_aero_data_deg``: alpha above which a run is counted in ``n_beyond_aero_data``
     (default: the default airframe's :func:`windshear.symbolic.envelope.beyond_aerodynamic_data_rad`).
+
+    Parameters
+    ----------
+    table : dict
+        The per-run table.
+    confidence : float
+        Level of the intervals.
+    beyond_aero_data_deg : float, optional
+        As above, deg.
     """
     if beyond_aero_data_deg is None:
         from windshear.symbolic.airframe import load_airframe

@@ -25,12 +25,26 @@ _INTEGER = {"sample", *INTEGER_COLUMNS}
 
 
 def rows_to_csv(rows: list[dict], columns=SAMPLE_COLUMNS) -> str:
-    """CSV text of per-run rows in the samples.csv schema (:func:`windshear.study.files.csv_text`)."""
+    """CSV text of per-run rows in the samples.csv schema (:func:`windshear.study.files.csv_text`).
+
+    Parameters
+    ----------
+    rows : list of dict
+        Per-run rows.
+    columns : sequence of str
+        Column order.
+    """
     return csv_text(rows, columns)
 
 
 def read_samples(path) -> dict:
-    """The per-sample table as a dict of numpy columns."""
+    """The per-sample table as a dict of numpy columns.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        A samples.csv.
+    """
     with open(path, newline="") as stream:
         rows = list(csv.DictReader(stream))
     table = {}

@@ -25,7 +25,17 @@ def _check(successes, trials):
 
 
 def clopper_pearson(successes: int, trials: int, confidence: float = 0.95) -> tuple:
-    """Exact two-sided binomial interval (lower, upper)."""
+    """Exact two-sided binomial interval (lower, upper).
+
+    Parameters
+    ----------
+    successes : int
+        Events counted.
+    trials : int
+        Trials.
+    confidence : float
+        Two-sided level.
+    """
     _check(successes, trials)
     if trials == 0:
         return (math.nan, math.nan)
@@ -37,7 +47,17 @@ def clopper_pearson(successes: int, trials: int, confidence: float = 0.95) -> tu
 
 
 def anderson_burstein(successes: int, trials: int, confidence: float = 0.95) -> tuple:
-    """Two-sided (lower, upper) limits by the Poisson approximation of Anderson and Burstein."""
+    """Two-sided (lower, upper) limits by the Poisson approximation of Anderson and Burstein.
+
+    Parameters
+    ----------
+    successes : int
+        Events counted.
+    trials : int
+        Trials.
+    confidence : float
+        Two-sided level.
+    """
     _check(successes, trials)
     if trials == 0:
         return (math.nan, math.nan)
@@ -54,7 +74,17 @@ def anderson_burstein(successes: int, trials: int, confidence: float = 0.95) -> 
 
 
 def empirical_cdf(values, grid, confidence: float = 0.95) -> dict:
-    """F(h) = P(h_min <= h) on ``grid`` with pointwise Clopper-Pearson limits."""
+    """F(h) = P(h_min <= h) on ``grid`` with pointwise Clopper-Pearson limits.
+
+    Parameters
+    ----------
+    values : array_like
+        The sample (may hold -inf).
+    grid : array_like
+        Where to evaluate F.
+    confidence : float
+        Two-sided level of the pointwise limits.
+    """
     values = np.asarray(values, dtype=float)
     values = values[~np.isnan(values)]  # -inf (a lost aircraft) is below every h
     n = values.size
@@ -72,6 +102,13 @@ def paired_difference(events_a, events_b, confidence: float = 0.95) -> dict:
     Uses the paired (McNemar) variance ``(b + c - (b - c)^2 / n) / n^2`` of the discordant
     counts b (A only) and c (B only) with a normal quantile; exact when discordances are many,
     approximate when they are few (the counts are reported so a reader can judge).
+
+    Parameters
+    ----------
+    events_a, events_b : array_like of bool
+        The two events on the same samples.
+    confidence : float
+        Two-sided level.
     """
     a = np.asarray(events_a, dtype=bool)
     b = np.asarray(events_b, dtype=bool)

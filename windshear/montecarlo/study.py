@@ -19,10 +19,8 @@ import casadi as ca
 import numpy as np
 
 import windshear
-from windshear.guidance.compiled_run import compiled_loop
 from windshear.montecarlo.chunk_files import chunk_problem, read_chunk, write_chunk
-from windshear.montecarlo.chunks import ChunkTask, compute_chunk
-from windshear.montecarlo.codegen import compiled_or_vm
+from windshear.montecarlo.chunks import ChunkTask, compute_chunk, process_runner
 from windshear.montecarlo.executors import LocalExecutor
 from windshear.montecarlo.results import read_samples
 from windshear.study.config import StudyConfig
@@ -33,6 +31,17 @@ from windshear.study.progress import Progress
 
 
 def case_key(strategy, h_c, pilot_on) -> str:
+    """Name of a case in plans and chunk files, e.g. ``altitude_hc30_pilot``.
+
+    Parameters
+    ----------
+    strategy : Strategy
+        Escape strategy.
+    h_c : float
+        Commanded altitude, m (NaN for pitch guidance).
+    pilot_on : bool
+        Whether the pilot flies.
+    """
     altitude = "na" if math.isnan(h_c) else f"{h_c:g}"
     return f"{strategy.label}_hc{altitude}_{'pilot' if pilot_on else 'nopilot'}"
 
@@ -41,6 +50,13 @@ class StudyIncomplete(RuntimeError):
     """Some chunks kept failing after their retries; everything else is on disk.
 
     ``failures`` is a list of {"samples": "a-b", "error": text}.
+
+    Parameters
+    ----------
+    out_dir : str or pathlib.Path
+        The study folder.
+    failures : list of dict
+        The failed chunks.
     """
 
     def __init__(self, out_dir, failures):
@@ -51,11 +67,29 @@ class StudyIncomplete(RuntimeError):
                          f"Run again with --resume to retry only the missing chunks.")
 
 
-def plan_tasks(config: StudyConfig, chunks_dir: Path, chunk_size: int, use_c: bool,
+def plan_tasks(config: StudyConfig, chunks_dir: Path, chunk_size: int, backend: str,
                threads: int, resume: bool, invalid: list | None = None) -> list:
     """One task per block of samples, holding only the cases whose chunk is not computed and
     intact (:func:`windshear.montecarlo.chunk_files.chunk_problem`). A chunk file that exists
-    but fails its check is recomputed and listed in ``invalid`` (file name, problem)."""
+    but fails its check is recomputed and listed in ``invalid`` (file name, problem).
+
+    Parameters
+    ----------
+    config : StudyConfig
+        The study.
+    chunks_dir : pathlib.Path
+        Its chunk folder.
+    chunk_size : int
+        Samples per task.
+    backend : str
+        ``"c"`` or ``"vm"``.
+    threads : int
+        Threads of the CasADi map.
+    resume : bool
+        Keep intact chunks.
+    invalid : list, optional
+        Receives the chunks that failed their check.
+    """
     tasks = []
     for start in range(0, config.samples, chunk_size):
         stop = min(start + chunk_size, config.samples)
@@ -69,16 +103,27 @@ def plan_tasks(config: StudyConfig, chunks_dir: Path, chunk_size: int, use_c: bo
                 invalid.append({"chunk": path.name, "problem": problem})
             cases.append(case)
         if cases:
-            tasks.append(ChunkTask(config, start, stop, tuple(cases), use_c, threads))
+            tasks.append(ChunkTask(config, start, stop, tuple(cases), backend, threads))
     return tasks
 
 
 def chunk_path(chunks_dir: Path, start: int, case) -> Path:
+    """The file of one case's chunk starting at sample ``start``.
+
+    Parameters
+    ----------
+    chunks_dir : pathlib.Path
+        The chunk folder.
+    start : int
+        First sample of the chunk.
+    case : tuple
+        (strategy, h_c, pilot_on).
+    """
     return chunks_dir / f"chunk{start:08d}_{case_key(*case)}.csv"
 
 
 def run_study(config: StudyConfig, out_dir, threads: int = 1, chunk_size: int = 100,
-              use_c: bool | None = None, resume: bool = False, progress: bool = True,
+              backend: str = "auto", resume: bool = False, progress: bool = True,
               executor=None) -> dict:
     """Run the study and write its files; returns the metadata dictionary.
 
@@ -86,14 +131,33 @@ def run_study(config: StudyConfig, out_dir, threads: int = 1, chunk_size: int = 
     :class:`windshear.montecarlo.executors.DaskExecutor` sends them to a cluster). Each finished
     chunk is written atomically as it arrives. Raises :class:`StudyIncomplete` if some chunks
     failed after their retries, KeyboardInterrupt on Ctrl-C (finished chunks are kept).
+
+    Parameters
+    ----------
+    config : StudyConfig
+        The study.
+    out_dir : str or pathlib.Path
+        The study folder.
+    threads : int
+        Threads of the CasADi map in each process.
+    chunk_size : int
+        Samples per task.
+    backend : str
+        ``"auto"``, ``"c"`` or ``"vm"`` (:data:`windshear.montecarlo.codegen.BACKENDS`).
+    resume : bool
+        Continue an interrupted study of the same plan.
+    progress : bool
+        Show a progress bar.
+    executor : LocalExecutor or DaskExecutor, optional
+        Where the tasks run.
     """
     out_dir = Path(out_dir)
     chunks_dir = out_dir / "chunks"
     started = time.perf_counter()
     executor = executor if executor is not None else LocalExecutor()
-    # decide the backend here, once, so every worker computes with the same one
-    loop, _, run = compiled_loop(config.airframe, config.settings)
-    _, backend = compiled_or_vm(run, use_c)
+    # decide the backend here, once, so every worker computes with the same one; this process's
+    # runner is cached, so in-process chunks reuse it instead of loading the library again
+    _, backend = process_runner(config.airframe, config.settings, backend, threads)
     build_s = time.perf_counter() - started
     cases = config.cases()
     foreign = [name for name in ("samples.csv", "metadata.json") if (out_dir / name).exists()]
@@ -107,7 +171,7 @@ def run_study(config: StudyConfig, out_dir, threads: int = 1, chunk_size: int = 
         "configuration": config.raw, "settings": config.settings.as_dict(),
         "cases": [case_key(*case) for case in cases]}, resume)
     invalid = []
-    tasks = plan_tasks(config, chunks_dir, chunk_size, backend == "c", threads, resume, invalid)
+    tasks = plan_tasks(config, chunks_dir, chunk_size, backend, threads, resume, invalid)
     bar = Progress(sum(t.runs for t in tasks), progress)
     compute_started = time.perf_counter()
     failures = []
@@ -173,6 +237,17 @@ def merge_chunks(chunks_dir: Path, cases, samples: int, chunk_size: int) -> list
 
     Every planned chunk must be present and verify; otherwise nothing is merged
     (:class:`StudyFolderError` names the chunk), so samples.csv never holds a partial study.
+
+    Parameters
+    ----------
+    chunks_dir : pathlib.Path
+        The chunk folder.
+    cases : list
+        The planned cases.
+    samples : int
+        Samples of the study.
+    chunk_size : int
+        Samples per chunk.
     """
     merged, header = [], None
     for case in cases:
@@ -198,6 +273,19 @@ def merge_chunks(chunks_dir: Path, cases, samples: int, chunk_size: int) -> list
 
 
 def load_study(out_dir) -> tuple[dict, dict]:
+    """The per-run table and the metadata of a finished study folder.
+
+    Parameters
+    ----------
+    out_dir : str or pathlib.Path
+        The study folder.
+
+    Returns
+    -------
+    (dict, dict)
+        Columns of samples.csv (:func:`windshear.montecarlo.results.read_samples`) and
+        metadata.json.
+    """
     import json
 
     out_dir = Path(out_dir)

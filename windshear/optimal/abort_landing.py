@@ -54,7 +54,13 @@ T_FINAL_S = 40.0
 
 
 def wind_a(x):
-    """Horizontal wind shape A(x), ft/s."""
+    """Horizontal wind shape A(x), ft/s.
+
+    Parameters
+    ----------
+    x : casadi.SX
+        Horizontal distance, ft.
+    """
     return ca.if_else(x <= 500.0, -50.0 + WA * x**3 + WB * x**4,
            ca.if_else(x <= 4100.0, (x - 2300.0) / 40.0,
            ca.if_else(x <= 4600.0, 50.0 - WA * (4600.0 - x) ** 3 - WB * (4600.0 - x) ** 4,
@@ -62,14 +68,32 @@ def wind_a(x):
 
 
 def wind_b(x):
-    """Vertical wind shape B(x), ft/s."""
+    """Vertical wind shape B(x), ft/s.
+
+    Parameters
+    ----------
+    x : casadi.SX
+        Horizontal distance, ft.
+    """
     return ca.if_else(x <= 500.0, WD * x**3 + WE * x**4,
            ca.if_else(x <= 4100.0, -51.0 * ca.exp(-WC * (x - 2300.0) ** 4),
            ca.if_else(x <= 4600.0, WD * (4600.0 - x) ** 3 + WE * (4600.0 - x) ** 4, 0.0)))
 
 
 def dynamics(state, u, t, k):
-    """State derivative of the benchmark (ft, ft/s, rad, rad/s) at time t (s), intensity k."""
+    """State derivative of the benchmark (ft, ft/s, rad, rad/s) at time t (s), intensity k.
+
+    Parameters
+    ----------
+    state : casadi.SX (5,)
+        x (ft), h (ft), V (ft/s), gamma (rad), alpha (rad).
+    u : casadi.SX
+        d alpha / dt, rad/s.
+    t : casadi.SX
+        Time, s.
+    k : casadi.SX or float
+        Wind intensity.
+    """
     x, h, v, gamma, alpha = (state[i] for i in range(5))
     xs = ca.SX.sym("xs")
     da = ca.Function("da", [xs], [ca.jacobian(wind_a(xs), xs)])
@@ -93,10 +117,12 @@ def dynamics(state, u, t, k):
     return ca.vertcat(x_dot, h_dot, v_dot, gamma_dot, u)
 
 
-def dynamics_function(k: float) -> ca.Function:
-    """``f(x[5], u[1], t) -> x_dot`` at wind intensity k."""
-    s, u, t = ca.SX.sym("x", 5), ca.SX.sym("u"), ca.SX.sym("t")
-    return ca.Function("abort_landing", [s, u, t], [dynamics(s, u, t, k)], ["x", "u", "t"], ["x_dot"])
+def dynamics_function() -> ca.Function:
+    """``f(x[5], u[1], t, k[1]) -> x_dot``: the benchmark's dynamics with the wind intensity k
+    as a parameter (so one NLP serves every k of a homotopy or a table)."""
+    s, u, t, k = ca.SX.sym("x", 5), ca.SX.sym("u"), ca.SX.sym("t"), ca.SX.sym("k")
+    return ca.Function("abort_landing", [s, u, t, k], [dynamics(s, u, t, k)],
+                       ["x", "u", "t", "k"], ["x_dot"])
 
 
 STATE_SCALE = (1e4, 1e3, 1e2, 0.1, 0.1)
@@ -108,7 +134,31 @@ RATE_LIMIT_RAD_S = math.radians(3.0)
 @dataclass
 class AbortLandingSolution:
     """Optimal abort landing at intensity k; ``h_min_ft`` is the epigraph bound at the nodes and
-    ``h_min_between_nodes_ft`` what a 10x finer re-integration of the same controls reaches."""
+    ``h_min_between_nodes_ft`` what a 10x finer re-integration of the same controls reaches.
+
+    Attributes
+    ----------
+    k : float
+        Wind intensity.
+    h_min_ft : float
+        Optimal minimum altitude at the nodes, ft.
+    status : str
+        IPOPT's status.
+    iterations : int
+        IPOPT iterations over the homotopy.
+    solve_time_s : float
+        Solve time, s.
+    intervals, substeps : int
+        Mesh.
+    h_min_between_nodes_ft : float
+        As above, ft.
+    node_error_ft : float
+        Largest altitude mismatch of the fine re-integration at the nodes, ft.
+    homotopy_steps : list of dict
+        One record per solve.
+    optimal : OptimalSolution
+        The solution itself.
+    """
 
     k: float
     h_min_ft: float
@@ -124,17 +174,21 @@ class AbortLandingSolution:
 
     @property
     def time_s(self) -> np.ndarray:
+        """Node times, s."""
         return self.optimal.time_s
 
     @property
     def states(self) -> np.ndarray:
+        """States at the nodes (5 x N; ft, ft/s, rad)."""
         return self.optimal.states
 
     @property
     def control_rad_s(self) -> np.ndarray:
+        """The optimal d alpha / dt on each interval, rad/s."""
         return self.optimal.controls[0]
 
     def as_dict(self) -> dict:
+        """JSON-ready summary."""
         return {"k": self.k, "h_min_ft": self.h_min_ft, "status": self.status,
                 "iterations": self.iterations, "solve_time_s": self.solve_time_s,
                 "intervals": self.intervals,
@@ -150,25 +204,74 @@ def _cold_guess(intervals: int) -> tuple[np.ndarray, np.ndarray]:
     return states, np.zeros((1, intervals))
 
 
-def solve_fixed_k(k: float, intervals: int = 100, substeps: int = 2, guess=None,
-                  print_level: int = 0) -> OptimalSolution:
-    """One IPOPT solve at intensity k from ``guess`` = (states, controls) or a cold start.
+def abort_landing_problem(intervals: int = 100, substeps: int = 2) -> MaxMinAltitudeProblem:
+    """The benchmark's NLP, built once: start, final flight-path angle, alpha and rate bounds.
 
-    Raises :class:`windshear.optimal.problem.SolverFailure` if IPOPT fails.
+    Parameters
+    ----------
+    intervals : int
+        Shooting intervals over the 40 s.
+    substeps : int
+        RK4 steps per interval.
+
+    Returns
+    -------
+    MaxMinAltitudeProblem
+        With the start set; the wind intensity is its one parameter (:func:`solve_fixed_k`).
     """
-    problem = MaxMinAltitudeProblem(dynamics_function(k), T_FINAL_S, intervals, altitude_row=1,
+    problem = MaxMinAltitudeProblem(dynamics_function(), intervals, altitude_row=1,
                                     state_scale=STATE_SCALE, control_scale=(0.01,),
                                     substeps=substeps)
-    problem.fix_initial_state(X0)
+    problem.set_start(X0, T_FINAL_S)
     problem.bound_state(3, GAMMA_FINAL, GAMMA_FINAL, nodes=intervals)
     problem.bound_state(4, high=ALPHA_MAX)
     problem.bound_control(0, -RATE_LIMIT_RAD_S, RATE_LIMIT_RAD_S)
-    states, controls = guess if guess is not None else _cold_guess(intervals)
+    return problem
+
+
+def solve_fixed_k(k: float, intervals: int = 100, substeps: int = 2, guess=None,
+                  print_level: int = 0, problem: MaxMinAltitudeProblem | None = None) -> OptimalSolution:
+    """One IPOPT solve at intensity k from ``guess`` or a cold start.
+
+    Parameters
+    ----------
+    k : float
+        Wind intensity (1 is the benchmark's microburst).
+    intervals, substeps : int
+        Shooting intervals and RK4 steps per interval (ignored when ``problem`` is given).
+    guess : (states[5 x intervals+1], controls[1 x intervals]), optional
+        Warm start; a cold start (level flight at the initial speed) if None.
+    print_level : int
+        IPOPT's output level.
+    problem : MaxMinAltitudeProblem, optional
+        A problem from :func:`abort_landing_problem` to reuse (built if None).
+
+    Returns
+    -------
+    OptimalSolution
+
+    Raises
+    ------
+    windshear.optimal.problem.SolverFailure
+        If IPOPT fails.
+    """
+    problem = problem if problem is not None else abort_landing_problem(intervals, substeps)
+    problem.set_parameters([k])
+    states, controls = guess if guess is not None else _cold_guess(problem.intervals)
     problem.set_initial_guess(states, controls, min_altitude=400.0 if guess is None else None)
     return problem.solve(print_level=print_level)
 
 
 def check_arguments(k: float, intervals: int) -> None:
+    """Raise ValueError naming k or intervals when out of range.
+
+    Parameters
+    ----------
+    k : float
+        Wind intensity, [0, 2].
+    intervals : int
+        Shooting intervals, [10, 2000].
+    """
     if not 0.0 <= k <= 2.0:
         raise ValueError(f"k = {k} is out of range; allowed [0, 2]")
     if not 10 <= intervals <= 2000:
@@ -182,10 +285,22 @@ def solve_abort_landing(k: float = 1.0, intervals: int = 100, substeps: int = 2,
     A cold start is tried first; if IPOPT fails, the problem is solved at ``homotopy_start`` and
     warm-started upward in k (:func:`windshear.optimal.homotopy.solve_with_homotopy`). Raises
     :class:`windshear.optimal.problem.SolverFailure` if that fails too.
+
+    Parameters
+    ----------
+    k : float
+        Wind intensity.
+    intervals, substeps : int
+        Shooting intervals and RK4 steps per interval.
+    homotopy_start : float
+        Intensity the continuation starts at.
+    print_level : int
+        IPOPT's output level.
     """
     check_arguments(k, intervals)
+    problem = abort_landing_problem(intervals, substeps)
     solution, path = solve_with_homotopy(
-        lambda kk, guess: solve_fixed_k(kk, intervals, substeps, guess, print_level),
+        lambda kk, guess: solve_fixed_k(kk, guess=guess, print_level=print_level, problem=problem),
         k, homotopy_start)
     check = solution.between_nodes(refine=10, altitude_row=1)
     return AbortLandingSolution(

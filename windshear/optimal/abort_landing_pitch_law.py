@@ -31,6 +31,17 @@ def simulate_pitch_attitude_law(k: float = 1.0, pitch_deg: float = 15.0, gain_1_
 
     Returns ``{"k", "pitch_deg", "h_min_ft", "t_h_min_s", "time_s", "states"}`` (states 5 x N in
     the benchmark's units).
+
+    Parameters
+    ----------
+    k : float
+        Wind intensity.
+    pitch_deg : float
+        Commanded pitch, deg.
+    gain_1_s : float
+        d alpha / dt per rad of pitch error, 1/s.
+    time_step_s : float
+        RK4 step, s.
     """
     check_arguments(k, 10)
     x, t = ca.SX.sym("x", 5), ca.SX.sym("t")

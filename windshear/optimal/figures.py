@@ -7,7 +7,17 @@ import numpy as np
 
 
 def abort_landing_figure(path, solution, pitch_law: dict) -> None:
-    """Altitude and angle of attack of the optimum and the constant-pitch law (benchmark units)."""
+    """Altitude and angle of attack of the optimum and the constant-pitch law (benchmark units).
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        Image file to write.
+    solution : AbortLandingSolution
+        The optimum.
+    pitch_law : dict
+        :func:`windshear.optimal.abort_landing_pitch_law.simulate_pitch_attitude_law`'s result.
+    """
     from windshear.symbolic.plotting import headless_pyplot
 
     plt = headless_pyplot()
@@ -30,23 +40,33 @@ def abort_landing_figure(path, solution, pitch_law: dict) -> None:
 
 
 def escape_figure(path, benchmark: dict, settings=None) -> None:
-    """The optimal escape and pitch/dive/altitude guidance (no pilot) in one encounter."""
+    """The optimal escape and pitch/dive/altitude guidance (no pilot) in one encounter.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        Image file to write.
+    benchmark : dict
+        :func:`windshear.optimal.strategy_benchmark.escape_benchmark`'s result.
+    settings : GuidanceSettings, optional
+        Settings of the strategies' runs.
+    """
     from windshear.guidance.simulate import simulate
     from windshear.optimal.escape import alpha_function
     from windshear.symbolic.aircraft import Aircraft
     from windshear.symbolic.plotting import headless_pyplot
 
     plt = headless_pyplot()
-    theta = tuple(benchmark["microburst"].values())
+    microburst = tuple(benchmark["microburst"].values())
     optimal = benchmark["optimal"].optimal
     aircraft = Aircraft()
-    alpha = np.array(alpha_function(aircraft, theta).map(optimal.states.shape[1])(optimal.states))
+    alpha = np.array(alpha_function(aircraft).map(optimal.states.shape[1])(optimal.states, microburst))
     figure, axes = plt.subplots(2, 1, figsize=(6.4, 6.2), sharex=True)
     axes[0].plot(optimal.time_s, optimal.states[11], "k", lw=2,
                  label=f"optimal ({benchmark['h_min_opt_m']:.1f} m)")
     axes[1].plot(optimal.time_s, np.degrees(alpha.ravel()), "k", lw=2)
     for name in ("pitch", "dive", "altitude"):
-        run = simulate(name, h_c=benchmark["h_c_m"], microburst=theta, settings=settings,
+        run = simulate(name, h_c=benchmark["h_c_m"], microburst=microburst, settings=settings,
                        history=True)
         h = run.history
         axes[0].plot(h["time_s"], h["h_m"], label=f"{name} ({run.summary['h_min_m']:.1f} m)")

@@ -18,14 +18,21 @@ import casadi as ca
 import numpy as np
 
 import windshear
+from windshear.guidance.settings import GuidanceSettings
 from windshear.optimal.problem import SolverFailure
-from windshear.optimal.strategy_benchmark import STRATEGY_NAMES, NoEscape, escape_benchmark
+from windshear.optimal.strategy_benchmark import (
+    STRATEGY_NAMES,
+    NoEscape,
+    benchmark_escape_problem,
+    escape_benchmark,
+)
 from windshear.study.config import StudyConfig
 from windshear.study.files import atomic_write_text, csv_text, write_json
 from windshear.study.interrupt import deferred_interrupt
 from windshear.study.plan import claim_folder
 from windshear.study.progress import Progress
 from windshear.study.sampling import draw_sample
+from windshear.symbolic.airframe import load_airframe
 from windshear.symbolic.microburst import PARAMETER_NAMES
 from windshear.symbolic.trim import TrimError
 
@@ -37,13 +44,29 @@ REGRET_COLUMNS = (("sample", *PARAMETER_NAMES, "status", "h_min_opt_m", "iterati
 """Columns of regret.csv; a strategy's regret counts only when its run's status is "ok"."""
 
 
-def encounter_row(index: int, theta, h_c: float, intervals: int) -> dict:
-    """One encounter's row; status "ok", "no_alarm", "no_trim" or "solver_failed: <IPOPT status>"."""
-    row = {"sample": index, **dict(zip(PARAMETER_NAMES, (float(v) for v in theta)))}
+def encounter_row(index: int, microburst, h_c: float, intervals: int,
+                  escape_problem=None) -> dict:
+    """One encounter's row; status "ok", "no_alarm", "no_trim" or "solver_failed: <IPOPT status>".
+
+    Parameters
+    ----------
+    index : int
+        Sample index.
+    microburst : sequence of 5 float
+        [f_r, f_h, D_m, x_c_m, y_c_m].
+    h_c : float
+        Commanded altitude, m.
+    intervals : int
+        Shooting intervals.
+    escape_problem : EscapeProblem, optional
+        A built NLP to reuse (built if None).
+    """
+    row = {"sample": index, **dict(zip(PARAMETER_NAMES, (float(v) for v in microburst)))}
     blank = {c: (None if c.endswith(("status", "status_mean_pilot")) else math.nan)
              for c in REGRET_COLUMNS if c not in row}
     try:
-        result = escape_benchmark(theta, h_c=h_c, intervals=intervals, pilot_seed=index)
+        result = escape_benchmark(microburst, h_c=h_c, intervals=intervals, pilot_seed=index,
+                                  escape_problem=escape_problem)
     except NoEscape:
         return {**blank, **row, "status": "no_alarm"}
     except TrimError:
@@ -63,7 +86,17 @@ def encounter_row(index: int, theta, h_c: float, intervals: int) -> dict:
 def strategy_regrets(rows: list[dict], name: str, label: str) -> np.ndarray:
     """Regrets of one strategy ("regret_m" or "regret_mean_pilot_m") over the solved encounters
     whose strategy run ended with status "ok" (finite numerics; a lost aircraft counts, with the
-    whole optimum as its regret)."""
+    whole optimum as its regret).
+
+    Parameters
+    ----------
+    rows : list of dict
+        Encounter rows.
+    name : str
+        Strategy name.
+    label : str
+        "regret_m" or "regret_mean_pilot_m".
+    """
     status = "status_mean_pilot" if "pilot" in label else "status"
     values = [r[f"{name}_{label}"] for r in rows
               if r["status"] == "ok" and r.get(f"{name}_{status}") == "ok"]
@@ -73,7 +106,23 @@ def strategy_regrets(rows: list[dict], name: str, label: str) -> np.ndarray:
 
 def run_regret_study(config: StudyConfig, samples: int, out_dir, h_c: float = 40.0,
                      intervals: int = 100, progress: bool = True) -> list[dict]:
-    """Solve ``samples`` encounters (skipping those already in ``out_dir``); write the table."""
+    """Solve ``samples`` encounters (skipping those already in ``out_dir``); write the table.
+
+    Parameters
+    ----------
+    config : StudyConfig
+        Microburst distributions and seed.
+    samples : int
+        Encounters.
+    out_dir : str or pathlib.Path
+        The study folder.
+    h_c : float
+        Commanded altitude, m.
+    intervals : int
+        Shooting intervals.
+    progress : bool
+        Show a progress bar.
+    """
     out = Path(out_dir)
     folder = out / "encounters"
     # rerunning the command resumes, but only the same study: same seed, h_c, mesh, version
@@ -82,13 +131,18 @@ def run_regret_study(config: StudyConfig, samples: int, out_dir, h_c: float = 40
                  resume=True, pieces="*.json")
     meter = Progress(samples, progress, unit="encounters")
     rows = []
+    escape_problem = None     # built at the first encounter that needs it, then reused
     with meter, deferred_interrupt() as interrupted:
         for index in range(samples):
             path = folder / f"{index:06d}.json"
             if path.exists():
                 row = json.loads(path.read_text())
             else:
-                row = encounter_row(index, draw_sample(config, index)["theta"], h_c, intervals)
+                if escape_problem is None:
+                    escape_problem = benchmark_escape_problem(intervals, GuidanceSettings(),
+                                                              load_airframe())
+                row = encounter_row(index, draw_sample(config, index)["microburst"], h_c, intervals,
+                                    escape_problem)
                 atomic_write_text(path, json.dumps(row, default=float))
             rows.append({k: (math.nan if row.get(k) is None else row[k]) for k in REGRET_COLUMNS})
             meter.advance(1, f"encounter {index}")
@@ -105,7 +159,13 @@ def run_regret_study(config: StudyConfig, samples: int, out_dir, h_c: float = 40
 
 
 def regret_summary(rows: list[dict]) -> dict:
-    """Per strategy and pilot: count, mean, median, 90th percentile, max and the share < 0."""
+    """Per strategy and pilot: count, mean, median, 90th percentile, max and the share < 0.
+
+    Parameters
+    ----------
+    rows : list of dict
+        Encounter rows.
+    """
     ok = [r for r in rows if r["status"] == "ok"]
     summary = {"encounters": len(rows), "solved": len(ok),
                "not_solved": {s: sum(r["status"] == s for r in rows)
@@ -125,7 +185,15 @@ def regret_summary(rows: list[dict]) -> dict:
 
 
 def regret_figure(rows: list[dict], path) -> None:
-    """Empirical CDFs of the regret of each strategy, without (solid) and with the pilot (dashed)."""
+    """Empirical CDFs of the regret of each strategy, without (solid) and with the pilot (dashed).
+
+    Parameters
+    ----------
+    rows : list of dict
+        Encounter rows.
+    path : str or pathlib.Path
+        Image file to write.
+    """
     from windshear.symbolic.plotting import headless_pyplot
 
     plt = headless_pyplot()

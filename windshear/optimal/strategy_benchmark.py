@@ -22,7 +22,7 @@ from windshear.guidance.run_setup import DEFAULT_MICROBURST, validate_microburst
 from windshear.guidance.settings import GuidanceSettings
 from windshear.guidance.simulate import simulate
 from windshear.guidance.strategies import Strategy
-from windshear.optimal.escape import EscapeStart, solve_optimal_escape
+from windshear.optimal.escape import EscapeProblem, EscapeStart
 from windshear.symbolic.airframe import Airframe, load_airframe
 from windshear.symbolic.states import STATE_NAMES
 
@@ -35,7 +35,24 @@ class NoEscape(ValueError):
 
 def escape_start_and_guess(microburst, intervals: int, settings: GuidanceSettings,
                            airframe: Airframe):
-    """Escape start, horizon (s) and node guess from pitch guidance without the pilot."""
+    """Escape start, horizon (s) and node guess from pitch guidance without the pilot.
+
+    Parameters
+    ----------
+    microburst : sequence of 5 float
+        [f_r, f_h, D_m, x_c_m, y_c_m].
+    intervals : int
+        Shooting intervals.
+    settings : GuidanceSettings
+        Settings of the pitch-guidance run.
+    airframe : Airframe
+        The airframe.
+
+    Raises
+    ------
+    NoEscape
+        If the alarm never fires.
+    """
     run = simulate("pitch", microburst=microburst, pilot=None, settings=settings,
                    airframe=airframe, history=True)
     h = run.history
@@ -57,14 +74,56 @@ def escape_start_and_guess(microburst, intervals: int, settings: GuidanceSetting
 
 
 def strategies_lateral_law(settings: GuidanceSettings):
-    """The strategies' own lateral loops (wings level, yaw damper), for the optimum to fly too."""
-    return lambda x, beta: (aileron_command(x[6], x[3], settings),
-                            rudder_command(x[5], beta, settings))
+    """The strategies' own lateral loops (wings level, yaw damper), for the optimum to fly too.
+
+    Parameters
+    ----------
+    settings : GuidanceSettings
+        The lateral gains.
+    """
+    return lambda x, beta, held: (aileron_command(x[6], x[3], settings),
+                                  rudder_command(x[5], beta, settings))
+
+
+def benchmark_escape_problem(intervals: int, settings: GuidanceSettings,
+                             airframe: Airframe) -> EscapeProblem:
+    """The escape NLP the benchmark solves: the strategies' lateral loops and stall threshold.
+
+    Parameters
+    ----------
+    intervals : int
+        Shooting intervals from the escape start to the end of the run.
+    settings : GuidanceSettings
+        Guidance settings (lateral gains, stall-prevention alpha).
+    airframe : Airframe
+        The airframe the strategies fly.
+
+    Returns
+    -------
+    EscapeProblem
+        Built once; reuse it for every encounter of a study.
+    """
+    return EscapeProblem(intervals, alpha_max_rad=settings.stall_alpha_rad, airframe=airframe,
+                         lateral_law=strategies_lateral_law(settings))
 
 
 def strategy_runs(microburst, h_c: float, settings: GuidanceSettings, airframe: Airframe,
                   pilot_seed: int = 0) -> dict:
-    """h_min and flags of the three strategies without the pilot and with the mean pilot."""
+    """h_min and flags of the three strategies without the pilot and with the mean pilot.
+
+    Parameters
+    ----------
+    microburst : sequence of 5 float
+        [f_r, f_h, D_m, x_c_m, y_c_m].
+    h_c : float
+        Commanded altitude, m.
+    settings : GuidanceSettings
+        Guidance settings.
+    airframe : Airframe
+        The airframe.
+    pilot_seed : int
+        Noise seed of the mean pilot.
+    """
     runs = {}
     for name in STRATEGY_NAMES:
         entry = {}
@@ -82,40 +141,53 @@ def strategy_runs(microburst, h_c: float, settings: GuidanceSettings, airframe: 
 
 def escape_benchmark(microburst=DEFAULT_MICROBURST, h_c: float = 40.0,
                      intervals: int = 100, settings: GuidanceSettings | None = None,
-                     airframe: Airframe | None = None, pilot_seed: int = 0) -> dict:
+                     airframe: Airframe | None = None, pilot_seed: int = 0,
+                     escape_problem: EscapeProblem | None = None) -> dict:
     """The optimal escape and the strategies for one encounter.
 
     Parameters
     ----------
     microburst : sequence of 5 floats
-        theta = [f_r, f_h, D_m, x_c_m, y_c_m], eq. (26).
+        [f_r, f_h, D_m, x_c_m, y_c_m], eq. (26).
     h_c : float
         Commanded altitude of dive and altitude guidance, m.
     intervals : int
         Shooting intervals of the optimum from the escape start to the end of the run.
+    settings : GuidanceSettings, optional
+        Default: the documented defaults.
+    airframe : Airframe, optional
+        Default: the 747-100 data.
     pilot_seed : int
         Noise seed of the mean pilot.
+    escape_problem : EscapeProblem, optional
+        A built NLP (:func:`benchmark_escape_problem`) to reuse across encounters.
 
-    Returns a JSON-ready dict: ``h_min_opt_m``, the solver record, ``t_escape_s``, and
-    ``strategies`` = {name: {h_min_m, h_min_mean_pilot_m, regret_m, regret_mean_pilot_m, ...}};
-    the key ``optimal`` holds the :class:`windshear.optimal.escape.OptimalEscape` itself.
+    Returns
+    -------
+    dict
+        JSON-ready: ``h_min_opt_m``, the solver record, ``t_escape_s``, and ``strategies`` =
+        {name: {h_min_m, h_min_mean_pilot_m, regret_m, regret_mean_pilot_m, ...}}; the key
+        ``optimal`` holds the :class:`windshear.optimal.escape.OptimalEscape` itself.
     """
-    theta = validate_microburst(microburst)
+    microburst = validate_microburst(microburst)
     if not (math.isfinite(h_c) and h_c > 0.0):
         raise ValueError(f"h_c = {h_c!r} must be a positive number of metres")
     settings = settings if settings is not None else GuidanceSettings()
     airframe = airframe if airframe is not None else load_airframe()
-    start, horizon, guess, _ = escape_start_and_guess(theta, intervals, settings, airframe)
-    optimal = solve_optimal_escape(start, theta, horizon, guess, intervals=intervals,
-                                   alpha_max_rad=settings.stall_alpha_rad, airframe=airframe,
-                                   lateral_law=strategies_lateral_law(settings))
-    strategies = strategy_runs(theta, h_c, settings, airframe, pilot_seed)
+    start, horizon, guess, _ = escape_start_and_guess(microburst, intervals, settings, airframe)
+    if escape_problem is None:
+        escape_problem = benchmark_escape_problem(intervals, settings, airframe)
+    elif escape_problem.intervals != intervals:
+        raise ValueError(f"escape_problem has {escape_problem.intervals} intervals; "
+                         f"intervals = {intervals}")
+    optimal = escape_problem.solve(start, microburst, horizon, guess)
+    strategies = strategy_runs(microburst, h_c, settings, airframe, pilot_seed)
     for entry in strategies.values():
         for label in ("", "_mean_pilot"):
             # a lost aircraft keeps no altitude: its regret is the whole optimum
             kept = 0.0 if entry[f"outcome{label}"] == "loss_of_control" else entry[f"h_min{label}_m"]
             entry[f"regret{label}_m"] = optimal.h_min_m - kept
-    return {"microburst": dict(zip(("f_r", "f_h", "D_m", "x_c_m", "y_c_m"), theta)),
+    return {"microburst": dict(zip(("f_r", "f_h", "D_m", "x_c_m", "y_c_m"), microburst)),
             "h_c_m": h_c, "t_escape_s": start.time_s, "horizon_s": horizon,
             **optimal.as_dict(), "strategies": strategies, "pilot_seed": pilot_seed,
             "optimal": optimal}

@@ -9,11 +9,13 @@ import math
 from dataclasses import dataclass, field
 
 from windshear.guidance.pilot import TABLE_1
+from windshear.guidance.run_setup import MICROBURST_RANGES
 from windshear.guidance.settings import GuidanceSettings
 from windshear.guidance.strategies import Strategy
 from windshear.study.distributions import ShiftedRayleigh, Uniform
 from windshear.symbolic.airframe import Airframe, AirframeError, airframe_with_overrides, load_airframe
 from windshear.symbolic.microburst import PARAMETER_NAMES
+from windshear.symbolic.ranges import check_number
 from windshear.symbolic.toml_file import read_toml
 
 PILOT_FIELDS = tuple(TABLE_1)
@@ -29,7 +31,31 @@ class ConfigError(ValueError):
 
 @dataclass(frozen=True)
 class StudyConfig:
-    """A Monte Carlo study: cases (strategy x h_c x pilot) and the sampled distributions."""
+    """A Monte Carlo study: cases (strategy x h_c x pilot) and the sampled distributions.
+
+    Parameters
+    ----------
+    samples : int
+        Sample count per case.
+    seed : int
+        Master seed; sample i draws from ``SeedSequence(seed, spawn_key=(i,))``.
+    strategies : tuple of Strategy
+        Strategies flown.
+    commanded_altitudes_m : tuple of float
+        h_c of dive and altitude guidance, m.
+    pilot_cases : tuple of bool
+        With and/or without the pilot.
+    microburst : dict
+        Distribution of each microburst parameter.
+    pilot : dict
+        Distribution of each pilot parameter.
+    settings : GuidanceSettings
+        Guidance settings.
+    raw : dict
+        The configuration as read (recorded with every result).
+    airframe : Airframe
+        The airframe (with any ``[airframe]`` overrides).
+    """
 
     samples: int
     seed: int
@@ -53,13 +79,26 @@ class StudyConfig:
         return result
 
     def replace(self, **changes) -> StudyConfig:
+        """A copy with some fields changed.
+
+        Parameters
+        ----------
+        **changes
+            Field name to new value.
+        """
         values = {f: getattr(self, f) for f in self.__dataclass_fields__}
         values.update(changes)
         return StudyConfig(**values)
 
 
 def load_config(path) -> StudyConfig:
-    """Load and validate a study configuration; :class:`ConfigError` names any bad field."""
+    """Load and validate a study configuration; :class:`ConfigError` names any bad field.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        A study TOML file.
+    """
     return config_from_dict(read_toml(path, ConfigError, "configuration"))
 
 
@@ -68,14 +107,8 @@ def _fail(field_name, value, allowed):
 
 
 def _number(field_name, value, low=None, high=None, integer=False, low_open=False):
-    ok_type = isinstance(value, int) if integer else isinstance(value, (int, float))
-    if isinstance(value, bool) or not ok_type or (not integer and not math.isfinite(value)):
-        _fail(field_name, value, "expected " + ("an integer" if integer else "a finite number"))
-    if low is not None and (value <= low if low_open else value < low):
-        _fail(field_name, value, f"must be {'>' if low_open else '>='} {low:g}")
-    if high is not None and value > high:
-        _fail(field_name, value, f"must be <= {high:g}")
-    return value
+    return check_number(field_name, value, low, high, low_open=low_open, integer=integer,
+                        error=ConfigError)
 
 
 def _table(raw, name, allowed):
@@ -117,10 +150,10 @@ def _distribution(field_name, spec, kinds):
     return ShiftedRayleigh.from_mean(float(mean), float(shift))
 
 
-MICROBURST_BOUNDS = {"f_r": (0.0, 10.0), "f_h": (0.0, 10.0), "D_m": (100.0, 10000.0),
-                     "x_c_m": (-20000.0, 20000.0), "y_c_m": (-20000.0, 20000.0)}
+MICROBURST_BOUNDS = {**MICROBURST_RANGES, "x_c_m": (-20000.0, 20000.0),
+                     "y_c_m": (-20000.0, 20000.0)}
 """Where each microburst distribution must lie: a uniform's [low, high], a Rayleigh's shift and
-mean (the simulator's own range of theta, :func:`windshear.guidance.run_setup.validate_microburst`;
+mean (the simulator's own range of microburst, :func:`windshear.guidance.run_setup.validate_microburst`;
 the centre within 20 km of the threshold)."""
 PILOT_UPPER_BOUNDS = {"reaction_delay_s": 5.0, "neuromuscular_lag_s": 5.0,
                       "altitude_noise_variance_m2": 1.0e4, "pitch_noise_variance_deg2": 100.0,
@@ -143,6 +176,18 @@ def _check_support(field_name, distribution, low, high):
 
 
 def config_from_dict(raw: dict) -> StudyConfig:
+    """Build and validate a study from the TOML's dictionary (missing tables take the paper's study).
+
+    Parameters
+    ----------
+    raw : dict
+        Tables study, microburst, pilot, simulation and airframe.
+
+    Raises
+    ------
+    ConfigError
+        Naming the field and its allowed range or values.
+    """
     unknown = set(raw) - {"study", "microburst", "pilot", "simulation", "airframe"}
     if unknown:
         name = sorted(unknown)[0]

@@ -19,7 +19,15 @@ import numpy as np
 
 
 def atomic_write_text(path, text: str) -> None:
-    """Write ``text`` to ``path`` through a temporary file renamed into place."""
+    """Write ``text`` to ``path`` through a temporary file renamed into place.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        The file.
+    text : str
+        Its content.
+    """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
@@ -34,7 +42,15 @@ def atomic_write_text(path, text: str) -> None:
 
 
 def csv_text(rows: list[dict], columns) -> str:
-    """CSV text of ``rows`` with the given columns (booleans true/false, NaN as an empty field)."""
+    """CSV text of ``rows`` with the given columns (booleans true/false, NaN as an empty field).
+
+    Parameters
+    ----------
+    rows : list of dict
+        The rows.
+    columns : sequence of str
+        Column order.
+    """
     buffer = io.StringIO()
     writer = csv.DictWriter(buffer, fieldnames=columns, lineterminator="\n")
     writer.writeheader()
@@ -52,7 +68,13 @@ def _format(value):
 
 
 def json_ready(value):
-    """``value`` as strict JSON data: numpy scalars and arrays converted, NaN and +-inf None."""
+    """``value`` as strict JSON data: numpy scalars and arrays converted, NaN and +-inf None.
+
+    Parameters
+    ----------
+    value : object
+        Nested dicts, lists, numbers, numpy values.
+    """
     if isinstance(value, np.ndarray):
         value = value.tolist()
     elif isinstance(value, np.generic):
@@ -67,5 +89,13 @@ def json_ready(value):
 
 
 def write_json(path, payload) -> None:
-    """Write ``payload`` as indented strict JSON, atomically."""
+    """Write ``payload`` as indented strict JSON, atomically.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        The file.
+    payload : object
+        JSON data (:func:`json_ready` is applied).
+    """
     atomic_write_text(path, json.dumps(json_ready(payload), indent=2, allow_nan=False) + "\n")

@@ -28,7 +28,15 @@ def _normalise(plan: dict) -> dict:
 
 
 def plan_differences(saved, wanted, prefix: str = "") -> list:
-    """(dotted field, saved value, current value) of every leaf where two plans differ."""
+    """(dotted field, saved value, current value) of every leaf where two plans differ.
+
+    Parameters
+    ----------
+    saved, wanted : object
+        The saved and the current plan (nested dicts).
+    prefix : str
+        Dotted path of these plans inside the whole.
+    """
     if isinstance(saved, dict) and isinstance(wanted, dict):
         differences = []
         for key in sorted(set(saved) | set(wanted)):
@@ -42,7 +50,19 @@ def plan_differences(saved, wanted, prefix: str = "") -> list:
 
 
 def claim_folder(folder, plan: dict, resume: bool, pieces: str = "chunk*.csv") -> None:
-    """Check ``folder`` against ``plan`` (see the module docstring); write the plan if new."""
+    """Check ``folder`` against ``plan`` (see the module docstring); write the plan if new.
+
+    Parameters
+    ----------
+    folder : str or pathlib.Path
+        The folder.
+    plan : dict
+        What determines the folder's numbers.
+    resume : bool
+        Accept a folder of the same plan.
+    pieces : str
+        Glob of the result files a plan protects.
+    """
     folder = Path(folder)
     path = folder / PLAN_FILE
     wanted = _normalise(plan)

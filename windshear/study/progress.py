@@ -11,6 +11,15 @@ class Progress:
     small thread, so that the elapsed time and rate stay live while one unit of work runs.
 
     Messages (:meth:`write`) go on their own line above the bar, never on the bar's line.
+
+    Parameters
+    ----------
+    total : int
+        Units of work.
+    enabled : bool
+        False: no output.
+    unit : str
+        Name of a unit.
     """
 
     def __init__(self, total: int, enabled: bool = True, unit: str = "runs"):
@@ -29,15 +38,32 @@ class Progress:
             self._bar.refresh()
 
     def advance(self, n: int, label: str = "") -> None:
+        """Count ``n`` units done.
+
+        Parameters
+        ----------
+        n : int
+            Units done.
+        label : str
+            Shown after the bar.
+        """
         self.done += n
         if label:
             self._bar.set_postfix_str(label, refresh=False)
         self._bar.update(n)
 
     def write(self, message: str) -> None:
+        """Print a message on its own line above the bar.
+
+        Parameters
+        ----------
+        message : str
+            The text.
+        """
         self._bar.write(message, file=sys.stderr)
 
     def close(self) -> None:
+        """Stop the redraw thread and close the bar."""
         self._stop.set()
         self._bar.close()
 

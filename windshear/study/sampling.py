@@ -17,30 +17,61 @@ from windshear.symbolic.microburst import PARAMETER_NAMES
 
 
 def sample_generator(seed: int, index: int) -> np.random.Generator:
+    """The random generator of sample ``index``: ``SeedSequence(seed, spawn_key=(index,))``.
+
+    Parameters
+    ----------
+    seed : int
+        The study's seed.
+    index : int
+        Sample index.
+    """
     return np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(int(index),)))
 
 
 def draw_pilot(distributions: dict, uniforms) -> PilotParameters:
-    """A pilot from the configuration's distributions and 5 uniform numbers (order PILOT_FIELDS)."""
+    """A pilot from the configuration's distributions and 5 uniform numbers (order PILOT_FIELDS).
+
+    Parameters
+    ----------
+    distributions : dict
+        Pilot parameter name to distribution.
+    uniforms : sequence of 5 float
+        Uniform numbers.
+    """
     return PilotParameters.from_table_units(
         {name: float(distributions[name].from_uniform(u)) for name, u in zip(PILOT_FIELDS, uniforms)})
 
 
 def draw_sample(config: StudyConfig, index: int) -> dict:
-    """Microburst theta (5,), pilot (PilotParameters), standard noise (2, M) of sample i, and the
+    """Microburst parameters (5,), pilot (PilotParameters), standard noise (2, M) of sample i, and the
     seed of the noise of its extensions past the horizon
-    (:func:`windshear.guidance.noise.extension_noise`)."""
+    (:func:`windshear.guidance.noise.extension_noise`).
+
+    Parameters
+    ----------
+    config : StudyConfig
+        The study.
+    index : int
+        Sample index.
+    """
     rng = sample_generator(config.seed, index)
     uniforms = rng.random(10)
-    theta = np.array([float(config.microburst[n].from_uniform(u))
+    microburst = np.array([float(config.microburst[n].from_uniform(u))
                       for n, u in zip(PARAMETER_NAMES, uniforms[:5])])
     pilot = draw_pilot(config.pilot, uniforms[5:])
     noise = rng.standard_normal((2, config.settings.noise_samples))
-    return {"theta": theta, "pilot": pilot, "noise": noise,
+    return {"microburst": microburst, "pilot": pilot, "noise": noise,
             "extension_seed": np.random.SeedSequence(config.seed, spawn_key=(int(index), 1))}
 
 
 def sample_pilot(seed: int) -> PilotParameters:
-    """One pilot from Table 1's distributions (the CLI's ``--pilot sample``)."""
+    """One pilot from Table 1's distributions (the CLI's ``--pilot sample``).
+
+    Parameters
+    ----------
+    seed : int
+        Seed of the draw.
+    """
     rng = np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(0,)))
     return draw_pilot(config_from_dict({}).pilot, rng.random(5))

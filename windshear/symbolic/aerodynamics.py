@@ -7,7 +7,7 @@ Derivative data and the stall break are from :mod:`windshear.symbolic.airframe`.
 Lift and drag of the wing follow the data sheet to the stall and are blended smoothly (C2) into
 the Viterna-Corrigan post-stall model beyond it (:func:`wing_lift_drag`), so they stay bounded
 and tend to flat-plate values at 90 deg. The pitching moment stays as tabulated (linear in alpha,
-bounded on the envelope |alpha| < 90 deg).
+bounded on the envelope abs(alpha) < 90 deg).
 
 Ground effect (the data sheet's factors on the alpha lift and on the flap and alpha drag terms)
 acts when the height above ground is given (:func:`ground_effect_factors`).
@@ -24,7 +24,17 @@ from windshear.symbolic.units import FOOT_M
 
 
 def air_data(velocity_air_body_m_s):
-    """Airspeed (m/s), angle of attack (rad) and sideslip (rad) from the air-relative velocity."""
+    """Airspeed (m/s), angle of attack (rad) and sideslip (rad) from the air-relative velocity.
+
+    Parameters
+    ----------
+    velocity_air_body_m_s : casadi.SX (3,)
+        Air-relative velocity in body axes (u, v, w), m/s.
+
+    Returns
+    -------
+    airspeed_m_s, alpha_rad, beta_rad : casadi.SX
+    """
     u, v, w = velocity_air_body_m_s[0], velocity_air_body_m_s[1], velocity_air_body_m_s[2]
     airspeed = ca.sqrt(u**2 + v**2 + w**2)
     alpha = ca.atan2(w, u)
@@ -38,6 +48,16 @@ def wind_rotation_body(wind_jacobian_body_1_s):
     Etkin, "Dynamics of Atmospheric Flight" (1972), and Frost & Bowles (1984): with
     ``J[i, j] = d W_i / d x_j`` in body axes, ``p_w = dW_z/dy``, ``q_w = -dW_z/dx``,
     ``r_w = dW_y/dx``. The aerodynamic rates are ``p - p_w``, ``q - q_w``, ``r - r_w``.
+
+    Parameters
+    ----------
+    wind_jacobian_body_1_s : casadi.SX (3, 3)
+        Spatial wind gradients in body axes, 1/s.
+
+    Returns
+    -------
+    casadi.SX (3,)
+        (p_w, q_w, r_w), rad/s.
     """
     j = wind_jacobian_body_1_s
     return ca.vertcat(j[2, 1], -j[2, 0], j[1, 0])
@@ -45,7 +65,13 @@ def wind_rotation_body(wind_jacobian_body_1_s):
 
 def smoothstep(t):
     """Quintic smoothstep of ``t`` clipped to [0, 1]: 0 to 1 with zero first and second
-    derivatives at both ends (C2)."""
+    derivatives at both ends (C2).
+
+    Parameters
+    ----------
+    t : casadi.SX or float
+        The blend variable; 0 and below gives 0, 1 and above gives 1.
+    """
     t = ca.fmin(ca.fmax(t, 0.0), 1.0)
     return t**3 * (10.0 - 15.0 * t + 6.0 * t**2)
 
@@ -59,7 +85,19 @@ def _positive_part(alpha_rad, corner_rad=1e-3):
 
 def ground_effect_factors(airframe, height_m):
     """(lift factor, drag factor) of the data sheet at ``height_m`` above ground (1, 1 when
-    ``height_m`` is None: no ground in the problem)."""
+    ``height_m`` is None: no ground in the problem).
+
+    Parameters
+    ----------
+    airframe : Airframe
+        Holds the ground-effect tables and their scale.
+    height_m : casadi.SX or None
+        Height above ground, m.
+
+    Returns
+    -------
+    lift_factor, drag_factor : casadi.SX or float
+    """
     a = airframe
     if height_m is None:
         return 1.0, 1.0
@@ -73,7 +111,22 @@ def data_lift_drag(airframe, alpha_rad, factors=(1.0, 1.0)):
     """The data sheet's wing CL and CD (no controls, no rates): linear lift with the quadratic
     stall break above alpha_star (the form of Miele's windshear studies), drag linear in alpha
     for alpha >= 0 and held at its alpha = 0 value below; the ground-effect ``factors``
-    (:func:`ground_effect_factors`) act on the alpha lift and the flap and alpha drag terms."""
+    (:func:`ground_effect_factors`) act on the alpha lift and the flap and alpha drag terms.
+
+    Parameters
+    ----------
+    airframe : Airframe
+        The data sheet's coefficients.
+    alpha_rad : casadi.SX
+        Angle of attack, rad.
+    factors : (lift factor, drag factor)
+        Ground-effect multipliers, 1 out of ground effect.
+
+    Returns
+    -------
+    lift, drag : casadi.SX
+        Dimensionless CL and CD of the wing.
+    """
     a = airframe
     lift_factor, drag_factor = factors
     excess = ca.fmax(alpha_rad - a.alpha_star_rad, 0.0)
@@ -86,7 +139,23 @@ def data_lift_drag(airframe, alpha_rad, factors=(1.0, 1.0)):
 def viterna_lift_drag(alpha_rad, match_alpha_rad, match_lift, match_drag, flat_plate_drag):
     """Viterna & Corrigan's post-stall CL and CD (NASA CP-2230, 1982), matched to (CL, CD) at
     ``match_alpha_rad``: ``CL = CD_max sin a cos a + A2 cos^2 a / sin a``,
-    ``CD = CD_max sin^2 a + B2 cos a``. Valid for |alpha| >= |match_alpha| (sin a != 0)."""
+    ``CD = CD_max sin^2 a + B2 cos a``. Valid for abs(alpha) >= abs(match_alpha) (sin a != 0).
+
+    Parameters
+    ----------
+    alpha_rad : casadi.SX
+        Angle of attack, rad.
+    match_alpha_rad : float
+        Where the model joins the data, rad.
+    match_lift, match_drag : float
+        The data's CL and CD at ``match_alpha_rad``.
+    flat_plate_drag : float
+        CD_max, the drag coefficient of the wing broadside to the flow.
+
+    Returns
+    -------
+    lift, drag : casadi.SX
+    """
     s0, c0 = ca.sin(match_alpha_rad), ca.cos(match_alpha_rad)
     a2 = (match_lift - flat_plate_drag * s0 * c0) * s0 / c0**2
     b2 = (match_drag - flat_plate_drag * s0**2) / c0
@@ -98,7 +167,20 @@ def wing_lift_drag(airframe, alpha_rad, height_m=None):
     """Wing CL and CD at any alpha in (-90, 90] deg: the data to +-alpha_stall, the Viterna-Corrigan
     model beyond alpha_stall + blend (and below -alpha_stall - blend), a quintic blend between.
 
-    Bounded (|CL| <= CL_max, 0 < CD <~ CD_max) and C2 in alpha, as the optimiser needs.
+    Bounded (abs(CL) <= CL_max, 0 < CD <~ CD_max) and C2 in alpha, as the optimiser needs.
+
+    Parameters
+    ----------
+    airframe : Airframe
+        Aerodynamic data, stall angles and post-stall settings.
+    alpha_rad : casadi.SX
+        Angle of attack, rad.
+    height_m : casadi.SX, optional
+        Height above ground, m, for the ground effect (None: none).
+
+    Returns
+    -------
+    lift, drag : casadi.SX
     """
     a = airframe
     factors = ground_effect_factors(a, height_m)
@@ -119,36 +201,92 @@ def wing_lift_drag(airframe, alpha_rad, height_m=None):
 
 def lift_coefficient(airframe, wing_lift, elevator_rad, q_hat):
     """CL: the wing's lift (:func:`wing_lift_drag`) plus the elevator, stabilizer and pitch-rate
-    terms (``q_hat = q_rel c / (2 V)``)."""
+    terms (``q_hat = q_rel c / (2 V)``).
+
+    Parameters
+    ----------
+    airframe : Airframe
+        Aerodynamic data.
+    wing_lift : casadi.SX
+        The wing's CL from :func:`wing_lift_drag`.
+    elevator_rad : casadi.SX
+        Elevator position, rad.
+    q_hat : casadi.SX
+        Non-dimensional pitch rate ``q c / (2 V)``.
+
+    Returns
+    -------
+    casadi.SX
+        CL, dimensionless.
+    """
     a = airframe
     return (wing_lift + a.lift_elevator * elevator_rad + a.lift_stabilizer * a.stabilizer_rad
             + a.lift_pitch_rate * q_hat)
 
 
 def pitch_moment_coefficient(airframe, alpha_rad, elevator_rad, q_hat):
-    """Cm about the reference CG, as tabulated (linear in alpha, elevator, stabilizer, q_hat)."""
+    """Cm about the reference CG, as tabulated (linear in alpha, elevator, stabilizer, q_hat).
+
+    Parameters
+    ----------
+    airframe : Airframe
+        Aerodynamic data.
+    alpha_rad : casadi.SX
+        Angle of attack, rad.
+    elevator_rad : casadi.SX
+        Elevator position, rad.
+    q_hat : casadi.SX
+        Non-dimensional pitch rate ``q c / (2 V)``.
+
+    Returns
+    -------
+    casadi.SX
+        Cm, dimensionless.
+    """
     a = airframe
     return (a.pitch_0 + a.pitch_flap + a.pitch_alpha * alpha_rad + a.pitch_pitch_rate * q_hat
             + a.pitch_elevator * elevator_rad + a.pitch_stabilizer * a.stabilizer_rad)
 
 
 def drag_coefficient(airframe, wing_drag, beta_rad):
-    """CD: the wing's drag (:func:`wing_lift_drag`) plus the tabulated |beta| term (with a
-    1e-3 rad rounded corner, :func:`smooth_abs`)."""
+    """CD: the wing's drag (:func:`wing_lift_drag`) plus the tabulated abs(beta) term (with a
+    1e-3 rad rounded corner, :func:`smooth_abs`).
+
+    Parameters
+    ----------
+    airframe : Airframe
+        Aerodynamic data.
+    wing_drag : casadi.SX
+        The wing's CD from :func:`wing_lift_drag`.
+    beta_rad : casadi.SX
+        Sideslip, rad.
+
+    Returns
+    -------
+    casadi.SX
+        CD, dimensionless.
+    """
     return wing_drag + airframe.drag_abs_beta * smooth_abs(beta_rad)
 
 
 SMOOTH_ABS_WIDTH_RAD = 1e-3
-"""Width of the rounded corner of |beta| in the drag (0.06 deg)."""
+"""Width of the rounded corner of abs(beta) in the drag (0.06 deg)."""
 
 
 def smooth_abs(value, width=SMOOTH_ABS_WIDTH_RAD):
-    """``sqrt(value^2 + width^2) - width``: |value| with a rounded corner, exact at 0, within
+    """``sqrt(value^2 + width^2) - width``: abs(value) with a rounded corner, exact at 0, within
     ``width`` everywhere.
 
-    The data's ``CD += k |beta|`` has a kink at beta = 0, exactly where a symmetric escape flies.
+    The data's ``CD += k abs(beta)`` has a kink at beta = 0, exactly where a symmetric escape flies.
     The optimiser cannot converge on a kink (IPOPT stops with Error_In_Step_Computation), and the
     rounding changes CD by less than 6e-5, far below the data's precision.
+
+    Parameters
+    ----------
+    value : casadi.SX or float
+        The argument.
+    width : float
+        Width of the rounded corner, in the unit of ``value``.
     """
     return ca.sqrt(value * value + width * width) - width
 
@@ -160,6 +298,25 @@ def aerodynamic_forces_moments(airframe, density_kg_m3, velocity_air_body_m_s, r
 
     Drag acts against the air-relative velocity, lift perpendicular to it in the stability
     x-z plane, side force along body y.
+
+    Parameters
+    ----------
+    airframe : Airframe
+        Aerodynamic data and geometry.
+    density_kg_m3 : float or casadi.SX
+        Air density, kg/m^3.
+    velocity_air_body_m_s : casadi.SX (3,)
+        Air-relative velocity in body axes, m/s.
+    rates_air_rad_s : casadi.SX (3,)
+        Air-relative body rates (p, q, r minus the air mass's rotation), rad/s.
+    elevator_rad, aileron_rad, rudder_rad : casadi.SX
+        Control surface positions, rad.
+    height_m : casadi.SX, optional
+        Height of the wheels above ground, m, for the ground effect (None: no ground effect).
+
+    Returns
+    -------
+    force_body_n, moment_body_n_m : casadi.SX (3,)
     """
     a = airframe
     airspeed, alpha, beta = air_data(velocity_air_body_m_s)

@@ -65,13 +65,23 @@ class Aircraft:
         self.gravity = gravity
         self._x = ca.SX.sym("x", N_STATES)
         self._u = ca.SX.sym("u", N_CONTROLS)
-        self._theta = ca.SX.sym("theta", 5)
+        self._theta = ca.SX.sym("microburst", 5)
         self._wind = ca.SX.sym("wind_ned_m_s", 3)
         self._wind_jacobian = ca.SX.sym("wind_jacobian_ned_1_s", 3, 3)
 
     # -- symbolic building blocks ------------------------------------------------------------
     def saturate_controls(self, u):
-        """Clip the control vector to the airframe's position limits and throttle to [0, 1]."""
+        """Clip the control vector to the airframe's position limits and throttle to [0, 1].
+
+        Parameters
+        ----------
+        u : casadi.SX (4,)
+            Elevator, aileron, rudder (rad) and throttle.
+
+        Returns
+        -------
+        casadi.SX (4,)
+        """
         a = self.airframe
         return ca.vertcat(
             ca.fmin(ca.fmax(u[0], a.elevator_min_rad), a.elevator_max_rad),
@@ -81,7 +91,21 @@ class Aircraft:
         )
 
     def air_relative_motion(self, x, wind_ned, wind_jacobian_ned):
-        """Air-relative velocity (body, m/s) and angular rates (body, rad/s) of state x."""
+        """Air-relative velocity (body, m/s) and angular rates (body, rad/s) of state x.
+
+        Parameters
+        ----------
+        x : casadi.SX (13,)
+            Aircraft state (:mod:`windshear.symbolic.states`).
+        wind_ned : casadi.SX (3,)
+            Wind at the aircraft, NED, m/s.
+        wind_jacobian_ned : casadi.SX (3, 3)
+            Its spatial gradient, NED, 1/s.
+
+        Returns
+        -------
+        velocity_air_body_m_s, rates_air_rad_s : casadi.SX (3,)
+        """
         rotation = body_to_ned(x[6], x[7], x[8])
         velocity_air = x[0:3] - ca.mtimes(rotation.T, wind_ned)
         jacobian_body = ca.mtimes(ca.mtimes(rotation.T, wind_jacobian_ned), rotation)
@@ -93,6 +117,23 @@ class Aircraft:
 
         ``saturate=False`` skips the position limits (used by trim, which reports a control
         outside its limits as an error instead of silently clipping it).
+
+        Parameters
+        ----------
+        x : casadi.SX (13,)
+            Aircraft state.
+        u : casadi.SX (4,)
+            Elevator, aileron, rudder (rad) and throttle (0..1).
+        wind_ned : casadi.SX (3,)
+            Wind at the aircraft, NED, m/s.
+        wind_jacobian_ned : casadi.SX (3, 3)
+            Its spatial gradient, NED, 1/s.
+        saturate : bool
+            Clip the controls to their position limits first.
+
+        Returns
+        -------
+        force_body_n, moment_body_n_m : casadi.SX (3,)
         """
         a = self.airframe
         if saturate:
@@ -113,7 +154,25 @@ class Aircraft:
         return force, moment
 
     def derivatives(self, x, u, wind_ned, wind_jacobian_ned, saturate=True):
-        """State derivative (13,) for a given wind and wind Jacobian at the aircraft (NED)."""
+        """State derivative (13,) for a given wind and wind Jacobian at the aircraft (NED).
+
+        Parameters
+        ----------
+        x : casadi.SX (13,)
+            Aircraft state (:mod:`windshear.symbolic.states`).
+        u : casadi.SX (4,)
+            Elevator, aileron, rudder (rad) and throttle (0..1).
+        wind_ned : casadi.SX (3,)
+            Wind at the aircraft, NED, m/s.
+        wind_jacobian_ned : casadi.SX (3, 3)
+            Its spatial gradient, NED, 1/s.
+        saturate : bool
+            Clip the controls to their position limits first.
+
+        Returns
+        -------
+        casadi.SX (13,)
+        """
         a = self.airframe
         rotation = body_to_ned(x[6], x[7], x[8])
         velocity, omega = x[0:3], x[3:6]
@@ -135,7 +194,22 @@ class Aircraft:
         )
 
     def thrust_command(self, x, u, wind_ned):
-        """Commanded thrust (N) for the throttle u[3] at the current Mach number."""
+        """Commanded thrust (N) for the throttle u[3] at the current Mach number.
+
+        Parameters
+        ----------
+        x : casadi.SX (13,)
+            Aircraft state (altitude and velocity set Mach number and density).
+        u : casadi.SX (4,)
+            Controls; ``u[3]`` is the throttle, 0..1.
+        wind_ned : casadi.SX (3,)
+            Wind at the aircraft, NED, m/s (the Mach number is air-relative).
+
+        Returns
+        -------
+        casadi.SX
+            Thrust, N.
+        """
         velocity_air, _ = self.air_relative_motion(x, wind_ned, ca.SX.zeros(3, 3))
         airspeed = ca.sqrt(ca.sumsqr(velocity_air))
         mach = airspeed / speed_of_sound_m_s(x[11])
@@ -143,7 +217,23 @@ class Aircraft:
                                 density_kg_m3(x[11]))
 
     def outputs(self, x, u, wind_ned, wind_jacobian_ned):
-        """Named outputs (see :data:`windshear.symbolic.states.OUTPUT_NAMES`)."""
+        """Named outputs (see :data:`windshear.symbolic.states.OUTPUT_NAMES`).
+
+        Parameters
+        ----------
+        x : casadi.SX (13,)
+            Aircraft state.
+        u : casadi.SX (4,)
+            Elevator, aileron, rudder (rad) and throttle (0..1).
+        wind_ned : casadi.SX (3,)
+            Wind at the aircraft, NED, m/s.
+        wind_jacobian_ned : casadi.SX (3, 3)
+            Its spatial gradient, NED, 1/s.
+
+        Returns
+        -------
+        casadi.SX (12,)
+        """
         a = self.airframe
         rotation = body_to_ned(x[6], x[7], x[8])
         velocity_air, _ = self.air_relative_motion(x, wind_ned, wind_jacobian_ned)
@@ -162,19 +252,32 @@ class Aircraft:
             wind_ned[0], wind_ned[1], -wind_ned[2], mach,
         )
 
-    def microburst_wind(self, x, theta):
-        """Wind (NED, m/s) and its spatial Jacobian (1/s) at the aircraft's position."""
+    def microburst_wind(self, x, microburst):
+        """Wind (NED, m/s) and its spatial Jacobian (1/s) at the aircraft's position.
+
+        Parameters
+        ----------
+        x : casadi.SX (13,)
+            Aircraft state (its position is used).
+        microburst : casadi.SX or sequence (5,)
+            [f_r, f_h, D_m, x_c_m, y_c_m], eq. (26).
+
+        Returns
+        -------
+        wind_ned_m_s : casadi.SX (3,)
+        wind_jacobian_ned_1_s : casadi.SX (3, 3)
+        """
         position = ca.vertcat(x[9], x[10], -x[11])
-        return _MICROBURST(position, theta)
+        return _MICROBURST(position, microburst)
 
     # -- CasADi Functions ----------------------------------------------------------------------
     def dynamics_function(self) -> ca.Function:
-        """``f(x[13], u[4], theta[5]) -> x_dot[13]`` in the microburst of eqs. (17)-(20)."""
+        """``f(x[13], u[4], microburst[5]) -> x_dot[13]`` in the microburst of eqs. (17)-(20)."""
         wind, jacobian = self.microburst_wind(self._x, self._theta)
         return ca.Function(
             "aircraft_dynamics", [self._x, self._u, self._theta],
             [self.derivatives(self._x, self._u, wind, jacobian)],
-            ["x", "u", "theta"], ["x_dot"],
+            ["x", "u", "microburst"], ["x_dot"],
         )
 
     def wind_dynamics_function(self) -> ca.Function:
@@ -187,12 +290,12 @@ class Aircraft:
         )
 
     def output_function(self) -> ca.Function:
-        """``outputs(x, u, theta) -> y[12]`` in the microburst; names in ``OUTPUT_NAMES``."""
+        """``outputs(x, u, microburst) -> y[12]`` in the microburst; names in ``OUTPUT_NAMES``."""
         wind, jacobian = self.microburst_wind(self._x, self._theta)
         return ca.Function(
             "aircraft_outputs", [self._x, self._u, self._theta],
             [self.outputs(self._x, self._u, wind, jacobian)],
-            ["x", "u", "theta"], ["y"],
+            ["x", "u", "microburst"], ["y"],
         )
 
     def wind_output_function(self) -> ca.Function:

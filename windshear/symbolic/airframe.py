@@ -34,6 +34,59 @@ class Airframe:
     derivatives use the non-dimensional rates ``q c / (2 V)`` and ``p b / (2 V)``, ``r b / (2 V)``.
     Names: ``lift_*`` (CL), ``drag_*`` (CD), ``side_*`` (CY), ``pitch_*`` (Cm), ``roll_*`` (Cl),
     ``yaw_*`` (Cn); ``*_flap`` is the increment of the landing flap setting.
+
+    Parameters
+    ----------
+    name : str
+        Airframe name and configuration.
+    wing_area_m2, span_m, chord_m : float
+        Reference area (m^2), span (m) and mean aerodynamic chord (m).
+    mass_kg : float
+        Mass, kg.
+    ixx_kg_m2, iyy_kg_m2, izz_kg_m2, ixz_kg_m2 : float
+        Inertia tensor entries in body axes, kg m^2 (the tensor is [[Ixx, 0, -Ixz], [0, Iyy, 0],
+        [-Ixz, 0, Izz]]).
+    lift_0, lift_flap, lift_alpha, lift_elevator, lift_stabilizer, lift_pitch_rate : float
+        CL terms: constant, flap increment, per rad of alpha, elevator and stabilizer, per unit of
+        ``q c / (2 V)``.
+    alpha_star_rad, alpha_stall_rad : float
+        Start of the quadratic stall break and angle of maximum lift, rad.
+    flat_plate_drag : float
+        CD_max of the post-stall (Viterna-Corrigan) model.
+    post_stall_blend_rad : float
+        Width of the blend from the data into the post-stall model, rad.
+    ground_effect_height_ft, ground_effect_lift : tuple of float
+        Lift ground-effect table: height above ground (ft, as the data sheet) and lift factor.
+    ground_effect_drag_height_ft, ground_effect_drag : tuple of float
+        Drag ground-effect table: height (ft) and drag factor.
+    ground_effect_scale : float
+        0 switches the ground effect off, 1 is the data sheet's.
+    drag_0, drag_flap, drag_alpha, drag_abs_beta : float
+        CD terms: constant, flap increment, per rad of alpha, per rad of abs(beta).
+    side_beta, side_rudder, side_roll_rate, side_yaw_rate : float
+        CY terms, per rad and per unit of ``p b / (2 V)``, ``r b / (2 V)``.
+    pitch_0, pitch_flap, pitch_alpha, pitch_pitch_rate, pitch_elevator, pitch_stabilizer : float
+        Cm terms.
+    roll_beta, roll_roll_rate, roll_yaw_rate, roll_aileron, roll_rudder : float
+        Cl terms.
+    yaw_beta, yaw_roll_rate, yaw_yaw_rate, yaw_aileron, yaw_rudder : float
+        Cn terms.
+    elevator_min_rad, elevator_max_rad, elevator_rate_rad_s : float
+        Elevator position limits (rad) and rate limit (rad/s).
+    aileron_max_rad, aileron_rate_rad_s, rudder_max_rad, rudder_rate_rad_s : float
+        Aileron and rudder position limits (rad, symmetric) and rate limits (rad/s).
+    stabilizer_rad : float
+        Stabilizer setting, rad.
+    engine_count : int
+        Number of engines.
+    static_thrust_per_engine_n : float
+        Sea-level static thrust of one engine, N.
+    max_thrust_mach, max_thrust_fraction, idle_thrust_mach, idle_thrust_fraction : tuple of float
+        Maximum and idle thrust, as fractions of static thrust, against Mach number.
+    thrust_line_below_cg_m : float
+        Offset of the thrust line below the CG, m (thrust pitches the nose up).
+    engine_time_constant_s : float
+        First-order engine lag, s.
     """
 
     name: str
@@ -133,7 +186,13 @@ class Airframe:
         )
 
     def stall_speed_m_s(self, density_kg_m3: float = 1.225) -> float:
-        """1-g stall speed, m/s, from CL_max, weight and wing area."""
+        """1-g stall speed, m/s, from CL_max, weight and wing area.
+
+        Parameters
+        ----------
+        density_kg_m3 : float
+            Air density, kg/m^3 (default: sea level).
+        """
         return math.sqrt(2.0 * self.weight_n / (density_kg_m3 * self.wing_area_m2 * self.lift_max))
 
 
@@ -151,6 +210,11 @@ def default_airframe_path() -> Path:
 def load_airframe(path: str | Path | None = None) -> Airframe:
     """Load and validate an airframe TOML file (default: the Boeing 747-100 landing data).
 
+    Parameters
+    ----------
+    path : str or pathlib.Path, optional
+        Airframe TOML file (default: the packaged Boeing 747-100 data).
+
     Raises
     ------
     AirframeError
@@ -166,6 +230,13 @@ def airframe_with_overrides(overrides: dict, path: str | Path | None = None) -> 
     ``overrides`` maps field names as written in the data file (e.g. ``engine_time_constant_s``,
     ``ground_effect_scale``, angles in ``*_deg``) to new values; an unknown field or a
     non-physical value raises :class:`AirframeError` naming it.
+
+    Parameters
+    ----------
+    overrides : dict
+        Field name (as in the file) to new value.
+    path : str or pathlib.Path, optional
+        Airframe TOML file (default: the Boeing 747-100 data).
     """
     path = Path(path) if path is not None else default_airframe_path()
     raw = read_toml(path, AirframeError, "airframe file")
@@ -179,7 +250,20 @@ def airframe_with_overrides(overrides: dict, path: str | Path | None = None) -> 
 
 
 def airframe_from_dict(raw: dict, source: str = "<dict>") -> Airframe:
-    """Build an :class:`Airframe` from the nested dictionary layout of the data file."""
+    """Build an :class:`Airframe` from the nested dictionary layout of the data file.
+
+    Parameters
+    ----------
+    raw : dict
+        Sections geometry, mass, aerodynamics, controls and propulsion, as in the TOML file.
+    source : str
+        Where the dictionary came from, for the error messages.
+
+    Raises
+    ------
+    AirframeError
+        Naming the field when a field is missing, unknown, of the wrong type or non-physical.
+    """
     flat: dict = {}
     for key, value in raw.items():
         if key == "name":

@@ -16,21 +16,45 @@ _PRESSURE_EXPONENT = _GRAVITY_M_S2 / (GAS_CONSTANT_AIR_J_KG_K * TEMPERATURE_LAPS
 
 
 def temperature_k(altitude_m):
-    """Static air temperature, K."""
+    """Static air temperature, K.
+
+    Parameters
+    ----------
+    altitude_m : float, numpy.ndarray or casadi.SX
+        Geopotential altitude, m (troposphere).
+    """
     return SEA_LEVEL_TEMPERATURE_K - TEMPERATURE_LAPSE_K_M * altitude_m
 
 
 def pressure_pa(altitude_m):
-    """Static pressure, Pa."""
+    """Static pressure, Pa.
+
+    Parameters
+    ----------
+    altitude_m : float, numpy.ndarray or casadi.SX
+        Geopotential altitude, m (troposphere).
+    """
     ratio = temperature_k(altitude_m) / SEA_LEVEL_TEMPERATURE_K
     return SEA_LEVEL_PRESSURE_PA * ratio**_PRESSURE_EXPONENT
 
 
 def density_kg_m3(altitude_m):
-    """Air density, kg/m^3."""
+    """Air density, kg/m^3.
+
+    Parameters
+    ----------
+    altitude_m : float, numpy.ndarray or casadi.SX
+        Geopotential altitude, m (troposphere).
+    """
     return pressure_pa(altitude_m) / (GAS_CONSTANT_AIR_J_KG_K * temperature_k(altitude_m))
 
 
 def speed_of_sound_m_s(altitude_m):
-    """Speed of sound, m/s."""
+    """Speed of sound, m/s.
+
+    Parameters
+    ----------
+    altitude_m : float, numpy.ndarray or casadi.SX
+        Geopotential altitude, m (troposphere).
+    """
     return (HEAT_CAPACITY_RATIO * GAS_CONSTANT_AIR_J_KG_K * temperature_k(altitude_m)) ** 0.5

@@ -13,7 +13,19 @@ from windshear.symbolic.units import STANDARD_GRAVITY_M_S2
 
 
 def f_factor_expression(velocity_ned_m_s, wind_ned_m_s, wind_jacobian_ned_1_s, airspeed_m_s):
-    """F-factor (dimensionless) as a CasADi expression."""
+    """F-factor (dimensionless) as a CasADi expression.
+
+    Parameters
+    ----------
+    velocity_ned_m_s : casadi.SX (3,)
+        Ground-relative velocity, NED, m/s.
+    wind_ned_m_s : casadi.SX (3,)
+        Wind at the aircraft, NED, m/s.
+    wind_jacobian_ned_1_s : casadi.SX (3, 3)
+        Spatial wind gradient, NED, 1/s (the wind's rate along the path is ``J v``).
+    airspeed_m_s : casadi.SX
+        Airspeed, m/s.
+    """
     ground_track = velocity_ned_m_s[0:2]
     track_unit = ground_track / ca.sqrt(ca.sumsqr(ground_track))
     wind_rate_ned = ca.mtimes(wind_jacobian_ned_1_s, velocity_ned_m_s)

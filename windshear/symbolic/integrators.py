@@ -6,7 +6,19 @@ import casadi as ca
 
 
 def rk4_step(f, x, dt_s, *args):
-    """One classical Runge-Kutta (RK4) step of ``x_dot = f(x, *args)`` with inputs held (ZOH)."""
+    """One classical Runge-Kutta (RK4) step of ``x_dot = f(x, *args)`` with inputs held (ZOH).
+
+    Parameters
+    ----------
+    f : callable
+        ``f(x, *args) -> x_dot``.
+    x : casadi.SX or numpy.ndarray
+        State at the start of the step.
+    dt_s : float or casadi.SX
+        Step length, s.
+    *args
+        Inputs held over the step.
+    """
     k1 = f(x, *args)
     k2 = f(x + 0.5 * dt_s * k1, *args)
     k3 = f(x + 0.5 * dt_s * k2, *args)
@@ -15,7 +27,19 @@ def rk4_step(f, x, dt_s, *args):
 
 
 def rk4_step_timed(f, x, t_s, dt_s):
-    """One RK4 step of a time-varying ``x_dot = f(x, t)`` from time ``t_s`` (s)."""
+    """One RK4 step of a time-varying ``x_dot = f(x, t)`` from time ``t_s`` (s).
+
+    Parameters
+    ----------
+    f : callable
+        ``f(x, t) -> x_dot``.
+    x : casadi.SX or numpy.ndarray
+        State at the start of the step.
+    t_s : float or casadi.SX
+        Time at the start of the step, s.
+    dt_s : float or casadi.SX
+        Step length, s.
+    """
     k1 = f(x, t_s)
     k2 = f(x + 0.5 * dt_s * k1, t_s + 0.5 * dt_s)
     k3 = f(x + 0.5 * dt_s * k2, t_s + 0.5 * dt_s)
@@ -28,6 +52,15 @@ def rk4_step_function(dynamics: ca.Function, dt_s: float, substeps: int = 1) -> 
 
     ``dynamics`` is any Function whose first input is the state and first output its derivative;
     the other inputs are held constant over the step.
+
+    Parameters
+    ----------
+    dynamics : casadi.Function
+        ``f(x, *inputs) -> x_dot``.
+    dt_s : float
+        Step length, s.
+    substeps : int
+        RK4 steps within ``dt_s``.
     """
     if dt_s <= 0.0 or substeps < 1:
         raise ValueError("dt_s must be positive and substeps at least 1")
@@ -42,7 +75,19 @@ def rk4_step_function(dynamics: ca.Function, dt_s: float, substeps: int = 1) -> 
 
 
 def simulate_fixed_step(step: ca.Function, x0, n_steps: int, *held_inputs):
-    """Run ``step`` n_steps times from x0 with constant other inputs; returns (n_steps+1, nx)."""
+    """Run ``step`` n_steps times from x0 with constant other inputs; returns (n_steps+1, nx).
+
+    Parameters
+    ----------
+    step : casadi.Function
+        ``step(x, *held_inputs) -> x_next``.
+    x0 : array_like (nx,)
+        Initial state.
+    n_steps : int
+        Number of steps.
+    *held_inputs
+        Inputs held over the whole run.
+    """
     import numpy as np
 
     trajectory = step.mapaccum(n_steps)(x0, *held_inputs)

@@ -4,7 +4,13 @@ import casadi as ca
 
 
 def body_to_ned(phi_rad, theta_rad, psi_rad):
-    """Rotation matrix R (3x3) with ``v_ned = R @ v_body`` for Euler angles (psi, theta, phi)."""
+    """Rotation matrix R (3x3) with ``v_ned = R @ v_body`` for Euler angles (psi, theta, phi).
+
+    Parameters
+    ----------
+    phi_rad, theta_rad, psi_rad : casadi.SX or float
+        Bank, pitch and heading, rad.
+    """
     cf, sf = ca.cos(phi_rad), ca.sin(phi_rad)
     ct, st = ca.cos(theta_rad), ca.sin(theta_rad)
     cp, sp = ca.cos(psi_rad), ca.sin(psi_rad)
@@ -16,7 +22,15 @@ def body_to_ned(phi_rad, theta_rad, psi_rad):
 
 
 def euler_rates(phi_rad, theta_rad, p_rad_s, q_rad_s, r_rad_s):
-    """Euler-angle rates (phi_dot, theta_dot, psi_dot) in rad/s from body rates (p, q, r)."""
+    """Euler-angle rates (phi_dot, theta_dot, psi_dot) in rad/s from body rates (p, q, r).
+
+    Parameters
+    ----------
+    phi_rad, theta_rad : casadi.SX or float
+        Bank and pitch, rad.
+    p_rad_s, q_rad_s, r_rad_s : casadi.SX or float
+        Body rates, rad/s.
+    """
     sf, cf = ca.sin(phi_rad), ca.cos(phi_rad)
     q_sin_r_cos = q_rad_s * sf + r_rad_s * cf
     phi_dot = p_rad_s + ca.tan(theta_rad) * q_sin_r_cos
@@ -26,7 +40,13 @@ def euler_rates(phi_rad, theta_rad, p_rad_s, q_rad_s, r_rad_s):
 
 
 def inertia_tensor(airframe):
-    """Inertia tensor (kg m^2) [[Ixx, 0, -Ixz], [0, Iyy, 0], [-Ixz, 0, Izz]], body axes."""
+    """Inertia tensor (kg m^2) [[Ixx, 0, -Ixz], [0, Iyy, 0], [-Ixz, 0, Izz]], body axes.
+
+    Parameters
+    ----------
+    airframe : Airframe
+        Holds Ixx, Iyy, Izz and Ixz.
+    """
     a = airframe
     return ca.DM(
         [

@@ -12,7 +12,7 @@ Sign conventions:
   at the ground;
 - the wind vector returned in NED is ``[W_x, W_y, -W_h]`` (m/s).
 
-Parameters ``theta = [f_r, f_h, D, x_c, y_c]`` (26): radial intensity f_r (1/s in the paper's
+The microburst parameter vector ``[f_r, f_h, D, x_c, y_c]`` (26): radial intensity f_r (1/s in the paper's
 nomenclature, used as a dimensionless multiplier of (17)), downdraft intensity f_h, diameter D
 of the peak-outflow contour (m), centre x_c, y_c (m).
 
@@ -28,34 +28,21 @@ import functools
 import casadi as ca
 
 PARAMETER_NAMES = ("f_r", "f_h", "D_m", "x_c_m", "y_c_m")
-"""Names of the microburst parameter vector theta (26), in order."""
+"""Names of the entries of the microburst parameter vector (eq. 26), in order."""
 
 
-def radial_wind_m_s(r_m, f_r, diameter_m):
-    """Radial outflow W_r(r), eq. (17), in m/s (positive away from the centre)."""
-    return f_r * (
-        100.0 / (((r_m - diameter_m / 2.0) / 200.0) ** 2 + 10.0)
-        - 100.0 / (((r_m + diameter_m / 2.0) / 200.0) ** 2 + 10.0)
-    )
-
-
-def vertical_wind_m_s(r_m, altitude_m, f_h):
-    """Vertical wind W_h(r, h), eq. (18), in m/s (positive up; negative is a downdraft)."""
-    return -f_h * (0.4 * altitude_m / ((r_m / 400.0) ** 4 + 10.0))
-
-
-def wind_ned_expression(position_ned_m, theta):
+def wind_ned_expression(position_ned_m, microburst):
     """Wind vector in NED (m/s) as a CasADi expression of position and parameters.
 
     Parameters
     ----------
     position_ned_m : casadi.SX (3,)
         ``[x_north_m, y_east_m, z_down_m]``; altitude is ``h = -z_down``.
-    theta : casadi.SX (5,)
+    microburst : casadi.SX (5,)
         ``[f_r, f_h, D_m, x_c_m, y_c_m]``.
     """
     x, y, z_down = position_ned_m[0], position_ned_m[1], position_ned_m[2]
-    f_r, f_h, diameter, x_c, y_c = (theta[i] for i in range(5))
+    f_r, f_h, diameter, x_c, y_c = (microburst[i] for i in range(5))
     altitude = -z_down
     dx = x - x_c
     dy = y - y_c
@@ -70,18 +57,18 @@ def wind_ned_expression(position_ned_m, theta):
 
 @functools.lru_cache(maxsize=1)
 def microburst_function():
-    """CasADi Function ``microburst(position_ned_m[3], theta[5]) -> (wind_ned_m_s[3], jacobian[3x3])``.
+    """CasADi Function ``microburst(position_ned_m[3], microburst[5]) -> (wind_ned_m_s[3], jacobian[3x3])``.
 
     ``jacobian[i, j] = d wind_i / d position_j`` in NED (1/s), computed symbolically.
     """
     position = ca.SX.sym("position_ned_m", 3)
-    theta = ca.SX.sym("theta", 5)
-    wind = wind_ned_expression(position, theta)
+    microburst = ca.SX.sym("microburst", 5)
+    wind = wind_ned_expression(position, microburst)
     jacobian = ca.jacobian(wind, position)
     return ca.Function(
         "microburst",
-        [position, theta],
+        [position, microburst],
         [wind, jacobian],
-        ["position_ned_m", "theta"],
+        ["position_ned_m", "microburst"],
         ["wind_ned_m_s", "wind_jacobian_ned_1_s"],
     )

@@ -14,7 +14,13 @@ from windshear.symbolic.airframe import Airframe
 
 def polar_function(airframe: Airframe) -> ca.Function:
     """``polar(alpha_rad) -> (CL, CD, Cm)`` at zero elevator, sideslip and rates, stabilizer as
-    set in the airframe."""
+    set in the airframe.
+
+    Parameters
+    ----------
+    airframe : Airframe
+        The aerodynamic data.
+    """
     alpha = ca.SX.sym("alpha_rad")
     lift, drag = wing_lift_drag(airframe, alpha)
     return ca.Function("polar", [alpha], [lift_coefficient(airframe, lift, 0.0, 0.0), drag,
@@ -24,7 +30,13 @@ def polar_function(airframe: Airframe) -> ca.Function:
 
 def polar_regimes(airframe: Airframe) -> dict:
     """Where each part of the model holds, deg: the data sheet's linear range, the stall break,
-    the blend into the post-stall model, and the post-stall (Viterna-Corrigan) range."""
+    the blend into the post-stall model, and the post-stall (Viterna-Corrigan) range.
+
+    Parameters
+    ----------
+    airframe : Airframe
+        The aerodynamic data.
+    """
     a = airframe
     star, stall = math.degrees(a.alpha_star_rad), math.degrees(a.alpha_stall_rad)
     blend = stall + math.degrees(a.post_stall_blend_rad)
@@ -33,7 +45,15 @@ def polar_regimes(airframe: Airframe) -> dict:
 
 
 def polar_table(airframe: Airframe, alpha_deg) -> dict:
-    """CL, CD, Cm (numpy arrays) at ``alpha_deg`` (degrees, at the user's edge)."""
+    """CL, CD, Cm (numpy arrays) at ``alpha_deg`` (degrees, at the user's edge).
+
+    Parameters
+    ----------
+    airframe : Airframe
+        The aerodynamic data.
+    alpha_deg : array_like
+        Angles of attack, deg.
+    """
     alpha_deg = np.asarray(alpha_deg, dtype=float)
     polar = polar_function(airframe).map(alpha_deg.size)
     lift, drag, moment = (np.array(v).ravel() for v in polar(np.radians(alpha_deg)[None, :]))
@@ -41,7 +61,17 @@ def polar_table(airframe: Airframe, alpha_deg) -> dict:
 
 
 def polar_figure(path, airframe: Airframe, alpha_deg) -> None:
-    """CL, CD and Cm against alpha with the model's regimes shaded."""
+    """CL, CD and Cm against alpha with the model's regimes shaded.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        Image file to write (its suffix names the format).
+    airframe : Airframe
+        The aerodynamic data.
+    alpha_deg : array_like
+        Angles of attack to draw, deg.
+    """
     from windshear.symbolic.plotting import headless_pyplot
 
     plt = headless_pyplot()

@@ -14,7 +14,17 @@ from windshear.symbolic.tables import piecewise_linear
 
 
 def thrust_limits_n(airframe, mach, density_kg_m3):
-    """(idle, maximum) total thrust in N at the given Mach number and density."""
+    """(idle, maximum) total thrust in N at the given Mach number and density.
+
+    Parameters
+    ----------
+    airframe : Airframe
+        Engine data.
+    mach : casadi.SX or float
+        Mach number.
+    density_kg_m3 : casadi.SX or float
+        Air density, kg/m^3.
+    """
     a = airframe
     scale = a.static_thrust_n * density_kg_m3 / SEA_LEVEL_DENSITY_KG_M3
     idle = scale * piecewise_linear(mach, a.idle_thrust_mach, a.idle_thrust_fraction)
@@ -23,6 +33,18 @@ def thrust_limits_n(airframe, mach, density_kg_m3):
 
 
 def thrust_command_n(airframe, throttle, mach, density_kg_m3):
-    """Commanded thrust (N) for a throttle setting in [0, 1] (clipped)."""
+    """Commanded thrust (N) for a throttle setting in [0, 1] (clipped).
+
+    Parameters
+    ----------
+    airframe : Airframe
+        Engine data.
+    throttle : casadi.SX or float
+        Throttle, 0 (idle) to 1 (maximum).
+    mach : casadi.SX or float
+        Mach number.
+    density_kg_m3 : casadi.SX or float
+        Air density, kg/m^3 (thrust lapses with density).
+    """
     idle, maximum = thrust_limits_n(airframe, mach, density_kg_m3)
     return idle + ca.fmin(ca.fmax(throttle, 0.0), 1.0) * (maximum - idle)

@@ -23,7 +23,17 @@ from windshear.symbolic.propulsion import thrust_limits_n
 
 def trimmed_stall_speed_m_s(airframe: Airframe, density_kg_m3: float = SEA_LEVEL_DENSITY_KG_M3,
                             altitude_m: float = 0.0) -> float:
-    """1-g stall speed, m/s, trimmed in pitch (Cm = 0) at alpha_stall with idle thrust."""
+    """1-g stall speed, m/s, trimmed in pitch (Cm = 0) at alpha_stall with idle thrust.
+
+    Parameters
+    ----------
+    airframe : Airframe
+        The aerodynamic and mass data.
+    density_kg_m3 : float
+        Air density, kg/m^3.
+    altitude_m : float
+        Altitude of the equilibrium, m.
+    """
     a = airframe
     alpha = a.alpha_stall_rad
     wing_lift = float(ca.evalf(wing_lift_drag(a, alpha)[0]))

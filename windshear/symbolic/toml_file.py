@@ -12,7 +12,17 @@ else:  # pragma: no cover
 
 
 def read_toml(path, error: type[Exception], what: str) -> dict:
-    """Parse ``path``; raise ``error`` naming ``what`` and the file if it cannot be read or parsed."""
+    """Parse ``path``; raise ``error`` naming ``what`` and the file if it cannot be read or parsed.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        The TOML file.
+    error : type
+        Exception class to raise.
+    what : str
+        What the file is, for the message ("study configuration", "airframe").
+    """
     path = Path(path)
     try:
         with open(path, "rb") as stream:

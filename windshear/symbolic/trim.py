@@ -58,10 +58,12 @@ class TrimResult:
 
     @property
     def elevator_rad(self) -> float:
+        """Trimmed elevator position, rad."""
         return float(self.controls[0])
 
     @property
     def throttle(self) -> float:
+        """Trimmed throttle, 0..1."""
         return float(self.controls[3])
 
     def as_dict(self) -> dict:
@@ -87,6 +89,10 @@ def trim_glide_path(aircraft: Aircraft | None = None, airspeed_m_s: float = 75.0
                     wind_ned_m_s=(0.0, 0.0, 0.0)) -> TrimResult:
     """Trim the aircraft on a straight path at the given airspeed and flight-path angle.
 
+    The unknowns are the body velocity, the Euler angles and the four controls; the equations
+    are zero linear and angular acceleration, the airspeed, the flight-path angle, no lateral
+    ground speed and no sideslip (10 equations), solved by Newton's method.
+
     Parameters
     ----------
     aircraft : Aircraft, optional
@@ -99,16 +105,52 @@ def trim_glide_path(aircraft: Aircraft | None = None, airspeed_m_s: float = 75.0
         Position of the trim point (the altitude sets the density).
     wind_ned_m_s : sequence of 3 floats
         Steady uniform wind (north, east, down), m/s.
+
+    Returns
+    -------
+    TrimResult
+
+    Raises
+    ------
+    TrimError
+        Naming the reason: a request out of range, a speed below the stall, no Newton solution,
+        or a trim that needs a control beyond its limits.
     """
     aircraft = aircraft if aircraft is not None else Aircraft()
     a = aircraft.airframe
+    lift_needed = _check_request(a, airspeed_m_s, gamma_rad, altitude_m)
+    wind = np.asarray(wind_ned_m_s, dtype=float).reshape(3)
+    equations, condition = _trim_equations(aircraft, airspeed_m_s, gamma_rad,
+                                           (x_m, y_m, altitude_m), wind)
+    solver = ca.rootfinder("trim", "newton", equations,
+                           {"abstol": 1e-12, "max_iter": 100, "error_on_fail": False})
+    solution = np.array(solver(_initial_guess(a, airspeed_m_s, gamma_rad, lift_needed,
+                                              wind))).ravel()
+    residual_value = float(np.max(np.abs(np.array(equations(solution)).ravel())))
+    if not solver.stats()["success"] or not residual_value < 1e-9:
+        raise TrimError(
+            f"no trim found at {airspeed_m_s:g} m/s, gamma {math.degrees(gamma_rad):.2f} deg "
+            f"(Newton residual {residual_value:.2e})"
+        )
+    airspeed_value, alpha_value, thrust_value = np.array(condition(solution)).ravel().tolist()
+    _check_solution(a, solution, alpha_value, airspeed_m_s, gamma_rad)
+    state = np.concatenate([solution[0:3], np.zeros(3), solution[3:6],
+                            [x_m, y_m, altitude_m, thrust_value]])
+    return TrimResult(
+        state=state, controls=solution[6:10].copy(), airspeed_m_s=airspeed_value,
+        alpha_rad=alpha_value, theta_rad=float(solution[4]), gamma_rad=gamma_rad,
+        residual=residual_value,
+    )
+
+
+def _check_request(a, airspeed_m_s, gamma_rad, altitude_m) -> float:
+    """Refuse a request out of range or below the stall; return the lift coefficient needed."""
     if not (math.isfinite(airspeed_m_s) and airspeed_m_s > 0.0):
         raise TrimError(f"airspeed_m_s must be a positive number, got {airspeed_m_s}")
     if not abs(gamma_rad) < math.radians(30.0):
         raise TrimError(f"gamma must lie in (-30, 30) deg, got {math.degrees(gamma_rad):.3g} deg")
     if not 0.0 <= altitude_m <= 11000.0:
         raise TrimError(f"altitude_m must lie in [0, 11000] m, got {altitude_m}")
-    wind = np.asarray(wind_ned_m_s, dtype=float).reshape(3)
     rho = density_kg_m3(altitude_m)
     lift_needed = a.weight_n * math.cos(gamma_rad) / (0.5 * rho * airspeed_m_s**2 * a.wing_area_m2)
     if lift_needed >= a.lift_max:
@@ -117,15 +159,21 @@ def trim_glide_path(aircraft: Aircraft | None = None, airspeed_m_s: float = 75.0
             f"exceeds CL_max = {a.lift_max:.2f}; the 1-g stall speed is "
             f"{a.stall_speed_m_s(rho):.1f} m/s"
         )
+    return lift_needed
 
+
+def _trim_equations(aircraft, airspeed_m_s, gamma_rad, position_m, wind):
+    """The 10 trim residuals and the (airspeed, alpha, thrust) of the unknowns z, as Functions."""
+    a = aircraft.airframe
+    altitude_m = position_m[2]
     z = ca.SX.sym("z", 10)  # u, v, w, phi, theta, psi, elevator, aileron, rudder, throttle
     u_b, v_b, w_b, phi, theta, psi = (z[i] for i in range(6))
     controls = z[6:10]
-    position = ca.vertcat(x_m, y_m, altitude_m)
+    rho = density_kg_m3(altitude_m)
     mach_guess = airspeed_m_s / speed_of_sound_m_s(altitude_m)
     idle, maximum = thrust_limits_n(a, mach_guess, rho)
     thrust = idle + controls[3] * (maximum - idle)  # unclipped: out-of-range throttle is reported
-    x = ca.vertcat(u_b, v_b, w_b, 0.0, 0.0, 0.0, phi, theta, psi, position, thrust)
+    x = ca.vertcat(u_b, v_b, w_b, 0.0, 0.0, 0.0, phi, theta, psi, ca.vertcat(*position_m), thrust)
     x_dot = aircraft.derivatives(x, controls, ca.DM(wind), ca.DM.zeros(3, 3), saturate=False)
     rotation = body_to_ned(phi, theta, psi)
     velocity_air = ca.vertcat(u_b, v_b, w_b) - ca.mtimes(rotation.T, ca.DM(wind))
@@ -139,11 +187,12 @@ def trim_glide_path(aircraft: Aircraft | None = None, airspeed_m_s: float = 75.0
         velocity_ned[1],
         beta,
     )
-    equations = ca.Function("trim_equations", [z], [residual])
-    condition = ca.Function("trim_condition", [z], [ca.vertcat(airspeed, alpha, thrust)])
-    solver = ca.rootfinder("trim", "newton", equations,
-                           {"abstol": 1e-12, "max_iter": 100, "error_on_fail": False})
+    return (ca.Function("trim_equations", [z], [residual]),
+            ca.Function("trim_condition", [z], [ca.vertcat(airspeed, alpha, thrust)]))
 
+
+def _initial_guess(a, airspeed_m_s, gamma_rad, lift_needed, wind) -> np.ndarray:
+    """Wings level at the alpha of the linear lift curve, the wind added to the body velocity."""
     alpha_guess = (lift_needed - a.lift_0 - a.lift_flap) / a.lift_alpha
     theta_guess = gamma_rad + alpha_guess
     guess = np.array([airspeed_m_s * math.cos(alpha_guess), 0.0,
@@ -151,15 +200,11 @@ def trim_glide_path(aircraft: Aircraft | None = None, airspeed_m_s: float = 75.0
                       math.radians(-3.0), 0.0, 0.0, 0.3])
     rotation_guess = np.array(ca.evalf(body_to_ned(0.0, theta_guess, 0.0)))
     guess[0:3] += rotation_guess.T @ wind
-    solution = np.array(solver(guess)).ravel()
-    residual_value = float(np.max(np.abs(np.array(equations(solution)).ravel())))
-    if not solver.stats()["success"] or not residual_value < 1e-9:
-        raise TrimError(
-            f"no trim found at {airspeed_m_s:g} m/s, gamma {math.degrees(gamma_rad):.2f} deg "
-            f"(Newton residual {residual_value:.2e})"
-        )
+    return guess
 
-    airspeed_value, alpha_value, thrust_value = np.array(condition(solution)).ravel().tolist()
+
+def _check_solution(a, solution, alpha_value, airspeed_m_s, gamma_rad) -> None:
+    """Refuse a trim beyond the stall or one that needs a control beyond its limits."""
     if alpha_value >= a.alpha_stall_rad:
         raise TrimError(
             f"no trim at {airspeed_m_s:g} m/s below the stall: alpha would be "
@@ -177,10 +222,3 @@ def trim_glide_path(aircraft: Aircraft | None = None, airspeed_m_s: float = 75.0
             f"no trim at {airspeed_m_s:g} m/s: elevator {math.degrees(elevator):.1f} deg is "
             f"outside [{math.degrees(a.elevator_min_rad):g}, {math.degrees(a.elevator_max_rad):g}] deg"
         )
-    state = np.concatenate([solution[0:3], np.zeros(3), solution[3:6],
-                            [x_m, y_m, altitude_m, thrust_value]])
-    return TrimResult(
-        state=state, controls=solution[6:10].copy(), airspeed_m_s=airspeed_value,
-        alpha_rad=alpha_value, theta_rad=float(solution[4]), gamma_rad=gamma_rad,
-        residual=residual_value,
-    )

@@ -25,10 +25,22 @@ KNOT_M_S = 1852.0 / 3600.0
 
 
 def deg2rad(angle_deg):
-    """Convert degrees to radians (works on floats, numpy arrays and CasADi expressions)."""
+    """Convert degrees to radians (works on floats, numpy arrays and CasADi expressions).
+
+    Parameters
+    ----------
+    angle_deg : float, numpy.ndarray or casadi.SX
+        Angle, deg.
+    """
     return angle_deg * (math.pi / 180.0)
 
 
 def rad2deg(angle_rad):
-    """Convert radians to degrees (works on floats, numpy arrays and CasADi expressions)."""
+    """Convert radians to degrees (works on floats, numpy arrays and CasADi expressions).
+
+    Parameters
+    ----------
+    angle_rad : float, numpy.ndarray or casadi.SX
+        Angle, rad.
+    """
     return angle_rad * (180.0 / math.pi)
