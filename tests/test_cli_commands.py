@@ -156,3 +156,15 @@ def test_json_is_strict_and_python_m_windshear_works():
     assert "NaN" not in run.stdout and "Infinity" not in run.stdout
     payload = json.loads(run.stdout, parse_constant=lambda c: pytest.fail(f"non-JSON {c}"))
     assert payload["escaped"] is False and payload["h_min_m"] is None
+
+
+def test_microburst_options_default_to_the_library_encounter():
+    # the CLI keeps literal defaults (its --help must not import CasADi); they are the library's
+    import argparse
+
+    from windshear.cli.common import add_microburst_arguments, microburst_from
+    from windshear.guidance.run_setup import DEFAULT_MICROBURST
+
+    parser = argparse.ArgumentParser()
+    add_microburst_arguments(parser)
+    assert microburst_from(parser.parse_args([])) == DEFAULT_MICROBURST

@@ -9,8 +9,6 @@ import os
 import sys
 from pathlib import Path
 
-from windshear.symbolic.ranges import check_number
-
 
 class UserError(Exception):
     """A problem with the user's input or request: printed as one line, exit status 2."""
@@ -111,6 +109,8 @@ THREADS = integer_in(1, 256)
 def bounded(name: str, value: float, low: float | None = None, high: float | None = None,
             low_open: bool = False) -> float:
     """Check ``low <= value <= high`` (``low < value`` if ``low_open``); raise UserError otherwise."""
+    from windshear.symbolic.ranges import check_number
+
     return check_number(name, value, low, high, low_open=low_open, error=UserError)
 
 
