@@ -11,6 +11,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from windshear.symbolic.ranges import check_number
+
 DEG2_TO_RAD2 = (math.pi / 180.0) ** 2
 
 TABLE_1 = {
@@ -55,9 +57,7 @@ class PilotParameters:
                   ("pitch_noise_variance_rad2", self.pitch_noise_variance_rad2, 0.0, False),
                   ("motor_noise_variance_rad2", self.motor_noise_variance_rad2, 0.0, False))
         for name, value, low, strict in checks:
-            if not math.isfinite(value) or value < low or (strict and value == low):
-                relation = ">" if strict else ">="
-                raise ValueError(f"pilot parameter {name} = {value} must be finite and {relation} 0")
+            check_number(f"pilot parameter {name}", float(value), low, low_open=strict)
 
     @classmethod
     def mean(cls) -> PilotParameters:

@@ -18,6 +18,7 @@ import numpy as np
 
 from windshear.optimal.homotopy import solve_with_homotopy
 from windshear.optimal.problem import MaxMinAltitudeProblem, OptimalSolution
+from windshear.symbolic.ranges import check_number
 
 # Units as in the sources: ft, s, slug, lbf, rad.
 G_FT_S2 = 32.172
@@ -272,10 +273,8 @@ def check_arguments(k: float, intervals: int) -> None:
     intervals : int
         Shooting intervals, [10, 2000].
     """
-    if not 0.0 <= k <= 2.0:
-        raise ValueError(f"k = {k} is out of range; allowed [0, 2]")
-    if not 10 <= intervals <= 2000:
-        raise ValueError(f"intervals = {intervals} is out of range; allowed [10, 2000]")
+    check_number("k", k, 0.0, 2.0)
+    check_number("intervals", intervals, 10, 2000, integer=True)
 
 
 def solve_abort_landing(k: float = 1.0, intervals: int = 100, substeps: int = 2,
