@@ -78,8 +78,8 @@ def study_backends(samples: int = 200) -> dict:
     """Runs per second of one study in-process (2 threads) and on a 2-worker Dask LocalCluster."""
     import tempfile
 
-    from windshear.montecarlo.executors import DaskExecutor, LocalExecutor
     from windshear.montecarlo.study import run_study
+    from windshear.study.executors import DaskExecutor, LocalExecutor
 
     config = config_from_dict({"study": {"samples": samples, "strategies": ["pitch", "dive"],
                                          "commanded_altitudes_m": [40], "pilot": [True]}})

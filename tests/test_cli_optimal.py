@@ -93,3 +93,41 @@ def test_solver_failure_is_reported_with_status_and_exit_1(monkeypatch, capsys):
     payload = json.loads(capsys.readouterr().out)
     assert payload == {"k": 1.0, "h_min_ft": None, "success": False,
                        "status": "Restoration_Failed", "iterations": 17, "solve_time_s": 1.5}
+
+
+def test_a_failing_encounter_is_reported_and_the_others_kept(tmp_path, monkeypatch):
+    config = config_from_dict({"study": {"seed": 11}})
+
+    def first_fine_then_broken(index, *args):
+        if index == 1:
+            raise ZeroDivisionError("a bug in encounter 1")
+        return {"sample": index, "status": "no_alarm"}
+
+    monkeypatch.setattr(regret, "encounter_row", first_fine_then_broken)
+    with pytest.raises(regret.RegretIncomplete, match="encounter 1: ZeroDivisionError"):
+        regret.run_regret_study(config, 3, tmp_path, intervals=30, progress=False)
+    # encounters 0 and 2 are on disk; the rerun computes only encounter 1
+    assert sorted(p.name for p in (tmp_path / "encounters").glob("0*.json")) == [
+        "000000.json", "000002.json"]
+    computed = []
+    monkeypatch.setattr(regret, "encounter_row",
+                        lambda index, *args: computed.append(index) or {"sample": index,
+                                                                        "status": "no_alarm"})
+    rows = regret.run_regret_study(config, 3, tmp_path, intervals=30, progress=False)
+    assert computed == [1] and [r["sample"] for r in rows] == [0, 1, 2]
+
+
+@pytest.mark.slow
+def test_regret_on_a_local_cluster_gives_the_in_process_table(tmp_path, capsys):
+    pytest.importorskip("distributed")
+    config = config_from_dict({"study": {"seed": 11}})
+    regret.run_regret_study(config, 2, tmp_path / "here", intervals=20, progress=False)
+    assert main(["optimal", "regret", "--out", str(tmp_path / "dask"), "--samples", "2",
+                 "--seed", "11", "--intervals", "20", "--workers", "2", "--quiet", "--json"]) == 0
+    def table(folder):   # every column but the wall time of the solve
+        rows = list(csv.DictReader((tmp_path / folder / "regret.csv").open()))
+        return [{k: v for k, v in row.items() if k != "solve_time_s"} for row in rows]
+
+    assert table("dask") == table("here") and len(table("here")) == 2
+    metadata = json.loads((tmp_path / "dask" / "metadata.json").read_text())
+    assert "LocalCluster, 2 worker" in metadata["executor"]

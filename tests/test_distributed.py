@@ -11,8 +11,8 @@ import pytest
 from windshear.cli.main import main
 from windshear.montecarlo import study
 from windshear.montecarlo.codegen import find_compiler
-from windshear.montecarlo.executors import DaskExecutor, LocalExecutor
 from windshear.study.config import config_from_dict
+from windshear.study.executors import DaskExecutor, LocalExecutor
 
 pytest.importorskip("distributed")
 # the faulty task functions below live in this test module, which workers cannot import

@@ -114,6 +114,29 @@ def bounded(name: str, value: float, low: float | None = None, high: float | Non
     return check_number(name, value, low, high, low_open=low_open, error=UserError)
 
 
+def add_executor_arguments(parser, pieces: str) -> None:
+    """--workers N | --scheduler ADDRESS, and --retries: where the study's ``pieces`` run."""
+    where = parser.add_mutually_exclusive_group()
+    where.add_argument("--workers", type=integer_in(1, 1024), metavar="N",
+                       help="start a local Dask cluster of N worker processes")
+    where.add_argument("--scheduler", metavar="ADDRESS",
+                       help=f"send the {pieces} to a running Dask scheduler (tcp://host:8786)")
+    parser.add_argument("--retries", type=integer_in(0, 100), default=2, metavar="R",
+                        help="retries of a failed task or of a dead worker's task (default 2)")
+
+
+def executor_from(args):
+    """The executor of :func:`add_executor_arguments`' options (in-process without them)."""
+    from windshear.study.executors import DaskExecutor, LocalExecutor
+
+    if args.workers is None and args.scheduler is None:
+        return LocalExecutor(retries=args.retries)
+    try:
+        return DaskExecutor(scheduler=args.scheduler, workers=args.workers, retries=args.retries)
+    except (OSError, TimeoutError, RuntimeError) as error:
+        raise UserError(f"cannot use the Dask cluster: {error}") from None
+
+
 def add_microburst_arguments(parser) -> None:
     """--fr --fh --D --xc --yc: the microburst parameters of eq. (26), defaults at the means (28)."""
     parser.add_argument("--fr", type=finite_float, default=2.0, help="radial intensity (default 2)")

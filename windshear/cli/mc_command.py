@@ -10,7 +10,9 @@ from windshear.cli.common import (
     SEED,
     THREADS,
     UserError,
+    add_executor_arguments,
     command_group,
+    executor_from,
     integer_in,
     output_dir,
     print_json,
@@ -66,13 +68,7 @@ def _common(parser) -> None:
     parser.add_argument("--backend", choices=("auto", "c", "vm"), default="auto",
                         help="compiled C (auto when a compiler exists) or CasADi's VM")
     parser.add_argument("--resume", action="store_true", help="compute only missing chunks")
-    where = parser.add_mutually_exclusive_group()
-    where.add_argument("--workers", type=integer_in(1, 1024), metavar="N",
-                       help="start a local Dask cluster of N worker processes")
-    where.add_argument("--scheduler", metavar="ADDRESS",
-                       help="send the chunks to a running Dask scheduler (tcp://host:8786)")
-    parser.add_argument("--retries", type=integer_in(0, 100), default=2, metavar="R",
-                        help="retries of a failed chunk or of a dead worker's chunk (default 2)")
+    add_executor_arguments(parser, "chunks")
     parser.add_argument("--json", action="store_true", help="print the summary as JSON")
 
 
@@ -98,7 +94,7 @@ def _execute(config, args, figures_dir=None) -> int:
     from windshear.montecarlo.report import case_summaries
     from windshear.montecarlo.study import StudyIncomplete, load_study, run_study
 
-    executor = _executor(args)
+    executor = executor_from(args)
     threads = args.threads or (2 if args.workers is None and args.scheduler is None else 1)
     try:
         metadata = run_study(config, args.out, threads=threads, chunk_size=args.chunk,
@@ -123,17 +119,6 @@ def _execute(config, args, figures_dir=None) -> int:
             print(f"figures: {', '.join(str(p) for p in written)}")
     _emit(cases, metadata, args.json, Path(args.out))
     return 0
-
-
-def _executor(args):
-    from windshear.montecarlo.executors import DaskExecutor, LocalExecutor
-
-    if args.workers is None and args.scheduler is None:
-        return LocalExecutor(retries=args.retries)
-    try:
-        return DaskExecutor(scheduler=args.scheduler, workers=args.workers, retries=args.retries)
-    except (OSError, TimeoutError, RuntimeError) as error:
-        raise UserError(f"cannot use the Dask cluster: {error}") from None
 
 
 def _emit(cases, metadata, as_json, out_dir) -> None:

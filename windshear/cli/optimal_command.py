@@ -2,12 +2,16 @@
 
 from __future__ import annotations
 
+import sys
+
 from windshear.cli.common import (
     SEED,
     UserError,
+    add_executor_arguments,
     add_microburst_arguments,
     bounded,
     command_group,
+    executor_from,
     finite_float,
     integer_in,
     microburst_from,
@@ -73,6 +77,7 @@ def register(subparsers) -> None:
     regret.add_argument("--hc", type=finite_float, default=40.0, metavar="M",
                         help="commanded altitude of dive/altitude guidance, m (default 40)")
     regret.add_argument("--intervals", type=integer_in(20, 800), default=100, metavar="N")
+    add_executor_arguments(regret, "encounters")
     regret.add_argument("--quiet", action="store_true", help="no progress line")
     regret.add_argument("--json", action="store_true", help="print the summary as JSON")
     regret.set_defaults(handler=run_regret)
@@ -153,15 +158,28 @@ def run_escape(args) -> int:
 def run_regret(args) -> int:
     from pathlib import Path
 
-    from windshear.optimal.regret import regret_figure, regret_summary, run_regret_study
+    from windshear.optimal.regret import (
+        RegretIncomplete,
+        regret_figure,
+        regret_summary,
+        run_regret_study,
+    )
     from windshear.study.config import config_from_dict, load_config
 
     bounded("--hc", args.hc, 0.0, 1000.0, low_open=True)
     config = load_config(args.config) if args.config else config_from_dict({})
     if args.seed is not None:
         config = config.replace(seed=args.seed)
-    rows = run_regret_study(config, args.samples, args.out, h_c=args.hc,
-                            intervals=args.intervals, progress=not args.quiet)
+    executor = executor_from(args)
+    try:
+        rows = run_regret_study(config, args.samples, args.out, h_c=args.hc,
+                                intervals=args.intervals, progress=not args.quiet,
+                                executor=executor)
+    except RegretIncomplete as error:
+        print(f"windshear optimal: {error}", file=sys.stderr)
+        return 1
+    finally:
+        executor.close()
     figure = Path(args.out) / "regret.png"
     regret_figure(rows, figure)
     summary = regret_summary(rows)

@@ -21,9 +21,9 @@ import numpy as np
 import windshear
 from windshear.montecarlo.chunk_files import chunk_problem, read_chunk, write_chunk
 from windshear.montecarlo.chunks import ChunkTask, compute_chunk, process_runner
-from windshear.montecarlo.executors import LocalExecutor
 from windshear.montecarlo.results import read_samples
 from windshear.study.config import StudyConfig
+from windshear.study.executors import LocalExecutor
 from windshear.study.files import atomic_write_text, write_json
 from windshear.study.interrupt import deferred_interrupt
 from windshear.study.plan import PLAN_FILE, StudyFolderError, claim_folder
@@ -128,7 +128,7 @@ def run_study(config: StudyConfig, out_dir, threads: int = 1, chunk_size: int = 
     """Run the study and write its files; returns the metadata dictionary.
 
     ``executor`` runs the chunk tasks (default: :class:`LocalExecutor`, in this process; a
-    :class:`windshear.montecarlo.executors.DaskExecutor` sends them to a cluster). Each finished
+    :class:`windshear.study.executors.DaskExecutor` sends them to a cluster). Each finished
     chunk is written atomically as it arrives. Raises :class:`StudyIncomplete` if some chunks
     failed after their retries, KeyboardInterrupt on Ctrl-C (finished chunks are kept).
 

@@ -260,7 +260,9 @@ def solve_fixed_k(k: float, intervals: int = 100, substeps: int = 2, guess=None,
     problem.set_parameters([k])
     states, controls = guess if guess is not None else _cold_guess(problem.intervals)
     problem.set_initial_guess(states, controls, min_altitude=400.0 if guess is None else None)
-    return problem.solve(print_level=print_level)
+    # MX, not expanded: expanding the 100-interval NLP to SX took 5-7 s of a 8-10 s solve, for
+    # the same optimum to 3e-10 ft (docs/optimal.md)
+    return problem.solve(print_level=print_level, expand=False)
 
 
 def check_arguments(k: float, intervals: int) -> None:

@@ -10,8 +10,10 @@ resumes where it stopped; ``regret.csv`` and the figure are rebuilt from those f
 
 from __future__ import annotations
 
+import functools
 import json
 import math
+from dataclasses import dataclass
 from pathlib import Path
 
 import casadi as ca
@@ -27,6 +29,7 @@ from windshear.optimal.strategy_benchmark import (
     escape_benchmark,
 )
 from windshear.study.config import StudyConfig
+from windshear.study.executors import LocalExecutor
 from windshear.study.files import atomic_write_text, csv_text, write_json
 from windshear.study.interrupt import deferred_interrupt
 from windshear.study.plan import claim_folder
@@ -104,9 +107,65 @@ def strategy_regrets(rows: list[dict], name: str, label: str) -> np.ndarray:
     return values[np.isfinite(values)]
 
 
+@dataclass(frozen=True)
+class EncounterTask:
+    """One encounter of a regret study, everything that decides its numbers.
+
+    Parameters
+    ----------
+    config : StudyConfig
+        Microburst distributions and seed (encounter i is sample i of the study).
+    index : int
+        Encounter (sample) index.
+    h_c : float
+        Commanded altitude of dive and altitude guidance, m.
+    intervals : int
+        Shooting intervals of the optimum.
+    """
+
+    config: StudyConfig
+    index: int
+    h_c: float
+    intervals: int
+
+
+@functools.lru_cache(maxsize=2)
+def process_escape_problem(intervals: int):
+    """This process's escape NLP for ``intervals``, built at its first encounter and reused.
+
+    Parameters
+    ----------
+    intervals : int
+        Shooting intervals.
+    """
+    return benchmark_escape_problem(intervals, GuidanceSettings(), load_airframe())
+
+
+def solve_encounter(task: EncounterTask) -> dict:
+    """The row of one encounter (:func:`encounter_row`), in whatever process runs it.
+
+    Parameters
+    ----------
+    task : EncounterTask
+        The encounter.
+    """
+    microburst = draw_sample(task.config, task.index)["microburst"]
+    return encounter_row(task.index, microburst, task.h_c, task.intervals,
+                         process_escape_problem(task.intervals))
+
+
+class RegretIncomplete(RuntimeError):
+    """Some encounters raised (not a solver failure, which is a row): the rest are on disk."""
+
+
 def run_regret_study(config: StudyConfig, samples: int, out_dir, h_c: float = 40.0,
-                     intervals: int = 100, progress: bool = True) -> list[dict]:
+                     intervals: int = 100, progress: bool = True, executor=None) -> list[dict]:
     """Solve ``samples`` encounters (skipping those already in ``out_dir``); write the table.
+
+    Encounters are independent, so ``executor`` may solve them in parallel (a
+    :class:`windshear.study.executors.DaskExecutor` over local processes or a cluster); each
+    row is written as it arrives and the table is assembled in encounter order, so the result
+    does not depend on where or in which order they were solved.
 
     Parameters
     ----------
@@ -122,6 +181,15 @@ def run_regret_study(config: StudyConfig, samples: int, out_dir, h_c: float = 40
         Shooting intervals.
     progress : bool
         Show a progress bar.
+    executor : LocalExecutor or DaskExecutor, optional
+        Where the encounters are solved (default: one after the other in this process).
+
+    Raises
+    ------
+    RegretIncomplete
+        If an encounter raised after its retries (the others are kept; rerun to resume).
+    KeyboardInterrupt
+        On Ctrl-C, after the encounter in hand (the finished ones are kept).
     """
     out = Path(out_dir)
     folder = out / "encounters"
@@ -129,32 +197,35 @@ def run_regret_study(config: StudyConfig, samples: int, out_dir, h_c: float = 40
     claim_folder(folder, {"windshear_version": windshear.__version__, "seed": config.seed,
                           "configuration": config.raw, "h_c_m": h_c, "intervals": intervals},
                  resume=True, pieces="*.json")
+    executor = executor if executor is not None else LocalExecutor(retries=0)
+    todo = [EncounterTask(config, index, h_c, intervals) for index in range(samples)
+            if not (folder / f"{index:06d}.json").exists()]
     meter = Progress(samples, progress, unit="encounters")
-    rows = []
-    escape_problem = None     # built at the first encounter that needs it, then reused
+    failures = []
     with meter, deferred_interrupt() as interrupted:
-        for index in range(samples):
-            path = folder / f"{index:06d}.json"
-            if path.exists():
-                row = json.loads(path.read_text())
+        meter.advance(samples - len(todo), "done before")
+        for task, row, error in executor.run(solve_encounter, todo):
+            if error is not None:
+                failures.append(f"encounter {task.index}: {error.strip().splitlines()[-1]}")
             else:
-                if escape_problem is None:
-                    escape_problem = benchmark_escape_problem(intervals, GuidanceSettings(),
-                                                              load_airframe())
-                row = encounter_row(index, draw_sample(config, index)["microburst"], h_c, intervals,
-                                    escape_problem)
-                atomic_write_text(path, json.dumps(row, default=float))
-            rows.append({k: (math.nan if row.get(k) is None else row[k]) for k in REGRET_COLUMNS})
-            meter.advance(1, f"encounter {index}")
+                atomic_write_text(folder / f"{task.index:06d}.json", json.dumps(row, default=float))
+            meter.advance(1, f"encounter {task.index}")
             if interrupted():
                 raise KeyboardInterrupt(f"interrupted; the finished encounters are in {folder}: "
                                         "run the same command again to resume")
+    if failures:
+        raise RegretIncomplete(f"{len(failures)} encounter(s) failed ({'; '.join(failures[:3])}); "
+                               f"the others are in {folder}: run the same command again to retry")
+    rows = []
+    for index in range(samples):
+        row = json.loads((folder / f"{index:06d}.json").read_text())
+        rows.append({k: (math.nan if row.get(k) is None else row[k]) for k in REGRET_COLUMNS})
     atomic_write_text(out / "regret.csv", csv_text(rows, REGRET_COLUMNS))
     write_json(out / "metadata.json", {
         "windshear_version": windshear.__version__, "casadi_version": ca.__version__,
         "seed": config.seed, "samples": samples, "configuration": config.raw,
         "h_c_m": h_c, "intervals": intervals, "pilot": "Table 1 means, noise seed = sample",
-        "summary": regret_summary(rows)})
+        "executor": executor.name, "summary": regret_summary(rows)})
     return rows
 
 

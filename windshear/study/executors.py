@@ -1,4 +1,5 @@
-"""Where chunk tasks run: in this process, or on a Dask cluster; with retries either way.
+"""Where study tasks run (Monte Carlo chunks, regret encounters): in this process, or on a Dask
+cluster; with retries either way.
 
 Both executors yield ``(task, result, error)`` as tasks finish, in any order (the study writes
 each chunk file as it arrives and merges them in sample order, so the order never shows in the
@@ -107,7 +108,7 @@ class DaskExecutor:
     def _register_counter(self) -> bool:
         """Install the reschedule counter on the scheduler; False if the scheduler refuses it
         (a remote scheduler without windshear installed): then ``retried`` stays unknown."""
-        from windshear.montecarlo.dask_reschedules import RescheduleCounter
+        from windshear.study.dask_reschedules import RescheduleCounter
 
         try:
             self._client.register_plugin(RescheduleCounter())
@@ -143,7 +144,7 @@ class DaskExecutor:
             self._count_reschedules()
 
     def _count_reschedules(self) -> None:
-        from windshear.montecarlo.dask_reschedules import reschedules
+        from windshear.study.dask_reschedules import reschedules
 
         if not self._counting:
             self.retried = None
