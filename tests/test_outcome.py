@@ -82,3 +82,39 @@ def test_a_start_clear_of_the_outflow_is_on_the_glide_path_at_the_asked_distance
         assert h0 == pytest.approx((300.0 - x0) * math.tan(math.radians(3.0)))
     # an approach already clear of the outflow keeps the fixed start
     assert start_position(clear, (2, 2, 1000, -500, 0)) == pytest.approx(nominal)
+
+
+def test_skipping_decided_noise_periods_changes_no_number():
+    """The compiled run skips a noise period that starts decided; the plain fold of the step
+    (which freezes a decided state itself) must give the same end states, bit for bit."""
+    import casadi as ca
+
+    from windshear.guidance.closed_loop import PARAMETER_LAYOUT
+    from windshear.guidance.compiled_run import run_function
+    from windshear.guidance.noise import standard_noise
+    from windshear.guidance.pilot import PilotParameters
+    from windshear.guidance.run_setup import initial_conditions, run_parameters
+    from windshear.guidance.strategies import Strategy
+
+    settings = GuidanceSettings(final_time_s=30.0)
+    loop = ClosedLoop(settings=settings)
+    step, run = run_function(loop)
+    k, m = settings.substeps, settings.noise_samples
+    z, noise, p = (ca.MX.sym("z", loop.layout.size), ca.MX.sym("noise", 2, m),
+                   ca.MX.sym("p", PARAMETER_LAYOUT.size))
+    held_noise = ca.MX.sym("held_noise", 2)
+    period = ca.Function("period", [z, held_noise, p],
+                         [step.fold(k)(z, ca.repmat(held_noise, 1, k), ca.repmat(p, 1, k))])
+    plain = ca.Function("plain", [z, noise, p], [period.fold(m)(z, noise, ca.repmat(p, 1, m))])
+    outcomes = set()
+    # a strong burst the aircraft hits the ground in, and the paper's mean one it survives
+    for microburst in ((4.0, 4.0, 2000.0, -1500.0, 0.0), (2.0, 2.0, 2000.0, -1500.0, 0.0)):
+        z0, trim = initial_conditions(loop, microburst, PilotParameters.mean())
+        parameters, _ = run_parameters(Strategy.DIVE, 10.0, microburst, PilotParameters.mean(),
+                                       settings, trim.throttle)
+        noise_values = standard_noise(7, m)
+        skipped = np.array(run(z0, noise_values, parameters)).ravel()
+        folded = np.array(plain(z0, noise_values, parameters)).ravel()
+        assert np.array_equal(skipped, folded)
+        outcomes.add(bool(skipped[loop.layout.slices["crashed"].start]))
+    assert outcomes == {True, False}

@@ -45,6 +45,16 @@ def run_function(loop: ClosedLoop) -> tuple:
     inner = step.fold(k)
     held = ca.Function("noise_period", [z, noise, p],
                        [inner(z, ca.repmat(noise, 1, k), ca.repmat(p, 1, k))])
+    # A decided run (ground contact or loss of control) is frozen by the step itself, so a noise
+    # period that starts decided returns its state unchanged: skip it (a branch, not k steps of
+    # arithmetic). Exact by construction, whatever the run: tests/test_outcome compares it.
+    frozen = ca.Function("frozen_period", [z, noise, p], [z])
+    period_or_frozen = ca.Function.conditional("period_or_frozen", [held], frozen)
+    slices = loop.layout.slices
+    decided = (z[slices["crashed"].start] + z[slices["landed"].start]
+               + z[slices["left_envelope"].start]) > 0
+    held = ca.Function("noise_period_unless_decided", [z, noise, p],
+                       [period_or_frozen(decided, z, noise, p)])
     m = settings.noise_samples
     outer = held.fold(m)
     noise_run = ca.MX.sym("noise", 2, m)

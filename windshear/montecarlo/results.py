@@ -8,6 +8,8 @@ and a study's table is small (21,000 rows is about 4 MB). Files are written atom
 from __future__ import annotations
 
 import csv
+import math
+import sys
 
 import numpy as np
 
@@ -45,17 +47,38 @@ def read_samples(path) -> dict:
     path : str or pathlib.Path
         A samples.csv.
     """
+    # column by column, each value converted as it is read: no dict and no string per value is
+    # kept, which held about 2.8 KB per run (12 GB for the README's 100,000-sample study)
+    convert = {name: (_to_bool if name in _BOOLEAN else sys.intern if name in _TEXT
+                      else int if name in _INTEGER else _to_float) for name in SAMPLE_COLUMNS}
     with open(path, newline="") as stream:
-        rows = list(csv.DictReader(stream))
+        reader = csv.reader(stream)
+        header = next(reader, [])
+        missing = [name for name in SAMPLE_COLUMNS if name not in header]
+        if missing:
+            raise ValueError(f"{path} is not a windshear samples.csv: no column {missing[0]}")
+        positions = [(name, header.index(name), convert[name]) for name in SAMPLE_COLUMNS]
+        values = {name: [] for name in SAMPLE_COLUMNS}
+        for row in reader:
+            for name, position, to_value in positions:
+                values[name].append(to_value(row[position]))
     table = {}
     for name in SAMPLE_COLUMNS:
-        raw = [r[name] for r in rows]
         if name in _BOOLEAN:
-            table[name] = np.array([v == "true" for v in raw], dtype=bool)
+            table[name] = np.array(values[name], dtype=bool)
         elif name in _TEXT:
-            table[name] = np.array(raw, dtype=object)
+            table[name] = np.array(values[name], dtype=object)
         elif name in _INTEGER:
-            table[name] = np.array([int(v) for v in raw], dtype=int)
+            table[name] = np.array(values[name], dtype=int)
         else:
-            table[name] = np.array([float(v) if v != "" else np.nan for v in raw])
+            table[name] = np.array(values[name], dtype=float)
+        values[name] = None
     return table
+
+
+def _to_bool(text: str) -> bool:
+    return text == "true"
+
+
+def _to_float(text: str) -> float:
+    return float(text) if text != "" else math.nan

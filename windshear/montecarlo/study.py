@@ -24,7 +24,7 @@ from windshear.montecarlo.chunks import ChunkTask, compute_chunk, process_runner
 from windshear.montecarlo.results import read_samples
 from windshear.study.config import StudyConfig
 from windshear.study.executors import LocalExecutor
-from windshear.study.files import atomic_write_text, write_json
+from windshear.study.files import atomic_writer, write_json
 from windshear.study.interrupt import deferred_interrupt
 from windshear.study.plan import PLAN_FILE, StudyFolderError, claim_folder
 from windshear.study.progress import Progress
@@ -226,13 +226,13 @@ def run_study(config: StudyConfig, out_dir, threads: int = 1, chunk_size: int = 
     if failures:
         write_json(out_dir / "metadata.json", {**metadata, "complete": False})
         raise StudyIncomplete(out_dir, failures)
-    metadata["runs"] = len(merge_chunks(chunks_dir, cases, config.samples, chunk_size))
+    metadata["runs"] = merge_chunks(chunks_dir, cases, config.samples, chunk_size)
     metadata["complete"] = True
     write_json(out_dir / "metadata.json", metadata)
     return metadata
 
 
-def merge_chunks(chunks_dir: Path, cases, samples: int, chunk_size: int) -> list:
+def merge_chunks(chunks_dir: Path, cases, samples: int, chunk_size: int) -> int:
     """Merge the planned chunk files into samples.csv, ordered by case then sample.
 
     Every planned chunk must be present and verify; otherwise nothing is merged
@@ -249,27 +249,29 @@ def merge_chunks(chunks_dir: Path, cases, samples: int, chunk_size: int) -> list
     chunk_size : int
         Samples per chunk.
     """
-    merged, header = [], None
-    for case in cases:
-        rows = []
-        for start in range(0, samples, chunk_size):
-            path = chunk_path(chunks_dir, start, case)
-            text, problem = read_chunk(path, min(start + chunk_size, samples) - start)
-            if problem is not None:
-                raise StudyFolderError(f"chunk {path} is not usable ({problem}); run again with "
-                                       f"--resume to recompute it")
-            lines = text.splitlines()
-            header = lines[0]
-            rows.extend(lines[1:])
-        rows.sort(key=lambda line: int(line.split(",", 1)[0]))
-        merged.extend(rows)
-    if len(merged) != samples * len(cases):
-        raise StudyFolderError(f"{chunks_dir} holds {len(merged)} runs where "
-                               f"{samples * len(cases)} were planned")
-    if header is not None:
-        atomic_write_text(chunks_dir.parent / "samples.csv", header + "\n" + "\n".join(merged)
-                          + "\n")
-    return merged
+    runs, header = 0, None
+    with atomic_writer(chunks_dir.parent / "samples.csv") as out:
+        # chunk after chunk, never the whole table in memory; chunks of a case are visited in
+        # sample order and hold their rows in sample order, so the file is sorted as it is written
+        for case in cases:
+            for start in range(0, samples, chunk_size):
+                path = chunk_path(chunks_dir, start, case)
+                text, problem = read_chunk(path, min(start + chunk_size, samples) - start)
+                if problem is not None:
+                    raise StudyFolderError(f"chunk {path} is not usable ({problem}); run again "
+                                           f"with --resume to recompute it")
+                first_line, _, rows = text.partition("\n")
+                if header is None:
+                    header = first_line
+                    out.write(header + "\n")
+                elif first_line != header:
+                    raise StudyFolderError(f"chunk {path} has other columns than the study's")
+                out.write(rows)
+                runs += rows.count("\n")
+        if runs != samples * len(cases):
+            raise StudyFolderError(f"{chunks_dir} holds {runs} runs where "
+                                   f"{samples * len(cases)} were planned")
+    return runs
 
 
 def load_study(out_dir) -> tuple[dict, dict]:

@@ -7,6 +7,7 @@ and an empty field for NaN; JSON is strict (NaN and infinities become null).
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import io
 import json
@@ -28,12 +29,28 @@ def atomic_write_text(path, text: str) -> None:
     text : str
         Its content.
     """
+    with atomic_writer(path) as stream:
+        stream.write(text)
+
+
+@contextlib.contextmanager
+def atomic_writer(path):
+    """A text stream whose content replaces ``path`` only when the block ends without error.
+
+    For files written piece by piece (a study's samples.csv, chunk after chunk), so that neither
+    the whole text nor a half-written file ever exists.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        The file.
+    """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     try:
         with os.fdopen(handle, "w", newline="") as stream:
-            stream.write(text)
+            yield stream
         os.replace(temporary, path)
     except BaseException:
         if os.path.exists(temporary):

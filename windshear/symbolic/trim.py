@@ -14,6 +14,7 @@ raises :class:`TrimError` with the reason, never a wrong answer.
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 
@@ -120,19 +121,17 @@ def trim_glide_path(aircraft: Aircraft | None = None, airspeed_m_s: float = 75.0
     a = aircraft.airframe
     lift_needed = _check_request(a, airspeed_m_s, gamma_rad, altitude_m)
     wind = np.asarray(wind_ned_m_s, dtype=float).reshape(3)
-    equations, condition = _trim_equations(aircraft, airspeed_m_s, gamma_rad,
-                                           (x_m, y_m, altitude_m), wind)
-    solver = ca.rootfinder("trim", "newton", equations,
-                           {"abstol": 1e-12, "max_iter": 100, "error_on_fail": False})
-    solution = np.array(solver(_initial_guess(a, airspeed_m_s, gamma_rad, lift_needed,
-                                              wind))).ravel()
-    residual_value = float(np.max(np.abs(np.array(equations(solution)).ravel())))
+    solver, equations, condition = trim_functions(aircraft)
+    request = np.concatenate([[airspeed_m_s, gamma_rad, x_m, y_m, altitude_m], wind])
+    solution = np.array(solver(_initial_guess(a, airspeed_m_s, gamma_rad, lift_needed, wind),
+                               request)).ravel()
+    residual_value = float(np.max(np.abs(np.array(equations(solution, request)).ravel())))
     if not solver.stats()["success"] or not residual_value < 1e-9:
         raise TrimError(
             f"no trim found at {airspeed_m_s:g} m/s, gamma {math.degrees(gamma_rad):.2f} deg "
             f"(Newton residual {residual_value:.2e})"
         )
-    airspeed_value, alpha_value, thrust_value = np.array(condition(solution)).ravel().tolist()
+    airspeed_value, alpha_value, thrust_value = np.array(condition(solution, request)).ravel().tolist()
     _check_solution(a, solution, alpha_value, airspeed_m_s, gamma_rad)
     state = np.concatenate([solution[0:3], np.zeros(3), solution[3:6],
                             [x_m, y_m, altitude_m, thrust_value]])
@@ -162,21 +161,48 @@ def _check_request(a, airspeed_m_s, gamma_rad, altitude_m) -> float:
     return lift_needed
 
 
-def _trim_equations(aircraft, airspeed_m_s, gamma_rad, position_m, wind):
-    """The 10 trim residuals and the (airspeed, alpha, thrust) of the unknowns z, as Functions."""
+@functools.lru_cache(maxsize=8)
+def trim_functions(aircraft: Aircraft) -> tuple:
+    """The trim's Newton solver and equations for ``aircraft``, built once and reused.
+
+    The request (airspeed, flight-path angle, position, wind) is an input, not a constant, so a
+    study trims every sample with one compiled rootfinder instead of building a new graph each
+    time.
+
+    Parameters
+    ----------
+    aircraft : Aircraft
+        The symbolic aircraft.
+
+    Returns
+    -------
+    solver : casadi.Function
+        ``trim(z0[10], request[8]) -> z``, Newton's method (abstol 1e-12, 100 iterations).
+    equations : casadi.Function
+        ``trim_equations(z, request) -> residual[10]``.
+    condition : casadi.Function
+        ``trim_condition(z, request) -> (airspeed_m_s, alpha_rad, thrust_n)``.
+
+    Notes
+    -----
+    ``z`` is u, v, w (m/s), phi, theta, psi (rad), elevator, aileron, rudder (rad), throttle;
+    ``request`` is airspeed (m/s), gamma (rad), x, y, altitude (m), wind north, east, down (m/s).
+    """
     a = aircraft.airframe
-    altitude_m = position_m[2]
-    z = ca.SX.sym("z", 10)  # u, v, w, phi, theta, psi, elevator, aileron, rudder, throttle
+    z = ca.SX.sym("z", 10)
+    request = ca.SX.sym("request", 8)
+    airspeed_m_s, gamma_rad, altitude_m = request[0], request[1], request[4]
+    wind = request[5:8]
     u_b, v_b, w_b, phi, theta, psi = (z[i] for i in range(6))
     controls = z[6:10]
     rho = density_kg_m3(altitude_m)
     mach_guess = airspeed_m_s / speed_of_sound_m_s(altitude_m)
     idle, maximum = thrust_limits_n(a, mach_guess, rho)
     thrust = idle + controls[3] * (maximum - idle)  # unclipped: out-of-range throttle is reported
-    x = ca.vertcat(u_b, v_b, w_b, 0.0, 0.0, 0.0, phi, theta, psi, ca.vertcat(*position_m), thrust)
-    x_dot = aircraft.derivatives(x, controls, ca.DM(wind), ca.DM.zeros(3, 3), saturate=False)
+    x = ca.vertcat(u_b, v_b, w_b, 0.0, 0.0, 0.0, phi, theta, psi, request[2:5], thrust)
+    x_dot = aircraft.derivatives(x, controls, wind, ca.DM.zeros(3, 3), saturate=False)
     rotation = body_to_ned(phi, theta, psi)
-    velocity_air = ca.vertcat(u_b, v_b, w_b) - ca.mtimes(rotation.T, ca.DM(wind))
+    velocity_air = ca.vertcat(u_b, v_b, w_b) - ca.mtimes(rotation.T, wind)
     airspeed, alpha, beta = air_data(velocity_air)
     velocity_ned = ca.mtimes(rotation, ca.vertcat(u_b, v_b, w_b))
     ground_speed_horizontal = ca.sqrt(velocity_ned[0] ** 2 + velocity_ned[1] ** 2)
@@ -187,8 +213,11 @@ def _trim_equations(aircraft, airspeed_m_s, gamma_rad, position_m, wind):
         velocity_ned[1],
         beta,
     )
-    return (ca.Function("trim_equations", [z], [residual]),
-            ca.Function("trim_condition", [z], [ca.vertcat(airspeed, alpha, thrust)]))
+    equations = ca.Function("trim_equations", [z, request], [residual])
+    solver = ca.rootfinder("trim", "newton", equations,
+                           {"abstol": 1e-12, "max_iter": 100, "error_on_fail": False})
+    condition = ca.Function("trim_condition", [z, request], [ca.vertcat(airspeed, alpha, thrust)])
+    return solver, equations, condition
 
 
 def _initial_guess(a, airspeed_m_s, gamma_rad, lift_needed, wind) -> np.ndarray:

@@ -1,0 +1,139 @@
+"""Issue 12's speed and memory targets, each measured and reported as met or not (``make bench``).
+
+Every row runs the command a user runs, in a fresh process, and reads its wall time and peak
+resident memory from the operating system (``RUSAGE_CHILDREN``). The kernel rows count the
+compiled step's instructions and time the compiled map at 1 and 2 threads.
+
+Run:  python benchmarks/targets.py [--full] [--json FILE]
+
+``--full`` adds the slow rows: peak memory at 10,000 samples and the 30-encounter regret study
+(together about an hour on 2 cores). Without it those rows say "not measured".
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+PAPER = str(ROOT / "examples" / "paper.toml")
+
+
+def command(args: list[str]) -> dict:
+    """Wall time (s) and peak RSS (MB) of ``python -m windshear ARGS`` in its own process."""
+    probe = ("import resource, subprocess, sys, time\n"
+             "start = time.perf_counter()\n"
+             "subprocess.run(sys.argv[1:], check=True, stdout=subprocess.DEVNULL)\n"
+             "wall = time.perf_counter() - start\n"
+             "rss = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024\n"
+             "print(wall, rss)\n")
+    out = subprocess.run([sys.executable, "-c", probe, sys.executable, "-m", "windshear", *args],
+                         capture_output=True, text=True, check=True).stdout.split()
+    return {"wall_s": float(out[-2]), "peak_rss_mb": float(out[-1])}
+
+
+def study(samples: int) -> dict:
+    with tempfile.TemporaryDirectory() as folder:
+        return command(["mc", "run", PAPER, "--samples", str(samples), "--out", folder, "--json"])
+
+
+def kernel() -> dict:
+    """Instructions per step and microseconds per step per core of the compiled map."""
+    from windshear.guidance.compiled_run import compiled_loop
+    from windshear.montecarlo.batch import BatchRunner
+    from windshear.montecarlo.codegen import load_compiled
+    from windshear.study.config import config_from_dict
+    from windshear.study.sampling import draw_sample
+
+    config = config_from_dict({"study": {"samples": 40, "seed": 1}})
+    loop, step, run = compiled_loop(config.airframe, config.settings)
+    samples = [draw_sample(config, i) for i in range(40)]
+    case = config.cases()[1]
+    steps = config.settings.steps
+    report = {"instructions_per_step": step.n_instructions()}
+    compiled = load_compiled(run)
+    for threads in (1, 2):
+        runner = BatchRunner(loop, compiled, threads)
+        trims = runner.prepare(samples)
+        runner.evaluate(*case, samples[:2], trims[:2])
+        start = time.perf_counter()
+        runner.evaluate(*case, samples, trims)
+        elapsed = time.perf_counter() - start
+        report[f"us_per_step_per_core_{threads}_threads"] = 1e6 * elapsed * threads / (40 * steps)
+        report[f"runs_per_second_{threads}_threads"] = 40 / elapsed
+    report["thread_scaling"] = (report["runs_per_second_2_threads"]
+                                / report["runs_per_second_1_threads"])
+    return report
+
+
+def rows(full: bool) -> list[dict]:
+    """The table of the issue, measured: (what, value, unit, target, met)."""
+    table = []
+
+    def add(what, value, unit, target, met, note=""):
+        table.append({"what": what, "value": value, "unit": unit, "target": target,
+                      "met": met, "note": note})
+
+    paper = study(500)
+    add("mc run examples/paper.toml (21,000 runs)", paper["wall_s"], "s", "<= 30 s",
+        paper["wall_s"] <= 30.0)
+    small, large = study(100), study(1000)
+    add("peak memory of mc run, 100 samples", small["peak_rss_mb"], "MB", "(reference)", None)
+    add("peak memory of mc run, 1,000 samples", large["peak_rss_mb"], "MB",
+        "flat: within 10 % of 100 samples", large["peak_rss_mb"] <= 1.1 * small["peak_rss_mb"])
+    if full:
+        huge = study(10000)
+        add("peak memory of mc run, 10,000 samples", huge["peak_rss_mb"], "MB",
+            "within 10 % of 1,000 samples", huge["peak_rss_mb"] <= 1.1 * large["peak_rss_mb"])
+    else:
+        add("peak memory of mc run, 10,000 samples", None, "MB", "within 10 % of 1,000 samples",
+            None, "not measured (--full)")
+    landing = command(["optimal", "abort-landing", "--k", "1.0", "--json"])
+    add("optimal abort-landing --k 1.0", landing["wall_s"], "s", "<= 2 s", landing["wall_s"] <= 2.0)
+    escape = command(["optimal", "escape", "--fr", "2", "--fh", "2", "--json"])
+    add("optimal escape --fr 2 --fh 2", escape["wall_s"], "s", "<= 5 s", escape["wall_s"] <= 5.0)
+    if full:
+        with tempfile.TemporaryDirectory() as folder:
+            regret = command(["optimal", "regret", "--samples", "30", "--out", folder,
+                              "--workers", "2", "--quiet", "--json"])
+        add("optimal regret --samples 30 --workers 2", regret["wall_s"], "s", "<= 120 s",
+            regret["wall_s"] <= 120.0)
+    else:
+        add("optimal regret --samples 30 --workers 2", None, "s", "<= 120 s", None,
+            "not measured (--full)")
+    numbers = kernel()
+    add("instructions per step (SX)", numbers["instructions_per_step"], "", "(reported)", None)
+    for threads in (1, 2):
+        add(f"us per step per core, {threads} thread(s)",
+            numbers[f"us_per_step_per_core_{threads}_threads"], "us", "(reported)", None)
+    add("thread scaling, 2 vs 1 threads", numbers["thread_scaling"], "x", "(reported)", None)
+    return table
+
+
+def markdown(table: list[dict]) -> str:
+    lines = ["| what | measured | target | met |", "|---|---|---|---|"]
+    for row in table:
+        value = "-" if row["value"] is None else f"{row['value']:.4g} {row['unit']}".strip()
+        met = {True: "yes", False: "no", None: "-"}[row["met"]]
+        lines.append(f"| {row['what']} | {value} | {row['target']} | {met} {row['note']} |")
+    return "\n".join(lines)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--full", action="store_true", help="also the slow rows (about an hour)")
+    parser.add_argument("--json", metavar="FILE", help="also write the rows as JSON")
+    args = parser.parse_args()
+    table = rows(args.full)
+    print(markdown(table))
+    if args.json:
+        Path(args.json).write_text(json.dumps(table, indent=1))
+
+
+if __name__ == "__main__":
+    main()
