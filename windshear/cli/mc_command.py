@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import math
 import sys
 from pathlib import Path
@@ -91,7 +92,7 @@ def _override(config, args):
 
 
 def _execute(config, args, figures_dir=None) -> int:
-    from windshear.montecarlo.report import case_summaries
+    from windshear.montecarlo.report import case_summaries, streamed_case_summaries
     from windshear.montecarlo.study import StudyIncomplete, load_study, run_study
 
     executor = executor_from(args)
@@ -109,11 +110,15 @@ def _execute(config, args, figures_dir=None) -> int:
     for entry in metadata.get("recomputed_chunks", []):
         print(f"windshear mc: chunk {entry['chunk']} was recomputed: {entry['problem']}",
               file=sys.stderr)
-    table, _ = load_study(args.out)
-    cases = case_summaries(table)
-    if figures_dir is not None:
+    if figures_dir is None:
+        # one case in memory at a time: the summary of a study of any size
+        cases = streamed_case_summaries(Path(args.out) / "samples.csv")
+    else:
         from windshear.montecarlo.figures import write_figures
 
+        # the figures need the whole table; it is read once, for them and the report alike
+        table, _ = load_study(args.out)
+        cases = case_summaries(table)
         written = write_figures(table, figures_dir, cases)
         if not args.json:
             print(f"figures: {', '.join(str(p) for p in written)}")
@@ -164,13 +169,12 @@ def paper_handler(args) -> int:
 
     config = _load(args.config) if args.config else config_from_dict({})
     config = _override(config, args)
-    # the study is read back once, for the report and the figures alike
     return _execute(config, args, figures_dir=Path(args.out) / "figures")
 
 
 def report_handler(args) -> int:
     from windshear.montecarlo.figures import write_figures
-    from windshear.montecarlo.report import case_summaries
+    from windshear.montecarlo.report import case_summaries, streamed_case_summaries
     from windshear.montecarlo.study import load_study
 
     folder = Path(args.dir)
@@ -182,9 +186,12 @@ def report_handler(args) -> int:
                             f"failed): run the same 'windshear mc run ... --out {folder}' again "
                             f"with --resume")
         raise UserError(f"{folder} has no samples.csv and metadata.json; run 'windshear mc run'")
-    table, metadata = load_study(folder)
-    cases = case_summaries(table)
     if args.figures:
+        table, metadata = load_study(folder)
+        cases = case_summaries(table)
         write_figures(table, args.figures, cases)
+    else:
+        cases = streamed_case_summaries(folder / "samples.csv")
+        metadata = json.loads((folder / "metadata.json").read_text())
     _emit(cases, metadata, args.json, folder)
     return 0

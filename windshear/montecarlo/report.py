@@ -144,3 +144,39 @@ def _paired_vs_pitch(table, mask, reference, confidence):
     result = paired_difference(a, b, confidence)
     result["ci"] = list(result["ci"])
     return result
+
+
+def streamed_case_summaries(path, confidence: float = 0.95,
+                            beyond_aero_data_deg: float | None = None) -> list[dict]:
+    """:func:`case_summaries` of a samples.csv, reading one case at a time.
+
+    Memory holds the case in hand and the pitch-guidance cases its paired differences need,
+    never the whole table, so it does not grow with the number of cases and a study of any
+    size is summarised in the memory of a few of its cases. The result equals
+    ``case_summaries(read_samples(path))`` (tested).
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        A samples.csv.
+    confidence : float
+        Level of the intervals.
+    beyond_aero_data_deg : float, optional
+        As in :func:`case_summaries`.
+    """
+    from windshear.montecarlo.results import iter_case_tables
+
+    # first pass: the pitch cases, the reference of every paired difference
+    pitch = {}
+    for table in iter_case_tables(path):
+        if table["strategy"][0] == "pitch":
+            pitch.setdefault(bool(table["pilot"][0]), table)
+    summaries = []
+    for table in iter_case_tables(path):
+        reference = pitch.get(bool(table["pilot"][0]))
+        if table["strategy"][0] != "pitch" and reference is not None:
+            joined = {name: np.concatenate([reference[name], table[name]]) for name in table}
+            summaries.append(case_summaries(joined, confidence, beyond_aero_data_deg)[1])
+        else:
+            summaries.append(case_summaries(table, confidence, beyond_aero_data_deg)[0])
+    return summaries

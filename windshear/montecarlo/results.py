@@ -47,21 +47,61 @@ def read_samples(path) -> dict:
     path : str or pathlib.Path
         A samples.csv.
     """
-    # column by column, each value converted as it is read: no dict and no string per value is
-    # kept, which held about 2.8 KB per run (12 GB for the README's 100,000-sample study)
-    convert = {name: (_to_bool if name in _BOOLEAN else sys.intern if name in _TEXT
-                      else int if name in _INTEGER else _to_float) for name in SAMPLE_COLUMNS}
+    with open(path, newline="") as stream:
+        reader = csv.reader(stream)
+        positions = _positions(next(reader, []), path)
+        return _table(reader, positions)
+
+
+def iter_case_tables(path):
+    """Yield the table of each case of a samples.csv in turn, one case in memory at a time.
+
+    samples.csv holds its runs ordered by case, then sample (:func:`windshear.montecarlo.study.
+    merge_chunks`), so each case is one block of consecutive rows.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        A samples.csv.
+
+    Yields
+    ------
+    dict
+        Columns of one case, as :func:`read_samples` gives them for the whole file.
+    """
     with open(path, newline="") as stream:
         reader = csv.reader(stream)
         header = next(reader, [])
-        missing = [name for name in SAMPLE_COLUMNS if name not in header]
-        if missing:
-            raise ValueError(f"{path} is not a windshear samples.csv: no column {missing[0]}")
-        positions = [(name, header.index(name), convert[name]) for name in SAMPLE_COLUMNS]
-        values = {name: [] for name in SAMPLE_COLUMNS}
+        positions = _positions(header, path)
+        keys = [header.index(name) for name in ("strategy", "h_c_m", "pilot")]
+        block, current = [], None
         for row in reader:
-            for name, position, to_value in positions:
-                values[name].append(to_value(row[position]))
+            key = tuple(row[k] for k in keys)
+            if key != current and block:
+                yield _table(block, positions)
+                block = []
+            current = key
+            block.append(row)
+        if block:
+            yield _table(block, positions)
+
+
+def _positions(header, path) -> list:
+    # each value is converted as it is read: no dict and no string per value is kept (a dict per
+    # row held about 2.8 KB per run, 12 GB for the README's 100,000-sample study)
+    missing = [name for name in SAMPLE_COLUMNS if name not in header]
+    if missing:
+        raise ValueError(f"{path} is not a windshear samples.csv: no column {missing[0]}")
+    convert = {name: (_to_bool if name in _BOOLEAN else sys.intern if name in _TEXT
+                      else int if name in _INTEGER else _to_float) for name in SAMPLE_COLUMNS}
+    return [(name, header.index(name), convert[name]) for name in SAMPLE_COLUMNS]
+
+
+def _table(rows, positions) -> dict:
+    values = {name: [] for name, _, _ in positions}
+    for row in rows:
+        for name, position, to_value in positions:
+            values[name].append(to_value(row[position]))
     table = {}
     for name in SAMPLE_COLUMNS:
         if name in _BOOLEAN:

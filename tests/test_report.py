@@ -1,0 +1,26 @@
+"""The report read one case at a time equals the report of the whole table."""
+
+import json
+
+from windshear.montecarlo.report import case_summaries, streamed_case_summaries
+from windshear.montecarlo.results import iter_case_tables, read_samples
+from windshear.montecarlo.study import run_study
+from windshear.study.config import config_from_dict
+
+
+def test_streamed_summaries_equal_the_whole_table(tmp_path):
+    # pitch listed last, so the paired differences need the first pass's references
+    config = config_from_dict({"study": {"samples": 5, "seed": 3,
+                                         "strategies": ["dive", "altitude", "pitch"],
+                                         "commanded_altitudes_m": [20, 60],
+                                         "pilot": [True, False]}})
+    run_study(config, tmp_path, chunk_size=2, backend="vm", progress=False)
+    path = tmp_path / "samples.csv"
+    whole = case_summaries(read_samples(path))
+    streamed = streamed_case_summaries(path)
+    assert json.dumps(streamed, sort_keys=True) == json.dumps(whole, sort_keys=True)
+    assert sum(c["crash_vs_pitch"] is not None for c in whole) >= 1
+    tables = list(iter_case_tables(path))
+    assert len(tables) == len(config.cases()) == len(whole)
+    assert all(len(set(zip(t["strategy"], t["h_c_m"].astype(str), t["pilot"]))) == 1
+               for t in tables)
