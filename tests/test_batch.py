@@ -112,3 +112,27 @@ def test_a_lost_aircraft_counts_as_a_crash_in_the_denominator():
     assert summary["losses_of_control"] == 1
     assert summary["crashes"] == summary["ground_contacts"] + 1
     assert summary["p_loss_of_control"] == pytest.approx(1 / summary["n"])
+
+
+def test_a_nan_input_is_reported_as_nan_by_the_compiled_code(tmp_path):
+    # the compiler flags must keep IEEE NaN semantics (no -ffinite-math-only): a NaN that enters
+    # the run must come out as status "nan", never as a number
+    from windshear.guidance.outcome import summaries_from_states
+    from windshear.guidance.run_setup import initial_conditions, run_parameters
+    from windshear.guidance.strategies import Strategy
+    from windshear.montecarlo.codegen import find_compiler
+
+    if find_compiler() is None:
+        pytest.skip("no C compiler")
+    loop, _, run = compiled_loop(load_airframe(), GuidanceSettings())
+    compiled = load_compiled(run, tmp_path)
+    sample = draw_sample(config_from_dict(SMALL), 0)
+    z0, trim = initial_conditions(loop, sample["microburst"], None)
+    p, _ = run_parameters(Strategy.PITCH, 40.0, sample["microburst"], None, loop.settings,
+                          trim.throttle)
+    z0 = np.array(z0, dtype=float)
+    z0[loop.layout.slices["aircraft"].start + 3] = np.nan   # roll rate
+    z_end = np.array(compiled(z0, sample["noise"], p))
+    columns = summaries_from_states(loop.layout, z_end, loop.settings.start_altitude_m,
+                                    np.array([False]), np.array([0]))
+    assert columns["status"][0] == "nan"

@@ -131,3 +131,23 @@ def test_regret_on_a_local_cluster_gives_the_in_process_table(tmp_path, capsys):
     assert table("dask") == table("here") and len(table("here")) == 2
     metadata = json.loads((tmp_path / "dask" / "metadata.json").read_text())
     assert "LocalCluster, 2 worker" in metadata["executor"]
+
+
+def test_regret_flies_the_configurations_settings_and_airframe(tmp_path, monkeypatch):
+    config = config_from_dict({"study": {"seed": 11},
+                               "simulation": {"stall_speed_factor": 1.05},
+                               "airframe": {"engine_time_constant_s": 4.0}})
+    seen = []
+
+    def record(microburst, **kwargs):
+        seen.append((kwargs["settings"], kwargs["airframe"]))
+        raise regret.NoEscape("recorded")
+
+    monkeypatch.setattr(regret, "escape_benchmark", record)
+    monkeypatch.setattr(regret, "benchmark_escape_problem", lambda *args: None)
+    try:
+        regret.run_regret_study(config, 1, tmp_path, intervals=20, progress=False)
+    finally:
+        regret.process_escape_problem.cache_clear()   # it cached the stand-in problem
+    assert seen == [(config.settings, config.airframe)]
+    assert seen[0][0].stall_speed_factor == 1.05 and seen[0][1].engine_time_constant_s == 4.0

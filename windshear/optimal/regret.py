@@ -3,7 +3,8 @@ the optimal escape, for microbursts drawn from the Monte Carlo's distribution (e
 
 Encounter i draws its microburst exactly as sample i of a Monte Carlo study with the same
 configuration (:func:`windshear.study.sampling.draw_sample`), so the two can be joined on
-the sample index. The pilot is the mean pilot of Table 1 with noise seed i. Each encounter is
+the sample index. The pilot is the mean pilot of Table 1 with noise seed i; the guidance settings
+and the airframe are the configuration's. Each encounter is
 written to ``DIR/encounters/NNNNNN.json`` as it finishes (atomically), so an interrupted study
 resumes where it stopped; ``regret.csv`` and the figure are rebuilt from those files.
 """
@@ -35,7 +36,6 @@ from windshear.study.interrupt import deferred_interrupt
 from windshear.study.plan import claim_folder
 from windshear.study.progress import Progress
 from windshear.study.sampling import draw_sample
-from windshear.symbolic.airframe import load_airframe
 from windshear.symbolic.microburst import PARAMETER_NAMES
 from windshear.symbolic.trim import TrimError
 
@@ -48,7 +48,7 @@ REGRET_COLUMNS = (("sample", *PARAMETER_NAMES, "status", "h_min_opt_m", "iterati
 
 
 def encounter_row(index: int, microburst, h_c: float, intervals: int,
-                  escape_problem=None) -> dict:
+                  escape_problem=None, settings=None, airframe=None) -> dict:
     """One encounter's row; status "ok", "no_alarm", "no_trim" or "solver_failed: <IPOPT status>".
 
     Parameters
@@ -63,12 +63,17 @@ def encounter_row(index: int, microburst, h_c: float, intervals: int,
         Shooting intervals.
     escape_problem : EscapeProblem, optional
         A built NLP to reuse (built if None).
+    settings : GuidanceSettings, optional
+        Guidance settings of the strategies and the optimum (default: the documented defaults).
+    airframe : windshear.symbolic.airframe.Airframe, optional
+        Default: the 747-100 data.
     """
     row = {"sample": index, **dict(zip(PARAMETER_NAMES, (float(v) for v in microburst)))}
     blank = {c: (None if c.endswith(("status", "status_mean_pilot")) else math.nan)
              for c in REGRET_COLUMNS if c not in row}
     try:
-        result = escape_benchmark(microburst, h_c=h_c, intervals=intervals, pilot_seed=index,
+        result = escape_benchmark(microburst, h_c=h_c, intervals=intervals, settings=settings,
+                                  airframe=airframe, pilot_seed=index,
                                   escape_problem=escape_problem)
     except NoEscape:
         return {**blank, **row, "status": "no_alarm"}
@@ -130,15 +135,19 @@ class EncounterTask:
 
 
 @functools.lru_cache(maxsize=2)
-def process_escape_problem(intervals: int):
-    """This process's escape NLP for ``intervals``, built at its first encounter and reused.
+def process_escape_problem(intervals: int, settings: GuidanceSettings, airframe):
+    """This process's escape NLP, built at its first encounter and reused.
 
     Parameters
     ----------
     intervals : int
         Shooting intervals.
+    settings : GuidanceSettings
+        The study's guidance settings (lateral loops, stall-prevention alpha).
+    airframe : windshear.symbolic.airframe.Airframe
+        The study's airframe.
     """
-    return benchmark_escape_problem(intervals, GuidanceSettings(), load_airframe())
+    return benchmark_escape_problem(intervals, settings, airframe)
 
 
 def solve_encounter(task: EncounterTask) -> dict:
@@ -149,9 +158,11 @@ def solve_encounter(task: EncounterTask) -> dict:
     task : EncounterTask
         The encounter.
     """
-    microburst = draw_sample(task.config, task.index)["microburst"]
-    return encounter_row(task.index, microburst, task.h_c, task.intervals,
-                         process_escape_problem(task.intervals))
+    config = task.config
+    microburst = draw_sample(config, task.index)["microburst"]
+    problem = process_escape_problem(task.intervals, config.settings, config.airframe)
+    return encounter_row(task.index, microburst, task.h_c, task.intervals, problem,
+                         config.settings, config.airframe)
 
 
 class RegretIncomplete(RuntimeError):
