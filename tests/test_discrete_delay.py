@@ -2,7 +2,7 @@ import casadi as ca
 import numpy as np
 import pytest
 
-from windshear.guidance.discrete_delay import delayed, push
+from windshear.guidance.discrete_delay import delay_selector, delayed, push
 from windshear.guidance.neuromuscular import neuromuscular_derivative
 from windshear.symbolic.integrators import rk4_step
 
@@ -21,6 +21,19 @@ def test_flag_is_shifted_by_the_delay(delay_steps):
         state, d = (np.array(a).ravel() for a in g(state, v, delay_steps))
         out.append(float(d[0]))
     assert np.argmax(np.array(out) > 0.5) == 5 + delay_steps
+
+
+def test_a_shared_selector_reads_every_register_at_the_same_delay():
+    registers = [ca.SX.sym(name, 9) for name in "abc"]
+    n = ca.SX.sym("n")
+    selector = delay_selector(n, 9)
+    g = ca.Function("g", [*registers, n],
+                    [ca.vertcat(*(delayed(r, n, selector) for r in registers)),
+                     ca.vertcat(*(delayed(r, n) for r in registers))])
+    values = [np.arange(9.0) + 10 * i for i in range(3)]
+    for steps in range(9):
+        shared, alone = (np.array(v).ravel() for v in g(*values, steps))
+        assert np.array_equal(shared, alone) and np.array_equal(shared, [steps, 10 + steps, 20 + steps])
 
 
 def test_neuromuscular_lag_step_response():

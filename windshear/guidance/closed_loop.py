@@ -28,7 +28,7 @@ import casadi as ca
 
 from windshear.guidance.altitude_hold import bumpless_integral, hold_filter_derivative, hold_pid
 from windshear.guidance.climb_rate import climb_rate_pitch_command, scheduled_climb_rate
-from windshear.guidance.discrete_delay import delayed, push
+from windshear.guidance.discrete_delay import delay_selector, delayed, push
 from windshear.guidance.lateral import aileron_command, rudder_command
 from windshear.guidance.layout import Layout
 from windshear.guidance.ndi_pitch import ndi_elevator_command, ndi_terms_function
@@ -201,7 +201,8 @@ class ClosedLoop:
         latch = escaped * stall_latch(z["stall_latch"], seen["airspeed"], seen["alpha"],
                                       self.stall_speed_m_s, s.stall_alpha_rad)
         register_stall = push(z["register_stall"], latch)
-        stall_now = ca.if_else(pilot, delayed(register_stall, delay_steps), latch)
+        selector = delay_selector(delay_steps, register_stall.shape[0])
+        stall_now = ca.if_else(pilot, delayed(register_stall, delay_steps, selector), latch)
         stall_rising = ca.logic_and(stall_now, 1 - z["stall_active"])
         stall_falling = ca.logic_and(1 - stall_now, z["stall_active"])
         stall_pitch = ca.if_else(stall_rising, s.stall_pitch_fraction * seen["theta_observed"],
@@ -211,8 +212,8 @@ class ClosedLoop:
         shear_exited_raw = f_factor < s.exit_f_factor
         register_reached = push(z["register_reached"], reached_raw)
         register_shear_exited = push(z["register_shear_exited"], shear_exited_raw)
-        reached = ca.if_else(pilot, delayed(register_reached, delay_steps), reached_raw)
-        shear_exited = ca.if_else(pilot, delayed(register_shear_exited, delay_steps),
+        reached = ca.if_else(pilot, delayed(register_reached, delay_steps, selector), reached_raw)
+        shear_exited = ca.if_else(pilot, delayed(register_shear_exited, delay_steps, selector),
                                   shear_exited_raw)
         mode = next_mode(z["mode"], escaped, just_escaped, seen["is_dive"], seen["is_altitude"],
                          below_h_c=h_observed <= h_c, reached=reached, shear_exited=shear_exited,

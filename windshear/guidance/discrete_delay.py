@@ -22,7 +22,23 @@ def push(register, value):
     return ca.vertcat(value, register[0:register.shape[0] - 1])
 
 
-def delayed(register, delay_steps):
+def delay_selector(delay_steps, length: int) -> list:
+    """The comparisons ``delay_steps == k`` for k = 0 .. length - 1, to share between registers.
+
+    Every register of a run is read at the same delay, so the loop builds these once per step
+    and :func:`delayed` reuses them (a third of a register read's arithmetic).
+
+    Parameters
+    ----------
+    delay_steps : casadi.SX or int
+        How many steps back, 0 to length - 1.
+    length : int
+        The registers' length.
+    """
+    return [delay_steps == k for k in range(length)]
+
+
+def delayed(register, delay_steps, selector=None):
     """Element ``delay_steps`` of the register (delay_steps may be symbolic, integer-valued).
 
     Parameters
@@ -31,5 +47,9 @@ def delayed(register, delay_steps):
         The last n samples, newest first.
     delay_steps : casadi.SX or int
         How many steps back, 0 to n - 1.
+    selector : list, optional
+        :func:`delay_selector` of ``delay_steps`` for this length, when already built.
     """
-    return sum(ca.if_else(delay_steps == k, register[k], 0.0) for k in range(register.shape[0]))
+    n = register.shape[0]
+    selector = selector if selector is not None else delay_selector(delay_steps, n)
+    return sum(ca.if_else(selector[k], register[k], 0.0) for k in range(n))
