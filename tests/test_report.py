@@ -2,12 +2,15 @@
 
 import json
 
+import pytest
+
 from windshear.montecarlo.report import case_summaries, streamed_case_summaries
 from windshear.montecarlo.results import iter_case_tables, read_samples
 from windshear.montecarlo.study import run_study
 from windshear.study.config import config_from_dict
 
 
+@pytest.mark.slow
 def test_streamed_summaries_equal_the_whole_table(tmp_path):
     # pitch listed last, so the paired differences need the first pass's references
     config = config_from_dict({"study": {"samples": 5, "seed": 3,

@@ -1,8 +1,9 @@
 """The per-run table of a study, ``samples.csv``: its columns, writing and reading.
 
-CSV, not Parquet: every tool reads it (spreadsheets, R, pandas, awk) with no extra dependency,
-and a study's table is small (21,000 rows is about 4 MB). Files are written atomically
-(:mod:`windshear.study.files`), so an interrupted run never leaves a half-written file.
+CSV is the export every tool reads (spreadsheets, R, awk); the same runs, typed and one row
+group per case, are in ``samples.parquet`` (:mod:`windshear.montecarlo.columnar`). Files are
+written atomically (:mod:`windshear.study.files`), so an interrupted run never leaves a
+half-written file, and read one case at a time where the whole table is not needed.
 """
 
 from __future__ import annotations
@@ -21,9 +22,11 @@ INPUT_COLUMNS = ("sample", "strategy", "h_c_m", "pilot", "f_r", "f_h", "D_m", "x
                  "pitch_noise_variance_deg2", "motor_noise_variance_deg2")
 """What a row of samples.csv was run with: the case and the sample's parameters."""
 SAMPLE_COLUMNS = INPUT_COLUMNS + SUMMARY_COLUMNS
-_BOOLEAN = {"pilot", *BOOLEAN_COLUMNS}
-_TEXT = {"strategy", *TEXT_COLUMNS}
-_INTEGER = {"sample", *INTEGER_COLUMNS}
+SAMPLE_BOOLEAN_COLUMNS = frozenset({"pilot", *BOOLEAN_COLUMNS})
+SAMPLE_TEXT_COLUMNS = frozenset({"strategy", *TEXT_COLUMNS})
+SAMPLE_INTEGER_COLUMNS = frozenset({"sample", *INTEGER_COLUMNS})
+"""The types of samples.csv's columns (every other column is a float, NaN when empty)."""
+_BOOLEAN, _TEXT, _INTEGER = SAMPLE_BOOLEAN_COLUMNS, SAMPLE_TEXT_COLUMNS, SAMPLE_INTEGER_COLUMNS
 
 
 def rows_to_csv(rows: list[dict], columns=SAMPLE_COLUMNS) -> str:

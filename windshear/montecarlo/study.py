@@ -21,6 +21,7 @@ import numpy as np
 import windshear
 from windshear.montecarlo.chunk_files import chunk_problem, read_chunk, write_chunk
 from windshear.montecarlo.chunks import ChunkTask, compute_chunk, process_runner
+from windshear.montecarlo.columnar import PARQUET_FILE, write_parquet
 from windshear.montecarlo.results import read_samples
 from windshear.study.config import StudyConfig
 from windshear.study.executors import LocalExecutor
@@ -228,6 +229,9 @@ def run_study(config: StudyConfig, out_dir, threads: int = 1, chunk_size: int = 
         raise StudyIncomplete(out_dir, failures)
     metadata["runs"] = merge_chunks(chunks_dir, cases, config.samples, chunk_size)
     metadata["complete"] = True
+    metadata["files"] = {"samples.csv": "per-run table (CSV export)",
+                         PARQUET_FILE: "the same runs, typed, one row group per case"}
+    write_parquet(out_dir / "samples.csv", metadata)
     write_json(out_dir / "metadata.json", metadata)
     return metadata
 

@@ -34,8 +34,8 @@ def atomic_write_text(path, text: str) -> None:
 
 
 @contextlib.contextmanager
-def atomic_writer(path):
-    """A text stream whose content replaces ``path`` only when the block ends without error.
+def atomic_writer(path, binary: bool = False):
+    """A stream whose content replaces ``path`` only when the block ends without error.
 
     For files written piece by piece (a study's samples.csv, chunk after chunk), so that neither
     the whole text nor a half-written file ever exists.
@@ -44,12 +44,14 @@ def atomic_writer(path):
     ----------
     path : str or pathlib.Path
         The file.
+    binary : bool
+        A binary stream instead of text (e.g. for Parquet).
     """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     try:
-        with os.fdopen(handle, "w", newline="") as stream:
+        with (os.fdopen(handle, "wb") if binary else os.fdopen(handle, "w", newline="")) as stream:
             yield stream
         os.replace(temporary, path)
     except BaseException:
