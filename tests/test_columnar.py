@@ -32,3 +32,10 @@ def test_parquet_equals_the_csv_and_the_frame_knows_its_study(tmp_path):
     assert pq.ParquetFile(tmp_path / PARQUET_FILE).num_row_groups == len(config.cases())
     h_min = read_parquet_columns(tmp_path, ["h_min_m"])["h_min_m"]
     np.testing.assert_array_equal(h_min, csv_table["h_min_m"])
+    # a folder of windshear before 0.3 (no Parquet) gives a frame of the same columns and values
+    (tmp_path / PARQUET_FILE).unlink()
+    old = load_study_frame(tmp_path)
+    assert list(old.columns) == list(frame.columns) and old.attrs == frame.attrs
+    for name in SAMPLE_COLUMNS:
+        assert old[name].tolist() == frame[name].tolist() or (
+            np.allclose(old[name], frame[name], equal_nan=True, rtol=0, atol=0)), name

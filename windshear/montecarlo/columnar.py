@@ -23,6 +23,7 @@ from windshear.montecarlo.results import (
     SAMPLE_INTEGER_COLUMNS,
     SAMPLE_TEXT_COLUMNS,
     iter_case_tables,
+    read_samples,
 )
 from windshear.study.files import atomic_writer
 
@@ -96,17 +97,21 @@ def load_study_frame(out_dir):
         One row per run, the columns of :data:`windshear.montecarlo.results.SAMPLE_COLUMNS`
         with their types; ``attrs["windshear"]`` holds the seed, configuration and versions.
 
-    Raises
-    ------
-    FileNotFoundError
-        If the folder holds no samples.parquet (a study of windshear before 0.3: run
-        ``windshear mc run`` again with ``--resume`` to write it).
+    Notes
+    -----
+    A study folder of windshear before 0.3 has no samples.parquet; its samples.csv and
+    metadata.json are read instead, to a frame of the same columns and values.
     """
     import pyarrow.parquet as pq
 
-    path = Path(out_dir) / PARQUET_FILE
+    folder = Path(out_dir)
+    path = folder / PARQUET_FILE
     if not path.exists():
-        raise FileNotFoundError(f"{path} does not exist; rerun the study with --resume to write it")
+        import pandas as pd
+
+        frame = pd.DataFrame(read_samples(folder / "samples.csv"))
+        frame.attrs["windshear"] = json.loads((folder / "metadata.json").read_text())
+        return frame
     table = pq.read_table(path)
     frame = table.to_pandas()
     frame.attrs["windshear"] = json.loads(table.schema.metadata[METADATA_KEY])
