@@ -17,14 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
-from windshear.montecarlo.results import (
-    SAMPLE_BOOLEAN_COLUMNS,
-    SAMPLE_COLUMNS,
-    SAMPLE_INTEGER_COLUMNS,
-    SAMPLE_TEXT_COLUMNS,
-    iter_case_tables,
-    read_samples,
-)
+from windshear.montecarlo.results import COLUMN_KINDS, SAMPLE_COLUMNS, iter_case_tables, read_samples
 from windshear.study.files import atomic_writer
 
 PARQUET_FILE = "samples.parquet"
@@ -34,16 +27,8 @@ METADATA_KEY = b"windshear"
 def _schema(metadata: dict):
     import pyarrow as pa
 
-    def kind(name):
-        if name in SAMPLE_BOOLEAN_COLUMNS:
-            return pa.bool_()
-        if name in SAMPLE_TEXT_COLUMNS:
-            return pa.string()
-        if name in SAMPLE_INTEGER_COLUMNS:
-            return pa.int64()
-        return pa.float64()
-
-    return pa.schema([(name, kind(name)) for name in SAMPLE_COLUMNS],
+    types = {"bool": pa.bool_(), "str": pa.string(), "int": pa.int64(), "float": pa.float64()}
+    return pa.schema([(name, types[COLUMN_KINDS[name]]) for name in SAMPLE_COLUMNS],
                      metadata={METADATA_KEY: json.dumps(metadata, default=str).encode()})
 
 
@@ -76,7 +61,7 @@ def write_parquet(samples_csv, metadata: dict, path=None) -> Path:
     with atomic_writer(path, binary=True) as stream:
         with pq.ParquetWriter(stream, schema) as writer:
             for table in iter_case_tables(samples_csv):
-                columns = [pa.array(table[name].tolist() if name in SAMPLE_TEXT_COLUMNS
+                columns = [pa.array(table[name].tolist() if COLUMN_KINDS[name] == "str"
                                     else table[name], type=schema.field(name).type)
                            for name in SAMPLE_COLUMNS]
                 writer.write_table(pa.Table.from_arrays(columns, schema=schema))

@@ -22,11 +22,15 @@ INPUT_COLUMNS = ("sample", "strategy", "h_c_m", "pilot", "f_r", "f_h", "D_m", "x
                  "pitch_noise_variance_deg2", "motor_noise_variance_deg2")
 """What a row of samples.csv was run with: the case and the sample's parameters."""
 SAMPLE_COLUMNS = INPUT_COLUMNS + SUMMARY_COLUMNS
-SAMPLE_BOOLEAN_COLUMNS = frozenset({"pilot", *BOOLEAN_COLUMNS})
-SAMPLE_TEXT_COLUMNS = frozenset({"strategy", *TEXT_COLUMNS})
-SAMPLE_INTEGER_COLUMNS = frozenset({"sample", *INTEGER_COLUMNS})
-"""The types of samples.csv's columns (every other column is a float, NaN when empty)."""
-_BOOLEAN, _TEXT, _INTEGER = SAMPLE_BOOLEAN_COLUMNS, SAMPLE_TEXT_COLUMNS, SAMPLE_INTEGER_COLUMNS
+COLUMN_KINDS = {name: ("bool" if name in {"pilot", *BOOLEAN_COLUMNS}
+                       else "str" if name in {"strategy", *TEXT_COLUMNS}
+                       else "int" if name in {"sample", *INTEGER_COLUMNS} else "float")
+                for name in SAMPLE_COLUMNS}
+"""The type of every column of samples.csv: "bool", "str", "int" or "float" (NaN when empty);
+the CSV reader, the numpy table and the Parquet schema all take it from here."""
+_CONVERT = {"bool": lambda text: text == "true", "str": sys.intern, "int": int,
+            "float": lambda text: float(text) if text != "" else math.nan}
+_DTYPE = {"bool": bool, "str": object, "int": int, "float": float}
 
 
 def rows_to_csv(rows: list[dict], columns=SAMPLE_COLUMNS) -> str:
@@ -95,9 +99,7 @@ def _positions(header, path) -> list:
     missing = [name for name in SAMPLE_COLUMNS if name not in header]
     if missing:
         raise ValueError(f"{path} is not a windshear samples.csv: no column {missing[0]}")
-    convert = {name: (_to_bool if name in _BOOLEAN else sys.intern if name in _TEXT
-                      else int if name in _INTEGER else _to_float) for name in SAMPLE_COLUMNS}
-    return [(name, header.index(name), convert[name]) for name in SAMPLE_COLUMNS]
+    return [(name, header.index(name), _CONVERT[COLUMN_KINDS[name]]) for name in SAMPLE_COLUMNS]
 
 
 def _table(rows, positions) -> dict:
@@ -107,21 +109,5 @@ def _table(rows, positions) -> dict:
             values[name].append(to_value(row[position]))
     table = {}
     for name in SAMPLE_COLUMNS:
-        if name in _BOOLEAN:
-            table[name] = np.array(values[name], dtype=bool)
-        elif name in _TEXT:
-            table[name] = np.array(values[name], dtype=object)
-        elif name in _INTEGER:
-            table[name] = np.array(values[name], dtype=int)
-        else:
-            table[name] = np.array(values[name], dtype=float)
-        values[name] = None
+        table[name] = np.array(values.pop(name), dtype=_DTYPE[COLUMN_KINDS[name]])
     return table
-
-
-def _to_bool(text: str) -> bool:
-    return text == "true"
-
-
-def _to_float(text: str) -> float:
-    return float(text) if text != "" else math.nan
