@@ -54,6 +54,18 @@ def test_one_problem_solves_new_starts_and_parameters_without_a_rebuild():
     assert np.max(check["node_error"]) < 1e-9
 
 
+def test_a_solve_without_start_or_parameters_says_what_is_missing():
+    x, u, t, a = ca.SX.sym("x", 2), ca.SX.sym("u"), ca.SX.sym("t"), ca.SX.sym("a")
+    f = ca.Function("f", [x, u, t, a], [ca.vertcat(x[1], u + a)])
+    problem = MaxMinAltitudeProblem(f, 10, altitude_row=0, state_scale=(1.0, 1.0),
+                                    control_scale=(1.0,))
+    with pytest.raises(ValueError, match="set_start"):
+        problem.solve()
+    problem.set_start([0.0, 0.0], 1.0)
+    with pytest.raises(ValueError, match="set_parameters"):
+        problem.solve()
+
+
 def test_parameters_of_the_wrong_size_are_refused():
     with pytest.raises(ValueError, match="parameter values"):
         falling_mass().set_parameters([0.0, 1.0])

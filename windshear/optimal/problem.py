@@ -205,7 +205,6 @@ class MaxMinAltitudeProblem:
         self._horizon = self.opti.parameter()
         self._initial_state = self.opti.parameter(self.nx)
         self._parameters = self.opti.parameter(self.n_parameters) if self.n_parameters else ca.DM(0, 1)
-        self._values = {"t0": 0.0, "horizon": None, "p": np.zeros(self.n_parameters)}
         self._scaled_states = self.opti.variable(self.nx, intervals + 1)
         self._scaled_controls = self.opti.variable(self.nu, intervals)
         self.states = ca.diag(ca.DM(self._state_scale)) @ self._scaled_states
@@ -243,7 +242,6 @@ class MaxMinAltitudeProblem:
         self.opti.set_value(self._initial_state, np.asarray(x0, dtype=float))
         self.opti.set_value(self._horizon, float(horizon_s))
         self.opti.set_value(self._start_time, float(t0_s))
-        self._values.update(t0=float(t0_s), horizon=float(horizon_s))
 
     def set_parameters(self, values) -> None:
         """Set the parameters ``p`` of the dynamics (and of the outputs) for the next solve.
@@ -259,13 +257,22 @@ class MaxMinAltitudeProblem:
                              f"{self.n_parameters}")
         if self.n_parameters:
             self.opti.set_value(self._parameters, values)
-        self._values["p"] = values
 
     def node_times_s(self) -> np.ndarray:
         """Node times of the current start and horizon, s (intervals + 1,)."""
-        if self._values["horizon"] is None:
-            raise ValueError("no start set: call set_start first")
-        return self._values["t0"] + np.linspace(0.0, self._values["horizon"], self.intervals + 1)
+        try:
+            t0, horizon = self.opti.value(self._start_time), self.opti.value(self._horizon)
+        except RuntimeError:
+            raise ValueError("no start set: call set_start first") from None
+        return t0 + np.linspace(0.0, horizon, self.intervals + 1)
+
+    def _parameter_values(self) -> np.ndarray:
+        if not self.n_parameters:
+            return np.zeros(0)
+        try:
+            return np.atleast_1d(np.array(self.opti.value(self._parameters), dtype=float)).ravel()
+        except RuntimeError:
+            raise ValueError("parameters not set: call set_parameters first") from None
 
     # -- bounds ----------------------------------------------------------------------------
     def bound_state(self, row: int, low=-np.inf, high=np.inf, nodes=slice(None)) -> None:
@@ -367,7 +374,7 @@ class MaxMinAltitudeProblem:
         SolverFailure
             If IPOPT does not report success; it carries the last iterate.
         """
-        times = self.node_times_s()
+        times, parameters = self.node_times_s(), self._parameter_values()
         options = (max_iter, tol, print_level, expand)
         if options != self._solver_options:
             self.opti.solver("ipopt", {"expand": expand, "print_time": False},
@@ -389,7 +396,7 @@ class MaxMinAltitudeProblem:
             controls=np.array(value(self.controls)).reshape(self.nu, -1),
             min_altitude=float(value(self.min_altitude)), status=status, success=success,
             iterations=int(stats.get("iter_count", -1)), solve_time_s=elapsed,
-            step=self.shooting_step, parameters=self._values["p"].copy())
+            step=self.shooting_step, parameters=parameters)
         if not success:
             raise SolverFailure(status, solution.iterations, elapsed, solution)
         return solution
