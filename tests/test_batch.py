@@ -61,8 +61,10 @@ def test_generated_c_agrees_with_the_vm(tmp_path):
     for case in config.cases():
         a = vm.evaluate(*case, samples, trims)
         b = c.evaluate(*case, samples, trims)
-        for name in ("h_min_m", "v_min_m_s", "alpha_max_deg", "t_escape_s"):
-            np.testing.assert_allclose(b[name], a[name], rtol=1e-9, atol=1e-9)
+        # the compiler flags keep IEEE semantics: the same numbers, bit for bit
+        for name in a:
+            assert np.array_equal(np.asarray(b[name]), np.asarray(a[name]),
+                                  equal_nan=np.asarray(a[name]).dtype.kind == "f"), name
     # the cache returns the same library without recompiling (same file, not rewritten)
     from windshear.montecarlo.codegen import compile_function
 

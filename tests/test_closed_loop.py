@@ -154,3 +154,26 @@ def test_commanded_altitude_is_checked_where_the_parameters_are_built():
     assert np.all(np.isfinite(p)) and UNUSED_COMMANDED_ALTITUDE_M in p
     with pytest.raises(ValueError, match="h_c"):
         run_parameters(Strategy.DIVE, math.nan, ENCOUNTER, None, settings, 0.3)
+
+
+@pytest.mark.parametrize("strategy", ["pitch", "altitude"])
+def test_merging_common_subexpressions_changes_no_bit(strategy):
+    # the step is built with CasADi's cse; the same step without it must give the same states,
+    # bit for bit, over a whole escape with the pilot (noise, delays, stall flag, modes)
+    from windshear.guidance.run_setup import initial_conditions, run_parameters
+    from windshear.guidance.strategies import Strategy
+
+    loop, _, _ = compiled_loop(load_airframe(), GuidanceSettings())
+    pilot = PilotParameters.mean()
+    z0, trim = initial_conditions(loop, ENCOUNTER, pilot)
+    p, _ = run_parameters(Strategy[strategy.upper()], 40.0, ENCOUNTER, pilot, loop.settings,
+                          trim.throttle)
+    steps = 1500  # 30 s: approach, alarm, escape and the minimum altitude
+    noise = np.random.default_rng(7).standard_normal((2, steps))
+    merged, plain = loop.step_function(), loop.step_function(cse=False)
+    assert merged.n_instructions() < 0.8 * plain.n_instructions()
+    runs = [np.array(f.mapaccum(steps)(z0, noise, np.tile(p[:, None], steps)))
+            for f in (merged, plain)]
+    assert np.array_equal(runs[0], runs[1])
+    escaped = loop.layout.slices["escaped"].start
+    assert runs[0][escaped, -1] == 1.0  # the comparison covers the escape, not just the approach

@@ -1,8 +1,16 @@
+import itertools
+
 import casadi as ca
 import numpy as np
 import pytest
 
-from windshear.guidance.discrete_delay import delay_selector, delayed, push
+from windshear.guidance.discrete_delay import (
+    delay_selector,
+    delayed,
+    pack_flags,
+    push,
+    unpack_flags,
+)
 from windshear.guidance.neuromuscular import neuromuscular_derivative
 from windshear.symbolic.integrators import rk4_step
 
@@ -45,3 +53,27 @@ def test_neuromuscular_lag_step_response():
         values.append(float(y))
     t = np.arange(1, 601) * dt
     np.testing.assert_allclose(values, 1.0 - np.exp(-t / tau_n), atol=1e-10)
+
+
+def test_packed_flags_come_back_unchanged():
+    flags = [ca.SX.sym(name) for name in "abc"]
+    g = ca.Function("g", flags, unpack_flags(pack_flags(flags), 3))
+    for bits in itertools.product([0.0, 1.0], repeat=3):
+        assert [float(v) for v in g(*bits)] == list(bits)
+
+
+@pytest.mark.parametrize("delay_steps", [0, 3, 8])
+def test_one_packed_register_delays_each_flag_like_its_own_register(delay_steps):
+    flags, n = [ca.SX.sym(name) for name in "abc"], ca.SX.sym("n")
+    packed, own = ca.SX.sym("packed", 9), [ca.SX.sym(f"own{i}", 9) for i in range(3)]
+    packed_next = push(packed, pack_flags(flags))
+    own_next = [push(r, f) for r, f in zip(own, flags)]
+    g = ca.Function("g", [packed, *own, *flags, n],
+                    [packed_next, *own_next,
+                     ca.vertcat(*unpack_flags(delayed(packed_next, n), 3)),
+                     ca.vertcat(*(delayed(r, n) for r in own_next))])
+    rng = np.random.default_rng(delay_steps)
+    state = [np.zeros(9) for _ in range(4)]
+    for values in (rng.random((30, 3)) < 0.4).astype(float):
+        *state, from_packed, from_own = (np.array(v).ravel() for v in g(*state, *values, delay_steps))
+        assert np.array_equal(from_packed, from_own)

@@ -92,8 +92,8 @@ def _override(config, args):
 
 
 def _execute(config, args, figures_dir=None) -> int:
-    from windshear.montecarlo.report import case_summaries, streamed_case_summaries
-    from windshear.montecarlo.study import StudyIncomplete, load_study, run_study
+    from windshear.montecarlo.report import streamed_case_summaries
+    from windshear.montecarlo.study import StudyIncomplete, run_study
 
     executor = executor_from(args)
     threads = args.threads or (2 if args.workers is None and args.scheduler is None else 1)
@@ -110,16 +110,12 @@ def _execute(config, args, figures_dir=None) -> int:
     for entry in metadata.get("recomputed_chunks", []):
         print(f"windshear mc: chunk {entry['chunk']} was recomputed: {entry['problem']}",
               file=sys.stderr)
-    if figures_dir is None:
-        # one case in memory at a time: the summary of a study of any size
-        cases = streamed_case_summaries(Path(args.out) / "samples.csv")
-    else:
-        from windshear.montecarlo.figures import write_figures
+    # one case in memory at a time: the summary and figures of a study of any size
+    cases = streamed_case_summaries(Path(args.out) / "samples.csv")
+    if figures_dir is not None:
+        from windshear.montecarlo.figures import write_study_figures
 
-        # the figures need the whole table; it is read once, for them and the report alike
-        table, _ = load_study(args.out)
-        cases = case_summaries(table)
-        written = write_figures(table, figures_dir, cases)
+        written = write_study_figures(Path(args.out) / "samples.csv", figures_dir, cases)
         if not args.json:
             print(f"figures: {', '.join(str(p) for p in written)}")
     _emit(cases, metadata, args.json, Path(args.out))
@@ -173,9 +169,8 @@ def paper_handler(args) -> int:
 
 
 def report_handler(args) -> int:
-    from windshear.montecarlo.figures import write_figures
-    from windshear.montecarlo.report import case_summaries, streamed_case_summaries
-    from windshear.montecarlo.study import load_study
+    from windshear.montecarlo.figures import write_study_figures
+    from windshear.montecarlo.report import streamed_case_summaries
 
     folder = Path(args.dir)
     if not (folder / "samples.csv").exists() or not (folder / "metadata.json").exists():
@@ -186,12 +181,9 @@ def report_handler(args) -> int:
                             f"failed): run the same 'windshear mc run ... --out {folder}' again "
                             f"with --resume")
         raise UserError(f"{folder} has no samples.csv and metadata.json; run 'windshear mc run'")
+    cases = streamed_case_summaries(folder / "samples.csv")
+    metadata = json.loads((folder / "metadata.json").read_text())
     if args.figures:
-        table, metadata = load_study(folder)
-        cases = case_summaries(table)
-        write_figures(table, args.figures, cases)
-    else:
-        cases = streamed_case_summaries(folder / "samples.csv")
-        metadata = json.loads((folder / "metadata.json").read_text())
+        write_study_figures(folder / "samples.csv", args.figures, cases)
     _emit(cases, metadata, args.json, folder)
     return 0

@@ -28,7 +28,7 @@ import casadi as ca
 
 from windshear.guidance.altitude_hold import bumpless_integral, hold_filter_derivative, hold_pid
 from windshear.guidance.climb_rate import climb_rate_pitch_command, scheduled_climb_rate
-from windshear.guidance.discrete_delay import delay_selector, delayed, push
+from windshear.guidance.discrete_delay import delayed, pack_flags, push, unpack_flags
 from windshear.guidance.lateral import aileron_command, rudder_command
 from windshear.guidance.layout import Layout
 from windshear.guidance.ndi_pitch import ndi_elevator_command, ndi_terms_function
@@ -78,8 +78,7 @@ def state_layout(settings: GuidanceSettings) -> Layout:
         ("elevator_lag_rad", 1), ("hold_pitch_rad", 1), ("hold_integral_m_times_s", 1),
         ("actuators_rad", 3),       # elevator, aileron, rudder positions
         ("mode", 1), ("stall_latch", 1), ("stall_active", 1), ("stall_pitch_rad", 1),
-        ("register_stall", registers), ("register_reached", registers),
-        ("register_shear_exited", registers),
+        ("register_flags", registers),  # stall, reached, shear exited (pack_flags)
         ("h_min_m", 1), ("t_escape_s", 1), ("escaped", 1), ("stall_triggered", 1),
         ("crashed", 1), ("landed", 1), ("v_min_m_s", 1), ("alpha_max_rad", 1),
         ("t_h_min_s", 1), ("left_envelope", 1), ("time_s", 1),
@@ -140,8 +139,17 @@ class ClosedLoop:
         )
 
     # -- one step ----------------------------------------------------------------------------
-    def step_function(self) -> ca.Function:
+    def step_function(self, cse: bool = True) -> ca.Function:
         """``step(z, noise[2], p) -> z_next`` (SX): the six parts of the module docstring.
+
+        Parameters
+        ----------
+        cse : bool
+            Merge identical subexpressions (CasADi's ``cse``). The parts evaluate the same
+            sines, wind and air data more than once (the observation and the first RK4 stage,
+            the NDI terms); merging them changes no operation's result, only how often it is
+            computed (a third fewer instructions; ``tests/test_closed_loop.py`` compares both
+            bit for bit).
 
         Returns
         -------
@@ -163,7 +171,7 @@ class ClosedLoop:
         finished = ca.logic_or(ca.logic_or(z["crashed"], z["landed"]), z["left_envelope"])
         z_next = ca.if_else(finished, z_sym, z_next)
         return ca.Function("closed_loop_step", [z_sym, noise, p_sym], [z_next],
-                           ["z", "noise", "p"], ["z_next"])
+                           ["z", "noise", "p"], ["z_next"], {"cse": cse})
 
     def _observe(self, z, p, noise) -> dict:
         """1. What the aircraft does and what the pilot sees of it (observation noise)."""
@@ -197,24 +205,21 @@ class ClosedLoop:
                                                s.pade_order), f_factor)
         escaped = ca.logic_or(z["escaped"], f_seen > s.f_factor_threshold)
         just_escaped = ca.logic_and(escaped, 1 - z["escaped"])
-        # stall prevention: raw latch, then the pilot's pure delay on the flag
+        # stall prevention: raw latch; it and the altitude-guidance flags are delayed by the
+        # pilot's pure delay, all three through one register (discrete_delay.pack_flags)
         latch = escaped * stall_latch(z["stall_latch"], seen["airspeed"], seen["alpha"],
                                       self.stall_speed_m_s, s.stall_alpha_rad)
-        register_stall = push(z["register_stall"], latch)
-        selector = delay_selector(delay_steps, register_stall.shape[0])
-        stall_now = ca.if_else(pilot, delayed(register_stall, delay_steps, selector), latch)
+        reached_raw = ca.fabs(h_observed - h_c) <= s.altitude_band_m
+        shear_exited_raw = f_factor < s.exit_f_factor
+        raw = [latch, reached_raw, shear_exited_raw]
+        register_flags = push(z["register_flags"], pack_flags(raw))
+        read = unpack_flags(delayed(register_flags, delay_steps), len(raw))
+        stall_now, reached, shear_exited = (ca.if_else(pilot, seen_flag, raw_flag)
+                                            for seen_flag, raw_flag in zip(read, raw))
         stall_rising = ca.logic_and(stall_now, 1 - z["stall_active"])
         stall_falling = ca.logic_and(1 - stall_now, z["stall_active"])
         stall_pitch = ca.if_else(stall_rising, s.stall_pitch_fraction * seen["theta_observed"],
                                  z["stall_pitch_rad"])
-        # altitude-guidance flags, delayed like the stall flag
-        reached_raw = ca.fabs(h_observed - h_c) <= s.altitude_band_m
-        shear_exited_raw = f_factor < s.exit_f_factor
-        register_reached = push(z["register_reached"], reached_raw)
-        register_shear_exited = push(z["register_shear_exited"], shear_exited_raw)
-        reached = ca.if_else(pilot, delayed(register_reached, delay_steps, selector), reached_raw)
-        shear_exited = ca.if_else(pilot, delayed(register_shear_exited, delay_steps, selector),
-                                  shear_exited_raw)
         mode = next_mode(z["mode"], escaped, just_escaped, seen["is_dive"], seen["is_altitude"],
                          below_h_c=h_observed <= h_c, reached=reached, shear_exited=shear_exited,
                          stall_now=stall_now, stall_falling=stall_falling,
@@ -222,8 +227,7 @@ class ClosedLoop:
         return {"escaped": escaped, "t_escape": ca.if_else(just_escaped, z["time_s"],
                                                            z["t_escape_s"]),
                 "latch": latch, "stall_now": stall_now, "stall_pitch": stall_pitch,
-                "register_stall": register_stall, "register_reached": register_reached,
-                "register_shear_exited": register_shear_exited, "mode": mode}
+                "register_flags": register_flags, "mode": mode}
 
     def _pitch_command(self, z, p, seen, flags) -> dict:
         """3. The guidance's pitch command for the mode, delayed by the Pade filter (pilot)."""
@@ -320,9 +324,7 @@ class ClosedLoop:
             "actuators_rad": controls["actuators"], "mode": flags["mode"],
             "stall_latch": flags["latch"], "stall_active": flags["stall_now"],
             "stall_pitch_rad": flags["stall_pitch"],
-            "register_stall": flags["register_stall"],
-            "register_reached": flags["register_reached"],
-            "register_shear_exited": flags["register_shear_exited"],
+            "register_flags": flags["register_flags"],
             "h_min_m": ca.if_else(new_low, h_low, z["h_min_m"]),
             "t_escape_s": flags["t_escape"], "escaped": escaped,
             "stall_triggered": ca.logic_or(z["stall_triggered"], flags["stall_now"]),

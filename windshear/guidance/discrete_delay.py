@@ -4,6 +4,10 @@ A shift register of length N holds the flag's last N values, newest first. After
 current value, element n is the value n steps ago: the flag delayed by n * dt. The delay in
 steps n = round(tau / dt) is a per-run parameter, at most N - 1 (reaction times above the
 register's span are clipped and counted by the caller).
+
+Flags that share a delay share a register: :func:`pack_flags` stores k 0/1 flags as one integer
+code (flag i weighs 2**i, exact in floating point) and :func:`unpack_flags` recovers them after
+the read, so one register and one read serve all of them.
 """
 
 import casadi as ca
@@ -23,10 +27,9 @@ def push(register, value):
 
 
 def delay_selector(delay_steps, length: int) -> list:
-    """The comparisons ``delay_steps == k`` for k = 0 .. length - 1, to share between registers.
+    """The comparisons ``delay_steps == k`` for k = 0 .. length - 1.
 
-    Every register of a run is read at the same delay, so the loop builds these once per step
-    and :func:`delayed` reuses them (a third of a register read's arithmetic).
+    Registers read at the same delay can share them (:func:`delayed`'s ``selector``).
 
     Parameters
     ----------
@@ -53,3 +56,32 @@ def delayed(register, delay_steps, selector=None):
     n = register.shape[0]
     selector = selector if selector is not None else delay_selector(delay_steps, n)
     return sum(ca.if_else(selector[k], register[k], 0.0) for k in range(n))
+
+
+def pack_flags(flags) -> ca.SX:
+    """One register value holding several 0/1 flags: ``sum(2**i * flags[i])`` (exact).
+
+    Parameters
+    ----------
+    flags : sequence of casadi.SX
+        Flags, each exactly 0 or 1.
+    """
+    return sum(float(2 ** i) * flag for i, flag in enumerate(flags))
+
+
+def unpack_flags(code, count: int) -> list:
+    """The ``count`` flags of :func:`pack_flags`' code, in their packing order.
+
+    Parameters
+    ----------
+    code : casadi.SX
+        A packed value, an integer from 0 to 2**count - 1.
+    count : int
+        How many flags it holds.
+    """
+    flags = [None] * count
+    for i in reversed(range(count)):
+        weight = float(2 ** i)
+        flags[i] = code >= weight
+        code = code - weight * flags[i]
+    return flags

@@ -142,8 +142,7 @@ def initial_conditions(loop: ClosedLoop, microburst, pilot: PilotParameters | No
         "pade_pitch": pade(trim.theta_rad), "elevator_lag_rad": trim.elevator_rad,
         "hold_pitch_rad": 0.0, "hold_integral_m_times_s": 0.0, "actuators_rad": trim.controls[0:3],
         "mode": 0.0, "stall_latch": 0.0, "stall_active": 0.0, "stall_pitch_rad": 0.0,
-        "register_stall": np.zeros(n_reg), "register_reached": np.zeros(n_reg),
-        "register_shear_exited": np.zeros(n_reg), "h_min_m": 1e9, "t_escape_s": -1.0, "escaped": 0.0,
+        "register_flags": np.zeros(n_reg), "h_min_m": 1e9, "t_escape_s": -1.0, "escaped": 0.0,
         "stall_triggered": 0.0, "crashed": 0.0, "landed": 0.0, "v_min_m_s": 1e9,
         "alpha_max_rad": -1e9, "t_h_min_s": -1.0, "left_envelope": 0.0, "time_s": 0.0,
     })

@@ -50,19 +50,29 @@ def _probability_plot(ax, cases, key, strategies, pilot_values, altitudes):
     ax.legend(frameon=False, fontsize=8)
 
 
-def _cdf_plot(ax, table, selections):
+CDF_CASES = {
+    "fig06_cdf_pilot.png": [(("pitch", None, True), "pitch", "-"),
+                            (("dive", 40.0, True), "dive 40 m", "--"),
+                            (("altitude", 30.0, True), "altitude 30 m", "-."),
+                            (("altitude", 100.0, True), "altitude 100 m", ":")],
+    "fig08_cdf_pitch.png": [(("pitch", None, True), "with pilot", "-"),
+                            (("pitch", None, False), "without pilot", "--")],
+}
+"""The cases of each CDF figure: ((strategy, h_c or None, pilot), label, line style)."""
+
+
+def _cdf_plot(ax, escape_h_min_by_case, selections):
     """Empirical CDFs of h_min (a step at every escape) with pointwise 95 % limits."""
     ns, lowest, highest = [], np.inf, -np.inf
     curves = []
-    for (strategy, h_c, pilot), label, style in selections:
-        for s, h, p, mask in case_masks(table):
-            if s == strategy and p == pilot and (h == h_c or (h is None and h_c is None)):
-                values = np.sort(escape_h_min(table, mask))
-                finite = values[np.isfinite(values)]
-                if finite.size:
-                    lowest, highest = min(lowest, finite[0]), max(highest, finite[-1])
-                curves.append((values, label, style))
-                ns.append(values.size)
+    for key, label, style in selections:
+        if key in escape_h_min_by_case:
+            values = np.sort(escape_h_min_by_case[key])
+            finite = values[np.isfinite(values)]
+            if finite.size:
+                lowest, highest = min(lowest, finite[0]), max(highest, finite[-1])
+            curves.append((values, label, style))
+            ns.append(values.size)
     if not curves:
         return
     start = min(lowest, 0.0) - 5.0
@@ -87,6 +97,10 @@ def _n_text(low, high):
     return f"n = {low}" if low == high else f"n = {low}-{high}"
 
 
+def _cdf_keys() -> set:
+    return {key for selections in CDF_CASES.values() for key, _, _ in selections}
+
+
 def write_figures(table: dict, out_dir, cases: list | None = None) -> list[Path]:
     """Write the counterparts of Figs. 5-10 and 12 that the table's cases allow (``cases``: the
     table's :func:`~windshear.montecarlo.report.case_summaries` when already computed).
@@ -100,10 +114,60 @@ def write_figures(table: dict, out_dir, cases: list | None = None) -> list[Path]
     cases : list, optional
         The case summaries, if computed.
     """
+    cases = cases if cases is not None else case_summaries(table)
+    wanted = _cdf_keys()
+    escapes = {(s, h, p): escape_h_min(table, mask) for s, h, p, mask in case_masks(table)
+               if (s, h, p) in wanted}
+    return draw_figures(cases, escapes, out_dir)
+
+
+def write_study_figures(samples_path, out_dir, cases: list | None = None) -> list[Path]:
+    """:func:`write_figures` of a samples.csv read one case at a time: memory holds the case in
+    hand and the escapes' h_min of the few cases the CDF figures draw, not the whole table.
+
+    Parameters
+    ----------
+    samples_path : str or pathlib.Path
+        A study's samples.csv.
+    out_dir : str or pathlib.Path
+        Folder for the figures.
+    cases : list, optional
+        The case summaries (:func:`~windshear.montecarlo.report.streamed_case_summaries`),
+        if computed.
+    """
+    from windshear.montecarlo.report import streamed_case_summaries
+    from windshear.montecarlo.results import iter_case_tables
+
+    cases = cases if cases is not None else streamed_case_summaries(samples_path)
+    wanted, escapes = _cdf_keys(), {}
+    for table in iter_case_tables(samples_path):
+        for s, h, p, mask in case_masks(table):
+            if (s, h, p) in wanted:
+                escapes[(s, h, p)] = escape_h_min(table, mask)
+    return draw_figures(cases, escapes, out_dir)
+
+
+def draw_figures(cases: list, escape_h_min_by_case: dict, out_dir) -> list[Path]:
+    """Draw the figures from the case summaries and the escapes' h_min of the CDF cases.
+
+    Parameters
+    ----------
+    cases : list of dict
+        Case summaries (:func:`~windshear.montecarlo.report.case_summaries`).
+    escape_h_min_by_case : dict
+        ``{(strategy, h_c or None, pilot): h_min of every escape, m}`` for the cases of
+        :data:`CDF_CASES` that the study has (a lost aircraft as -inf).
+    out_dir : str or pathlib.Path
+        Folder for the figures.
+
+    Returns
+    -------
+    list of pathlib.Path
+        The figures written.
+    """
     plt = headless_pyplot()
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
-    cases = cases if cases is not None else case_summaries(table)
     altitudes = sorted({c["h_c_m"] for c in cases if c["h_c_m"] is not None}) or [0.0, 1.0]
     strategies = [s for s in ("pitch", "dive", "altitude") if any(c["strategy"] == s
                                                                   for c in cases)]
@@ -138,10 +202,7 @@ def write_figures(table: dict, out_dir, cases: list | None = None) -> list[Path]
 
     if True in pilots:
         fig, ax = plt.subplots(figsize=(5.6, 4.0))
-        chosen = [(("pitch", None, True), "pitch", "-"), (("dive", 40.0, True), "dive 40 m", "--"),
-                  (("altitude", 30.0, True), "altitude 30 m", "-."),
-                  (("altitude", 100.0, True), "altitude 100 m", ":")]
-        counts = _cdf_plot(ax, table, chosen)
+        counts = _cdf_plot(ax, escape_h_min_by_case, CDF_CASES["fig06_cdf_pilot.png"])
         if counts:
             ax.set_title(f"CDF of h_min, pilots flying ({_n_text(*counts)} escapes)", fontsize=9)
             save(fig, "fig06_cdf_pilot.png")
@@ -149,8 +210,7 @@ def write_figures(table: dict, out_dir, cases: list | None = None) -> list[Path]
             plt.close(fig)
     if {True, False} <= set(pilots) and "pitch" in strategies:
         fig, ax = plt.subplots(figsize=(5.6, 4.0))
-        counts = _cdf_plot(ax, table, [(("pitch", None, True), "with pilot", "-"),
-                                       (("pitch", None, False), "without pilot", "--")])
+        counts = _cdf_plot(ax, escape_h_min_by_case, CDF_CASES["fig08_cdf_pitch.png"])
         ax.set_title(f"pitch guidance: CDF of h_min ({_n_text(*counts)} escapes)", fontsize=9)
         save(fig, "fig08_cdf_pitch.png")
     return written
