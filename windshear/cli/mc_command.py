@@ -1,4 +1,4 @@
-"""``windshear mc run|report|paper``: Monte Carlo studies."""
+"""``windshear mc run|report|paper|sensitivity``: Monte Carlo studies."""
 
 from __future__ import annotations
 
@@ -54,12 +54,26 @@ def register(subparsers) -> None:
     _common(paper)
     paper.set_defaults(handler=paper_handler)
 
+    sensitivity = sub.add_parser(
+        "sensitivity", help="global sensitivity of h_min and crash to every uncertain input",
+        description="Sobol' indices (or delta, PAWN) of h_min and PAWN of the crash indicator "
+                    "for every case of CONFIG, over the microburst's and the pilot's parameters "
+                    "and any [uncertain] model parameter (SALib); the pilot's noise is common "
+                    "per base sample. Writes DIR/indices.csv, DIR/sensitivity.json and "
+                    "DIR/sensitivity.png.")
+    sensitivity.add_argument("config", metavar="CONFIG", help="study configuration")
+    sensitivity.add_argument("--method", choices=("sobol", "delta", "pawn"), default="sobol",
+                             help="measure of h_min (default sobol: S1 and ST)")
+    _common(sensitivity, samples_help="base samples N (Sobol': N (D + 2) runs per case, a power "
+                                      "of 2 is best; delta, pawn: N runs per case; default 64)")
+    sensitivity.set_defaults(handler=sensitivity_handler)
 
-def _common(parser) -> None:
+
+def _common(parser, samples_help: str = "samples per case") -> None:
     parser.add_argument("--out", type=output_dir, required=True, metavar="DIR",
                         help="output folder")
     parser.add_argument("--samples", type=integer_in(1, 10_000_000), metavar="N",
-                        help="samples per case")
+                        help=samples_help)
     parser.add_argument("--seed", type=SEED, metavar="S", help="master seed")
     parser.add_argument("--threads", type=THREADS, metavar="K",
                         help="threads of the batch map in each process (default 2 in-process, "
@@ -156,8 +170,67 @@ def _clean(case):
     return {k: (None if isinstance(v, float) and math.isnan(v) else v) for k, v in case.items()}
 
 
+def _refuse_uncertain(config) -> None:
+    if config.uncertain:
+        raise UserError(f"[uncertain] declares {', '.join(config.uncertain)}: factors of "
+                        f"'windshear mc sensitivity', which 'mc run' does not sample; remove "
+                        f"[uncertain] to run the Monte Carlo study")
+
+
 def run_handler(args) -> int:
-    return _execute(_override(_load(args.config), args), args)
+    config = _override(_load(args.config), args)
+    _refuse_uncertain(config)
+    return _execute(config, args)
+
+
+def sensitivity_handler(args) -> int:
+    from windshear.montecarlo.sensitivity import run_sensitivity
+    from windshear.montecarlo.sensitivity_figures import sensitivity_figure
+    from windshear.montecarlo.study import StudyIncomplete
+    from windshear.study.sensitivity_design import SensitivityDesign, study_factors
+
+    config = _load(args.config)
+    if args.seed is not None:
+        config = config.replace(seed=args.seed)
+    base = args.samples if args.samples is not None else 64
+    if base < 2:
+        raise UserError(f"--samples = {base}; allowed >= 2 base samples")
+    design = SensitivityDesign(args.method, base, study_factors(config), config.seed)
+    executor = executor_from(args)
+    threads = args.threads or (2 if args.workers is None and args.scheduler is None else 1)
+    try:
+        result = run_sensitivity(config, args.out, design, threads=threads,
+                                 chunk_size=args.chunk, backend=args.backend,
+                                 resume=args.resume, progress=True, executor=executor)
+    except KeyboardInterrupt:
+        raise StudyInterrupted(args.out) from None
+    except StudyIncomplete as error:
+        print(f"windshear mc: {error}", file=sys.stderr)
+        return 1
+    finally:
+        executor.close()
+    figure = sensitivity_figure(result, Path(args.out) / "sensitivity.png")
+    if args.json:
+        print_json({**result, "out": str(args.out), "figure": str(figure)})
+        return 0
+    _print_indices(result)
+    print(f"(indices.csv, sensitivity.json and {figure.name} in {args.out}; "
+          f"{result['runs']} runs)")
+    return 0
+
+
+def _print_indices(result) -> None:
+    method = result["design"]["method"]
+    measure = {"sobol": "ST", "delta": "delta", "pawn": "pawn"}[method]
+    names = list(result["factor_groups"])
+    print(f"h_min: {measure}; crash: PAWN (median KS). Columns: {', '.join(names)}")
+    for case in result["cases"]:
+        h_c = "-" if case["h_c_m"] is None else f"{case['h_c_m']:g}"
+        label = f"{case['strategy']:>9s} {h_c:>5s} {'pilot' if case['pilot'] else 'alone':>6s}"
+        for response, key in (("h_min", measure), ("crash", "pawn")):
+            values = [case[response].get(n, {}).get(key, (None,))[0] for n in names]
+            shown = " ".join("   -  " if v is None else f"{v:6.3f}" for v in values)
+            print(f"{label} {response:>6s} {shown}")
 
 
 def paper_handler(args) -> int:
@@ -165,6 +238,7 @@ def paper_handler(args) -> int:
 
     config = _load(args.config) if args.config else config_from_dict({})
     config = _override(config, args)
+    _refuse_uncertain(config)
     return _execute(config, args, figures_dir=Path(args.out) / "figures")
 
 

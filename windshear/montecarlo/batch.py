@@ -140,8 +140,10 @@ class BatchRunner:
         for sample, start in zip(samples, trims):
             pilot = sample["pilot"] if pilot_on else None
             z0 = start.initial_state(self.loop, sample, pilot_on)
+            # a sensitivity design's row may carry its own (uncertain) gain scales
             p, was_clipped = run_parameters(strategy, float(h_c), sample["microburst"], pilot, settings,
-                                            start.trim.throttle, hold_gain_scale)
+                                            start.trim.throttle,
+                                            sample.get("hold_gain_scale", hold_gain_scale))
             z0s.append(z0)
             ps.append(p)
             noises.append(sample["noise"])

@@ -34,6 +34,9 @@ class ChunkTask:
         ``"c"`` or ``"vm"``, as the parent decided.
     threads : int
         Threads of the CasADi map.
+    design : windshear.study.sensitivity_design.SensitivityDesign, optional
+        Where sample i comes from when not from :func:`~windshear.study.sampling.draw_sample`:
+        row i of a sensitivity design.
     """
 
     config: StudyConfig
@@ -42,6 +45,7 @@ class ChunkTask:
     cases: tuple
     backend: str
     threads: int = 1
+    design: object = None
 
     @property
     def runs(self) -> int:
@@ -88,7 +92,8 @@ def compute_chunk(task: ChunkTask, on_case=None) -> dict:
     """
     runner, _ = process_runner(task.config.airframe, task.config.settings, task.backend,
                                task.threads)
-    samples = [draw_sample(task.config, i) for i in range(task.start, task.stop)]
+    draw = task.design.draw if task.design is not None else draw_sample
+    samples = [draw(task.config, i) for i in range(task.start, task.stop)]
     trims = runner.prepare(samples)
     texts = {}
     for k, (strategy, h_c, pilot_on) in enumerate(task.cases):

@@ -69,7 +69,7 @@ class StudyIncomplete(RuntimeError):
 
 
 def plan_tasks(config: StudyConfig, chunks_dir: Path, chunk_size: int, backend: str,
-               threads: int, resume: bool, invalid: list | None = None) -> list:
+               threads: int, resume: bool, invalid: list | None = None, design=None) -> list:
     """One task per block of samples, holding only the cases whose chunk is not computed and
     intact (:func:`windshear.montecarlo.chunk_files.chunk_problem`). A chunk file that exists
     but fails its check is recomputed and listed in ``invalid`` (file name, problem).
@@ -90,6 +90,8 @@ def plan_tasks(config: StudyConfig, chunks_dir: Path, chunk_size: int, backend: 
         Keep intact chunks.
     invalid : list, optional
         Receives the chunks that failed their check.
+    design : windshear.study.sensitivity_design.SensitivityDesign, optional
+        The rows of a sensitivity study (``config.samples`` of them), instead of random samples.
     """
     tasks = []
     for start in range(0, config.samples, chunk_size):
@@ -104,7 +106,7 @@ def plan_tasks(config: StudyConfig, chunks_dir: Path, chunk_size: int, backend: 
                 invalid.append({"chunk": path.name, "problem": problem})
             cases.append(case)
         if cases:
-            tasks.append(ChunkTask(config, start, stop, tuple(cases), backend, threads))
+            tasks.append(ChunkTask(config, start, stop, tuple(cases), backend, threads, design))
     return tasks
 
 
@@ -125,7 +127,7 @@ def chunk_path(chunks_dir: Path, start: int, case) -> Path:
 
 def run_study(config: StudyConfig, out_dir, threads: int = 1, chunk_size: int = 100,
               backend: str = "auto", resume: bool = False, progress: bool = True,
-              executor=None) -> dict:
+              executor=None, design=None) -> dict:
     """Run the study and write its files; returns the metadata dictionary.
 
     ``executor`` runs the chunk tasks (default: :class:`LocalExecutor`, in this process; a
@@ -151,7 +153,16 @@ def run_study(config: StudyConfig, out_dir, threads: int = 1, chunk_size: int = 
         Show a progress bar.
     executor : LocalExecutor or DaskExecutor, optional
         Where the tasks run.
+    design : windshear.study.sensitivity_design.SensitivityDesign, optional
+        Run the rows of a sensitivity design (its ``rows`` replace ``config.samples``) instead
+        of random samples; recorded in the plan and the metadata.
     """
+    if design is not None:
+        config = config.replace(samples=design.rows)
+    elif config.uncertain:
+        raise ValueError("the configuration declares uncertain model parameters ([uncertain]); "
+                         "they are factors of 'windshear mc sensitivity', which 'mc run' does "
+                         "not sample: remove [uncertain] to run the Monte Carlo study")
     out_dir = Path(out_dir)
     chunks_dir = out_dir / "chunks"
     started = time.perf_counter()
@@ -170,9 +181,10 @@ def run_study(config: StudyConfig, out_dir, threads: int = 1, chunk_size: int = 
         "windshear_version": windshear.__version__, "seed": config.seed,
         "samples": config.samples, "chunk_size": chunk_size, "backend": backend,
         "configuration": config.raw, "settings": config.settings.as_dict(),
-        "cases": [case_key(*case) for case in cases]}, resume)
+        "cases": [case_key(*case) for case in cases],
+        **({"design": design.plan()} if design is not None else {})}, resume)
     invalid = []
-    tasks = plan_tasks(config, chunks_dir, chunk_size, backend, threads, resume, invalid)
+    tasks = plan_tasks(config, chunks_dir, chunk_size, backend, threads, resume, invalid, design)
     bar = Progress(sum(t.runs for t in tasks), progress)
     compute_started = time.perf_counter()
     failures = []
@@ -223,6 +235,7 @@ def run_study(config: StudyConfig, out_dir, threads: int = 1, chunk_size: int = 
         "timings_s": {"build": build_s, "compute": compute_s,
                       "total": time.perf_counter() - started},
         "common_random_numbers": True,
+        **({"design": design.plan()} if design is not None else {}),
     }
     if failures:
         write_json(out_dir / "metadata.json", {**metadata, "complete": False})

@@ -55,6 +55,9 @@ class StudyConfig:
         The configuration as read (recorded with every result).
     airframe : Airframe
         The airframe (with any ``[airframe]`` overrides).
+    uncertain : dict
+        Distribution of each model parameter declared uncertain (``[uncertain]``, the keys of
+        :data:`UNCERTAIN_BOUNDS`); factors of ``windshear mc sensitivity``.
     """
 
     samples: int
@@ -68,6 +71,8 @@ class StudyConfig:
     raw: dict = field(default_factory=dict, compare=False, repr=False)
     airframe: Airframe = field(default_factory=load_airframe)
     """The airliner: the packaged 747-100 with the configuration's [airframe] overrides."""
+    uncertain: dict = field(default_factory=dict)
+    """Model parameters declared uncertain, name to distribution (``[uncertain]``)."""
 
     def cases(self) -> list[tuple[Strategy, float, bool]]:
         """(strategy, h_c, pilot_on) of every case; pitch guidance has no h_c (NaN)."""
@@ -155,6 +160,11 @@ MICROBURST_BOUNDS = {**MICROBURST_RANGES, "x_c_m": (-20000.0, 20000.0),
 """Where each microburst distribution must lie: a uniform's [low, high], a Rayleigh's shift and
 mean (the simulator's own range of microburst, :func:`windshear.guidance.run_setup.validate_microburst`;
 the centre within 20 km of the threshold)."""
+UNCERTAIN_BOUNDS = {"hold_gain_scale_pi": (0.0, 10.0), "hold_gain_scale_d": (0.0, 10.0)}
+"""Model parameters a configuration may declare uncertain (``[uncertain]``) and where their
+distributions must lie: the altitude hold's gain scales (s_pi, s_d) of
+:mod:`windshear.guidance.altitude_hold`, run parameters of the compiled loop, so every run can
+fly its own value."""
 PILOT_UPPER_BOUNDS = {"reaction_delay_s": 5.0, "neuromuscular_lag_s": 5.0,
                       "altitude_noise_variance_m2": 1.0e4, "pitch_noise_variance_deg2": 100.0,
                       "motor_noise_variance_deg2": 100.0}
@@ -188,11 +198,11 @@ def config_from_dict(raw: dict) -> StudyConfig:
     ConfigError
         Naming the field and its allowed range or values.
     """
-    unknown = set(raw) - {"study", "microburst", "pilot", "simulation", "airframe"}
+    unknown = set(raw) - {"study", "microburst", "pilot", "simulation", "airframe", "uncertain"}
     if unknown:
         name = sorted(unknown)[0]
         _fail(name, raw[name], "unknown section; allowed: study, microburst, pilot, simulation, "
-                               "airframe")
+                               "airframe, uncertain")
     study = _table(raw, "study", ("samples", "seed", "strategies", "commanded_altitudes_m",
                                   "pilot"))
     samples = _number("study.samples", study.get("samples", 500), low=1, high=10_000_000,
@@ -252,6 +262,15 @@ def config_from_dict(raw: dict) -> StudyConfig:
         if (d.shift if isinstance(d, ShiftedRayleigh) else d.low) <= 0.0:
             _fail(f"pilot.{name}", "lower end 0", "a time constant needs a positive lower end")
 
+    uncertain = {}
+    for name, spec in _table(raw, "uncertain", tuple(UNCERTAIN_BOUNDS)).items():
+        uncertain[name] = _distribution(f"uncertain.{name}", spec, ("rayleigh", "uniform"))
+        _check_support(f"uncertain.{name}", uncertain[name], *UNCERTAIN_BOUNDS[name])
+        low = uncertain[name].shift if isinstance(uncertain[name], ShiftedRayleigh) \
+            else uncertain[name].low
+        if low <= 0.0:
+            _fail(f"uncertain.{name}", "lower end 0", "a gain scale needs a positive lower end")
+
     simulation = raw.get("simulation", {})
     if not isinstance(simulation, dict):
         _fail("[simulation]", simulation, "must be a table")
@@ -276,4 +295,4 @@ def config_from_dict(raw: dict) -> StudyConfig:
     except AirframeError as error:
         raise ConfigError(f"airframe: {error}") from None
     return StudyConfig(samples, seed, strategies, altitudes, tuple(pilot_cases), microburst,
-                       pilot, settings, raw, airframe)
+                       pilot, settings, raw, airframe, uncertain)

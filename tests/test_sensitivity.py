@@ -1,0 +1,154 @@
+"""Global sensitivity: SALib's estimators through windshear's design, runs and files."""
+
+import json
+import math
+
+import numpy as np
+import pytest
+from scipy import stats
+
+from windshear.cli.main import main
+from windshear.montecarlo.sensitivity import (
+    moment_free_indices,
+    pawn_critical_value,
+    run_sensitivity,
+    sobol_indices,
+)
+from windshear.study.config import ConfigError, config_from_dict
+from windshear.study.distributions import ShiftedRayleigh, Uniform
+from windshear.study.sampling import draw_sample
+from windshear.study.sensitivity_design import Factor, SensitivityDesign, study_factors
+
+ISHIGAMI_S1 = (0.314, 0.442, 0.0)
+ISHIGAMI_ST = (0.558, 0.442, 0.244)
+
+
+def _ishigami_design(method="sobol", base=1024, seed=5):
+    factors = tuple(Factor(f"x{i}", "model", Uniform(-math.pi, math.pi)) for i in range(3))
+    return SensitivityDesign(method, base, factors + (Factor("ignored", "model", Uniform(0, 1)),),
+                             seed)
+
+
+def _ishigami(x):
+    return np.sin(x[:, 0]) + 7.0 * np.sin(x[:, 1]) ** 2 + 0.1 * x[:, 2] ** 4 * np.sin(x[:, 0])
+
+
+def test_ishigami_indices_agree_with_the_analytic_values():
+    design = _ishigami_design()
+    x = design.values()
+    result = sobol_indices(design, _ishigami(x), np.ones(design.base_samples, bool))
+    for k, name in enumerate(("x0", "x1", "x2")):
+        for measure, exact in (("S1", ISHIGAMI_S1[k]), ("ST", ISHIGAMI_ST[k])):
+            value, low, high = result[name][measure]
+            assert low <= exact <= high, (name, measure, value, low, high)
+    # a factor the function ignores: exactly 0 (f(AB_i) == f(A) row by row)
+    assert result["ignored"]["S1"] == (0.0, 0.0, 0.0) and result["ignored"]["ST"] == (0.0, 0.0, 0.0)
+
+
+def test_pawn_separates_influential_factors_from_an_ignored_one():
+    design = _ishigami_design("pawn", 4000)
+    x = design.values()
+    result = moment_free_indices(design, x, _ishigami(x), np.ones(design.rows, bool), "pawn")
+    assert result["critical"] == pytest.approx(pawn_critical_value(design.rows))
+    assert result["ignored"]["pawn"][0] < result["critical"]
+    assert result["x0"]["pawn"][0] > result["critical"] and result["x1"]["pawn"][0] > result["critical"]
+
+
+def test_design_columns_keep_their_distributions():
+    rayleigh = ShiftedRayleigh.from_mean(0.225, 0.05)
+    factors = (Factor("tau", "pilot", rayleigh), Factor("d", "microburst", Uniform(1000.0, 3000.0)))
+    values = SensitivityDesign("sobol", 256, factors, 1).values()
+    assert values.shape == (256 * 4, 2)
+    sigma = rayleigh.sigma
+    assert stats.kstest(values[:, 0], stats.rayleigh(loc=0.05, scale=sigma).cdf).pvalue > 0.01
+    assert stats.kstest(values[:, 1], stats.uniform(1000.0, 2000.0).cdf).pvalue > 0.01
+
+
+def test_rows_of_a_base_sample_fly_its_noise():
+    config = config_from_dict({"study": {"seed": 3}})
+    design = SensitivityDesign("sobol", 4, study_factors(config), config.seed)
+    group = design.rows_per_group
+    for row in (0, group - 1, group, 3 * group + 2):
+        sample = design.draw(config, row)
+        base = draw_sample(config, row // group)
+        assert np.array_equal(sample["noise"], base["noise"])
+    # the factors are the design's: row 0's microburst is the design's first row
+    assert np.allclose(design.draw(config, 0)["microburst"], design.values()[0, :5])
+
+
+SMALL = {"study": {"seed": 11, "strategies": ["pitch"], "pilot": [True, False]},
+         "uncertain": {"hold_gain_scale_d": {"distribution": "uniform", "low": 0.5,
+                                             "high": 2.0}}}
+
+
+@pytest.mark.slow
+def test_same_indices_for_any_chunking_threads_and_after_a_resume(tmp_path):
+    config = config_from_dict(SMALL)
+    design = SensitivityDesign("sobol", 2, study_factors(config), config.seed)
+    a = run_sensitivity(config, tmp_path / "a", design, resamples=50, threads=1, chunk_size=5,
+                        backend="vm", progress=False)
+    b = run_sensitivity(config, tmp_path / "b", design, resamples=50, threads=2, chunk_size=7,
+                        backend="vm", progress=False)
+    assert json.dumps(a["cases"]) == json.dumps(b["cases"])
+    assert (tmp_path / "a" / "indices.csv").read_text() == (tmp_path / "b" / "indices.csv").read_text()
+    # lose a chunk: the resumed study computes it again, to the same indices
+    next((tmp_path / "b" / "chunks").glob("chunk00000007_*.csv")).unlink()
+    (tmp_path / "b" / "samples.csv").unlink()
+    c = run_sensitivity(config, tmp_path / "b", design, resamples=50, threads=2, chunk_size=7,
+                        backend="vm", progress=False, resume=True)
+    assert json.dumps(c["cases"]) == json.dumps(a["cases"])
+    by_pilot = {case["pilot"]: case for case in a["cases"]}
+    # inputs the closed loop ignores get exactly 0: every pilot factor without the pilot, and
+    # for pitch guidance the altitude noise and the altitude hold's gain
+    ignored = {False: ["reaction_delay_s", "neuromuscular_lag_s", "altitude_noise_variance_m2",
+                       "pitch_noise_variance_deg2", "motor_noise_variance_deg2",
+                       "hold_gain_scale_d"],
+               True: ["altitude_noise_variance_m2", "hold_gain_scale_d"]}
+    for pilot, names in ignored.items():
+        h_min = by_pilot[pilot]["h_min"]
+        if h_min["n"] >= 2:
+            for name in names:
+                assert h_min[name]["S1"][0] == 0.0 and h_min[name]["ST"][0] == 0.0, (pilot, name)
+    assert a["design"]["rows"] == 2 * (len(design.factors) + 2)
+    assert (tmp_path / "a" / "design.csv").read_text().count("\n") == a["design"]["rows"] + 1
+
+
+@pytest.mark.slow
+def test_cli_prints_the_indices_as_json(tmp_path, capsys):
+    config = tmp_path / "small.toml"
+    config.write_text('[study]\nseed = 2\nstrategies = ["pitch"]\npilot = [true]\n')
+    out = tmp_path / "sens"
+    assert main(["mc", "sensitivity", str(config), "--samples", "2", "--out", str(out),
+                 "--backend", "vm", "--json"]) == 0
+    payload = json.loads(capsys.readouterr().out)
+    assert payload["design"]["method"] == "sobol" and len(payload["cases"]) == 1
+    assert set(payload["factor_groups"]) >= {"f_r", "reaction_delay_s"}
+    assert (out / "sensitivity.png").exists() and (out / "indices.csv").exists()
+
+
+def test_uncertain_parameters_are_validated():
+    with pytest.raises(ConfigError, match=r"\[uncertain\]\.stall_alpha"):
+        config_from_dict({"uncertain": {"stall_alpha": {"distribution": "uniform", "low": 1,
+                                                        "high": 2}}})
+    with pytest.raises(ConfigError, match="uncertain.hold_gain_scale_pi.high"):
+        config_from_dict({"uncertain": {"hold_gain_scale_pi": {"distribution": "uniform",
+                                                               "low": 0.5, "high": 20.0}}})
+    with pytest.raises(ConfigError, match="positive lower end"):
+        config_from_dict({"uncertain": {"hold_gain_scale_pi": {"distribution": "rayleigh",
+                                                               "mean": 1.0}}})
+
+
+def test_mc_run_refuses_uncertain_parameters_it_would_not_sample(tmp_path, capsys):
+    config = tmp_path / "u.toml"
+    config.write_text('[uncertain]\nhold_gain_scale_pi = { distribution = "uniform", low = 0.5, '
+                      'high = 2.0 }\n')
+    assert main(["mc", "run", str(config), "--out", str(tmp_path / "o")]) != 0
+    assert "mc sensitivity" in capsys.readouterr().err
+    assert not (tmp_path / "o").exists()
+
+
+def test_bad_method_and_sample_count_are_refused():
+    with pytest.raises(ValueError, match="method"):
+        _ishigami_design("morris")
+    with pytest.raises(ValueError, match="samples"):
+        _ishigami_design(base=1)
