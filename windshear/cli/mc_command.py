@@ -68,6 +68,17 @@ def register(subparsers) -> None:
                                       "of 2 is best; delta, pawn: N runs per case; default 64)")
     sensitivity.set_defaults(handler=sensitivity_handler)
 
+    sweep = sub.add_parser(
+        "sweep", help="the study once per value of the strategy parameters CONFIG sweeps",
+        description="Run CONFIG once per point of its [sweep] axes (escape_pitch_deg, "
+                    "dive_pitch_deg, rate_schedule_gain_1_s, rate_schedule_max_m_s, "
+                    "altitude_band_m) with the same samples, each in DIR/variant_KK; report "
+                    "P(crash) per case and its paired difference from the configuration's own "
+                    "setting. Writes DIR/sweep.json, DIR/sweep.csv and DIR/sweep.png.")
+    sweep.add_argument("config", metavar="CONFIG", help="study configuration with [sweep]")
+    _common(sweep)
+    sweep.set_defaults(handler=sweep_handler)
+
 
 def _common(parser, samples_help: str = "samples per case") -> None:
     parser.add_argument("--out", type=output_dir, required=True, metavar="DIR",
@@ -175,6 +186,52 @@ def _refuse_uncertain(config) -> None:
         raise UserError(f"[uncertain] declares {', '.join(config.uncertain)}: factors of "
                         f"'windshear mc sensitivity', which 'mc run' does not sample; remove "
                         f"[uncertain] to run the Monte Carlo study")
+    if config.sweep:
+        raise UserError(f"[sweep] declares {', '.join(config.sweep)}: axes of 'windshear mc "
+                        f"sweep'; remove [sweep] to run one study")
+
+
+def sweep_handler(args) -> int:
+    from windshear.montecarlo.study import StudyIncomplete
+    from windshear.montecarlo.sweep import run_sweep
+    from windshear.montecarlo.sweep_figures import sweep_figure
+
+    config = _override(_load(args.config), args)
+    if not config.sweep:
+        raise UserError(f"{args.config} has no [sweep] section; add e.g. "
+                        f"[sweep] escape_pitch_deg = [10, 15, 20]")
+    if config.uncertain:
+        raise UserError("[uncertain] is for 'mc sensitivity'; remove it to sweep")
+    executor = executor_from(args)
+    threads = args.threads or (2 if args.workers is None and args.scheduler is None else 1)
+    try:
+        summary = run_sweep(config, args.out, threads=threads, chunk_size=args.chunk,
+                            backend=args.backend, resume=args.resume, progress=True,
+                            executor=executor)
+    except KeyboardInterrupt:
+        raise StudyInterrupted(args.out) from None
+    except StudyIncomplete as error:
+        print(f"windshear mc: {error}", file=sys.stderr)
+        return 1
+    finally:
+        executor.close()
+    figure = sweep_figure(summary, Path(args.out) / "sweep.png")
+    if args.json:
+        print_json({**summary, "out": str(args.out), "figure": str(figure)})
+        return 0
+    print(f"{'variant':>24s} {'strategy':>9s} {'h_c':>5s} {'pilot':>6s} {'n':>5s} "
+          f"{'P(crash)':>9s} {'vs base [95%]':>24s}")
+    for variant in summary["variants"]:
+        label = ", ".join(f"{a}={v:g}" for a, v in variant["values"].items())
+        for c in variant["cases"]:
+            h_c = "-" if c["h_c_m"] is None else f"{c['h_c_m']:g}"
+            d = c["vs_base"]
+            print(f"{label:>24s} {c['strategy']:>9s} {h_c:>5s} {'yes' if c['pilot'] else 'no':>6s} "
+                  f"{c['n']:5d} {c['p_crash']:9.3f} {d['difference']:+8.3f} "
+                  f"[{d['ci'][0]:+.3f}, {d['ci'][1]:+.3f}]")
+    print(f"(paired over the samples both escaped; variant 0 is the configuration's own "
+          f"setting; folders, sweep.json, sweep.csv and {figure.name} in {args.out})")
+    return 0
 
 
 def run_handler(args) -> int:

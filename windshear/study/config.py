@@ -58,6 +58,9 @@ class StudyConfig:
     uncertain : dict
         Distribution of each model parameter declared uncertain (``[uncertain]``, the keys of
         :data:`UNCERTAIN_BOUNDS`); factors of ``windshear mc sensitivity``.
+    sweep : dict
+        Values of each swept strategy parameter (``[sweep]``, the keys of :data:`SWEEP_AXES`,
+        in the configuration's units); axes of ``windshear mc sweep``.
     """
 
     samples: int
@@ -73,6 +76,31 @@ class StudyConfig:
     """The airliner: the packaged 747-100 with the configuration's [airframe] overrides."""
     uncertain: dict = field(default_factory=dict)
     """Model parameters declared uncertain, name to distribution (``[uncertain]``)."""
+    sweep: dict = field(default_factory=dict)
+    """Strategy parameters to sweep, name to a tuple of values (``[sweep]``)."""
+
+    def setting(self, key: str) -> float:
+        """A setting of the study in the configuration's units (``escape_pitch_deg`` in degrees).
+
+        Parameters
+        ----------
+        key : str
+            A ``[simulation]`` key.
+        """
+        value = getattr(self.settings, _setting_name(key))
+        return math.degrees(value) if key in _ANGLE_SETTINGS else float(value)
+
+    def settings_with(self, changes: dict) -> GuidanceSettings:
+        """The study's settings with some fields changed, given in the configuration's units
+        (``escape_pitch_deg`` in degrees).
+
+        Parameters
+        ----------
+        changes : dict
+            Configuration name (a ``[simulation]`` key) to value.
+        """
+        return self.settings.replace(**{_setting_name(k): _setting_value(k, v)
+                                        for k, v in changes.items()})
 
     def cases(self) -> list[tuple[Strategy, float, bool]]:
         """(strategy, h_c, pilot_on) of every case; pitch guidance has no h_c (NaN)."""
@@ -165,6 +193,21 @@ UNCERTAIN_BOUNDS = {"hold_gain_scale_pi": (0.0, 10.0), "hold_gain_scale_d": (0.0
 distributions must lie: the altitude hold's gain scales (s_pi, s_d) of
 :mod:`windshear.guidance.altitude_hold`, run parameters of the compiled loop, so every run can
 fly its own value."""
+SWEEP_AXES = ("escape_pitch_deg", "dive_pitch_deg", "rate_schedule_gain_1_s",
+              "rate_schedule_max_m_s", "altitude_band_m")
+"""Strategy parameters the paper fixes that a configuration may sweep (``[sweep]``): the pitch
+target of pitch guidance (15 deg), the pitch of dive guidance (0 deg) and altitude guidance's
+descent schedule and altitude band. (h_c is already an axis of every study.)"""
+
+
+def _setting_name(key: str) -> str:
+    return key.replace("_deg", "_rad") if key in _ANGLE_SETTINGS else key
+
+
+def _setting_value(key: str, value: float) -> float:
+    return math.radians(value) if key in _ANGLE_SETTINGS else float(value)
+
+
 PILOT_UPPER_BOUNDS = {"reaction_delay_s": 5.0, "neuromuscular_lag_s": 5.0,
                       "altitude_noise_variance_m2": 1.0e4, "pitch_noise_variance_deg2": 100.0,
                       "motor_noise_variance_deg2": 100.0}
@@ -198,11 +241,11 @@ def config_from_dict(raw: dict) -> StudyConfig:
     ConfigError
         Naming the field and its allowed range or values.
     """
-    unknown = set(raw) - {"study", "microburst", "pilot", "simulation", "airframe", "uncertain"}
+    sections = ("study", "microburst", "pilot", "simulation", "airframe", "uncertain", "sweep")
+    unknown = set(raw) - set(sections)
     if unknown:
         name = sorted(unknown)[0]
-        _fail(name, raw[name], "unknown section; allowed: study, microburst, pilot, simulation, "
-                               "airframe, uncertain")
+        _fail(name, raw[name], f"unknown section; allowed: {', '.join(sections)}")
     study = _table(raw, "study", ("samples", "seed", "strategies", "commanded_altitudes_m",
                                   "pilot"))
     samples = _number("study.samples", study.get("samples", 500), low=1, high=10_000_000,
@@ -277,7 +320,7 @@ def config_from_dict(raw: dict) -> StudyConfig:
     changes = {}
     allowed = set(GuidanceSettings.__dataclass_fields__)
     for key, value in simulation.items():
-        name = key.replace("_deg", "_rad") if key in _ANGLE_SETTINGS else key
+        name = _setting_name(key)
         if name not in allowed:
             _fail(f"simulation.{key}", value, "unknown setting (see windshear.guidance.settings)")
         if isinstance(value, bool) or not isinstance(value, (int, float)):
@@ -287,6 +330,19 @@ def config_from_dict(raw: dict) -> StudyConfig:
         settings = GuidanceSettings(**changes)
     except (ValueError, TypeError) as error:
         raise ConfigError(f"simulation: {error}") from None
+    sweep = {}
+    for name, values in _table(raw, "sweep", SWEEP_AXES).items():
+        if not isinstance(values, list) or not values or any(
+                isinstance(v, bool) or not isinstance(v, (int, float)) for v in values):
+            _fail(f"sweep.{name}", values, "must be a non-empty list of numbers")
+        if len(set(values)) != len(values):
+            _fail(f"sweep.{name}", values, "lists a value more than once")
+        for value in values:
+            try:
+                settings.replace(**{_setting_name(name): _setting_value(name, value)})
+            except (ValueError, TypeError) as error:
+                raise ConfigError(f"sweep.{name} = {value!r}: {error}") from None
+        sweep[name] = tuple(float(v) for v in values)
     overrides = raw.get("airframe", {})
     if not isinstance(overrides, dict):
         _fail("[airframe]", overrides, "must be a table of data-file fields to override")
@@ -295,4 +351,4 @@ def config_from_dict(raw: dict) -> StudyConfig:
     except AirframeError as error:
         raise ConfigError(f"airframe: {error}") from None
     return StudyConfig(samples, seed, strategies, altitudes, tuple(pilot_cases), microburst,
-                       pilot, settings, raw, airframe, uncertain)
+                       pilot, settings, raw, airframe, uncertain, sweep)

@@ -1,0 +1,161 @@
+"""A design sweep: the study flown once per value of the strategy parameters the paper fixes.
+
+Each variant (one point of the Cartesian product of the ``[sweep]`` axes) is a complete study
+in its own folder, ``DIR/variant_KK``, run by :func:`windshear.montecarlo.study.run_study` with
+the same seed, so every variant flies the same microbursts, pilots and noise (common random
+numbers). Each folder is chunked, resumable and readable by ``mc report``. Variant 0 is the
+configuration's own settings (the paper's, by default). Every other variant is compared with it
+case by case: the paired difference in P(crash) over the samples that escaped in both, with
+its 95 % interval (:func:`windshear.montecarlo.statistics.paired_difference`), so a small
+improvement is not lost in the spread of the encounters.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from pathlib import Path
+
+import numpy as np
+
+from windshear.guidance.outcome import lost
+from windshear.montecarlo.report import streamed_case_summaries
+from windshear.montecarlo.results import iter_case_tables
+from windshear.montecarlo.statistics import paired_difference
+from windshear.study.config import StudyConfig
+from windshear.study.files import atomic_write_text, csv_text, write_json
+
+SWEEP_COLUMNS = ("variant", "axis_values", "strategy", "h_c_m", "pilot", "n", "p_crash",
+                 "p_crash_ci_low", "p_crash_ci_high", "vs_base", "vs_base_ci_low",
+                 "vs_base_ci_high", "paired_n")
+"""Columns of ``sweep.csv``: one row per variant and case (``vs_base``: P(crash) minus the
+base variant's, paired)."""
+
+
+def sweep_variants(config: StudyConfig) -> list[dict]:
+    """The variants of the sweep: the base (the configuration's own values) first, then every
+    other point of the product of the axes.
+
+    Parameters
+    ----------
+    config : StudyConfig
+        A study with a ``[sweep]`` section.
+
+    Returns
+    -------
+    list of dict
+        ``{"values": {axis: value}, "settings": GuidanceSettings}``, values in the
+        configuration's units.
+    """
+    if not config.sweep:
+        raise ValueError("the configuration has no [sweep] section: nothing to sweep")
+    base = {axis: config.setting(axis) for axis in config.sweep}
+    variants = [{"values": base, "settings": config.settings}]
+    for point in itertools.product(*config.sweep.values()):
+        values = dict(zip(config.sweep, point))
+        if all(math.isclose(values[a], base[a], rel_tol=0.0, abs_tol=1e-12) for a in values):
+            continue
+        variants.append({"values": values, "settings": config.settings_with(values)})
+    return variants
+
+
+def _paired(base_table, table, confidence):
+    order_a = np.argsort(base_table["sample"], kind="stable")
+    order_b = np.argsort(table["sample"], kind="stable")
+    usable = ((base_table["status"][order_a] == "ok") & (table["status"][order_b] == "ok")
+              & base_table["escaped"][order_a] & table["escaped"][order_b])
+    result = paired_difference(lost(table)[order_b][usable], lost(base_table)[order_a][usable],
+                               confidence)
+    return {**result, "ci": list(result["ci"])}
+
+
+def run_sweep(config: StudyConfig, out_dir, confidence: float = 0.95, **study_options) -> dict:
+    """Run every variant and write ``sweep.json`` and ``sweep.csv`` in ``out_dir``.
+
+    Parameters
+    ----------
+    config : StudyConfig
+        The study with its ``[sweep]`` axes.
+    out_dir : str or pathlib.Path
+        The sweep's folder (one sub-folder per variant).
+    confidence : float
+        Level of the intervals.
+    **study_options
+        Passed to :func:`windshear.montecarlo.study.run_study` (threads, chunk_size, backend,
+        resume, progress, executor).
+
+    Returns
+    -------
+    dict
+        The content of sweep.json: the axes, and per variant its values, folder and cases.
+    """
+    from windshear.montecarlo.study import run_study
+
+    out_dir = Path(out_dir)
+    variants = sweep_variants(config)
+    results = []
+    for k, variant in enumerate(variants):
+        folder = out_dir / f"variant_{k:02d}"
+        metadata = run_study(config.replace(settings=variant["settings"]), folder,
+                             **study_options)
+        results.append({"variant": k, "values": variant["values"], "folder": folder.name,
+                        "runs": metadata["runs"], "seed": metadata["seed"],
+                        "windshear_version": metadata["windshear_version"],
+                        "cases": streamed_case_summaries(folder / "samples.csv", confidence)})
+    base_samples = out_dir / "variant_00" / "samples.csv"
+    for result in results:
+        tables = iter_case_tables(out_dir / result["folder"] / "samples.csv")
+        for case, base_table, table in zip(result["cases"], iter_case_tables(base_samples), tables):
+            case["vs_base"] = _paired(base_table, table, confidence)
+    summary = {"axes": {axis: list(values) for axis, values in config.sweep.items()},
+               "base": results[0]["values"], "seed": config.seed, "samples": config.samples,
+               "confidence": confidence, "common_random_numbers": True,
+               "variants": results, "best": best_variants(results)}
+    write_json(out_dir / "sweep.json", summary)
+    atomic_write_text(out_dir / "sweep.csv", csv_text(sweep_rows(results), SWEEP_COLUMNS))
+    return summary
+
+
+def best_variants(results: list[dict]) -> list[dict]:
+    """Per case, the variant of least P(crash), with its paired difference from the base.
+
+    Parameters
+    ----------
+    results : list of dict
+        The variants of :func:`run_sweep`.
+    """
+    best = []
+    for j, case in enumerate(results[0]["cases"]):
+        scored = [(r["cases"][j]["p_crash"], r["variant"]) for r in results
+                  if not math.isnan(r["cases"][j]["p_crash"])]
+        if not scored:
+            continue
+        p, k = min(scored)
+        chosen = results[k]["cases"][j]
+        best.append({"strategy": case["strategy"], "h_c_m": case["h_c_m"], "pilot": case["pilot"],
+                     "variant": k, "values": results[k]["values"], "p_crash": p,
+                     "p_crash_ci": chosen["p_crash_ci"], "vs_base": chosen["vs_base"]})
+    return best
+
+
+def sweep_rows(results: list[dict]) -> list[dict]:
+    """The rows of ``sweep.csv`` (:data:`SWEEP_COLUMNS`).
+
+    Parameters
+    ----------
+    results : list of dict
+        The variants of :func:`run_sweep`.
+    """
+    rows = []
+    for result in results:
+        label = "; ".join(f"{a}={v:g}" for a, v in result["values"].items())
+        for case in result["cases"]:
+            paired = case["vs_base"]
+            rows.append({"variant": result["variant"], "axis_values": label,
+                         "strategy": case["strategy"], "h_c_m": case["h_c_m"],
+                         "pilot": case["pilot"], "n": case["n"], "p_crash": case["p_crash"],
+                         "p_crash_ci_low": case["p_crash_ci"][0],
+                         "p_crash_ci_high": case["p_crash_ci"][1],
+                         "vs_base": paired["difference"], "vs_base_ci_low": paired["ci"][0],
+                         "vs_base_ci_high": paired["ci"][1], "paired_n": paired["n"]})
+    return rows
