@@ -109,7 +109,7 @@ def pawn_critical_value(rows: int, confidence: float = 0.95, slices: int = PAWN_
     PAWN compares the output's distribution over all ``rows`` with its distribution over a
     slice of ``rows / slices`` rows; the two-sample Kolmogorov-Smirnov critical value
     ``c(alpha) sqrt((n + m) / (n m))``, ``c(alpha) = sqrt(-ln(alpha / 2) / 2)``, is the usual
-    screening threshold (Pianosi & Wagener 2018). Finite samples make every KS statistic
+    screening threshold (Pianosi & Wagener 2015). Finite samples make every KS statistic
     positive, so a value under it does not tell an influence from sampling noise.
 
     Parameters
@@ -306,7 +306,8 @@ def run_sensitivity(config, out_dir, design: SensitivityDesign, confidence: floa
     result = {"design": design.plan(), "factor_groups": {f.name: f.group for f in design.factors},
               "seed": config.seed, "confidence": confidence, "bootstrap_resamples": resamples,
               "runs": metadata["runs"], "windshear_version": metadata["windshear_version"],
-              "salib_version": _salib_version(), "timings_s": metadata["timings_s"],
+              "salib_version": _salib_version(), "scipy_version": _scipy_version(),
+              "timings_s": metadata["timings_s"],
               "cases": cases}
     write_json(out_dir / "sensitivity.json", result)
     return result
@@ -316,3 +317,10 @@ def _salib_version() -> str:
     from importlib.metadata import version
 
     return version("SALib")
+
+
+def _scipy_version() -> str:
+    # SALib's scrambled Sobol' points come from scipy.stats.qmc: part of what decides the rows
+    import scipy
+
+    return scipy.__version__

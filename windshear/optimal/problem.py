@@ -84,8 +84,11 @@ class ShootingStep:
         state = x
         for j in range(self.substeps):
             state = rk4_step_timed(lambda z, tt: self.dynamics(z, u, tt, p), state, t + j * h, h)
+        # cse: the RK4 stages and substeps repeat the same air data and wind terms; merged, the
+        # step's derivatives (most of an IPOPT iteration) cost less: the escape's solve 1.4x,
+        # the abort landing's 1.6x faster, to the same optimum (docs/optimal.md)
         return ca.Function("shooting_step", [x, u, t, dt, p], [state],
-                           ["x", "u", "t", "dt", "p"], ["x_next"])
+                           ["x", "u", "t", "dt", "p"], ["x_next"], {"cse": True})
 
 
 @dataclass
