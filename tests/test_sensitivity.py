@@ -152,3 +152,26 @@ def test_bad_method_and_sample_count_are_refused():
         _ishigami_design("morris")
     with pytest.raises(ValueError, match="samples"):
         _ishigami_design(base=1)
+
+
+@pytest.mark.slow
+def test_an_uncertain_stall_threshold_reaches_the_runs():
+    # alpha_max of stall prevention as a per-run parameter: raised to 29.9 deg, stall prevention
+    # (which pitch guidance at 15 deg triggers in about half the escapes) engages less often
+    from windshear.guidance.strategies import Strategy
+    from windshear.montecarlo.chunks import process_runner
+
+    config = config_from_dict({"study": {"seed": 1}})
+    runner, _ = process_runner(config.airframe, config.settings, "vm", 2)
+    samples = [draw_sample(config, i) for i in range(8)]
+    trims = runner.prepare(samples)
+    default = runner.evaluate(Strategy.PITCH, math.nan, False, samples, trims)
+    raised = runner.evaluate(Strategy.PITCH, math.nan, False,
+                             [{**s, "stall_alpha_rad": math.radians(29.9)} for s in samples], trims)
+    assert default["stall_triggered"].sum() >= 1
+    assert raised["stall_triggered"].sum() < default["stall_triggered"].sum()
+    design = SensitivityDesign("sobol", 2, study_factors(config_from_dict(
+        {"uncertain": {"stall_alpha_deg": {"distribution": "uniform", "low": 12.0,
+                                           "high": 18.0}}})), 1)
+    row = design.draw(config, 3)
+    assert math.radians(12.0) <= row["stall_alpha_rad"] <= math.radians(18.0)

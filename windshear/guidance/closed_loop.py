@@ -59,6 +59,7 @@ PARAMETER_LAYOUT = Layout([
     ("pilot_on", 1),              # 1 pilot model, 0 controller alone
     ("trim_throttle", 1),         # feed-forward of the approach autothrottle
     ("hold_gain_scale", 2),       # (s_pi, s_d) on the altitude-hold gains, altitude_hold.py
+    ("stall_alpha_rad", 1),       # alpha_max of stall prevention (the settings' by default)
 ])
 """Per-run parameters of the closed loop."""
 
@@ -208,7 +209,7 @@ class ClosedLoop:
         # stall prevention: raw latch; it and the altitude-guidance flags are delayed by the
         # pilot's pure delay, all three through one register (discrete_delay.pack_flags)
         latch = escaped * stall_latch(z["stall_latch"], seen["airspeed"], seen["alpha"],
-                                      self.stall_speed_m_s, s.stall_alpha_rad)
+                                      self.stall_speed_m_s, p["stall_alpha_rad"])
         reached_raw = ca.fabs(h_observed - h_c) <= s.altitude_band_m
         shear_exited_raw = f_factor < s.exit_f_factor
         raw = [latch, reached_raw, shear_exited_raw]

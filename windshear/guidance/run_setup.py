@@ -150,11 +150,13 @@ def initial_conditions(loop: ClosedLoop, microburst, pilot: PilotParameters | No
 
 
 def run_parameters(strategy: Strategy, h_c: float, microburst, pilot: PilotParameters | None,
-                   settings: GuidanceSettings, trim_throttle: float, hold_gain_scale=(1.0, 1.0)):
+                   settings: GuidanceSettings, trim_throttle: float, hold_gain_scale=(1.0, 1.0),
+                   stall_alpha_rad: float | None = None):
     """(p vector, delay_clipped) for one run.
 
     ``hold_gain_scale`` = (s_pi, s_d) scales the settings' altitude-hold gains for this run
-    (:mod:`windshear.guidance.altitude_hold`); both must be positive.
+    (:mod:`windshear.guidance.altitude_hold`); both must be positive. ``stall_alpha_rad``
+    replaces the settings' alpha_max of stall prevention for this run (a sensitivity factor).
 
     Pitch guidance has no commanded altitude: its ``h_c`` (NaN in a study's table) is replaced
     by a finite placeholder, because the loop evaluates every strategy's branch and a NaN there
@@ -176,8 +178,14 @@ def run_parameters(strategy: Strategy, h_c: float, microburst, pilot: PilotParam
         Throttle of the start trim, 0..1.
     hold_gain_scale : (float, float)
         (s_pi, s_d).
+    stall_alpha_rad : float, optional
+        alpha_max of stall prevention, rad, 0 to 30 deg (default: ``settings.stall_alpha_rad``).
     """
     used = _delay_pilot(pilot)
+    if stall_alpha_rad is None:
+        stall_alpha_rad = settings.stall_alpha_rad
+    elif not (0.0 < stall_alpha_rad <= math.radians(30.0)):
+        raise ValueError(f"stall_alpha_rad = {stall_alpha_rad!r}; allowed (0, 30 deg]")
     scale_pi, scale_d = (float(v) for v in hold_gain_scale)
     if not (math.isfinite(scale_pi) and math.isfinite(scale_d) and scale_pi > 0 and scale_d >= 0):
         raise ValueError(f"hold_gain_scale = {hold_gain_scale!r}: need s_pi > 0 and s_d >= 0")
@@ -197,6 +205,6 @@ def run_parameters(strategy: Strategy, h_c: float, microburst, pilot: PilotParam
         "delay_steps": min(steps, settings.register_length - 1),
         "strategy": int(strategy), "h_c_m": h_c,
         "pilot_on": 0.0 if pilot is None else 1.0, "trim_throttle": trim_throttle,
-        "hold_gain_scale": [scale_pi, scale_d],
+        "hold_gain_scale": [scale_pi, scale_d], "stall_alpha_rad": float(stall_alpha_rad),
     })
     return p, clipped

@@ -140,10 +140,11 @@ class BatchRunner:
         for sample, start in zip(samples, trims):
             pilot = sample["pilot"] if pilot_on else None
             z0 = start.initial_state(self.loop, sample, pilot_on)
-            # a sensitivity design's row may carry its own (uncertain) gain scales
+            # a sensitivity design's row may carry its own (uncertain) model parameters
             p, was_clipped = run_parameters(strategy, float(h_c), sample["microburst"], pilot, settings,
                                             start.trim.throttle,
-                                            sample.get("hold_gain_scale", hold_gain_scale))
+                                            sample.get("hold_gain_scale", hold_gain_scale),
+                                            sample.get("stall_alpha_rad"))
             z0s.append(z0)
             ps.append(p)
             noises.append(sample["noise"])

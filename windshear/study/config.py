@@ -188,11 +188,12 @@ MICROBURST_BOUNDS = {**MICROBURST_RANGES, "x_c_m": (-20000.0, 20000.0),
 """Where each microburst distribution must lie: a uniform's [low, high], a Rayleigh's shift and
 mean (the simulator's own range of microburst, :func:`windshear.guidance.run_setup.validate_microburst`;
 the centre within 20 km of the threshold)."""
-UNCERTAIN_BOUNDS = {"hold_gain_scale_pi": (0.0, 10.0), "hold_gain_scale_d": (0.0, 10.0)}
+UNCERTAIN_BOUNDS = {"hold_gain_scale_pi": (0.0, 10.0), "hold_gain_scale_d": (0.0, 10.0),
+                    "stall_alpha_deg": (0.0, 30.0)}
 """Model parameters a configuration may declare uncertain (``[uncertain]``) and where their
 distributions must lie: the altitude hold's gain scales (s_pi, s_d) of
-:mod:`windshear.guidance.altitude_hold`, run parameters of the compiled loop, so every run can
-fly its own value."""
+:mod:`windshear.guidance.altitude_hold` and alpha_max of stall prevention (deg). They are run
+parameters of the compiled loop, so every run can fly its own value."""
 SWEEP_AXES = ("escape_pitch_deg", "dive_pitch_deg", "rate_schedule_gain_1_s",
               "rate_schedule_max_m_s", "altitude_band_m")
 """Strategy parameters the paper fixes that a configuration may sweep (``[sweep]``): the pitch
@@ -312,7 +313,7 @@ def config_from_dict(raw: dict) -> StudyConfig:
         low = uncertain[name].shift if isinstance(uncertain[name], ShiftedRayleigh) \
             else uncertain[name].low
         if low <= 0.0:
-            _fail(f"uncertain.{name}", "lower end 0", "a gain scale needs a positive lower end")
+            _fail(f"uncertain.{name}", "lower end 0", "needs a positive lower end")
 
     simulation = raw.get("simulation", {})
     if not isinstance(simulation, dict):

@@ -19,6 +19,7 @@ interactions, is part of the residual ``1 - sum(S1)``.
 from __future__ import annotations
 
 import functools
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -179,7 +180,9 @@ class SensitivityDesign:
                   "extension_seed": np.random.SeedSequence(config.seed, spawn_key=(base, 1))}
         model = {f.name: float(f.distribution.from_uniform(by_name[f.name]))
                  for f in self.factors if f.group == "model"}
-        if model:
+        if "hold_gain_scale_pi" in model or "hold_gain_scale_d" in model:
             sample["hold_gain_scale"] = (model.get("hold_gain_scale_pi", 1.0),
                                          model.get("hold_gain_scale_d", 1.0))
+        if "stall_alpha_deg" in model:
+            sample["stall_alpha_rad"] = math.radians(model["stall_alpha_deg"])
         return sample
