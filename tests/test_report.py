@@ -2,6 +2,7 @@
 
 import json
 
+import numpy as np
 import pytest
 
 from windshear.montecarlo.figures import write_figures, write_study_figures
@@ -25,6 +26,10 @@ def test_streamed_summaries_equal_the_whole_table(tmp_path):
     assert json.dumps(streamed, sort_keys=True) == json.dumps(whole, sort_keys=True)
     assert sum(c["crash_vs_pitch"] is not None for c in whole) >= 1
     tables = list(iter_case_tables(path))
+    # typed a few rows at a time, the cases come out the same
+    for small, whole_case in zip(iter_case_tables(path, block_rows=2), tables):
+        assert all(np.array_equal(small[k], whole_case[k], equal_nan=small[k].dtype.kind == "f")
+                   for k in whole_case)
     assert len(tables) == len(config.cases()) == len(whole)
     assert all(len(set(zip(t["strategy"], t["h_c_m"].astype(str), t["pilot"]))) == 1
                for t in tables)

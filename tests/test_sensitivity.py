@@ -155,7 +155,7 @@ def test_bad_method_and_sample_count_are_refused():
 
 
 @pytest.mark.slow
-def test_an_uncertain_stall_threshold_reaches_the_runs():
+def test_uncertain_model_parameters_reach_the_runs():
     # alpha_max of stall prevention as a per-run parameter: raised to 29.9 deg, stall prevention
     # (which pitch guidance at 15 deg triggers in about half the escapes) engages less often
     from windshear.guidance.strategies import Strategy
@@ -170,6 +170,12 @@ def test_an_uncertain_stall_threshold_reaches_the_runs():
                              [{**s, "stall_alpha_rad": math.radians(29.9)} for s in samples], trims)
     assert default["stall_triggered"].sum() >= 1
     assert raised["stall_triggered"].sum() < default["stall_triggered"].sum()
+    # a slower engine (three times the data's time constant) spools up later: lower escapes
+    slow = runner.evaluate(Strategy.PITCH, math.nan, False,
+                           [{**s, "engine_time_scale": 3.0} for s in samples], trims)
+    escaped = default["escaped"] & slow["escaped"]
+    assert escaped.any() and np.all(slow["h_min_m"][escaped] <= default["h_min_m"][escaped] + 0.5)
+    assert np.mean(slow["h_min_m"][escaped]) < np.mean(default["h_min_m"][escaped])
     design = SensitivityDesign("sobol", 2, study_factors(config_from_dict(
         {"uncertain": {"stall_alpha_deg": {"distribution": "uniform", "low": 12.0,
                                            "high": 18.0}}})), 1)

@@ -60,6 +60,7 @@ PARAMETER_LAYOUT = Layout([
     ("trim_throttle", 1),         # feed-forward of the approach autothrottle
     ("hold_gain_scale", 2),       # (s_pi, s_d) on the altitude-hold gains, altitude_hold.py
     ("stall_alpha_rad", 1),       # alpha_max of stall prevention (the settings' by default)
+    ("engine_time_scale", 1),     # scale on the airframe's engine time constant (1 by default)
 ])
 """Per-run parameters of the closed loop."""
 
@@ -123,7 +124,8 @@ class ClosedLoop:
         c = self.continuous.split(zc)
         x = c["aircraft"]
         wind, jacobian = a.microburst_wind(x, held["microburst"])
-        x_dot = a.derivatives(x, held["controls"], wind, jacobian)
+        x_dot = a.derivatives(x, held["controls"], wind, jacobian,
+                              engine_time_scale=held["engine_time_scale"])
         tau = held["reaction_delay_s"]
         altitude_error = held["h_c_m"] - (x[11] + held["altitude_noise_m"])
         u_c = hold_pid(altitude_error, -x_dot[11], c["hold_integral_m_times_s"], s,
@@ -304,6 +306,7 @@ class ClosedLoop:
             "elevator_input_rad": controls["elevator_input"], "hold_engaged": pitch["hold_engaged"],
             "h_c_m": p["h_c_m"], "altitude_noise_m": seen["altitude_noise"],
             "hold_gain_scale": (p["hold_gain_scale"][0], p["hold_gain_scale"][1]),
+            "engine_time_scale": p["engine_time_scale"],
         }
         zc = self.continuous.join({
             "aircraft": seen["x"], "pade_f_factor": z["pade_f_factor"],

@@ -151,12 +151,13 @@ def initial_conditions(loop: ClosedLoop, microburst, pilot: PilotParameters | No
 
 def run_parameters(strategy: Strategy, h_c: float, microburst, pilot: PilotParameters | None,
                    settings: GuidanceSettings, trim_throttle: float, hold_gain_scale=(1.0, 1.0),
-                   stall_alpha_rad: float | None = None):
+                   stall_alpha_rad: float | None = None, engine_time_scale: float = 1.0):
     """(p vector, delay_clipped) for one run.
 
     ``hold_gain_scale`` = (s_pi, s_d) scales the settings' altitude-hold gains for this run
     (:mod:`windshear.guidance.altitude_hold`); both must be positive. ``stall_alpha_rad``
-    replaces the settings' alpha_max of stall prevention for this run (a sensitivity factor).
+    replaces the settings' alpha_max of stall prevention for this run, and ``engine_time_scale``
+    scales the airframe's engine time constant (both sensitivity factors).
 
     Pitch guidance has no commanded altitude: its ``h_c`` (NaN in a study's table) is replaced
     by a finite placeholder, because the loop evaluates every strategy's branch and a NaN there
@@ -180,12 +181,16 @@ def run_parameters(strategy: Strategy, h_c: float, microburst, pilot: PilotParam
         (s_pi, s_d).
     stall_alpha_rad : float, optional
         alpha_max of stall prevention, rad, 0 to 30 deg (default: ``settings.stall_alpha_rad``).
+    engine_time_scale : float
+        Scale on the engine time constant, 0 to 10 (1: the data file's).
     """
     used = _delay_pilot(pilot)
     if stall_alpha_rad is None:
         stall_alpha_rad = settings.stall_alpha_rad
     elif not (0.0 < stall_alpha_rad <= math.radians(30.0)):
         raise ValueError(f"stall_alpha_rad = {stall_alpha_rad!r}; allowed (0, 30 deg]")
+    if not (0.0 < engine_time_scale <= 10.0):
+        raise ValueError(f"engine_time_scale = {engine_time_scale!r}; allowed (0, 10]")
     scale_pi, scale_d = (float(v) for v in hold_gain_scale)
     if not (math.isfinite(scale_pi) and math.isfinite(scale_d) and scale_pi > 0 and scale_d >= 0):
         raise ValueError(f"hold_gain_scale = {hold_gain_scale!r}: need s_pi > 0 and s_d >= 0")
@@ -206,5 +211,6 @@ def run_parameters(strategy: Strategy, h_c: float, microburst, pilot: PilotParam
         "strategy": int(strategy), "h_c_m": h_c,
         "pilot_on": 0.0 if pilot is None else 1.0, "trim_throttle": trim_throttle,
         "hold_gain_scale": [scale_pi, scale_d], "stall_alpha_rad": float(stall_alpha_rad),
+        "engine_time_scale": float(engine_time_scale),
     })
     return p, clipped

@@ -144,7 +144,8 @@ class BatchRunner:
             p, was_clipped = run_parameters(strategy, float(h_c), sample["microburst"], pilot, settings,
                                             start.trim.throttle,
                                             sample.get("hold_gain_scale", hold_gain_scale),
-                                            sample.get("stall_alpha_rad"))
+                                            sample.get("stall_alpha_rad"),
+                                            sample.get("engine_time_scale", 1.0))
             z0s.append(z0)
             ps.append(p)
             noises.append(sample["noise"])

@@ -60,7 +60,7 @@ def read_samples(path) -> dict:
         return _table(reader, positions)
 
 
-def iter_case_tables(path):
+def iter_case_tables(path, block_rows: int = 2048):
     """Yield the table of each case of a samples.csv in turn, one case in memory at a time.
 
     samples.csv holds its runs ordered by case, then sample (:func:`windshear.montecarlo.study.
@@ -70,6 +70,9 @@ def iter_case_tables(path):
     ----------
     path : str or pathlib.Path
         A samples.csv.
+    block_rows : int
+        Rows typed at a time: a case's text rows (about 1.6 KB each as Python strings) never pile
+        up, only its numpy columns (about 0.2 KB a row).
 
     Yields
     ------
@@ -81,16 +84,25 @@ def iter_case_tables(path):
         header = next(reader, [])
         positions = _positions(header, path)
         keys = [header.index(name) for name in ("strategy", "h_c_m", "pilot")]
-        block, current = [], None
+        parts, block, current = [], [], None
         for row in reader:
             key = tuple(row[k] for k in keys)
-            if key != current and block:
-                yield _table(block, positions)
-                block = []
+            if key != current and (block or parts):
+                yield _joined(parts + [_table(block, positions)])
+                parts, block = [], []
             current = key
             block.append(row)
-        if block:
-            yield _table(block, positions)
+            if len(block) == block_rows:
+                parts.append(_table(block, positions))
+                block = []
+        if block or parts:
+            yield _joined(parts + [_table(block, positions)])
+
+
+def _joined(parts: list) -> dict:
+    if len(parts) == 1:
+        return parts[0]
+    return {name: np.concatenate([part[name] for part in parts]) for name in parts[0]}
 
 
 def _positions(header, path) -> list:

@@ -189,11 +189,12 @@ MICROBURST_BOUNDS = {**MICROBURST_RANGES, "x_c_m": (-20000.0, 20000.0),
 mean (the simulator's own range of microburst, :func:`windshear.guidance.run_setup.validate_microburst`;
 the centre within 20 km of the threshold)."""
 UNCERTAIN_BOUNDS = {"hold_gain_scale_pi": (0.0, 10.0), "hold_gain_scale_d": (0.0, 10.0),
-                    "stall_alpha_deg": (0.0, 30.0)}
+                    "stall_alpha_deg": (0.0, 30.0), "engine_time_scale": (0.0, 10.0)}
 """Model parameters a configuration may declare uncertain (``[uncertain]``) and where their
 distributions must lie: the altitude hold's gain scales (s_pi, s_d) of
-:mod:`windshear.guidance.altitude_hold` and alpha_max of stall prevention (deg). They are run
-parameters of the compiled loop, so every run can fly its own value."""
+:mod:`windshear.guidance.altitude_hold`, alpha_max of stall prevention (deg) and a scale on the
+airframe's engine time constant. They are run parameters of the compiled loop, so every run can
+fly its own value."""
 SWEEP_AXES = ("escape_pitch_deg", "dive_pitch_deg", "rate_schedule_gain_1_s",
               "rate_schedule_max_m_s", "altitude_band_m")
 """Strategy parameters the paper fixes that a configuration may sweep (``[sweep]``): the pitch

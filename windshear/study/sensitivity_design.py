@@ -146,10 +146,8 @@ class SensitivityDesign:
 
     def values(self) -> np.ndarray:
         """The design in the factors' units (rows x factors): each column through its quantile
-        function."""
-        unit = self.unit()
-        return np.column_stack([[float(f.distribution.from_uniform(u)) for u in unit[:, k]]
-                                for k, f in enumerate(self.factors)])
+        function, value by value as :meth:`draw` maps them (computed once per process)."""
+        return _design_values(self)
 
     def plan(self) -> dict:
         """What decides the rows, for the study folder's plan."""
@@ -185,4 +183,16 @@ class SensitivityDesign:
                                          model.get("hold_gain_scale_d", 1.0))
         if "stall_alpha_deg" in model:
             sample["stall_alpha_rad"] = math.radians(model["stall_alpha_deg"])
+        if "engine_time_scale" in model:
+            sample["engine_time_scale"] = model["engine_time_scale"]
         return sample
+
+
+@functools.lru_cache(maxsize=4)
+def _design_values(design: SensitivityDesign) -> np.ndarray:
+    # a module-level cache, not an attribute: the design travels to every worker with its tasks
+    unit = design.unit()
+    values = np.column_stack([[float(f.distribution.from_uniform(u)) for u in unit[:, k]]
+                              for k, f in enumerate(design.factors)])
+    values.setflags(write=False)
+    return values

@@ -153,7 +153,8 @@ class Aircraft:
             moment += ca.vertcat(0.0, a.thrust_line_below_cg_m * x[12], 0.0)
         return force, moment
 
-    def derivatives(self, x, u, wind_ned, wind_jacobian_ned, saturate=True):
+    def derivatives(self, x, u, wind_ned, wind_jacobian_ned, saturate=True,
+                    engine_time_scale=1.0):
         """State derivative (13,) for a given wind and wind Jacobian at the aircraft (NED).
 
         Parameters
@@ -168,6 +169,8 @@ class Aircraft:
             Its spatial gradient, NED, 1/s.
         saturate : bool
             Clip the controls to their position limits first.
+        engine_time_scale : float or casadi.SX
+            Scale on the data file's engine time constant (1: the data's; a sensitivity factor).
 
         Returns
         -------
@@ -185,7 +188,9 @@ class Aircraft:
         phi_dot, theta_dot, psi_dot = euler_rates(x[6], x[7], x[3], x[4], x[5])
         velocity_ned = ca.mtimes(rotation, velocity)
         if self.thrust:
-            thrust_dot = (self.thrust_command(x, u, wind_ned) - x[12]) / a.engine_time_constant_s
+            # tau * 1.0 is tau exactly: the default scale changes no bit
+            thrust_dot = ((self.thrust_command(x, u, wind_ned) - x[12])
+                          / (a.engine_time_constant_s * engine_time_scale))
         else:
             thrust_dot = 0.0
         return ca.vertcat(
