@@ -110,3 +110,18 @@ def test_failing_chunk_is_reported_and_resume_completes_it(tmp_path, monkeypatch
     monkeypatch.setattr(study, "compute_chunk", real)
     study.run_study(config, out, chunk_size=2, backend="vm", progress=False, resume=True)
     assert (out / "samples.csv").read_text() == (reference / "samples.csv").read_text()
+
+
+@pytest.mark.slow
+def test_sensitivity_on_a_local_cluster_gives_the_in_process_indices(tmp_path, capsys):
+    config = tmp_path / "tiny.toml"
+    config.write_text('[study]\nseed = 9\nstrategies = ["pitch"]\npilot = [true]\n')
+    outs = {}
+    for label, extra in (("local", []), ("dask", ["--workers", "2"])):
+        outs[label] = tmp_path / label
+        assert main(["mc", "sensitivity", str(config), "--samples", "2", "--out",
+                     str(outs[label]), "--backend", "vm", "--chunk", "5", "--json", *extra]) == 0
+        capsys.readouterr()
+    assert (outs["dask"] / "indices.csv").read_text() == (outs["local"] / "indices.csv").read_text()
+    metadata = json.loads((outs["dask"] / "metadata.json").read_text())
+    assert "LocalCluster" in metadata["executor"] and metadata["design"]["rows"] == 24

@@ -86,7 +86,7 @@ def sensitivity_figure(result: dict, path) -> Path:
         ax.set_title(title, fontsize=9)
         ax.set_ylim(0.0, ax.get_ylim()[1] * (1.35 if panel == 0 else 1.05))  # room for the legend
         ax.grid(axis="y", alpha=0.3)
-        if panel == 0:
+        if panel == 0 and ax.get_legend_handles_labels()[0]:
             ax.legend(fontsize=6, ncol=4, frameon=False, loc="upper right")
     axes[-1].set_xticks(range(len(cases)))
     axes[-1].set_xticklabels([_label(c) for c in cases])
