@@ -8,6 +8,7 @@ import pytest
 from scipy import stats
 
 from windshear.cli.main import main
+from windshear.montecarlo.results import read_samples
 from windshear.montecarlo.sensitivity import (
     moment_free_indices,
     pawn_critical_value,
@@ -109,6 +110,22 @@ def test_same_indices_for_any_chunking_threads_and_after_a_resume(tmp_path):
         if h_min["n"] >= 2:
             for name in names:
                 assert h_min[name]["S1"][0] == 0.0 and h_min[name]["ST"][0] == 0.0, (pilot, name)
+    # the reason, run by run: Saltelli's row AB_i (factor i from B) flies like row A when the
+    # loop ignores factor i; a factor it reads (f_r) changes the run
+    table = read_samples(tmp_path / "a" / "samples.csv")
+    group = design.rows_per_group
+    for pilot, names in ignored.items():
+        rows = np.flatnonzero(table["pilot"] == pilot)
+        rows = rows[np.argsort(table["sample"][rows])]
+        h_min, t_end = table["h_min_m"][rows], table["t_end_s"][rows]
+        for j in range(design.base_samples):
+            a_row = j * group
+            for name in names:
+                ab_row = a_row + 1 + design.names.index(name)
+                assert np.array_equal(h_min[[a_row]], h_min[[ab_row]], equal_nan=True), name
+                assert t_end[a_row] == t_end[ab_row], name
+        changed = [h_min[j * group] != h_min[j * group + 1] for j in range(design.base_samples)]
+        assert any(changed), "f_r, which the loop reads, should change some run"
     assert a["design"]["rows"] == 2 * (len(design.factors) + 2)
     assert (tmp_path / "a" / "design.csv").read_text().count("\n") == a["design"]["rows"] + 1
 
@@ -167,12 +184,13 @@ def test_uncertain_model_parameters_reach_the_runs():
     trims = runner.prepare(samples)
     default = runner.evaluate(Strategy.PITCH, math.nan, False, samples, trims)
     raised = runner.evaluate(Strategy.PITCH, math.nan, False,
-                             [{**s, "stall_alpha_rad": math.radians(29.9)} for s in samples], trims)
+                             [{**s, "run_parameters": {"stall_alpha_rad": math.radians(29.9)}}
+                              for s in samples], trims)
     assert default["stall_triggered"].sum() >= 1
     assert raised["stall_triggered"].sum() < default["stall_triggered"].sum()
     # a slower engine (three times the data's time constant) spools up later: lower escapes
     slow = runner.evaluate(Strategy.PITCH, math.nan, False,
-                           [{**s, "engine_time_scale": 3.0} for s in samples], trims)
+                           [{**s, "run_parameters": {"engine_time_scale": 3.0}} for s in samples], trims)
     escaped = default["escaped"] & slow["escaped"]
     assert escaped.any() and np.all(slow["h_min_m"][escaped] <= default["h_min_m"][escaped] + 0.5)
     assert np.mean(slow["h_min_m"][escaped]) < np.mean(default["h_min_m"][escaped])
@@ -180,4 +198,4 @@ def test_uncertain_model_parameters_reach_the_runs():
         {"uncertain": {"stall_alpha_deg": {"distribution": "uniform", "low": 12.0,
                                            "high": 18.0}}})), 1)
     row = design.draw(config, 3)
-    assert math.radians(12.0) <= row["stall_alpha_rad"] <= math.radians(18.0)
+    assert math.radians(12.0) <= row["run_parameters"]["stall_alpha_rad"] <= math.radians(18.0)

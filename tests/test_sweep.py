@@ -59,7 +59,9 @@ def test_variants_fly_the_same_samples_and_are_paired_with_the_base(tmp_path):
     assert paired["difference"] == (paired["only_a"] - paired["only_b"]) / paired["n"]
     metadata = json.loads((tmp_path / "sweep" / "variant_01" / "metadata.json").read_text())
     assert metadata["settings"]["escape_pitch_rad"] == pytest.approx(math.radians(10.0))
-    assert summary["best"][0]["variant"] in (0, 1)
+    best = summary["best"][0]
+    assert best["p_crash"] == min(v["cases"][0]["p_crash"] for v in summary["variants"])
+    assert best["values"] == summary["variants"][best["variant"]]["values"]
     assert (tmp_path / "sweep" / "sweep.csv").read_text().count("\n") == 3
 
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import json
 import math
 import sys
@@ -116,22 +117,33 @@ def _override(config, args):
     return config.replace(**changes) if changes else config
 
 
-def _execute(config, args, figures_dir=None) -> int:
-    from windshear.montecarlo.report import streamed_case_summaries
-    from windshear.montecarlo.study import StudyIncomplete, run_study
+def _run_chunked(args, run):
+    """``run(threads=..., chunk_size=..., backend=..., resume=..., progress=True,
+    executor=...)`` with this command's executor and options; None (reported on stderr) when
+    some chunks failed after their retries. Ctrl-C says how to resume."""
+    from windshear.montecarlo.study import StudyIncomplete
 
     executor = executor_from(args)
     threads = args.threads or (2 if args.workers is None and args.scheduler is None else 1)
     try:
-        metadata = run_study(config, args.out, threads=threads, chunk_size=args.chunk,
-                             backend=args.backend, resume=args.resume, progress=True, executor=executor)
+        return run(threads=threads, chunk_size=args.chunk, backend=args.backend,
+                   resume=args.resume, progress=True, executor=executor)
     except KeyboardInterrupt:
         raise StudyInterrupted(args.out) from None
     except StudyIncomplete as error:
         print(f"windshear mc: {error}", file=sys.stderr)
-        return 1
+        return None
     finally:
         executor.close()
+
+
+def _execute(config, args, figures_dir=None) -> int:
+    from windshear.montecarlo.report import streamed_case_summaries
+    from windshear.montecarlo.study import run_study
+
+    metadata = _run_chunked(args, functools.partial(run_study, config, args.out))
+    if metadata is None:
+        return 1
     for entry in metadata.get("recomputed_chunks", []):
         print(f"windshear mc: chunk {entry['chunk']} was recomputed: {entry['problem']}",
               file=sys.stderr)
@@ -192,7 +204,6 @@ def _refuse_uncertain(config) -> None:
 
 
 def sweep_handler(args) -> int:
-    from windshear.montecarlo.study import StudyIncomplete
     from windshear.montecarlo.sweep import run_sweep
     from windshear.montecarlo.sweep_figures import sweep_figure
 
@@ -202,19 +213,9 @@ def sweep_handler(args) -> int:
                         f"[sweep] escape_pitch_deg = [10, 15, 20]")
     if config.uncertain:
         raise UserError("[uncertain] is for 'mc sensitivity'; remove it to sweep")
-    executor = executor_from(args)
-    threads = args.threads or (2 if args.workers is None and args.scheduler is None else 1)
-    try:
-        summary = run_sweep(config, args.out, threads=threads, chunk_size=args.chunk,
-                            backend=args.backend, resume=args.resume, progress=True,
-                            executor=executor)
-    except KeyboardInterrupt:
-        raise StudyInterrupted(args.out) from None
-    except StudyIncomplete as error:
-        print(f"windshear mc: {error}", file=sys.stderr)
+    summary = _run_chunked(args, functools.partial(run_sweep, config, args.out))
+    if summary is None:
         return 1
-    finally:
-        executor.close()
     figure = sweep_figure(summary, Path(args.out) / "sweep.png")
     if args.json:
         print_json({**summary, "out": str(args.out), "figure": str(figure)})
@@ -243,29 +244,19 @@ def run_handler(args) -> int:
 def sensitivity_handler(args) -> int:
     from windshear.montecarlo.sensitivity import run_sensitivity
     from windshear.montecarlo.sensitivity_figures import sensitivity_figure
-    from windshear.montecarlo.study import StudyIncomplete
     from windshear.study.sensitivity_design import SensitivityDesign, study_factors
 
     config = _load(args.config)
     if args.seed is not None:
         config = config.replace(seed=args.seed)
-    base = args.samples if args.samples is not None else 64
-    if base < 2:
-        raise UserError(f"--samples = {base}; allowed >= 2 base samples")
-    design = SensitivityDesign(args.method, base, study_factors(config), config.seed)
-    executor = executor_from(args)
-    threads = args.threads or (2 if args.workers is None and args.scheduler is None else 1)
     try:
-        result = run_sensitivity(config, args.out, design, threads=threads,
-                                 chunk_size=args.chunk, backend=args.backend,
-                                 resume=args.resume, progress=True, executor=executor)
-    except KeyboardInterrupt:
-        raise StudyInterrupted(args.out) from None
-    except StudyIncomplete as error:
-        print(f"windshear mc: {error}", file=sys.stderr)
+        design = SensitivityDesign(args.method, args.samples if args.samples is not None else 64,
+                                   study_factors(config), config.seed)
+    except ValueError as error:
+        raise UserError(f"--samples/--method: {error}") from None
+    result = _run_chunked(args, functools.partial(run_sensitivity, config, args.out, design))
+    if result is None:
         return 1
-    finally:
-        executor.close()
     figure = sensitivity_figure(result, Path(args.out) / "sensitivity.png")
     if args.json:
         print_json({**result, "out": str(args.out), "figure": str(figure)})

@@ -141,11 +141,9 @@ class BatchRunner:
             pilot = sample["pilot"] if pilot_on else None
             z0 = start.initial_state(self.loop, sample, pilot_on)
             # a sensitivity design's row may carry its own (uncertain) model parameters
+            options = {"hold_gain_scale": hold_gain_scale, **sample.get("run_parameters", {})}
             p, was_clipped = run_parameters(strategy, float(h_c), sample["microburst"], pilot, settings,
-                                            start.trim.throttle,
-                                            sample.get("hold_gain_scale", hold_gain_scale),
-                                            sample.get("stall_alpha_rad"),
-                                            sample.get("engine_time_scale", 1.0))
+                                            start.trim.throttle, **options)
             z0s.append(z0)
             ps.append(p)
             noises.append(sample["noise"])

@@ -191,7 +191,7 @@ def case_indices(design: SensitivityDesign, table: dict, values, confidence: flo
     confidence : float
         Level of the limits.
     resamples : int
-        Bootstrap resamples of the Sobol' and delta limits (PAWN's take a fifth of them).
+        Bootstrap resamples of the Sobol' limits (delta's take a fifth of them).
     """
     order = np.argsort(table["sample"], kind="stable")
     if not np.array_equal(np.asarray(table["sample"])[order], np.arange(design.rows)):

@@ -24,8 +24,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from windshear.guidance.pilot import PilotParameters
 from windshear.study.config import PILOT_FIELDS, StudyConfig
-from windshear.study.sampling import draw_pilot, sample_generator
+from windshear.study.sampling import draw_sample
 from windshear.symbolic.microburst import PARAMETER_NAMES
 
 METHODS = ("sobol", "delta", "pawn")
@@ -165,27 +166,35 @@ class SensitivityDesign:
         index : int
             Row index.
         """
-        unit = self.unit()[index]
-        by_name = dict(zip(self.names, unit))
-        microburst = np.array([float(f.distribution.from_uniform(by_name[f.name]))
-                               for f in self.factors if f.group == "microburst"])
-        pilot = draw_pilot(config.pilot, [by_name[name] for name in PILOT_FIELDS])
-        base = index // self.rows_per_group
-        rng = sample_generator(config.seed, base)
-        rng.random(10)  # the factors' uniforms of draw_sample: the noise is sample j's
-        noise = rng.standard_normal((2, config.settings.noise_samples))
-        sample = {"microburst": microburst, "pilot": pilot, "noise": noise,
-                  "extension_seed": np.random.SeedSequence(config.seed, spawn_key=(base, 1))}
-        model = {f.name: float(f.distribution.from_uniform(by_name[f.name]))
-                 for f in self.factors if f.group == "model"}
-        if "hold_gain_scale_pi" in model or "hold_gain_scale_d" in model:
-            sample["hold_gain_scale"] = (model.get("hold_gain_scale_pi", 1.0),
-                                         model.get("hold_gain_scale_d", 1.0))
-        if "stall_alpha_deg" in model:
-            sample["stall_alpha_rad"] = math.radians(model["stall_alpha_deg"])
-        if "engine_time_scale" in model:
-            sample["engine_time_scale"] = model["engine_time_scale"]
+        values = dict(zip(self.names, self.values()[index]))
+        # base sample j of mc run, for its noise and extension seed; the factors replace its draws
+        sample = draw_sample(config, index // self.rows_per_group)
+        sample["microburst"] = np.array([values[name] for name in PARAMETER_NAMES])
+        sample["pilot"] = PilotParameters.from_table_units({n: values[n] for n in PILOT_FIELDS})
+        overrides = run_parameter_overrides(values)
+        if overrides:
+            sample["run_parameters"] = overrides
         return sample
+
+
+def run_parameter_overrides(values: dict) -> dict:
+    """Keyword arguments of :func:`windshear.guidance.run_setup.run_parameters` for the model
+    factors among ``values`` (configuration names and units: ``stall_alpha_deg`` in degrees).
+
+    Parameters
+    ----------
+    values : dict
+        Factor name to value.
+    """
+    overrides = {}
+    if "hold_gain_scale_pi" in values or "hold_gain_scale_d" in values:
+        overrides["hold_gain_scale"] = (values.get("hold_gain_scale_pi", 1.0),
+                                        values.get("hold_gain_scale_d", 1.0))
+    if "stall_alpha_deg" in values:
+        overrides["stall_alpha_rad"] = math.radians(values["stall_alpha_deg"])
+    if "engine_time_scale" in values:
+        overrides["engine_time_scale"] = values["engine_time_scale"]
+    return overrides
 
 
 @functools.lru_cache(maxsize=4)
