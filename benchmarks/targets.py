@@ -42,15 +42,16 @@ def study(samples: int) -> dict:
         return command(["mc", "run", PAPER, "--samples", str(samples), "--out", folder, "--json"])
 
 
-def kernel() -> dict:
-    """Instructions per step and microseconds per step per core of the compiled map."""
+def kernel(tables: dict | None = None) -> dict:
+    """Instructions per step and microseconds per step per core of the compiled map, for the
+    paper's study or with some of its tables replaced (another microburst model, turbulence)."""
     from windshear.guidance.compiled_run import compiled_loop
     from windshear.montecarlo.batch import BatchRunner
     from windshear.montecarlo.codegen import load_compiled
     from windshear.study.config import config_from_dict
     from windshear.study.sampling import draw_sample
 
-    config = config_from_dict({"study": {"samples": 40, "seed": 1}})
+    config = config_from_dict({"study": {"samples": 40, "seed": 1}, **(tables or {})})
     loop, step, run = compiled_loop(config.airframe, config.settings)
     samples = [draw_sample(config, i) for i in range(40)]
     case = config.cases()[1]
@@ -112,7 +113,19 @@ def rows(full: bool) -> list[dict]:
         add(f"us per step per core, {threads} thread(s)",
             numbers[f"us_per_step_per_core_{threads}_threads"], "us", "(reported)", None)
     add("thread scaling, 2 vs 1 threads", numbers["thread_scaling"], "x", "(reported)", None)
+    for label, tables in MODEL_VARIANTS.items():
+        numbers = kernel(tables)
+        add(f"{label}: instructions per step", numbers["instructions_per_step"], "",
+            "(reported)", None)
+        add(f"{label}: us per step per core, 2 threads",
+            numbers["us_per_step_per_core_2_threads"], "us", "(reported)", None)
     return table
+
+
+MODEL_VARIANTS = {"Oseguera-Bowles microburst": {"microburst": {"model": "oseguera-bowles"}},
+                  "Vicroy microburst": {"microburst": {"model": "vicroy"}},
+                  "moderate Dryden turbulence": {"turbulence": {"intensity": "moderate"}}}
+"""Model variants of issue 14 whose cost per step the benchmark reports beside the paper's."""
 
 
 def markdown(table: list[dict]) -> str:

@@ -75,6 +75,26 @@ def test_simulate_json_records_what_reproduces_it(capsys):
     assert payload["windshear_version"] and payload["casadi_version"]
 
 
+def test_simulate_in_another_microburst_model_and_turbulence(capsys):
+    assert main(["simulate", "--microburst-model", "oseguera-bowles", "--strategy", "pitch",
+                 "--json"]) == 0
+    payload = json.loads(capsys.readouterr().out)
+    assert payload["microburst_model"]["name"] == "oseguera-bowles"
+    assert payload["microburst_model"]["match"] == "outflow"
+    assert payload["escaped"] and payload["status"] == "ok"
+    assert main(["simulate", "--strategy", "pitch", "--turbulence", "light", "--pilot-seed", "4",
+                 "--json"]) == 0
+    payload = json.loads(capsys.readouterr().out)
+    # without a pilot the seed still draws the turbulence, so it is recorded
+    assert payload["pilot_seed"] == 4 and payload["turbulence_w20_m_s"] > 0
+    with pytest.raises(SystemExit) as info:
+        main(["simulate", "--strategy", "pitch", "--microburst-model", "jaws"])
+    assert info.value.code == 2 and "invalid choice" in capsys.readouterr().err
+    assert main(["simulate", "--strategy", "pitch", "--microburst-model", "vicroy",
+                 "--peak-outflow-height", "2"]) == 2
+    assert "--peak-outflow-height" in capsys.readouterr().err
+
+
 @pytest.mark.slow
 def test_figure_4(tmp_path, capsys):
     out = tmp_path / "fig4.png"

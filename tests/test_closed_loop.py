@@ -177,3 +177,33 @@ def test_merging_common_subexpressions_changes_no_bit(strategy):
     assert np.array_equal(runs[0], runs[1])
     escaped = loop.layout.slices["escaped"].start
     assert runs[0][escaped, -1] == 1.0  # the comparison covers the escape, not just the approach
+
+
+def test_turbulence_of_vanishing_intensity_leaves_the_run_unchanged():
+    # the five filter states and the gust path are added only with turbulence; as its intensity
+    # goes to 0 the run must tend to the run without it
+    plain = simulate("dive", h_c=40.0, microburst=ENCOUNTER, pilot="mean", pilot_seed=3)
+    faint = simulate("dive", h_c=40.0, microburst=ENCOUNTER, pilot="mean", pilot_seed=3,
+                     settings=GuidanceSettings(turbulence_w20_m_s=1e-9))
+    assert faint.summary["t_escape_s"] == plain.summary["t_escape_s"]
+    assert faint.summary["h_min_m"] == pytest.approx(plain.summary["h_min_m"], abs=1e-6)
+    rough = simulate("dive", h_c=40.0, microburst=ENCOUNTER, pilot="mean", pilot_seed=3,
+                     settings=GuidanceSettings(turbulence_w20_m_s=15.4))
+    assert abs(rough.summary["h_min_m"] - plain.summary["h_min_m"]) > 0.1
+    loop, _, _ = compiled_loop(load_airframe(), GuidanceSettings(turbulence_w20_m_s=15.4))
+    assert loop.noise_size == 5 and loop.layout.sizes["turbulence"] == 5
+
+
+def test_the_microburst_model_reaches_the_loop_and_must_match_its_aircraft():
+    from windshear.guidance.closed_loop import ClosedLoop
+    from windshear.symbolic.aircraft import Aircraft
+
+    runs = {name: simulate("pitch", microburst=ENCOUNTER,
+                           settings=GuidanceSettings(microburst_model=name))
+            for name in ("paper", "oseguera-bowles", "vicroy")}
+    alarms = {name: run.summary["t_escape_s"] for name, run in runs.items()}
+    assert len(set(alarms.values())) == 3
+    with pytest.raises(ValueError, match="settings select"):
+        ClosedLoop(Aircraft(), GuidanceSettings(microburst_model="vicroy"))
+    with pytest.raises(ValueError, match="microburst_model.*allowed: paper"):
+        GuidanceSettings(microburst_model="jaws")

@@ -102,3 +102,14 @@ def test_bad_guess_and_alpha_limit_are_refused():
     with pytest.raises(ValueError, match="alpha_max"):
         solve_optimal_escape(start, MICROBURST, horizon, (states, rates), intervals=20,
                              alpha_max_rad=math.radians(30.0))
+
+
+def test_the_benchmark_optimum_flies_the_strategies_microburst_model():
+    from windshear.optimal.strategy_benchmark import benchmark_escape_problem
+    from windshear.symbolic.airframe import load_airframe
+
+    settings = GuidanceSettings(microburst_model="vicroy", microburst_match="downdraft")
+    problem = benchmark_escape_problem(4, settings, load_airframe())
+    assert problem.aircraft.microburst_model == settings.microburst
+    with pytest.raises(ValueError, match="deterministic"):
+        benchmark_escape_problem(4, GuidanceSettings(turbulence_w20_m_s=7.7), load_airframe())

@@ -1,4 +1,4 @@
-"""``windshear mc run|report|paper|sensitivity``: Monte Carlo studies."""
+"""``windshear mc run|report|paper|sensitivity|sweep|robustness``: Monte Carlo studies."""
 
 from __future__ import annotations
 
@@ -79,6 +79,22 @@ def register(subparsers) -> None:
     sweep.add_argument("config", metavar="CONFIG", help="study configuration with [sweep]")
     _common(sweep)
     sweep.set_defaults(handler=sweep_handler)
+
+    robustness = sub.add_parser(
+        "robustness", help="does the ranking of the strategies survive other models?",
+        description="Run CONFIG and each of its [robustness.variants] (another microburst model, "
+                    "turbulence, pilot-parameter families, any model table) with the same "
+                    "samples, each in DIR/NAME (DIR/base for CONFIG itself). Per variant: "
+                    "P(crash) per case, the paired difference of every pair of strategies with "
+                    "its 95 %% interval, the ranking; across variants: which verdicts hold, "
+                    "weaken or flip. Writes DIR/robustness.json, DIR/pairs.csv and "
+                    "DIR/robustness_pilot.png, DIR/robustness_no_pilot.png.")
+    robustness.add_argument("config", metavar="CONFIG",
+                            help="study configuration with [robustness.variants]")
+    robustness.add_argument("--variants", metavar="NAMES",
+                            help="comma-separated subset of the declared variants")
+    _common(robustness)
+    robustness.set_defaults(handler=robustness_handler)
 
 
 def _common(parser, samples_help: str = "samples per case") -> None:
@@ -201,6 +217,9 @@ def _refuse_uncertain(config) -> None:
     if config.sweep:
         raise UserError(f"[sweep] declares {', '.join(config.sweep)}: axes of 'windshear mc "
                         f"sweep'; remove [sweep] to run one study")
+    if config.robustness:
+        raise UserError(f"[robustness] declares {', '.join(config.robustness)}: variants of "
+                        f"'windshear mc robustness'; remove [robustness] to run one study")
 
 
 def sweep_handler(args) -> int:
@@ -232,6 +251,61 @@ def sweep_handler(args) -> int:
                   f"[{d['ci'][0]:+.3f}, {d['ci'][1]:+.3f}]")
     print(f"(paired over the samples both escaped; variant 0 is the configuration's own "
           f"setting; folders, sweep.json, sweep.csv and {figure.name} in {args.out})")
+    return 0
+
+
+def robustness_handler(args) -> int:
+    from windshear.montecarlo.robustness import run_robustness
+    from windshear.montecarlo.robustness_figures import robustness_figures
+
+    config = _override(_load(args.config), args)
+    if not config.robustness:
+        raise UserError(f"{args.config} declares no variants; add e.g. "
+                        f"[robustness.variants.oseguera_bowles] microburst = "
+                        f"{{ model = \"oseguera-bowles\" }}")
+    if config.uncertain or config.sweep:
+        raise UserError("[uncertain] and [sweep] belong to 'mc sensitivity' and 'mc sweep'; "
+                        "remove them to compare models")
+    names = None
+    if args.variants:
+        names = [n.strip() for n in args.variants.split(",") if n.strip()]
+        unknown = [n for n in names if n not in config.robustness]
+        if unknown:
+            raise UserError(f"--variants {', '.join(unknown)}: not declared; declared: "
+                            f"{', '.join(config.robustness)}")
+    summary = _run_chunked(args, functools.partial(run_robustness, config, args.out, names))
+    if summary is None:
+        return 1
+    figures = robustness_figures(summary, args.out)
+    if args.json:
+        print_json({**summary, "out": str(args.out), "figures": [str(f) for f in figures]})
+        return 0
+    names = [v["variant"] for v in summary["variants"]]
+    print(f"{'pilot':>6s} {'h_c':>5s} {'pair':>18s} " + " ".join(f"{n[:16]:>16s}" for n in names))
+    for k, row in enumerate(summary["conclusions"]):
+        pair = f"{row['strategy_a']}-{row['strategy_b']}"
+        cells = []
+        for variant in summary["variants"]:
+            d = variant["pairs"][k]
+            cells.append(f"{d['difference']:+.3f}{'*' if d['verdict'] != 'no difference' else ' '}")
+        print(f"{'yes' if row['pilot'] else 'no':>6s} {row['h_c_m']:5g} {pair:>18s} "
+              + " ".join(f"{c:>16s}" for c in cells))
+    if summary["pilot_conclusions"]:
+        print(f"\n{'pilot effect':>12s} {'h_c':>5s} {'':>12s} "
+              + " ".join(f"{n[:16]:>16s}" for n in names))
+        for k, row in enumerate(summary["pilot_conclusions"]):
+            h_c = "-" if row["h_c_m"] is None else f"{row['h_c_m']:g}"
+            cells = []
+            for variant in summary["variants"]:
+                d = variant["pilot_effects"][k]
+                cells.append(f"{d['difference']:+.3f}"
+                             f"{'*' if d['verdict'] != 'no difference' else ' '}")
+            print(f"{row['strategy']:>12s} {h_c:>5s} {'':>12s} "
+                  + " ".join(f"{c:>16s}" for c in cells))
+    print(f"(paired P(crash) differences a - b over the samples both escaped, and with minus "
+          f"without the pilot; * the 95 % interval "
+          f"excludes 0; verdicts across variants in robustness.json; folders, pairs.csv and "
+          f"{', '.join(f.name for f in figures)} in {args.out})")
     return 0
 
 

@@ -24,6 +24,21 @@ def register(subparsers) -> None:
     parser.add_argument("--hc", type=finite_float, default=40.0, metavar="M",
                         help="commanded altitude of dive/altitude guidance, m (default 40)")
     add_microburst_arguments(parser)
+    parser.add_argument("--microburst-model", choices=("paper", "oseguera-bowles", "vicroy"),
+                        default="paper",
+                        help="wind field: the paper's eqs. (17)-(20), Oseguera & Bowles 1988 or "
+                             "Vicroy 1991, the last two matched to --fr/--fh/--D (default paper)")
+    parser.add_argument("--match", choices=("outflow", "downdraft"), default="outflow",
+                        help="which of the paper's intensities a mass-conserving model keeps: "
+                             "the peak outflow (--fr) or the axis downdraft at 100 m (--fh) "
+                             "(default outflow)")
+    parser.add_argument("--peak-outflow-height", type=finite_float, default=75.0, metavar="M",
+                        help="height of the peak outflow of a mass-conserving model, m "
+                             "(10-1000, default 75)")
+    parser.add_argument("--turbulence", choices=("none", "light", "moderate", "severe"),
+                        default="none",
+                        help="Dryden turbulence of MIL-F-8785C at this intensity, from its own "
+                             "noise stream (default none)")
     parser.add_argument("--pilot", choices=("none", "mean", "sample"), default="none",
                         help="no pilot (controller alone), the mean pilot of Table 1, or a pilot "
                              "sampled from Table 1's distributions (default none)")
@@ -47,10 +62,17 @@ def run(args) -> int:
     from windshear.guidance.simulate import simulate
 
     bounded("--hc", args.hc, 0.0, 1000.0, low_open=True)
-    bounded("--dt", args.dt, 0.0, 0.1, low_open=True)
+    bounded("--dt", args.dt, 1e-4, 0.1)
+    from windshear.symbolic.dryden import intensity_w20_m_s
+
     microburst = microburst_from(args)
+    bounded("--peak-outflow-height", args.peak_outflow_height, 10.0, 1000.0)
     try:
-        settings = GuidanceSettings(time_step_s=args.dt)
+        settings = GuidanceSettings(
+            time_step_s=args.dt, microburst_model=args.microburst_model,
+            microburst_match=args.match, peak_outflow_height_m=args.peak_outflow_height,
+            turbulence_w20_m_s=0.0 if args.turbulence == "none"
+            else intensity_w20_m_s(args.turbulence))
     except ValueError as error:
         raise UserError(str(error)) from None
     if args.pilot == "sample":

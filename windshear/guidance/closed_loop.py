@@ -1,6 +1,6 @@
 """The whole loop (aircraft, wind, pilot, guidance, modes) as one discrete-time CasADi Function.
 
-``step(z, noise[2], p) -> z_next`` advances the closed loop by one time step dt:
+``step(z, noise[2 or 5], p) -> z_next`` advances the closed loop by one time step dt:
 
 1. observations: the pilot observes the aircraft (observation noise on pitch or altitude) and
    the F-factor;
@@ -17,9 +17,16 @@
 
 A run freezes once its outcome is decided: ground contact, or loss of control (the state left
 the envelope of :mod:`windshear.symbolic.envelope`, past which the equations stop meaning
-anything and could only go on to overflow). Noise inputs are standard normal and scaled
-by the pilot's standard deviations in the loop, so every strategy can share one noise stream
-(common random numbers). Parameter vector ``p``: see :data:`PARAMETER_LAYOUT`.
+anything and could only go on to overflow).
+
+With ``settings.turbulence`` the loop also carries the five Dryden filter states
+(:mod:`windshear.symbolic.dryden`), integrated with the aircraft; their gusts add to the
+microburst's wind in the equations of motion and the air data, but not in the F-factor alarm
+(a reactive system filters turbulence out), and the wind gradients stay the microburst's.
+
+Noise inputs are standard normal and scaled by the pilot's standard deviations in the loop, so
+every strategy can share one noise stream (common random numbers). Parameter vector ``p``: see
+:data:`PARAMETER_LAYOUT`.
 """
 
 from __future__ import annotations
@@ -38,6 +45,7 @@ from windshear.guidance.settings import GuidanceSettings
 from windshear.guidance.stall_prevention import stall_latch
 from windshear.guidance.strategies import Strategy, next_mode
 from windshear.symbolic.aircraft import Aircraft
+from windshear.symbolic.dryden import N_TURBULENCE_STATES, filter_derivative, gust_ned_m_s
 from windshear.symbolic.envelope import Envelope
 from windshear.symbolic.integrators import rk4_step
 from windshear.symbolic.stall_speed import trimmed_stall_speed_m_s
@@ -74,8 +82,9 @@ def state_layout(settings: GuidanceSettings) -> Layout:
     """
     n = settings.pade_order
     registers = settings.register_length
+    turbulence = [("turbulence", N_TURBULENCE_STATES)] if settings.turbulence else []
     return Layout([
-        ("aircraft", 13),
+        ("aircraft", 13), *turbulence,
         ("pade_f_factor", n), ("pade_pitch", n),
         ("elevator_lag_rad", 1), ("hold_pitch_rad", 1), ("hold_integral_m_times_s", 1),
         ("actuators_rad", 3),       # elevator, aileron, rudder positions
@@ -87,8 +96,9 @@ def state_layout(settings: GuidanceSettings) -> Layout:
     ])
 
 
-CONTINUOUS_BLOCKS = ("aircraft", "pade_f_factor", "pade_pitch", "elevator_lag_rad",
+CONTINUOUS_BLOCKS = ("aircraft", "turbulence", "pade_f_factor", "pade_pitch", "elevator_lag_rad",
                      "hold_pitch_rad", "hold_integral_m_times_s")
+"""The blocks RK4 integrates ("turbulence" only when the settings switch it on)."""
 
 
 class ClosedLoop:
@@ -97,7 +107,8 @@ class ClosedLoop:
     Parameters
     ----------
     aircraft : windshear.symbolic.aircraft.Aircraft, optional
-        The symbolic aircraft (default: the 747-100 with its data).
+        The symbolic aircraft (default: the 747-100 with its data, in the settings' microburst
+        model; an aircraft in another model is refused).
     settings : GuidanceSettings, optional
         Guidance, pilot-model and simulation constants (default: the documented defaults).
     envelope : windshear.symbolic.envelope.Envelope
@@ -106,16 +117,31 @@ class ClosedLoop:
 
     def __init__(self, aircraft: Aircraft | None = None, settings: GuidanceSettings | None = None,
                  envelope: Envelope = ENVELOPE):
-        self.aircraft = aircraft if aircraft is not None else Aircraft()
         self.settings = settings if settings is not None else GuidanceSettings()
+        self.aircraft = aircraft if aircraft is not None else Aircraft(
+            microburst_model=self.settings.microburst)
+        if self.aircraft.microburst_model != self.settings.microburst:
+            raise ValueError(f"the aircraft flies {self.aircraft.microburst_model} but the "
+                             f"settings select {self.settings.microburst}")
         self.envelope = envelope
         self.layout = state_layout(self.settings)
-        self.continuous = Layout([(name, self.layout.sizes[name]) for name in CONTINUOUS_BLOCKS])
+        self.continuous = Layout([(name, self.layout.sizes[name]) for name in CONTINUOUS_BLOCKS
+                                  if name in self.layout.sizes])
         self.stall_speed_m_s = (self.settings.stall_speed_factor
                                 * trimmed_stall_speed_m_s(self.aircraft.airframe))
         self._ndi_terms = ndi_terms_function(self.aircraft)
         self.outputs_function = self.aircraft.wind_output_function()
         """``outputs(x, u, wind_ned, wind_jacobian_ned)`` of the aircraft (compiled once)."""
+
+    @property
+    def noise_size(self) -> int:
+        """Rows of the noise input: observation and motor noise, then (with turbulence) the
+        three standard normals that drive the Dryden filters."""
+        return 2 + (3 if self.settings.turbulence else 0)
+
+    def _gust_ned(self, turbulence_states, x):
+        """The Dryden turbulence wind (NED, m/s) of the filter states at the aircraft."""
+        return gust_ned_m_s(turbulence_states, x[8], x[11], self.settings.turbulence_w20_m_s)
 
     # -- continuous part ---------------------------------------------------------------------
     def _continuous_derivative(self, zc, held):
@@ -124,6 +150,14 @@ class ClosedLoop:
         c = self.continuous.split(zc)
         x = c["aircraft"]
         wind, jacobian = a.microburst_wind(x, held["microburst"])
+        turbulence = []
+        if s.turbulence:
+            # the frozen field is carried past at the airspeed relative to the mean wind
+            velocity_air, _ = a.air_relative_motion(x, wind, ca.SX.zeros(3, 3))
+            airspeed = ca.fmax(ca.norm_2(velocity_air), 10.0)
+            turbulence = [filter_derivative(c["turbulence"], held["turbulence_noise"], airspeed,
+                                            x[11])]
+            wind = wind + self._gust_ned(c["turbulence"], x)
         x_dot = a.derivatives(x, held["controls"], wind, jacobian,
                               engine_time_scale=held["engine_time_scale"])
         tau = held["reaction_delay_s"]
@@ -132,7 +166,7 @@ class ClosedLoop:
                        *held["hold_gain_scale"])
         gate = held["hold_engaged"]
         return ca.vertcat(
-            x_dot,
+            x_dot, *turbulence,
             pade_derivative(c["pade_f_factor"], held["f_factor"], tau, s.pade_order),
             pade_derivative(c["pade_pitch"], held["pitch_guidance_rad"], tau, s.pade_order),
             neuromuscular_derivative(c["elevator_lag_rad"], held["elevator_input_rad"],
@@ -143,7 +177,10 @@ class ClosedLoop:
 
     # -- one step ----------------------------------------------------------------------------
     def step_function(self, cse: bool = True) -> ca.Function:
-        """``step(z, noise[2], p) -> z_next`` (SX): the six parts of the module docstring.
+        """``step(z, noise, p) -> z_next`` (SX): the six parts of the module docstring.
+
+        ``noise`` has :attr:`noise_size` rows: observation and motor noise, then, with
+        turbulence, the standard normals of the three Dryden filters.
 
         Parameters
         ----------
@@ -161,7 +198,7 @@ class ClosedLoop:
             returned unchanged (frozen).
         """
         z_sym = ca.SX.sym("z", self.layout.size)
-        noise = ca.SX.sym("noise", 2)
+        noise = ca.SX.sym("noise", self.noise_size)
         p_sym = ca.SX.sym("p", PARAMETER_LAYOUT.size)
         z = self.layout.split(z_sym)
         p = PARAMETER_LAYOUT.split(p_sym)
@@ -184,7 +221,16 @@ class ClosedLoop:
         is_altitude = p["strategy"] == int(Strategy.ALTITUDE)
         wind, jacobian = a.microburst_wind(x, p["microburst"])
         controls_now = ca.vertcat(z["actuators_rad"], 0.0)
-        y = self.outputs_function(x, controls_now, wind, jacobian)
+        if self.settings.turbulence:
+            # the aircraft (air data, NDI) feels the gusts; the F-factor alarm is that of the
+            # microburst alone: a reactive system filters turbulence out of it
+            f_factor = self.outputs_function(x, controls_now, wind, jacobian)[
+                OUTPUT_INDEX["f_factor"]]
+            wind = wind + self._gust_ned(z["turbulence"], x)
+            y = self.outputs_function(x, controls_now, wind, jacobian)
+        else:
+            y = self.outputs_function(x, controls_now, wind, jacobian)
+            f_factor = y[OUTPUT_INDEX["f_factor"]]
         observation = pilot * p["observation_std"] * noise[0]
         altitude_noise = ca.if_else(is_altitude, observation, 0.0)
         pitch_noise = ca.if_else(is_altitude, 0.0, observation)
@@ -192,7 +238,7 @@ class ClosedLoop:
             "x": x, "y": y, "wind": wind, "controls_now": controls_now, "pilot": pilot,
             "is_altitude": is_altitude, "is_dive": p["strategy"] == int(Strategy.DIVE),
             "airspeed": y[OUTPUT_INDEX["airspeed_m_s"]], "alpha": y[OUTPUT_INDEX["alpha_rad"]],
-            "beta": y[OUTPUT_INDEX["beta_rad"]], "f_factor": y[OUTPUT_INDEX["f_factor"]],
+            "beta": y[OUTPUT_INDEX["beta_rad"]], "f_factor": f_factor,
             "altitude_noise": altitude_noise,
             "theta_observed": x[7] + pitch_noise, "h_observed": x[11] + altitude_noise,
             "theta_dot": x[4] * ca.cos(x[6]) - x[5] * ca.sin(x[6]),
@@ -294,7 +340,11 @@ class ClosedLoop:
             + s.autothrottle_gain_1_m_s * (s.approach_airspeed_m_s - seen["airspeed"]),
             0.0), 1.0))
         return {"actuators": actuators, "throttle": throttle,
-                "elevator_input": elevator_ndi + pilot * p["motor_std_rad"] * noise[1]}
+                "elevator_input": elevator_ndi + pilot * p["motor_std_rad"] * noise[1],
+                # a standard normal held over the noise period is white noise of unit
+                # intensity band-limited to it: divide by sqrt(period)
+                "turbulence_noise": (noise[2:5] / ca.sqrt(s.noise_period_s)
+                                     if s.turbulence else None)}
 
     def _integrate(self, z, p, seen, pitch, controls) -> dict:
         """5. RK4 over dt of every continuous state with the step's commands held (ZOH)."""
@@ -307,8 +357,10 @@ class ClosedLoop:
             "h_c_m": p["h_c_m"], "altitude_noise_m": seen["altitude_noise"],
             "hold_gain_scale": (p["hold_gain_scale"][0], p["hold_gain_scale"][1]),
             "engine_time_scale": p["engine_time_scale"],
+            "turbulence_noise": controls["turbulence_noise"],
         }
-        zc = self.continuous.join({
+        turbulence = {"turbulence": z["turbulence"]} if self.settings.turbulence else {}
+        zc = self.continuous.join({**turbulence,
             "aircraft": seen["x"], "pade_f_factor": z["pade_f_factor"],
             "pade_pitch": z["pade_pitch"], "elevator_lag_rad": z["elevator_lag_rad"],
             "hold_pitch_rad": pitch["hold_pitch"], "hold_integral_m_times_s": pitch["hold_integral"],

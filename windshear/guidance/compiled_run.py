@@ -20,7 +20,7 @@ from windshear.symbolic.airframe import Airframe
 def compiled_loop(airframe: Airframe, settings: GuidanceSettings):
     """(ClosedLoop, step, run_summary) for an airframe and settings, built once and cached
     (:func:`run_function`)."""
-    loop = ClosedLoop(Aircraft(airframe), settings)
+    loop = ClosedLoop(Aircraft(airframe, microburst_model=settings.microburst), settings)
     step, run = run_function(loop)
     return loop, step, run
 
@@ -28,7 +28,7 @@ def compiled_loop(airframe: Airframe, settings: GuidanceSettings):
 def run_function(loop: ClosedLoop) -> tuple:
     """(step, run_summary) of a closed loop.
 
-    ``run_summary(z0, noise[2 x M], p) -> z_end`` folds the step over a whole run:
+    ``run_summary(z0, noise[noise_size x M], p) -> z_end`` folds the step over a whole run:
     ``substeps`` steps per noise sample (noise held), M noise samples.
 
     Parameters
@@ -39,7 +39,7 @@ def run_function(loop: ClosedLoop) -> tuple:
     settings = loop.settings
     step = loop.step_function()
     z = ca.MX.sym("z", loop.layout.size)
-    noise = ca.MX.sym("noise", 2)
+    noise = ca.MX.sym("noise", loop.noise_size)
     p = ca.MX.sym("p", PARAMETER_LAYOUT.size)
     k = settings.substeps
     inner = step.fold(k)
@@ -57,7 +57,7 @@ def run_function(loop: ClosedLoop) -> tuple:
                        [period_or_frozen(decided, z, noise, p)])
     m = settings.noise_samples
     outer = held.fold(m)
-    noise_run = ca.MX.sym("noise", 2, m)
+    noise_run = ca.MX.sym("noise", loop.noise_size, m)
     run = ca.Function("run_summary", [z, noise_run, p], [outer(z, noise_run, ca.repmat(p, 1, m))],
                       ["z0", "noise", "p"], ["z_end"])
     return step, run

@@ -4,11 +4,15 @@ White noise only has a variance with a sample time (docs/paper-errata.md): each 
 samples at the fixed noise period ``GuidanceSettings.noise_period_s``, held between samples, and
 the loop scales them by the pilot's standard deviations. The noise path therefore does not
 change when the integration step changes, and strategies can share it (common random numbers).
+With turbulence, three more rows drive the Dryden filters; they come from their own stream
+(:func:`turbulence_sequence`).
 """
 
 from __future__ import annotations
 
 import numpy as np
+
+from windshear.symbolic.dryden import N_TURBULENCE_STATES, stationary_start
 
 
 def standard_noise(seed, n_samples: int) -> np.ndarray:
@@ -27,8 +31,65 @@ def standard_noise(seed, n_samples: int) -> np.ndarray:
     return np.random.default_rng(sequence).standard_normal((2, n_samples))
 
 
-def extension_noise(base: np.random.SeedSequence, extension: int, n_samples: int) -> np.ndarray:
-    """Standard noise of the ``extension``-th continuation of an undecided run (2, n_samples).
+def _sequence(seed) -> np.random.SeedSequence:
+    return seed if isinstance(seed, np.random.SeedSequence) else np.random.SeedSequence(seed)
+
+
+def turbulence_sequence(seed) -> np.random.SeedSequence:
+    """The SeedSequence of the turbulence that goes with the pilot noise of ``seed``: its child
+    ``spawn_key + (2,)``. Turbulence has its own stream, so switching it on changes neither the
+    pilot's noise nor the sampled microbursts and pilots (common random numbers).
+
+    Parameters
+    ----------
+    seed : int or numpy.random.SeedSequence
+        The seed of the pilot noise (:func:`standard_noise`).
+    """
+    sequence = _sequence(seed)
+    return np.random.SeedSequence(sequence.entropy, spawn_key=tuple(sequence.spawn_key) + (2,))
+
+
+def turbulence_draws(seed, n_samples: int) -> tuple:
+    """(start (5,), noise (3, n_samples)) of the Dryden turbulence of a run: the filters' initial
+    state from their stationary distribution, then the standard normals that drive them, held
+    like the pilot's noise over each noise period.
+
+    Parameters
+    ----------
+    seed : int or numpy.random.SeedSequence
+        The seed of the run's pilot noise (the turbulence draws from
+        :func:`turbulence_sequence` of it).
+    n_samples : int
+        Noise samples.
+    """
+    rng = np.random.default_rng(turbulence_sequence(seed))
+    start = stationary_start(rng.standard_normal(N_TURBULENCE_STATES))
+    return start, rng.standard_normal((3, n_samples))
+
+
+def run_noise(seed, n_samples: int, turbulence: bool) -> tuple:
+    """(noise, turbulence_start) of a run: the standard noise (2 or 5, n_samples), its
+    turbulence rows last, and the filters' initial state (None without turbulence).
+
+    Parameters
+    ----------
+    seed : int or numpy.random.SeedSequence
+        The run's noise seed.
+    n_samples : int
+        Noise samples.
+    turbulence : bool
+        Whether the loop has Dryden turbulence.
+    """
+    noise = standard_noise(seed, n_samples)
+    if not turbulence:
+        return noise, None
+    start, gusts = turbulence_draws(seed, n_samples)
+    return np.vstack([noise, gusts]), start
+
+
+def extension_noise(base: np.random.SeedSequence, extension: int, n_samples: int,
+                    turbulence: bool = False) -> np.ndarray:
+    """Standard noise of the ``extension``-th continuation of an undecided run (2 or 5 rows).
 
     Drawn from its own child of ``base`` (``spawn_key + (extension,)``), so a run flown on past
     the horizon continues with fresh noise that depends only on the run's own seed.
@@ -41,9 +102,11 @@ def extension_noise(base: np.random.SeedSequence, extension: int, n_samples: int
         Which continuation, 1 for the first.
     n_samples : int
         Noise samples of one horizon.
+    turbulence : bool
+        Append the turbulence rows (from the extension's own turbulence stream).
     """
     child = np.random.SeedSequence(base.entropy, spawn_key=tuple(base.spawn_key) + (extension,))
-    return standard_noise(child, n_samples)
+    return run_noise(child, n_samples, turbulence)[0]
 
 
 def extension_base(seed) -> np.random.SeedSequence:

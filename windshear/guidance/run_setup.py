@@ -15,7 +15,8 @@ from windshear.guidance.pade import pade_steady_state
 from windshear.guidance.pilot import PilotParameters
 from windshear.guidance.settings import GuidanceSettings
 from windshear.guidance.strategies import Strategy
-from windshear.symbolic.microburst import PARAMETER_NAMES, microburst_function
+from windshear.symbolic.dryden import N_TURBULENCE_STATES
+from windshear.symbolic.microburst import PARAMETER_NAMES
 from windshear.symbolic.ranges import check_number
 from windshear.symbolic.states import OUTPUT_INDEX
 from windshear.symbolic.trim import trim_glide_path
@@ -76,10 +77,10 @@ def start_position(settings: GuidanceSettings, microburst) -> tuple:
     return x0, (s.aim_point_x_m - x0) * tan_gamma
 
 
-def _start_point(settings: GuidanceSettings, microburst):
-    """Start position (x0, h0) and the microburst's wind and Jacobian there."""
-    x0, h0 = start_position(settings, microburst)
-    wind, jacobian = microburst_function()([x0, 0.0, -h0], microburst)
+def _start_point(loop: ClosedLoop, microburst):
+    """Start position (x0, h0) and the loop's microburst's wind and Jacobian there."""
+    x0, h0 = start_position(loop.settings, microburst)
+    wind, jacobian = loop.aircraft.microburst_wind([0.0] * 9 + [x0, 0.0, h0, 0.0], microburst)
     return (x0, h0), np.array(wind).ravel(), jacobian
 
 
@@ -101,7 +102,7 @@ def start_trim(loop: ClosedLoop, microburst):
     windshear.symbolic.trim.TrimResult
     """
     s = loop.settings
-    (x0, h0), wind, _ = _start_point(s, microburst)
+    (x0, h0), wind, _ = _start_point(loop, microburst)
     return trim_glide_path(loop.aircraft, s.approach_airspeed_m_s, -s.glide_slope_rad,
                            h0, x_m=x0, wind_ned_m_s=wind)
 
@@ -112,10 +113,13 @@ def _delay_pilot(pilot: PilotParameters | None) -> PilotParameters:
     return pilot if pilot is not None else PilotParameters.mean()
 
 
-def initial_conditions(loop: ClosedLoop, microburst, pilot: PilotParameters | None, trim=None):
+def initial_conditions(loop: ClosedLoop, microburst, pilot: PilotParameters | None, trim=None,
+                       turbulence_start=None):
     """(z0, trim) on the glide path at the start point, trimmed in the local wind.
 
     ``trim`` may be passed in when already known for this microburst (:func:`start_trim`).
+    With turbulence, ``turbulence_start`` is the Dryden filters' initial state
+    (:func:`windshear.guidance.noise.turbulence_start`; zeros if None).
 
     Parameters
     ----------
@@ -127,9 +131,11 @@ def initial_conditions(loop: ClosedLoop, microburst, pilot: PilotParameters | No
         The pilot (None: no pilot model).
     trim : windshear.symbolic.trim.TrimResult, optional
         The start trim, if already computed.
+    turbulence_start : numpy.ndarray (5,), optional
+        Initial Dryden filter states (only read when the settings switch turbulence on).
     """
     s = loop.settings
-    _, wind, jacobian = _start_point(s, microburst)
+    _, wind, jacobian = _start_point(loop, microburst)
     if trim is None:
         trim = start_trim(loop, microburst)
     y = np.array(loop.outputs_function(trim.state, trim.controls, wind, jacobian)).ravel()
@@ -137,8 +143,12 @@ def initial_conditions(loop: ClosedLoop, microburst, pilot: PilotParameters | No
     tau = _delay_pilot(pilot).reaction_delay_s
     pade = lambda u: np.array(ca.evalf(pade_steady_state(u, tau, s.pade_order))).ravel()  # noqa: E731
     n_reg = s.register_length
+    turbulence = {}
+    if s.turbulence:
+        turbulence = {"turbulence": np.zeros(N_TURBULENCE_STATES) if turbulence_start is None
+                      else np.asarray(turbulence_start, dtype=float)}
     z0 = loop.layout.join_numeric({
-        "aircraft": trim.state, "pade_f_factor": pade(f_factor),
+        **turbulence, "aircraft": trim.state, "pade_f_factor": pade(f_factor),
         "pade_pitch": pade(trim.theta_rad), "elevator_lag_rad": trim.elevator_rad,
         "hold_pitch_rad": 0.0, "hold_integral_m_times_s": 0.0, "actuators_rad": trim.controls[0:3],
         "mode": 0.0, "stall_latch": 0.0, "stall_active": 0.0, "stall_pitch_rad": 0.0,

@@ -9,6 +9,7 @@ from __future__ import annotations
 import math
 from dataclasses import asdict, dataclass, fields
 
+from windshear.symbolic.microburst_models import MATCHES, MODELS, MicroburstModel
 from windshear.symbolic.ranges import check_number, range_text
 
 
@@ -40,6 +41,22 @@ class GuidanceSettings:
     """Span of the flag-delay registers; longer sampled delays are clipped (and counted)."""
     pade_order: int = 1
     """Order of the Pade delay on continuous signals; 1 is the paper's eq. (1)."""
+
+    # --- environment: the microburst model and turbulence ------------------------------------
+    microburst_model: str = "paper"
+    """The wind field: "paper" (eqs. 17-20), "oseguera-bowles" or "vicroy", the last two fed the
+    paper's parameters through :mod:`windshear.symbolic.microburst_models`."""
+    microburst_match: str = "outflow"
+    """Which of the paper's intensities a mass-conserving model is given: "outflow" (the peak
+    outflow on the ring D/2) or "downdraft" (on the axis at ``downdraft_reference_height_m``)."""
+    peak_outflow_height_m: float = 75.0
+    """Height of the peak outflow of a mass-conserving model, m."""
+    downdraft_reference_height_m: float = 100.0
+    """Where ``microburst_match = "downdraft"`` matches the axis downdraft, m."""
+    turbulence_w20_m_s: float = 0.0
+    """Wind speed at 20 ft that sets the Dryden turbulence intensity (MIL-F-8785C low altitude,
+    sigma_w = 0.1 W20; :mod:`windshear.symbolic.dryden`), m/s; 0 turns turbulence off (light
+    7.7, moderate 15.4, severe 23.2 m/s: 15, 30, 45 kt)."""
 
     # --- approach (before the escape) ------------------------------------------------------
     approach_airspeed_m_s: float = 75.0
@@ -130,6 +147,17 @@ class GuidanceSettings:
                              f"multiple of noise_period_s = {self.noise_period_s}")
 
     @property
+    def microburst(self) -> MicroburstModel:
+        """The microburst model these settings select."""
+        return MicroburstModel(self.microburst_model, self.microburst_match,
+                               self.peak_outflow_height_m, self.downdraft_reference_height_m)
+
+    @property
+    def turbulence(self) -> bool:
+        """Whether Dryden turbulence is on."""
+        return self.turbulence_w20_m_s > 0.0
+
+    @property
     def substeps(self) -> int:
         """Integration steps per noise sample."""
         return int(round(self.noise_period_s / self.time_step_s))
@@ -174,8 +202,12 @@ SETTING_RANGES = {
     # name: (low, high, low_open, high_open); bounds of meaning, not of taste: beyond them the
     # setting makes the run meaningless (a zero Ki divides by zero in the bumpless transfer) or
     # impossible to compute (a 1e300 s run)
-    "time_step_s": (0.0, 0.1, True, False),
-    "noise_period_s": (0.0, 1.0, True, False),
+    # below 0.1 ms a run would take millions of steps (and the ratios below overflow)
+    "time_step_s": (1e-4, 0.1, False, False),
+    "peak_outflow_height_m": (10.0, 1000.0, False, False),
+    "downdraft_reference_height_m": (0.0, 1000.0, True, False),
+    "turbulence_w20_m_s": (0.0, 50.0, False, False),
+    "noise_period_s": (1e-3, 1.0, False, False),
     "final_time_s": (0.0, 600.0, True, False),
     "max_extensions": (0, 10, False, False),
     "max_reaction_delay_s": (0.0, 5.0, True, False),
@@ -212,6 +244,8 @@ SETTING_RANGES = {
 
 
 INTEGER_SETTINGS = ("pade_order", "max_extensions")
+CHOICE_SETTINGS = {"microburst_model": MODELS, "microburst_match": MATCHES}
+"""Settings that take one of a few names."""
 
 
 def check_setting(name: str, value) -> None:
@@ -224,6 +258,11 @@ def check_setting(name: str, value) -> None:
     value : int or float
         Its value.
     """
+    if name in CHOICE_SETTINGS:
+        if value not in CHOICE_SETTINGS[name]:
+            raise ValueError(f"setting {name} = {value!r} is not allowed; allowed: "
+                             f"{', '.join(CHOICE_SETTINGS[name])}")
+        return
     low, high, low_open, high_open = SETTING_RANGES[name]
     note = ""
     if name.endswith("_rad") and isinstance(value, (int, float)) and not isinstance(value, bool):

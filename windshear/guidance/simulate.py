@@ -17,7 +17,7 @@ import windshear
 from windshear.guidance.closed_loop import ClosedLoop
 from windshear.guidance.compiled_run import compiled_loop
 from windshear.guidance.history import history_table
-from windshear.guidance.noise import extension_base, extension_noise, standard_noise
+from windshear.guidance.noise import extension_base, extension_noise, run_noise
 from windshear.guidance.outcome import (
     BOOLEAN_COLUMNS,
     INTEGER_COLUMNS,
@@ -84,8 +84,12 @@ class SimulationResult:
         return {
             "windshear_version": windshear.__version__,
             "casadi_version": ca.__version__,
-            "pilot_seed": None if self.pilot is None else self.pilot_seed,
+            # the seed draws the pilot's noise and the turbulence
+            "pilot_seed": (None if self.pilot is None and not self.settings.turbulence
+                           else self.pilot_seed),
             "time_step_s": self.settings.time_step_s,
+            "microburst_model": self.settings.microburst.as_dict(),
+            "turbulence_w20_m_s": self.settings.turbulence_w20_m_s,
             "strategy": self.strategy.label,
             # pitch guidance has no commanded altitude
             "h_c_m": None if self.strategy is Strategy.PITCH else self.h_c_m,
@@ -166,19 +170,20 @@ def simulate(strategy="pitch", h_c: float = 40.0, microburst=DEFAULT_MICROBURST,
     settings = settings if settings is not None else GuidanceSettings()
     airframe = airframe if airframe is not None else load_airframe()
     loop, step, run = compiled_loop(airframe, settings)
-    z0, trim = initial_conditions(loop, microburst, pilot)
+    noise, turbulence_start = run_noise(pilot_seed, settings.noise_samples, settings.turbulence)
+    z0, trim = initial_conditions(loop, microburst, pilot, turbulence_start=turbulence_start)
     p, clipped = run_parameters(strategy, float(h_c), microburst, pilot, settings, trim.throttle)
-    noise = standard_noise(pilot_seed, settings.noise_samples)
     z_end, flown_on = fly_until_decided(
         lambda z, w, q: np.array(run(z, w, q)), np.array(run(z0, noise, p)), p[:, None],
-        lambda k, _: extension_noise(extension_base(pilot_seed), k, settings.noise_samples),
+        lambda k, _: extension_noise(extension_base(pilot_seed), k, settings.noise_samples,
+                                     settings.turbulence),
         loop.layout, settings.start_altitude_m, settings.max_extensions)
     z_end, extensions = z_end.ravel(), int(flown_on[0])
     recorded = None
     if history:
         # the same noise the summary run used, horizon after horizon, through one mapaccum
         noise = np.hstack([noise] + [extension_noise(extension_base(pilot_seed), k,
-                                                     settings.noise_samples)
+                                                     settings.noise_samples, settings.turbulence)
                                      for k in range(extensions)])
         n = settings.steps * (1 + extensions)
         trajectory = np.array(step.mapaccum(n)(z0, np.repeat(noise, settings.substeps, axis=1),

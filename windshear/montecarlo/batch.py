@@ -53,8 +53,9 @@ class PreparedStart:
         """
         if pilot_on not in self._states:
             pilot = sample["pilot"] if pilot_on else None
-            self._states[pilot_on] = initial_conditions(loop, sample["microburst"], pilot,
-                                                        trim=self.trim)[0]
+            self._states[pilot_on] = initial_conditions(
+                loop, sample["microburst"], pilot, trim=self.trim,
+                turbulence_start=sample.get("turbulence_start"))[0]
         return self._states[pilot_on]
 
 
@@ -153,7 +154,8 @@ class BatchRunner:
         z_end, extensions = fly_until_decided(
             self.run_columns, z_end, parameters,
             lambda k, columns: np.hstack([extension_noise(samples[j]["extension_seed"], k,
-                                                          settings.noise_samples)
+                                                          settings.noise_samples,
+                                                          settings.turbulence)
                                           for j in columns]),
             self.loop.layout, settings.start_altitude_m, settings.max_extensions)
         return summaries_from_states(self.loop.layout, z_end, settings.start_altitude_m,

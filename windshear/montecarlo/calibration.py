@@ -38,7 +38,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import stats
 
-from windshear.guidance.noise import extension_base, standard_noise
+from windshear.guidance.noise import extension_base, run_noise
 from windshear.guidance.outcome import escape_h_min, escapes, lost
 from windshear.guidance.pilot import PilotParameters
 from windshear.guidance.run_setup import DEFAULT_MICROBURST
@@ -95,13 +95,14 @@ def reference_settings(settings):
     return settings.replace(**REFERENCE_GAINS)
 
 
-def _fig11_samples(noise_seeds: int, noise_samples: int) -> list[dict]:
+def _fig11_samples(noise_seeds: int, noise_samples: int, turbulence: bool) -> list[dict]:
     samples = []
     for f_r, f_h in FIG11_ENCOUNTERS:
         microburst = np.array((f_r, f_h) + tuple(DEFAULT_MICROBURST[2:]))
         for seed in range(noise_seeds):
+            noise, start = run_noise(seed, noise_samples, turbulence)
             samples.append({"microburst": microburst, "pilot": PilotParameters.mean(),
-                            "noise": standard_noise(seed, noise_samples),
+                            "noise": noise, "turbulence_start": start,
                             "extension_seed": extension_base(seed)})
     return samples
 
@@ -260,7 +261,8 @@ def run_calibration(config, runner, grid_pi, grid_d, noise_seeds: int = 5,
     """
     samples = [draw_sample(config, i) for i in range(config.samples)]
     trims = runner.prepare(samples)
-    fig11_samples = _fig11_samples(noise_seeds, config.settings.noise_samples)
+    fig11_samples = _fig11_samples(noise_seeds, config.settings.noise_samples,
+                                   config.settings.turbulence)
     fig11_trims = runner.prepare(fig11_samples)
     records = []
     for scale_pi in grid_pi:

@@ -16,12 +16,9 @@ import itertools
 import math
 from pathlib import Path
 
-import numpy as np
-
-from windshear.guidance.outcome import lost
+from windshear.montecarlo.pairing import paired_crash_difference
 from windshear.montecarlo.report import streamed_case_summaries
 from windshear.montecarlo.results import iter_case_tables
-from windshear.montecarlo.statistics import paired_difference
 from windshear.study.config import StudyConfig
 from windshear.study.files import atomic_write_text, csv_text, write_json
 
@@ -57,16 +54,6 @@ def sweep_variants(config: StudyConfig) -> list[dict]:
             continue
         variants.append({"values": values, "settings": config.settings_with(values)})
     return variants
-
-
-def _paired(base_table, table, confidence):
-    order_a = np.argsort(base_table["sample"], kind="stable")
-    order_b = np.argsort(table["sample"], kind="stable")
-    usable = ((base_table["status"][order_a] == "ok") & (table["status"][order_b] == "ok")
-              & base_table["escaped"][order_a] & table["escaped"][order_b])
-    result = paired_difference(lost(table)[order_b][usable], lost(base_table)[order_a][usable],
-                               confidence)
-    return {**result, "ci": list(result["ci"])}
 
 
 def run_sweep(config: StudyConfig, out_dir, confidence: float = 0.95, **study_options) -> dict:
@@ -106,7 +93,7 @@ def run_sweep(config: StudyConfig, out_dir, confidence: float = 0.95, **study_op
     for result in results:
         tables = iter_case_tables(out_dir / result["folder"] / "samples.csv")
         for case, base_table, table in zip(result["cases"], iter_case_tables(base_samples), tables):
-            case["vs_base"] = _paired(base_table, table, confidence)
+            case["vs_base"] = paired_crash_difference(table, base_table, confidence)
     summary = {"axes": {axis: list(values) for axis, values in config.sweep.items()},
                "base": results[0]["values"], "seed": config.seed, "samples": config.samples,
                "confidence": confidence, "common_random_numbers": True,

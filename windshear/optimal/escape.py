@@ -249,12 +249,14 @@ class EscapeProblem:
     lateral_law : callable, optional
         ``lateral_law(x[13], beta_rad, held_rad[2]) -> (aileron_rad, rudder_rad)`` (default:
         :func:`held_lateral_law`).
+    microburst_model : windshear.symbolic.microburst_models.MicroburstModel, optional
+        The wind field (default: the paper's, eqs. 17-20).
     """
 
     def __init__(self, intervals: int = 100, substeps: int = 2, alpha_max_rad: float | None = None,
-                 airframe: Airframe | None = None, lateral_law=None):
+                 airframe: Airframe | None = None, lateral_law=None, microburst_model=None):
         self.airframe = airframe if airframe is not None else load_airframe()
-        self.aircraft = Aircraft(self.airframe)
+        self.aircraft = Aircraft(self.airframe, microburst_model=microburst_model)
         stall = self.airframe.alpha_stall_rad
         self.alpha_limit_rad = stall if alpha_max_rad is None else float(alpha_max_rad)
         if not 0.0 < self.alpha_limit_rad <= stall + 1e-12:

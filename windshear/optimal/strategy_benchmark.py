@@ -94,7 +94,8 @@ def benchmark_escape_problem(intervals: int, settings: GuidanceSettings,
     intervals : int
         Shooting intervals from the escape start to the end of the run.
     settings : GuidanceSettings
-        Guidance settings (lateral gains, stall-prevention alpha).
+        Guidance settings (lateral gains, stall-prevention alpha, the microburst model; no
+        turbulence: the optimum is deterministic).
     airframe : Airframe
         The airframe the strategies fly.
 
@@ -103,8 +104,12 @@ def benchmark_escape_problem(intervals: int, settings: GuidanceSettings,
     EscapeProblem
         Built once; reuse it for every encounter of a study.
     """
+    if settings.turbulence:
+        raise ValueError("the optimal escape is deterministic: compare it with the strategies "
+                         "without turbulence (turbulence_w20_m_s = 0)")
     return EscapeProblem(intervals, alpha_max_rad=settings.stall_alpha_rad, airframe=airframe,
-                         lateral_law=strategies_lateral_law(settings))
+                         lateral_law=strategies_lateral_law(settings),
+                         microburst_model=settings.microburst)
 
 
 def strategy_runs(microburst, h_c: float, settings: GuidanceSettings, airframe: Airframe,

@@ -12,11 +12,14 @@ from windshear.guidance.pilot import TABLE_1
 from windshear.guidance.run_setup import MICROBURST_RANGES
 from windshear.guidance.settings import GuidanceSettings
 from windshear.guidance.strategies import Strategy
-from windshear.study.distributions import ShiftedRayleigh, Uniform
+from windshear.study.distributions import FAMILIES, ShiftedFamily, ShiftedRayleigh, Uniform
 from windshear.symbolic.airframe import Airframe, AirframeError, airframe_with_overrides, load_airframe
+from windshear.symbolic.dryden import INTENSITY_W20_KT, intensity_w20_m_s
 from windshear.symbolic.microburst import PARAMETER_NAMES
+from windshear.symbolic.microburst_models import MATCHES, MODELS
 from windshear.symbolic.ranges import check_number
 from windshear.symbolic.toml_file import read_toml
+from windshear.symbolic.units import KNOT_M_S
 
 PILOT_FIELDS = tuple(TABLE_1)
 """Pilot parameters K of eq. (27) as named in the configuration (variances of pitch and motor
@@ -55,6 +58,8 @@ class StudyConfig:
         The configuration as read (recorded with every result).
     airframe : Airframe
         The airframe (with any ``[airframe]`` overrides).
+    robustness : dict
+        Model variants of ``windshear mc robustness`` (``[robustness]``).
     uncertain : dict
         Distribution of each model parameter declared uncertain (``[uncertain]``, the keys of
         :data:`UNCERTAIN_BOUNDS`); factors of ``windshear mc sensitivity``.
@@ -78,6 +83,23 @@ class StudyConfig:
     """Model parameters declared uncertain, name to distribution (``[uncertain]``)."""
     sweep: dict = field(default_factory=dict)
     """Strategy parameters to sweep, name to a tuple of values (``[sweep]``)."""
+    robustness: dict = field(default_factory=dict)
+    """Model variants of ``windshear mc robustness``, name to the tables it overrides
+    (``[robustness.variants.NAME]``, validated; :meth:`variant`)."""
+
+    def variant(self, name: str) -> StudyConfig:
+        """The study under one declared model variant: the same cases, samples and seed (common
+        random numbers), the variant's tables merged over the configuration's.
+
+        Parameters
+        ----------
+        name : str
+            A key of :attr:`robustness`.
+        """
+        if name not in self.robustness:
+            raise KeyError(f"no robustness variant {name!r}; declared: "
+                           f"{', '.join(self.robustness) or 'none'}")
+        return config_from_dict(_merged(self.raw, self.robustness[name]))
 
     def setting(self, key: str) -> float:
         """A setting of the study in the configuration's units (``escape_pitch_deg`` in degrees).
@@ -173,14 +195,26 @@ def _distribution(field_name, spec, kinds):
         if not low < high:
             _fail(f"{field_name}.high", high, f"must be greater than low = {low:g}")
         return Uniform(float(low), float(high))
-    extra = set(spec) - {"distribution", "mean", "shift"}
+    family = kind in FAMILIES
+    extra = set(spec) - {"distribution", "mean", "shift"} - ({"std"} if family else set())
     if extra:
         _fail(f"{field_name}.{sorted(extra)[0]}", spec[sorted(extra)[0]], "unknown key")
     shift = _number(f"{field_name}.shift", spec.get("shift", 0.0), low=0.0)
     if "mean" not in spec:
         _fail(f"{field_name}.mean", None, "missing")
     mean = _number(f"{field_name}.mean", spec["mean"], low=shift, low_open=True)
-    return ShiftedRayleigh.from_mean(float(mean), float(shift))
+    if not family:
+        return ShiftedRayleigh.from_mean(float(mean), float(shift))
+    if "std" not in spec:
+        # the spread of the Rayleigh with this mean and shift: only the shape differs
+        return ShiftedFamily.like_rayleigh(kind, float(mean), float(shift))
+    std = _number(f"{field_name}.std", spec["std"], low=0.0, high=10.0 * (mean - shift),
+                  low_open=True)
+    return ShiftedFamily(kind, float(shift), float(mean), float(std))
+
+
+def _lower_end(distribution) -> float:
+    return distribution.low if isinstance(distribution, Uniform) else distribution.shift
 
 
 MICROBURST_BOUNDS = {**MICROBURST_RANGES, "x_c_m": (-20000.0, 20000.0),
@@ -230,6 +264,125 @@ def _check_support(field_name, distribution, low, high):
             _fail(f"{field_name}.mean", float(f"{distribution.mean:.12g}"), f"must be <= {high:g}")
 
 
+MICROBURST_MODEL_KEYS = {"model": "microburst_model", "match": "microburst_match",
+                         "peak_outflow_height_m": "peak_outflow_height_m",
+                         "downdraft_reference_height_m": "downdraft_reference_height_m"}
+"""Keys of ``[microburst]`` besides the parameters' distributions, and the setting each sets
+(:mod:`windshear.symbolic.microburst_models`)."""
+TURBULENCE_KEYS = ("model", "intensity", "wind_speed_20ft_kt")
+"""Keys of ``[turbulence]``: model (only "dryden"), intensity ("none", "light", "moderate",
+"severe") or the 20-ft wind speed W20 in kt (0 to 100), not both."""
+ENVIRONMENT_SETTINGS = {**{v: "microburst" for v in MICROBURST_MODEL_KEYS.values()},
+                        "turbulence_w20_m_s": "turbulence"}
+"""Settings that belong to [microburst] or [turbulence], not [simulation]."""
+
+
+def _environment_settings(microburst_raw: dict, turbulence_raw: dict) -> dict:
+    """The settings of the microburst model and turbulence, from [microburst] and [turbulence]."""
+    changes = {}
+    for key, name in MICROBURST_MODEL_KEYS.items():
+        if key not in microburst_raw:
+            continue
+        value = microburst_raw[key]
+        if key in ("model", "match"):
+            allowed = MODELS if key == "model" else MATCHES
+            if value not in allowed:
+                _fail(f"microburst.{key}", value, f"allowed: {', '.join(allowed)}")
+        else:
+            value = float(_number(f"microburst.{key}", value,
+                                  *((10.0, 1000.0) if key == "peak_outflow_height_m"
+                                    else (0.0, 1000.0)),
+                                  low_open=key == "downdraft_reference_height_m"))
+        changes[name] = value
+    if turbulence_raw.get("model", "dryden") != "dryden":
+        _fail("turbulence.model", turbulence_raw["model"], "allowed: dryden")
+    if "intensity" in turbulence_raw and "wind_speed_20ft_kt" in turbulence_raw:
+        _fail("turbulence.wind_speed_20ft_kt", turbulence_raw["wind_speed_20ft_kt"],
+              "give either intensity or wind_speed_20ft_kt, not both")
+    if "intensity" in turbulence_raw:
+        level = turbulence_raw["intensity"]
+        if level not in ("none",) + tuple(INTENSITY_W20_KT):
+            _fail("turbulence.intensity", level,
+                  f"allowed: none, {', '.join(INTENSITY_W20_KT)}")
+        changes["turbulence_w20_m_s"] = 0.0 if level == "none" else intensity_w20_m_s(level)
+    elif "wind_speed_20ft_kt" in turbulence_raw:
+        knots = _number("turbulence.wind_speed_20ft_kt", turbulence_raw["wind_speed_20ft_kt"],
+                        0.0, 100.0)
+        changes["turbulence_w20_m_s"] = float(knots) * KNOT_M_S
+    elif turbulence_raw:
+        _fail("[turbulence]", turbulence_raw, "needs intensity or wind_speed_20ft_kt")
+    return changes
+
+
+VARIANT_SECTIONS = ("microburst", "turbulence", "pilot", "simulation", "airframe")
+"""Tables a robustness variant may override: the models, never the study's cases, samples or
+seed (so every variant flies the same encounters, pilots and noise)."""
+
+
+def _merged(raw: dict, override: dict) -> dict:
+    """``raw`` with each table of ``override`` merged over it, key by key; the result has no
+    [robustness] or [sweep] of its own."""
+    merged = {k: (dict(v) if isinstance(v, dict) else v) for k, v in raw.items()
+              if k not in ("robustness", "sweep")}
+    for section, table in override.items():
+        merged[section] = {**merged.get(section, {}), **table}
+    return merged
+
+
+def _robustness_variants(config: StudyConfig) -> dict:
+    """The validated ``[robustness.variants]`` of a configuration (name to its override tables).
+
+    A variant is a table of the :data:`VARIANT_SECTIONS` to merge over the configuration, plus
+    an optional ``pilot_family = "gamma" | "weibull" | "lognormal"``: every pilot parameter in that
+    family with its Rayleigh's shift and mean, and its standard deviation times
+    ``pilot_spread`` (1 by default: the Rayleigh's own)."""
+    table = _table(config.raw, "robustness", ("variants",))
+    variants = table.get("variants", {})
+    if not isinstance(variants, dict):
+        _fail("robustness.variants", variants, "must be a table of named variants")
+    result = {}
+    for name, spec in variants.items():
+        where = f"robustness.variants.{name}"
+        if name == "base":
+            _fail(where, spec, "'base' is the configuration itself; name the variant otherwise")
+        if not isinstance(spec, dict) or not spec:
+            _fail(where, spec, f"must be a non-empty table of {', '.join(VARIANT_SECTIONS)}")
+        unknown = set(spec) - set(VARIANT_SECTIONS) - {"pilot_family", "pilot_spread"}
+        if unknown:
+            key = sorted(unknown)[0]
+            _fail(f"{where}.{key}", spec[key], f"a variant may change "
+                  f"{', '.join(VARIANT_SECTIONS)}, pilot_family or pilot_spread")
+        if "pilot_spread" in spec and "pilot_family" not in spec:
+            _fail(f"{where}.pilot_spread", spec["pilot_spread"], "needs pilot_family")
+        spread = float(_number(f"{where}.pilot_spread", spec.get("pilot_spread", 1.0), 0.0, 5.0,
+                               low_open=True))
+        override = {k: v for k, v in spec.items() if k not in ("pilot_family", "pilot_spread")}
+        for key, value in override.items():
+            if not isinstance(value, dict):
+                _fail(f"{where}.{key}", value, "must be a table")
+        if "pilot_family" in spec:
+            family = spec["pilot_family"]
+            if family not in FAMILIES:
+                _fail(f"{where}.pilot_family", family, f"allowed: {', '.join(FAMILIES)}")
+            pilot = dict(override.get("pilot", {}))
+            for field_name, distribution in config.pilot.items():
+                if isinstance(distribution, Uniform):
+                    _fail(f"{where}.pilot_family", family,
+                          f"pilot.{field_name} is uniform; a family needs a shift and a mean")
+                spec_of = ShiftedFamily.like_rayleigh(family, distribution.mean,
+                                                      distribution.shift)
+                pilot.setdefault(field_name, {"distribution": family, "shift": distribution.shift,
+                                              "mean": distribution.mean,
+                                              "std": spread * spec_of.std})
+            override["pilot"] = pilot
+        try:
+            config_from_dict(_merged(config.raw, override))
+        except ConfigError as error:
+            raise ConfigError(f"{where}: {error}") from None
+        result[name] = override
+    return result
+
+
 def config_from_dict(raw: dict) -> StudyConfig:
     """Build and validate a study from the TOML's dictionary (missing tables take the paper's study).
 
@@ -243,7 +396,8 @@ def config_from_dict(raw: dict) -> StudyConfig:
     ConfigError
         Naming the field and its allowed range or values.
     """
-    sections = ("study", "microburst", "pilot", "simulation", "airframe", "uncertain", "sweep")
+    sections = ("study", "microburst", "turbulence", "pilot", "simulation", "airframe",
+                "uncertain", "sweep", "robustness")
     unknown = set(raw) - set(sections)
     if unknown:
         name = sorted(unknown)[0]
@@ -278,7 +432,7 @@ def config_from_dict(raw: dict) -> StudyConfig:
             _fail(name, study.get(name.split(".")[1]), f"lists {', '.join(repeated)} more than once; "
                   f"each entry must appear once")
 
-    microburst_raw = _table(raw, "microburst", PARAMETER_NAMES)
+    microburst_raw = _table(raw, "microburst", PARAMETER_NAMES + tuple(MICROBURST_MODEL_KEYS))
     defaults_microburst = {
         "f_r": {"distribution": "rayleigh", "mean": 2.0},
         "f_h": {"distribution": "rayleigh", "mean": 2.0},
@@ -300,29 +454,29 @@ def config_from_dict(raw: dict) -> StudyConfig:
     pilot = {}
     for name in PILOT_FIELDS:
         pilot[name] = _distribution(f"pilot.{name}", pilot_raw.get(name, defaults_pilot[name]),
-                                    ("rayleigh", "uniform"))
+                                    ("rayleigh", "uniform") + FAMILIES)
         _check_support(f"pilot.{name}", pilot[name], 0.0, PILOT_UPPER_BOUNDS[name])
     for name in ("reaction_delay_s", "neuromuscular_lag_s"):
         d = pilot[name]
-        if (d.shift if isinstance(d, ShiftedRayleigh) else d.low) <= 0.0:
+        if _lower_end(d) <= 0.0:
             _fail(f"pilot.{name}", "lower end 0", "a time constant needs a positive lower end")
 
     uncertain = {}
     for name, spec in _table(raw, "uncertain", tuple(UNCERTAIN_BOUNDS)).items():
         uncertain[name] = _distribution(f"uncertain.{name}", spec, ("rayleigh", "uniform"))
         _check_support(f"uncertain.{name}", uncertain[name], *UNCERTAIN_BOUNDS[name])
-        low = uncertain[name].shift if isinstance(uncertain[name], ShiftedRayleigh) \
-            else uncertain[name].low
-        if low <= 0.0:
+        if _lower_end(uncertain[name]) <= 0.0:
             _fail(f"uncertain.{name}", "lower end 0", "needs a positive lower end")
 
     simulation = raw.get("simulation", {})
     if not isinstance(simulation, dict):
         _fail("[simulation]", simulation, "must be a table")
-    changes = {}
-    allowed = set(GuidanceSettings.__dataclass_fields__)
+    changes = _environment_settings(microburst_raw, _table(raw, "turbulence", TURBULENCE_KEYS))
+    allowed = set(GuidanceSettings.__dataclass_fields__) - set(ENVIRONMENT_SETTINGS)
     for key, value in simulation.items():
         name = _setting_name(key)
+        if name in ENVIRONMENT_SETTINGS:
+            _fail(f"simulation.{key}", value, f"set it in [{ENVIRONMENT_SETTINGS[name]}]")
         if name not in allowed:
             _fail(f"simulation.{key}", value, "unknown setting (see windshear.guidance.settings)")
         if isinstance(value, bool) or not isinstance(value, (int, float)):
@@ -352,5 +506,6 @@ def config_from_dict(raw: dict) -> StudyConfig:
         airframe = airframe_with_overrides(overrides) if overrides else load_airframe()
     except AirframeError as error:
         raise ConfigError(f"airframe: {error}") from None
-    return StudyConfig(samples, seed, strategies, altitudes, tuple(pilot_cases), microburst,
-                       pilot, settings, raw, airframe, uncertain, sweep)
+    config = StudyConfig(samples, seed, strategies, altitudes, tuple(pilot_cases), microburst,
+                         pilot, settings, raw, airframe, uncertain, sweep)
+    return config.replace(robustness=_robustness_variants(config))

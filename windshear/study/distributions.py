@@ -1,4 +1,5 @@
-"""Probability distributions of the study: shifted Rayleigh (16) and uniform.
+"""Probability distributions of the study: shifted Rayleigh (16), uniform, and shifted gamma,
+Weibull and lognormal families for pilot parameters (scipy.stats).
 
 Shifted Rayleigh, eq. (16): ``f(x) = (x - x0)/sigma^2 exp(-(x - x0)^2 / (2 sigma^2))`` for
 x >= x0, with mean ``E = x0 + sigma sqrt(pi/2)``; sampled by inversion,
@@ -7,6 +8,7 @@ x >= x0, with mean ``E = x0 + sigma sqrt(pi/2)``; sampled by inversion,
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 
@@ -118,3 +120,114 @@ class Uniform:
             Where to evaluate.
         """
         return np.clip((np.asarray(x, dtype=float) - self.low) / (self.high - self.low), 0.0, 1.0)
+
+
+RAYLEIGH_COEFFICIENT_OF_VARIATION = math.sqrt((4.0 - math.pi) / math.pi)
+"""std / (mean - shift) of every (shifted) Rayleigh: 0.5227."""
+FAMILIES = ("gamma", "weibull", "lognormal")
+"""Shifted families besides the Rayleigh, each given by its shift, mean and standard deviation."""
+
+
+@functools.lru_cache(maxsize=64)
+def _frozen_family(family: str, shift: float, mean: float, std: float):
+    """The scipy distribution of y = x - shift (cached: a study draws from it per sample)."""
+    from scipy import special, stats
+
+    m = mean - shift
+    cv = std / m
+    if family == "gamma":
+        shape = 1.0 / cv**2
+        return stats.gamma(shape, scale=m / shape)
+    if family == "lognormal":
+        s2 = math.log1p(cv**2)
+        return stats.lognorm(math.sqrt(s2), scale=m * math.exp(-s2 / 2.0))
+    c = _weibull_shape(cv)
+    return stats.weibull_min(c, scale=m / special.gamma(1.0 + 1.0 / c))
+
+
+def _weibull_shape(coefficient_of_variation: float) -> float:
+    """Weibull shape c of a coefficient of variation (a decreasing function of c)."""
+    from scipy import optimize, special
+
+    def excess(c):
+        return (math.sqrt(special.gamma(1 + 2 / c) / special.gamma(1 + 1 / c) ** 2 - 1.0)
+                - coefficient_of_variation)
+    return optimize.brentq(excess, 0.05, 200.0, xtol=1e-15, rtol=1e-15, maxiter=500)
+
+
+@dataclass(frozen=True)
+class ShiftedFamily:
+    """A shifted gamma, Weibull or lognormal distribution with a given mean and standard
+    deviation: ``x = shift + y``, y > 0 of the family (scipy.stats).
+
+    Measured human reaction times are right-skewed; gamma (FAA-RD-79-74) and Weibull fits are
+    common, lognormal the usual third. Given the same shift and mean as the paper's Rayleigh of
+    Table 1, and by default its standard deviation too (``std = 0.5227 (mean - shift)``), the
+    families differ only in shape: the Weibull of that spread *is* the Rayleigh (shape 2).
+
+    Parameters
+    ----------
+    family : {"gamma", "weibull", "lognormal"}
+        The family.
+    shift : float
+        Lower end of the support.
+    mean : float
+        Mean, greater than ``shift``.
+    std : float
+        Standard deviation, positive.
+    """
+
+    family: str
+    shift: float
+    mean: float
+    std: float
+
+    def __post_init__(self):
+        if self.family not in FAMILIES:
+            raise ValueError(f"family = {self.family!r}; allowed: {', '.join(FAMILIES)}")
+        if not self.mean > self.shift or not self.std > 0.0:
+            raise ValueError(f"{self.family}: needs mean > shift and std > 0, got "
+                             f"shift {self.shift}, mean {self.mean}, std {self.std}")
+
+    @classmethod
+    def like_rayleigh(cls, family: str, mean: float, shift: float = 0.0) -> ShiftedFamily:
+        """The family with the mean, shift and standard deviation of the shifted Rayleigh.
+
+        Parameters
+        ----------
+        family : str
+            One of :data:`FAMILIES`.
+        mean, shift : float
+            As the Rayleigh's.
+        """
+        return cls(family, shift, mean, RAYLEIGH_COEFFICIENT_OF_VARIATION * (mean - shift))
+
+    def _frozen(self):
+        return _frozen_family(self.family, self.shift, self.mean, self.std)
+
+    def from_uniform(self, u):
+        """Inverse CDF at u in [0, 1).
+
+        Parameters
+        ----------
+        u : float or numpy.ndarray
+            Uniform numbers.
+        """
+        frozen = self._frozen()
+        if self.family == "gamma":
+            # the same inverse as frozen.ppf, without scipy's generic per-call overhead (1 ms)
+            from scipy import special
+
+            shape, scale = frozen.args[0], frozen.kwds["scale"]
+            return self.shift + scale * special.gammaincinv(shape, np.asarray(u))
+        return self.shift + frozen.ppf(np.asarray(u))
+
+    def cdf(self, x):
+        """Cumulative distribution function at x.
+
+        Parameters
+        ----------
+        x : float or numpy.ndarray
+            Where to evaluate.
+        """
+        return self._frozen().cdf(np.asarray(x, dtype=float) - self.shift)

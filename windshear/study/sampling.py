@@ -2,7 +2,8 @@
 
 Sample i draws from ``numpy.random.SeedSequence(seed, spawn_key=(i,))``, so it is the same
 whatever the chunking, thread count or number of workers. Within a sample the draws come in a
-fixed order (5 microburst parameters, 5 pilot parameters, then the noise), and every case of a
+fixed order (5 microburst parameters, 5 pilot parameters, then the noise; turbulence from its
+own child sequence), and every case of a
 study (strategy, h_c, pilot or not) uses the same sample i: common random numbers, so strategies
 are compared pairwise on identical encounters and pilots.
 """
@@ -11,6 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from windshear.guidance.noise import turbulence_draws
 from windshear.guidance.pilot import PilotParameters
 from windshear.study.config import PILOT_FIELDS, StudyConfig, config_from_dict
 from windshear.symbolic.microburst import PARAMETER_NAMES
@@ -46,7 +48,9 @@ def draw_pilot(distributions: dict, uniforms) -> PilotParameters:
 def draw_sample(config: StudyConfig, index: int) -> dict:
     """Microburst parameters (5,), pilot (PilotParameters), standard noise (2, M) of sample i, and the
     seed of the noise of its extensions past the horizon
-    (:func:`windshear.guidance.noise.extension_noise`).
+    (:func:`windshear.guidance.noise.extension_noise`). With turbulence, the noise has three
+    more rows and ``turbulence_start`` the filters' initial state, both from the sample's
+    turbulence stream (``spawn_key=(i, 2)``), so the other draws do not change.
 
     Parameters
     ----------
@@ -61,8 +65,14 @@ def draw_sample(config: StudyConfig, index: int) -> dict:
                       for n, u in zip(PARAMETER_NAMES, uniforms[:5])])
     pilot = draw_pilot(config.pilot, uniforms[5:])
     noise = rng.standard_normal((2, config.settings.noise_samples))
-    return {"microburst": microburst, "pilot": pilot, "noise": noise,
-            "extension_seed": np.random.SeedSequence(config.seed, spawn_key=(int(index), 1))}
+    sample = {"microburst": microburst, "pilot": pilot, "noise": noise,
+              "extension_seed": np.random.SeedSequence(config.seed, spawn_key=(int(index), 1))}
+    if config.settings.turbulence:
+        start, gusts = turbulence_draws(np.random.SeedSequence(config.seed, spawn_key=(int(index),)),
+                                        config.settings.noise_samples)
+        sample["noise"] = np.vstack([noise, gusts])
+        sample["turbulence_start"] = start
+    return sample
 
 
 def sample_pilot(seed: int) -> PilotParameters:

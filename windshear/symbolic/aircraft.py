@@ -32,12 +32,10 @@ from windshear.symbolic.airframe import Airframe, load_airframe
 from windshear.symbolic.atmosphere import density_kg_m3, speed_of_sound_m_s
 from windshear.symbolic.f_factor import f_factor_expression
 from windshear.symbolic.kinematics import body_to_ned, euler_rates, inertia_tensor
-from windshear.symbolic.microburst import microburst_function
+from windshear.symbolic.microburst_models import MicroburstModel, model_function
 from windshear.symbolic.propulsion import thrust_command_n
 from windshear.symbolic.states import CONTROL_NAMES, N_CONTROLS, N_STATES, OUTPUT_NAMES
 from windshear.symbolic.units import STANDARD_GRAVITY_M_S2
-
-_MICROBURST = microburst_function()
 
 
 class Aircraft:
@@ -54,10 +52,17 @@ class Aircraft:
         Ground effect at the height h (the state x[11]) above the runway. Off for free-air
         checks at sea-level density, such as the data sheet's trim point (h = 0 would be on
         the ground).
+    microburst_model : MicroburstModel, optional
+        The wind field of :meth:`microburst_wind` (default: the paper's, eqs. 17-20;
+        :mod:`windshear.symbolic.microburst_models`).
     """
 
     def __init__(self, airframe: Airframe | None = None, aerodynamics: bool = True,
-                 thrust: bool = True, gravity: bool = True, ground_effect: bool = True):
+                 thrust: bool = True, gravity: bool = True, ground_effect: bool = True,
+                 microburst_model: MicroburstModel | None = None):
+        self.microburst_model = microburst_model if microburst_model is not None \
+            else MicroburstModel()
+        self._microburst = model_function(self.microburst_model)
         self.airframe = airframe if airframe is not None else load_airframe()
         self.ground_effect = ground_effect
         self.aerodynamics = aerodynamics
@@ -265,7 +270,8 @@ class Aircraft:
         x : casadi.SX (13,)
             Aircraft state (its position is used).
         microburst : casadi.SX or sequence (5,)
-            [f_r, f_h, D_m, x_c_m, y_c_m], eq. (26).
+            [f_r, f_h, D_m, x_c_m, y_c_m], eq. (26), mapped to the aircraft's microburst model
+            (:mod:`windshear.symbolic.microburst_models`).
 
         Returns
         -------
@@ -273,7 +279,7 @@ class Aircraft:
         wind_jacobian_ned_1_s : casadi.SX (3, 3)
         """
         position = ca.vertcat(x[9], x[10], -x[11])
-        return _MICROBURST(position, microburst)
+        return self._microburst(position, microburst)
 
     # -- CasADi Functions ----------------------------------------------------------------------
     def dynamics_function(self) -> ca.Function:

@@ -55,6 +55,35 @@ def wind_ned_expression(position_ned_m, microburst):
     return ca.vertcat(dx * radial_over_r, dy * radial_over_r, -w_h)
 
 
+def ring_outflow_m_s(f_r, diameter_m):
+    """The outflow (17) on the ring r = D/2, m/s: ``f_r (10 - 100 / ((D/200)^2 + 10))``.
+
+    The paper calls D the diameter of the peak-outflow contour; other microburst models are
+    matched to this value (:mod:`windshear.symbolic.microburst_models`).
+
+    Parameters
+    ----------
+    f_r : casadi.SX or float
+        Radial intensity.
+    diameter_m : casadi.SX or float
+        D, m.
+    """
+    return f_r * (10.0 - 100.0 / ((diameter_m / 200.0) ** 2 + 10.0))
+
+
+def axis_downdraft_m_s(f_h, altitude_m):
+    """The downdraft (18) on the axis, m/s positive down: ``0.04 f_h h``.
+
+    Parameters
+    ----------
+    f_h : casadi.SX or float
+        Downdraft intensity.
+    altitude_m : casadi.SX or float
+        h, m.
+    """
+    return 0.04 * f_h * altitude_m
+
+
 @functools.lru_cache(maxsize=1)
 def microburst_function():
     """CasADi Function ``microburst(position_ned_m[3], microburst[5]) -> (wind_ned_m_s[3], jacobian[3x3])``.

@@ -1,0 +1,76 @@
+"""The figures of a robustness study: P(crash) against h_c per strategy, a panel per variant."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from windshear.symbolic.plotting import headless_pyplot
+
+STRATEGY_STYLE = {"pitch": ("tab:blue", "s"), "dive": ("tab:green", "o"),
+                  "altitude": ("tab:red", "^")}
+
+
+def robustness_figures(summary: dict, out_dir, columns: int = 4) -> list[Path]:
+    """Draw ``robustness.json``'s content like the paper's Figs. 5 and 7: one figure per pilot
+    setting (``robustness_pilot.png``, ``robustness_no_pilot.png``), a panel per variant, P(crash)
+    of each strategy against h_c with its 95 % limits (pitch guidance, which has no h_c, as a
+    line and a band).
+
+    Parameters
+    ----------
+    summary : dict
+        :func:`windshear.montecarlo.robustness.run_robustness`'s result.
+    out_dir : str or pathlib.Path
+        Folder of the PNGs.
+    columns : int
+        Panels per row.
+    """
+    plt = headless_pyplot()
+    variants = summary["variants"]
+    written = []
+    for pilot in sorted({c["pilot"] for c in variants[0]["cases"]}, reverse=True):
+        n_cols = min(columns, len(variants))
+        n_rows = -(-len(variants) // n_cols)
+        fig, axes = plt.subplots(n_rows, n_cols, sharex=True, sharey=True, squeeze=False,
+                                 figsize=(2.6 * n_cols + 0.4, 2.3 * n_rows + 0.7))
+        for k, variant in enumerate(variants):
+            ax = axes[k // n_cols][k % n_cols]
+            _panel(ax, [c for c in variant["cases"] if c["pilot"] == pilot])
+            ax.set_title(variant["variant"], fontsize=8)
+            if k % n_cols == 0:
+                ax.set_ylabel("P(crash)", fontsize=8)
+            if k // n_cols == n_rows - 1 or k + n_cols >= len(variants):
+                ax.set_xlabel("h_c (m)", fontsize=8)
+        for k in range(len(variants), n_rows * n_cols):
+            axes[k // n_cols][k % n_cols].set_visible(False)
+        axes[0][0].set_ylim(bottom=0.0)
+        axes[0][0].legend(fontsize=7, frameon=False)
+        fig.suptitle(f"{'With the pilot' if pilot else 'Without the pilot'}: P(crash) under each "
+                     f"model variant ({summary['samples']} samples each, common random numbers; "
+                     f"95 % Clopper-Pearson)", fontsize=9)
+        fig.tight_layout()
+        path = Path(out_dir) / f"robustness_{'pilot' if pilot else 'no_pilot'}.png"
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fig.savefig(path, dpi=130)
+        plt.close(fig)
+        written.append(path)
+    return written
+
+
+def _panel(ax, cases: list[dict]) -> None:
+    heights = sorted({c["h_c_m"] for c in cases if c["h_c_m"] is not None})
+    for strategy, (colour, marker) in STRATEGY_STYLE.items():
+        mine = [c for c in cases if c["strategy"] == strategy]
+        if not mine:
+            continue
+        if mine[0]["h_c_m"] is None:
+            ax.axhspan(*mine[0]["p_crash_ci"], color=colour, alpha=0.15, lw=0)
+            ax.axhline(mine[0]["p_crash"], color=colour, lw=1, label=strategy)
+            continue
+        mine.sort(key=lambda c: c["h_c_m"])
+        p = [c["p_crash"] for c in mine]
+        ax.errorbar(heights, p, yerr=[[v - c["p_crash_ci"][0] for v, c in zip(p, mine)],
+                                      [c["p_crash_ci"][1] - v for v, c in zip(p, mine)]],
+                    color=colour, marker=marker, ms=3, lw=1, capsize=1.5, label=strategy)
+    ax.grid(alpha=0.3)
+    ax.tick_params(labelsize=7)
