@@ -37,7 +37,13 @@ def register(subparsers) -> None:
                          description="Run every case (strategy x h_c x pilot) of CONFIG over "
                                      "its samples; write DIR/samples.csv and DIR/metadata.json.")
     run.add_argument("config", metavar="CONFIG", help="study configuration (examples/paper.toml)")
-    _common(run)
+    _common(run, samples_help="samples per case; with --target-ci, the most it may fly")
+    run.add_argument("--target-ci", type=float, metavar="H",
+                     help="stop at this precision: add samples until every case's 95 %% "
+                          "interval of P(crash) has a half-width of at most H (0 < H < 0.5)")
+    run.add_argument("--target-step", type=integer_in(1, 10_000_000), default=100, metavar="N",
+                     help="with --target-ci, samples added between checks; a multiple of "
+                          "--chunk (default 100)")
     run.set_defaults(handler=run_handler)
 
     report = sub.add_parser("report", help="statistics and figures of a finished study",
@@ -153,18 +159,19 @@ def _run_chunked(args, run):
         executor.close()
 
 
-def _execute(config, args, figures_dir=None) -> int:
+def _execute(config, args, figures_dir=None, target=None) -> int:
     from windshear.montecarlo.report import streamed_case_summaries
     from windshear.montecarlo.study import run_study
 
-    metadata = _run_chunked(args, functools.partial(run_study, config, args.out))
+    metadata = _run_chunked(args, functools.partial(run_study, config, args.out, target=target))
     if metadata is None:
         return 1
     for entry in metadata.get("recomputed_chunks", []):
         print(f"windshear mc: chunk {entry['chunk']} was recomputed: {entry['problem']}",
               file=sys.stderr)
     # one case in memory at a time: the summary and figures of a study of any size
-    cases = streamed_case_summaries(Path(args.out) / "samples.csv")
+    cases = streamed_case_summaries(Path(args.out) / "samples.csv",
+                                    points_per_scrambling=_points(metadata))
     if figures_dir is not None:
         from windshear.montecarlo.figures import write_study_figures
 
@@ -177,28 +184,47 @@ def _execute(config, args, figures_dir=None) -> int:
 
 def _emit(cases, metadata, as_json, out_dir) -> None:
     summary = {"cases": [_clean(c) for c in cases], "seed": metadata["seed"],
+               "samples": metadata["samples"], "estimator": _estimator(metadata),
                "backend": metadata["backend"], "runs": metadata["runs"],
                "windshear_version": metadata["windshear_version"],
-               "common_random_numbers": True, "out": str(out_dir)}
+               "common_random_numbers": True, "out": str(out_dir),
+               **({"target": metadata["target"]} if "target" in metadata else {})}
     if as_json:
         print_json(summary)
         return
-    print(f"{'strategy':>9s} {'h_c':>5s} {'pilot':>6s} {'n':>5s} {'P(crash) [95% CP]':>24s} "
-          f"{'P(LOC)':>7s} {'P(stall)':>9s} {'no alarm':>8s} {'excluded':>8s}")
+    print(f"{'strategy':>9s} {'h_c':>5s} {'pilot':>6s} {'n':>5s} {'P(crash) [95%]':>24s} "
+          f"{'+-':>6s} {'P(LOC)':>7s} {'P(stall)':>9s} {'no alarm':>8s} {'excluded':>8s}")
     for c in cases:
         h_c = "-" if c["h_c_m"] is None else f"{c['h_c_m']:g}"
         lo, hi = c["p_crash_ci"]
         print(f"{c['strategy']:>9s} {h_c:>5s} {'yes' if c['pilot'] else 'no':>6s} {c['n']:5d} "
-              f"{c['p_crash']:8.3f} [{lo:.3f}, {hi:.3f}] {c['p_loss_of_control']:7.3f} "
-              f"{c['p_stall']:9.3f} "
+              f"{c['p_crash']:8.3f} [{lo:.3f}, {hi:.3f}] {c['p_crash_half_width']:6.3f} "
+              f"{c['p_loss_of_control']:7.3f} {c['p_stall']:9.3f} "
               f"{c['n_no_alarm']:8d} {excluded(c):8d}")
-    print(f"(same microbursts and pilots for every case: differences are paired; P(crash) counts "
-          f"ground contact and loss of control (LOC, the state left the model's envelope); "
-          f"excluded = non-finite or untrimmable start; results in {out_dir})")
+    print(f"({summary['estimator']}, {metadata['samples']} samples per case, {metadata['runs']} "
+          f"runs; same microbursts and pilots for every case: differences are paired; P(crash) "
+          f"counts ground contact and loss of control (LOC, the state left the model's "
+          f"envelope); 95 % limits {cases[0]['interval'] if cases else ''}, +- their "
+          f"half-width; excluded = non-finite or untrimmable start; results in {out_dir})")
+    target = metadata.get("target")
+    if target:
+        verdict = "met" if target["met"] else "NOT met (the sample cap was reached)"
+        widest = target["stages"][-1]["widest_half_width"] if target["stages"] else float("nan")
+        print(f"precision target +-{target['half_width']:g}: {verdict} after "
+              f"{metadata['samples']} samples (checked every {target['step']}, cap "
+              f"{target['cap']}); widest half-width {widest:.4f}")
     undecided = sum(c["n_undecided"] for c in cases)
     if undecided:
         print(f"{undecided} escape(s) still below the start height and descending after every "
               f"extension: outcome 'undecided', in n but not in P(crash)")
+
+
+def _estimator(metadata) -> str:
+    return metadata.get("estimator", "plain Monte Carlo")
+
+
+def _points(metadata) -> int:
+    return metadata.get("sampling", {}).get("points_per_scrambling", 0)
 
 
 def excluded(case) -> int:
@@ -312,7 +338,18 @@ def robustness_handler(args) -> int:
 def run_handler(args) -> int:
     config = _override(_load(args.config), args)
     _refuse_uncertain(config)
-    return _execute(config, args)
+    target = None
+    if args.target_ci is not None:
+        from windshear.montecarlo.precision import PrecisionTarget
+
+        if config.sampling != "mc":
+            raise UserError("--target-ci adds plain samples: it needs sampling = \"mc\"")
+        try:
+            target = PrecisionTarget(args.target_ci, args.target_step)
+            target.stages(config.samples, args.chunk)
+        except ValueError as error:
+            raise UserError(f"--target-ci/--target-step: {error}") from None
+    return _execute(config, args, target=target)
 
 
 def sensitivity_handler(args) -> int:
@@ -377,8 +414,8 @@ def report_handler(args) -> int:
                             f"failed): run the same 'windshear mc run ... --out {folder}' again "
                             f"with --resume")
         raise UserError(f"{folder} has no samples.csv and metadata.json; run 'windshear mc run'")
-    cases = streamed_case_summaries(folder / "samples.csv")
     metadata = json.loads((folder / "metadata.json").read_text())
+    cases = streamed_case_summaries(folder / "samples.csv", points_per_scrambling=_points(metadata))
     if args.figures:
         write_study_figures(folder / "samples.csv", args.figures, cases)
     _emit(cases, metadata, args.json, folder)

@@ -18,7 +18,12 @@ from __future__ import annotations
 import numpy as np
 
 from windshear.guidance.outcome import escape_h_min, lost
-from windshear.montecarlo.statistics import anderson_burstein, clopper_pearson, paired_difference
+from windshear.montecarlo.statistics import (
+    anderson_burstein,
+    clopper_pearson,
+    paired_difference,
+    replicate_ratio_interval,
+)
 
 
 def case_masks(table: dict):
@@ -61,7 +66,8 @@ def _probability(count, n, confidence):
 
 
 def case_summaries(table: dict, confidence: float = 0.95,
-                   beyond_aero_data_deg: float | None = None) -> list[dict]:
+                   beyond_aero_data_deg: float | None = None,
+                   points_per_scrambling: int = 0) -> list[dict]:
     """Statistics of every case; ``crash_vs_pitch`` is the paired difference
     P(crash) - P(crash of pitch guidance) over the samples both escaped (same pilot setting).
 
@@ -76,6 +82,12 @@ def case_summaries(table: dict, confidence: float = 0.95,
         Level of the intervals.
     beyond_aero_data_deg : float, optional
         As above, deg.
+    points_per_scrambling : int
+        0 for plain Monte Carlo. For a randomised QMC study, its points per scrambling: the
+        probabilities' intervals and ``crash_vs_pitch`` then come from the spread of the
+        independent scramblings (sample // points_per_scrambling,
+        :func:`windshear.montecarlo.statistics.replicate_ratio_interval`), not from the binomial,
+        which does not hold for QMC points; the Anderson-Burstein intervals are None.
     """
     if beyond_aero_data_deg is None:
         from windshear.symbolic.airframe import load_airframe
@@ -112,6 +124,7 @@ def case_summaries(table: dict, confidence: float = 0.95,
             "n_delay_clipped": int(np.sum(table["delay_clipped"][mask])),
             "crashes": crashes,
             "p_crash": crash["p"], "p_crash_ci": crash["ci"],
+            "p_crash_half_width": 0.5 * (crash["ci"][1] - crash["ci"][0]),
             "p_crash_ci_anderson_burstein": crash["ci_anderson_burstein"],
             "ground_contacts": ground,
             "p_ground_contact": ground_contact["p"], "p_ground_contact_ci": ground_contact["ci"],
@@ -124,12 +137,34 @@ def case_summaries(table: dict, confidence: float = 0.95,
             "h_min_median_m": _quantile(h_min, 0.5),
             "h_min_p10_m": _quantile(h_min, 0.1),
             "crash_vs_pitch": _paired_vs_pitch(table, mask, _pitch_reference(masks, pilot),
-                                               confidence),
+                                               confidence, points_per_scrambling),
+            "interval": ("clopper-pearson" if not points_per_scrambling else
+                         "student-t over the RQMC scramblings"),
         })
+        if points_per_scrambling:
+            cases[-1].update(_replicate_probabilities(table, mask, escaped, confidence,
+                                                      points_per_scrambling))
     return cases
 
 
-def _paired_vs_pitch(table, mask, reference, confidence):
+def _replicate_probabilities(table, mask, escaped, confidence, points) -> dict:
+    """The probabilities' intervals of an RQMC case, from its scramblings."""
+    replicate = np.asarray(table["sample"][mask], dtype=int) // points
+    result = {}
+    for name, events in (("p_crash", lost(table, mask)),
+                         ("p_ground_contact", np.asarray(table["crashed"])[mask]),
+                         ("p_loss_of_control", np.asarray(table["loss_of_control"])[mask]),
+                         ("p_stall", np.asarray(table["stall_triggered"])[mask])):
+        estimate = replicate_ratio_interval(events, escaped, replicate, confidence)
+        result[f"{name}_ci"] = estimate["ci"]
+    result["p_crash_half_width"] = 0.5 * (result["p_crash_ci"][1] - result["p_crash_ci"][0])
+    result["p_crash_ci_anderson_burstein"] = None
+    result["p_stall_ci_anderson_burstein"] = None
+    result["scramblings"] = int(np.unique(replicate).size)
+    return result
+
+
+def _paired_vs_pitch(table, mask, reference, confidence, points_per_scrambling=0):
     if reference is None:
         return None
     ours = {int(i): k for i, k in zip(table["sample"][mask], np.flatnonzero(mask))}
@@ -143,11 +178,16 @@ def _paired_vs_pitch(table, mask, reference, confidence):
     b = lost(table, [theirs[i] for i in usable])
     result = paired_difference(a, b, confidence)
     result["ci"] = list(result["ci"])
+    if points_per_scrambling:
+        replicate = np.asarray(usable) // points_per_scrambling
+        result["ci"] = replicate_ratio_interval(a.astype(float) - b, np.ones(len(usable), bool),
+                                                replicate, confidence)["ci"]
     return result
 
 
 def streamed_case_summaries(path, confidence: float = 0.95,
-                            beyond_aero_data_deg: float | None = None) -> list[dict]:
+                            beyond_aero_data_deg: float | None = None,
+                            points_per_scrambling: int = 0) -> list[dict]:
     """:func:`case_summaries` of a samples.csv, reading one case at a time.
 
     Memory holds the case in hand and the pitch-guidance cases its paired differences need,
@@ -163,6 +203,8 @@ def streamed_case_summaries(path, confidence: float = 0.95,
         Level of the intervals.
     beyond_aero_data_deg : float, optional
         As in :func:`case_summaries`.
+    points_per_scrambling : int
+        As in :func:`case_summaries` (0: plain Monte Carlo).
     """
     from windshear.montecarlo.results import iter_case_tables
 
@@ -176,7 +218,9 @@ def streamed_case_summaries(path, confidence: float = 0.95,
         reference = pitch.get(bool(table["pilot"][0]))
         if table["strategy"][0] != "pitch" and reference is not None:
             joined = {name: np.concatenate([reference[name], table[name]]) for name in table}
-            summaries.append(case_summaries(joined, confidence, beyond_aero_data_deg)[1])
+            summaries.append(case_summaries(joined, confidence, beyond_aero_data_deg,
+                                            points_per_scrambling)[1])
         else:
-            summaries.append(case_summaries(table, confidence, beyond_aero_data_deg)[0])
+            summaries.append(case_summaries(table, confidence, beyond_aero_data_deg,
+                                            points_per_scrambling)[0])
     return summaries

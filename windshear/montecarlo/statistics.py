@@ -123,3 +123,48 @@ def paired_difference(events_a, events_b, confidence: float = 0.95) -> dict:
     half = z * math.sqrt(max(variance, 0.0)) if n else math.nan
     return {"difference": difference, "ci": (difference - half, difference + half), "n": n,
             "only_a": only_a, "only_b": only_b}
+
+
+def replicate_ratio_interval(events, counted, replicate, confidence: float = 0.95) -> dict:
+    """``sum(events) / sum(counted)`` with its interval from independent replicates.
+
+    For randomised QMC: each run belongs to one of R independent, identically distributed
+    replicates (scramblings). The estimate is the pooled ratio; its standard error comes from
+    the R linearised replicate residuals ``(E_r - p N_r) / mean(N)`` (the delta method for a
+    ratio, which P(crash) per escape is), and the interval uses Student's t with R - 1 degrees
+    of freedom. Clipped to [0, 1] when the events are 0/1.
+
+    Parameters
+    ----------
+    events : array_like of float
+        Per run, the event (0/1) or a paired difference of events (-1, 0, 1).
+    counted : array_like of bool
+        Per run, whether it is in the denominator (escaped, finite).
+    replicate : array_like of int
+        Per run, its replicate (0 .. R - 1).
+    confidence : float
+        Two-sided level.
+
+    Returns
+    -------
+    dict
+        ``p``, ``ci`` (list), ``se``, ``replicates``.
+    """
+    counted = np.asarray(counted, dtype=bool)
+    events = np.where(counted, np.asarray(events, dtype=float), 0.0)
+    replicate = np.asarray(replicate, dtype=int)
+    labels, index = np.unique(replicate, return_inverse=True)
+    r = labels.size
+    total_events = np.bincount(index, weights=events, minlength=r)
+    total_counted = np.bincount(index, weights=counted.astype(float), minlength=r)
+    n = total_counted.sum()
+    if n == 0 or r < 2:
+        return {"p": math.nan, "ci": [math.nan, math.nan], "se": math.nan, "replicates": int(r)}
+    p = total_events.sum() / n
+    residuals = (total_events - p * total_counted) / (n / r)
+    se = float(np.std(residuals, ddof=1) / math.sqrt(r))
+    half = float(stats.t.ppf(0.5 + confidence / 2, r - 1)) * se
+    low, high = p - half, p + half
+    if np.all((events == 0.0) | (events == 1.0)):
+        low, high = max(low, 0.0), min(high, 1.0)
+    return {"p": float(p), "ci": [float(low), float(high)], "se": se, "replicates": int(r)}

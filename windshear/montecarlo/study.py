@@ -1,4 +1,5 @@
-"""Run a Monte Carlo study: every case over every sample, chunk by chunk.
+"""Run a Monte Carlo study: every case over every sample, chunk by chunk (or, asked for a
+precision, stage by stage until it is reached: :mod:`windshear.montecarlo.precision`).
 
 Each finished (chunk, case) block is written atomically to ``DIR/chunks/`` as it completes, so
 an interrupted run loses nothing already computed; ``resume=True`` computes only the missing
@@ -22,6 +23,8 @@ import windshear
 from windshear.montecarlo.chunk_files import chunk_problem, read_chunk, write_chunk
 from windshear.montecarlo.chunks import ChunkTask, compute_chunk, process_runner
 from windshear.montecarlo.columnar import PARQUET_FILE, write_parquet
+from windshear.montecarlo.precision import PrecisionTarget, half_width, unmet_cases
+from windshear.montecarlo.report import streamed_case_summaries
 from windshear.montecarlo.results import read_samples
 from windshear.study.config import StudyConfig
 from windshear.study.executors import LocalExecutor
@@ -127,7 +130,7 @@ def chunk_path(chunks_dir: Path, start: int, case) -> Path:
 
 def run_study(config: StudyConfig, out_dir, threads: int = 1, chunk_size: int = 100,
               backend: str = "auto", resume: bool = False, progress: bool = True,
-              executor=None, design=None) -> dict:
+              executor=None, design=None, target: PrecisionTarget | None = None) -> dict:
     """Run the study and write its files; returns the metadata dictionary.
 
     ``executor`` runs the chunk tasks (default: :class:`LocalExecutor`, in this process; a
@@ -156,7 +159,15 @@ def run_study(config: StudyConfig, out_dir, threads: int = 1, chunk_size: int = 
     design : windshear.study.sensitivity_design.SensitivityDesign, optional
         Run the rows of a sensitivity design (its ``rows`` replace ``config.samples``) instead
         of random samples; recorded in the plan and the metadata.
+    target : windshear.montecarlo.precision.PrecisionTarget, optional
+        Stop at this precision (:mod:`windshear.montecarlo.precision`): ``config.samples`` is
+        then the cap, and the metadata's ``samples`` the count the study stopped at.
     """
+    if design is not None and target is not None:
+        raise ValueError("a sensitivity design has a fixed number of rows: no precision target")
+    if config.sampling == "rqmc" and target is not None:
+        raise ValueError("a precision target adds plain samples; an RQMC study has a fixed "
+                         "number of scramblings (sampling = \"mc\" to stop at a precision)")
     if design is not None:
         config = config.replace(samples=design.rows)
     elif config.uncertain:
@@ -167,6 +178,7 @@ def run_study(config: StudyConfig, out_dir, threads: int = 1, chunk_size: int = 
     chunks_dir = out_dir / "chunks"
     started = time.perf_counter()
     executor = executor if executor is not None else LocalExecutor()
+    sizes = [config.samples] if target is None else target.stages(config.samples, chunk_size)
     # decide the backend here, once, so every worker computes with the same one; this process's
     # runner is cached, so in-process chunks reuse it instead of loading the library again
     _, backend = process_runner(config.airframe, config.settings, backend, threads)
@@ -182,11 +194,74 @@ def run_study(config: StudyConfig, out_dir, threads: int = 1, chunk_size: int = 
         "samples": config.samples, "chunk_size": chunk_size, "backend": backend,
         "configuration": config.raw, "settings": config.settings.as_dict(),
         "cases": [case_key(*case) for case in cases],
-        **({"design": design.plan()} if design is not None else {})}, resume)
-    invalid = []
-    tasks = plan_tasks(config, chunks_dir, chunk_size, backend, threads, resume, invalid, design)
-    bar = Progress(sum(t.runs for t in tasks), progress)
+        **({"design": design.plan()} if design is not None else {}),
+        **({"target": target.as_dict()} if target is not None else {})}, resume)
+    invalid, stages = [], []
     compute_started = time.perf_counter()
+    for k, samples in enumerate(sizes):
+        tasks = plan_tasks(config.replace(samples=samples), chunks_dir, chunk_size, backend,
+                           threads, resume or k > 0, invalid, design)
+        failures = _compute(tasks, executor, chunks_dir, progress)
+        if failures or target is None:
+            break
+        # the precision reached after this stage, from the samples so far (index-keyed, so
+        # they are the first N of the study whatever the chunking)
+        merge_chunks(chunks_dir, cases, samples, chunk_size)
+        summaries = streamed_case_summaries(out_dir / "samples.csv", target.confidence)
+        unmet = unmet_cases(summaries, target)
+        stages.append({"samples": samples, "unmet_cases": len(unmet),
+                       "widest_half_width": max(half_width(c) for c in summaries)})
+        if not unmet:
+            break
+    config = config.replace(samples=samples)
+    compute_s = time.perf_counter() - compute_started
+    metadata = {
+        "windshear_version": windshear.__version__,
+        "casadi_version": ca.__version__,
+        "numpy_version": np.__version__,
+        "python_version": platform.python_version(),
+        "platform": platform.platform(),
+        "seed": config.seed,
+        "samples": config.samples,
+        "threads": threads,
+        "chunk_size": chunk_size,
+        "backend": backend,
+        "executor": executor.name,
+        "retries": executor.retries,
+        "retried_tasks": executor.retried,
+        "failed_chunks": failures,
+        "recomputed_chunks": invalid,
+        "configuration": config.raw,
+        "settings": config.settings.as_dict(),
+        "cases": len(cases),
+        "timings_s": {"build": build_s, "compute": compute_s,
+                      "total": time.perf_counter() - started},
+        "common_random_numbers": True,
+        "sampling": {"method": config.sampling, "scramblings": config.scramblings,
+                     "points_per_scrambling": config.points_per_scrambling},
+        "estimator": ("plain Monte Carlo" if config.sampling == "mc" else
+                      f"randomised QMC, {config.scramblings} scramblings of "
+                      f"{config.points_per_scrambling} Sobol' points"),
+        **({"design": design.plan()} if design is not None else {}),
+        **({"target": {**target.as_dict(), "cap": sizes[-1], "stages": stages,
+                       "met": stages[-1]["unmet_cases"] == 0 if stages else False}}
+           if target is not None else {}),
+    }
+    if failures:
+        write_json(out_dir / "metadata.json", {**metadata, "complete": False})
+        raise StudyIncomplete(out_dir, failures)
+    metadata["runs"] = merge_chunks(chunks_dir, cases, config.samples, chunk_size)
+    metadata["complete"] = True
+    metadata["files"] = {"samples.csv": "per-run table (CSV export)",
+                         PARQUET_FILE: "the same runs, typed, one row group per case"}
+    write_parquet(out_dir / "samples.csv", metadata)
+    write_json(out_dir / "metadata.json", metadata)
+    return metadata
+
+
+def _compute(tasks: list, executor, chunks_dir: Path, progress: bool) -> list:
+    """Run the tasks, writing each finished chunk; the failed ones, as {"samples", "error"}."""
+    bar = Progress(sum(t.runs for t in tasks), progress)
     failures = []
     # in this process each finished case advances the bar; a cluster reports whole chunks
     in_process = isinstance(executor, LocalExecutor)
@@ -212,41 +287,7 @@ def run_study(config: StudyConfig, out_dir, threads: int = 1, chunk_size: int = 
             counted["runs"] = 0
             if interrupted():
                 raise KeyboardInterrupt("interrupted")
-    compute_s = time.perf_counter() - compute_started
-    metadata = {
-        "windshear_version": windshear.__version__,
-        "casadi_version": ca.__version__,
-        "numpy_version": np.__version__,
-        "python_version": platform.python_version(),
-        "platform": platform.platform(),
-        "seed": config.seed,
-        "samples": config.samples,
-        "threads": threads,
-        "chunk_size": chunk_size,
-        "backend": backend,
-        "executor": executor.name,
-        "retries": executor.retries,
-        "retried_tasks": executor.retried,
-        "failed_chunks": failures,
-        "recomputed_chunks": invalid,
-        "configuration": config.raw,
-        "settings": config.settings.as_dict(),
-        "cases": len(cases),
-        "timings_s": {"build": build_s, "compute": compute_s,
-                      "total": time.perf_counter() - started},
-        "common_random_numbers": True,
-        **({"design": design.plan()} if design is not None else {}),
-    }
-    if failures:
-        write_json(out_dir / "metadata.json", {**metadata, "complete": False})
-        raise StudyIncomplete(out_dir, failures)
-    metadata["runs"] = merge_chunks(chunks_dir, cases, config.samples, chunk_size)
-    metadata["complete"] = True
-    metadata["files"] = {"samples.csv": "per-run table (CSV export)",
-                         PARQUET_FILE: "the same runs, typed, one row group per case"}
-    write_parquet(out_dir / "samples.csv", metadata)
-    write_json(out_dir / "metadata.json", metadata)
-    return metadata
+    return failures
 
 
 def merge_chunks(chunks_dir: Path, cases, samples: int, chunk_size: int) -> int:

@@ -13,6 +13,7 @@ from windshear.guidance.run_setup import MICROBURST_RANGES
 from windshear.guidance.settings import GuidanceSettings
 from windshear.guidance.strategies import Strategy
 from windshear.study.distributions import FAMILIES, ShiftedFamily, ShiftedRayleigh, Uniform
+from windshear.study.qmc import is_power_of_two
 from windshear.symbolic.airframe import Airframe, AirframeError, airframe_with_overrides, load_airframe
 from windshear.symbolic.dryden import INTENSITY_W20_KT, intensity_w20_m_s
 from windshear.symbolic.microburst import PARAMETER_NAMES
@@ -60,6 +61,10 @@ class StudyConfig:
         The airframe (with any ``[airframe]`` overrides).
     robustness : dict
         Model variants of ``windshear mc robustness`` (``[robustness]``).
+    sampling : str
+        "mc" or "rqmc" (``[study] sampling``).
+    scramblings : int
+        Scramblings of an RQMC study (``[study] scramblings``, 16 by default).
     uncertain : dict
         Distribution of each model parameter declared uncertain (``[uncertain]``, the keys of
         :data:`UNCERTAIN_BOUNDS`); factors of ``windshear mc sensitivity``.
@@ -83,9 +88,33 @@ class StudyConfig:
     """Model parameters declared uncertain, name to distribution (``[uncertain]``)."""
     sweep: dict = field(default_factory=dict)
     """Strategy parameters to sweep, name to a tuple of values (``[sweep]``)."""
+    sampling: str = "mc"
+    """How the microburst and pilot parameters are drawn: "mc" (pseudo-random) or "rqmc"
+    (scrambled Sobol' points, :mod:`windshear.study.qmc`)."""
+    scramblings: int = 0
+    """Independent scramblings of an RQMC study (0 for plain Monte Carlo)."""
     robustness: dict = field(default_factory=dict)
     """Model variants of ``windshear mc robustness``, name to the tables it overrides
     (``[robustness.variants.NAME]``, validated; :meth:`variant`)."""
+
+    def __post_init__(self):
+        self.check_sampling()
+
+    @property
+    def points_per_scrambling(self) -> int:
+        """Samples per scrambling of an RQMC study (a power of two); 0 for plain Monte Carlo."""
+        return self.samples // self.scramblings if self.scramblings else 0
+
+    def check_sampling(self) -> None:
+        """Raise ConfigError unless an RQMC study's samples are ``scramblings`` x a power of two."""
+        if self.sampling != "rqmc":
+            return
+        points = self.samples // self.scramblings
+        if self.samples % self.scramblings or not is_power_of_two(points):
+            raise ConfigError(f"study.samples = {self.samples} is not allowed with sampling = "
+                              f"\"rqmc\"; it must be scramblings ({self.scramblings}) times a "
+                              f"power of two, e.g. {self.scramblings * 32} or "
+                              f"{self.scramblings * 64}")
 
     def variant(self, name: str) -> StudyConfig:
         """The study under one declared model variant: the same cases, samples and seed (common
@@ -403,10 +432,17 @@ def config_from_dict(raw: dict) -> StudyConfig:
         name = sorted(unknown)[0]
         _fail(name, raw[name], f"unknown section; allowed: {', '.join(sections)}")
     study = _table(raw, "study", ("samples", "seed", "strategies", "commanded_altitudes_m",
-                                  "pilot"))
+                                  "pilot", "sampling", "scramblings"))
     samples = _number("study.samples", study.get("samples", 500), low=1, high=10_000_000,
                       integer=True)
     seed = _number("study.seed", study.get("seed", 0), low=0, integer=True)
+    sampling = study.get("sampling", "mc")
+    if sampling not in ("mc", "rqmc"):
+        _fail("study.sampling", sampling, "allowed: mc (pseudo-random), rqmc (scrambled Sobol')")
+    if "scramblings" in study and sampling != "rqmc":
+        _fail("study.scramblings", study["scramblings"], "only with sampling = \"rqmc\"")
+    scramblings = int(_number("study.scramblings", study.get("scramblings", 16), low=8,
+                              high=1024, integer=True)) if sampling == "rqmc" else 0
     names = study.get("strategies", ["pitch", "dive", "altitude"])
     if not isinstance(names, list) or not names:
         _fail("study.strategies", names, "must be a non-empty list of pitch, dive, altitude")
@@ -507,5 +543,5 @@ def config_from_dict(raw: dict) -> StudyConfig:
     except AirframeError as error:
         raise ConfigError(f"airframe: {error}") from None
     config = StudyConfig(samples, seed, strategies, altitudes, tuple(pilot_cases), microburst,
-                         pilot, settings, raw, airframe, uncertain, sweep)
+                         pilot, settings, raw, airframe, uncertain, sweep, sampling, scramblings)
     return config.replace(robustness=_robustness_variants(config))

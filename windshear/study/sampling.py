@@ -15,6 +15,7 @@ import numpy as np
 from windshear.guidance.noise import turbulence_draws
 from windshear.guidance.pilot import PilotParameters
 from windshear.study.config import PILOT_FIELDS, StudyConfig, config_from_dict
+from windshear.study.qmc import qmc_uniforms
 from windshear.symbolic.microburst import PARAMETER_NAMES
 
 
@@ -61,6 +62,9 @@ def draw_sample(config: StudyConfig, index: int) -> dict:
     """
     rng = sample_generator(config.seed, index)
     uniforms = rng.random(10)
+    if config.sampling == "rqmc":
+        # the scrambled Sobol' point replaces them; the noise below stays the plain study's
+        uniforms = qmc_uniforms(config.seed, index, config.points_per_scrambling)
     microburst = np.array([float(config.microburst[n].from_uniform(u))
                       for n, u in zip(PARAMETER_NAMES, uniforms[:5])])
     pilot = draw_pilot(config.pilot, uniforms[5:])

@@ -6,8 +6,8 @@ configuration declares uncertain (``[uncertain]``,
 :data:`windshear.study.config.UNCERTAIN_BOUNDS`). SALib draws the rows in the unit cube
 (Saltelli's extension of Sobol' sequences for Sobol' indices, Latin hypercube for the delta
 and PAWN measures); each column is mapped through its factor's quantile
-function (``from_uniform``: the shifted Rayleigh (16) or the uniform), since SALib has no
-shifted Rayleigh.
+function (``from_uniform``: the shifted Rayleigh (16), the uniform, or a shifted gamma, Weibull
+or lognormal), since SALib has no shifted Rayleigh.
 
 The pilot's noise realisation is not a factor: it is the inner randomness, and it is common per
 base sample. Every row derived from base sample j (Saltelli's A_j, B_j and the AB_ij that mix

@@ -1,0 +1,109 @@
+"""Stop at a precision (``mc run --target-ci``): the rule stops where the interval first meets
+the target, the folder is then the plain study of that many samples, whatever the chunking, and
+resume gives the same table."""
+
+import csv
+import json
+
+import numpy as np
+import pytest
+from scipy import stats
+
+from windshear.cli.main import main
+from windshear.montecarlo.precision import PrecisionTarget
+from windshear.montecarlo.study import run_study
+from windshear.study.config import config_from_dict
+
+CONFIG = config_from_dict({"study": {"samples": 160, "seed": 9, "strategies": ["pitch", "dive"],
+                                     "commanded_altitudes_m": [40.0], "pilot": [True]}})
+
+
+def _widest_half_width(rows, samples):
+    """Widest 95 % Clopper-Pearson half-width over the cases, from scipy, over samples < N."""
+    widest = 0.0
+    for case in {(r["strategy"], r["h_c_m"]) for r in rows}:
+        mine = [r for r in rows if (r["strategy"], r["h_c_m"]) == case and int(r["sample"]) < samples
+                and r["escaped"] == "true" and r["status"] == "ok"]
+        lost = sum(r["crashed"] == "true" or r["loss_of_control"] == "true" for r in mine)
+        interval = stats.binomtest(lost, len(mine)).proportion_ci(0.95, method="exact")
+        widest = max(widest, 0.5 * (interval.high - interval.low))
+    return widest
+
+
+def _rows(folder):
+    with open(folder / "samples.csv") as f:
+        return list(csv.DictReader(f))
+
+
+@pytest.mark.slow
+def test_stops_at_the_first_stage_that_meets_the_target_and_is_the_plain_study(tmp_path):
+    target = PrecisionTarget(0.12, step=20)
+    metadata = run_study(CONFIG, tmp_path / "t", chunk_size=10, backend="vm", progress=False,
+                         target=target)
+    n = metadata["samples"]
+    assert metadata["target"]["met"] and 20 < n < 160 and n % 20 == 0
+    rows = _rows(tmp_path / "t")
+    assert _widest_half_width(rows, n) <= 0.12 < _widest_half_width(rows, n - 20)
+    assert [s["samples"] for s in metadata["target"]["stages"]] == list(range(20, n + 1, 20))
+    # the folder at its stop is the plain study of n samples, and another chunking stops at the
+    # same n with the same table
+    run_study(CONFIG.replace(samples=n), tmp_path / "plain", chunk_size=20, backend="vm",
+              progress=False)
+    other = run_study(CONFIG, tmp_path / "t20", chunk_size=20, backend="vm", progress=False,
+                      target=target)
+    text = (tmp_path / "t" / "samples.csv").read_text()
+    assert text == (tmp_path / "plain" / "samples.csv").read_text()
+    assert other["samples"] == n and text == (tmp_path / "t20" / "samples.csv").read_text()
+    # resume recomputes nothing and gives the same table
+    again = run_study(CONFIG, tmp_path / "t", chunk_size=10, backend="vm", progress=False,
+                      target=target, resume=True)
+    assert again["samples"] == n and (tmp_path / "t" / "samples.csv").read_text() == text
+
+
+def test_an_unreachable_target_stops_at_the_cap_and_says_so(tmp_path, capsys):
+    config = tmp_path / "c.toml"
+    config.write_text('[study]\nsamples = 20\nseed = 1\nstrategies = ["pitch"]\npilot = [true]\n')
+    assert main(["mc", "run", str(config), "--out", str(tmp_path / "o"), "--target-ci", "0.01",
+                 "--target-step", "10", "--chunk", "10", "--backend", "vm", "--json"]) == 0
+    payload = json.loads(capsys.readouterr().out)
+    assert payload["samples"] == 20 and payload["target"]["met"] is False
+    assert [s["samples"] for s in payload["target"]["stages"]] == [10, 20]
+    assert payload["estimator"] == "plain Monte Carlo"
+    assert payload["cases"][0]["p_crash_half_width"] > 0.01
+
+
+@pytest.mark.parametrize("argv, text", [
+    (["--target-ci", "0.6"], "target half-width"),
+    (["--target-ci", "0.05", "--target-step", "30", "--chunk", "20"], "multiple of the chunk"),
+])
+def test_bad_targets_are_refused_before_anything_runs(tmp_path, capsys, argv, text):
+    assert main(["mc", "run", "examples/paper.toml", "--out", str(tmp_path / "o"), *argv]) == 2
+    assert text in capsys.readouterr().err
+    assert not (tmp_path / "o").exists()
+
+
+def test_stage_sizes():
+    assert PrecisionTarget(0.05, 100).stages(450, 50) == [100, 200, 300, 400, 450]
+    assert PrecisionTarget(0.05, 100).stages(100, 100) == [100]
+    with pytest.raises(ValueError, match="multiple"):
+        PrecisionTarget(0.05, 100).stages(450, 30)
+
+
+@pytest.mark.parametrize("p, target", [(0.25, 0.03), (0.05, 0.02)])
+def test_the_interval_at_the_stop_still_covers(p, target):
+    # the sequential rule on Bernoulli draws: stop at the first multiple of 100 whose
+    # Clopper-Pearson half-width is within the target; the conservative interval keeps ~95 %
+    from windshear.montecarlo.statistics import clopper_pearson
+
+    rng = np.random.default_rng(5)
+    covered, repetitions = 0, 400
+    for _ in range(repetitions):
+        draws = rng.random(20_000) < p
+        n = 100
+        while True:
+            low, high = clopper_pearson(int(draws[:n].sum()), n)
+            if (high - low) / 2 <= target or n >= draws.size:
+                break
+            n += 100
+        covered += low <= p <= high
+    assert covered / repetitions >= 0.93

@@ -1,0 +1,106 @@
+"""What randomised QMC buys: the variance ratio against plain Monte Carlo at equal runs.
+
+Both studies are split into the same R blocks of 2^m samples: for RQMC the scramblings, for plain
+Monte Carlo consecutive samples, which are independent and identically distributed too. Each
+block gives an estimate of P(crash), P(h_min < 40 m) and the median h_min (over the block's
+escapes, a lost aircraft counting as h_min = -inf), and the variance of the study's estimate is
+the between-block variance over R. The ratio var(MC) / var(RQMC) is the factor by which RQMC
+cuts the runs needed for a given precision. Its 95 % interval is the F distribution's with
+(R - 1, R - 1) degrees of freedom (the blocks are independent; exact for normal block
+estimates, approximate otherwise).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from scipy import stats
+
+from windshear.guidance.outcome import escape_h_min, escapes, lost
+from windshear.montecarlo.report import case_masks
+from windshear.montecarlo.results import read_samples
+
+QUANTITIES = ("p_crash", "p_h_min_below_40m", "h_min_median_m")
+"""The estimates compared."""
+
+
+def block_estimates(table: dict, mask, points: int) -> dict:
+    """Per block of ``points`` samples, each of :data:`QUANTITIES` (arrays of R values).
+
+    Parameters
+    ----------
+    table : dict
+        Per-run table.
+    mask : numpy.ndarray of bool
+        The case's rows.
+    points : int
+        Samples per block.
+    """
+    index = escapes(table, mask)
+    blocks = np.asarray(table["sample"])[index] // points
+    crashed = lost(table, index)
+    h_min = escape_h_min(table, mask)
+    estimates = {name: [] for name in QUANTITIES}
+    for b in range(int(np.max(np.asarray(table["sample"])[mask])) // points + 1):
+        mine = blocks == b
+        n = int(np.sum(mine))
+        estimates["p_crash"].append(np.mean(crashed[mine]) if n else math.nan)
+        estimates["p_h_min_below_40m"].append(np.mean(h_min[mine] < 40.0) if n else math.nan)
+        estimates["h_min_median_m"].append(
+            float(np.quantile(h_min[mine], 0.5, method="inverted_cdf")) if n else math.nan)
+    return {k: np.asarray(v, dtype=float) for k, v in estimates.items()}
+
+
+def variance_ratio(mc_blocks, rqmc_blocks, confidence: float = 0.95) -> dict:
+    """var(MC) / var(RQMC) of block estimates, with its F interval.
+
+    Parameters
+    ----------
+    mc_blocks, rqmc_blocks : array_like
+        The R block estimates of each method.
+    confidence : float
+        Two-sided level.
+    """
+    a = np.asarray(mc_blocks, dtype=float)
+    b = np.asarray(rqmc_blocks, dtype=float)
+    a, b = a[np.isfinite(a)], b[np.isfinite(b)]
+    if a.size < 2 or b.size < 2:
+        return {"ratio": math.nan, "ci": [math.nan, math.nan], "var_mc": math.nan,
+                "var_rqmc": math.nan}
+    var_a, var_b = float(np.var(a, ddof=1)), float(np.var(b, ddof=1))
+    if var_b == 0.0:
+        ratio = math.inf if var_a > 0 else math.nan
+        return {"ratio": ratio, "ci": [math.nan, math.nan], "var_mc": var_a, "var_rqmc": var_b}
+    ratio = var_a / var_b
+    tail = 0.5 - confidence / 2
+    # ratio / F has the F(n_a - 1, n_b - 1) law under the null of equal variances
+    low = ratio / stats.f.ppf(1 - tail, a.size - 1, b.size - 1)
+    high = ratio / stats.f.ppf(tail, a.size - 1, b.size - 1)
+    return {"ratio": ratio, "ci": [float(low), float(high)], "var_mc": var_a, "var_rqmc": var_b}
+
+
+def compare_studies(mc_samples_csv, rqmc_samples_csv, points: int,
+                    confidence: float = 0.95) -> list[dict]:
+    """Per case and quantity, both estimates and the variance ratio.
+
+    Parameters
+    ----------
+    mc_samples_csv, rqmc_samples_csv : str or pathlib.Path
+        The two studies' tables (the same cases and sample count).
+    points : int
+        Samples per block (the RQMC study's points per scrambling).
+    confidence : float
+        Level of the ratio's interval.
+    """
+    mc, rqmc = read_samples(mc_samples_csv), read_samples(rqmc_samples_csv)
+    rows = []
+    for (strategy, h_c, pilot, mask_mc), (_, _, _, mask_q) in zip(case_masks(mc), case_masks(rqmc)):
+        blocks_mc = block_estimates(mc, mask_mc, points)
+        blocks_q = block_estimates(rqmc, mask_q, points)
+        for name in QUANTITIES:
+            rows.append({"strategy": strategy, "h_c_m": h_c, "pilot": pilot, "quantity": name,
+                         "mc": float(np.nanmean(blocks_mc[name])),
+                         "rqmc": float(np.nanmean(blocks_q[name])),
+                         **variance_ratio(blocks_mc[name], blocks_q[name], confidence)})
+    return rows
