@@ -102,6 +102,10 @@ def register(subparsers) -> None:
     _common(robustness)
     robustness.set_defaults(handler=robustness_handler)
 
+    from windshear.cli import rare_command
+
+    rare_command.register(sub)
+
 
 def _common(parser, samples_help: str = "samples per case") -> None:
     parser.add_argument("--out", type=output_dir, required=True, metavar="DIR",

@@ -1,0 +1,108 @@
+"""Subset simulation (OpenTURNS): an analytic limit state with a known small probability, the
+windshear limit state against the simulator, reproducibility, and the command."""
+
+import json
+import math
+
+import numpy as np
+import pytest
+from scipy import stats
+
+pytest.importorskip("openturns")
+
+from windshear.cli.main import main  # noqa: E402
+from windshear.guidance.simulate import simulate  # noqa: E402
+from windshear.montecarlo.rare_events import CrashLimitState, subset_simulation  # noqa: E402
+from windshear.study.config import config_from_dict  # noqa: E402
+
+P_TRUE = 1e-4
+BETA = stats.norm.isf(P_TRUE)
+
+
+def _linear(z):
+    # g = beta - sum(z) / sqrt(10): P(g <= 0) = Phi(-beta) = 1e-4 exactly
+    return BETA - np.asarray(z).sum(axis=1) / math.sqrt(10.0)
+
+
+def test_the_interval_contains_a_known_small_probability_in_most_seeds():
+    # "most": OpenTURNS' CoV leaves out part of the chains' correlation (on this problem it is
+    # 0.27 where the estimates spread by 0.34), so the nominal 95 % covers about 88 %
+    results = [subset_simulation(_linear, 1000, seed=seed) for seed in range(20)]
+    for name in ("ci", "ci_lognormal"):
+        assert sum(r[name][0] <= P_TRUE <= r[name][1] for r in results) >= 14
+    # unbiased: the mean of 20 estimates within 3 of its standard errors
+    values = np.array([r["p"] for r in results])
+    assert abs(values.mean() - P_TRUE) < 3 * values.std(ddof=1) / math.sqrt(20)
+    assert all(r["levels"] in (4, 5) and r["runs"] == 1000 * r["levels"] for r in results)
+
+
+def test_same_seed_same_estimate():
+    a, b = subset_simulation(_linear, 300, seed=7), subset_simulation(_linear, 300, seed=7)
+    assert a["p"] == b["p"] and a["thresholds"] == b["thresholds"]
+    assert subset_simulation(_linear, 300, seed=8)["p"] != a["p"]
+
+
+def test_the_limit_state_is_the_simulators_h_min():
+    config = config_from_dict({})
+    g = CrashLimitState(config, "dive", 40.0, False, threads=1)
+    z = np.random.default_rng(4).standard_normal((6, 10))
+    values = g(z)
+    for value, sample in zip(values, g.samples(z)):
+        run = simulate("dive", h_c=40.0, microburst=sample["microburst"], pilot=None)
+        s = run.summary
+        if not s["escaped"]:
+            assert value == config.settings.start_altitude_m
+        elif s["outcome"] in ("crashed", "loss_of_control"):
+            assert value <= 0.0
+        else:
+            assert value == pytest.approx(s["h_min_m"], abs=1e-9) and value > 0.0
+    assert g.runs == 6
+
+
+@pytest.mark.slow
+def test_threads_do_not_change_the_estimate():
+    config = config_from_dict({})
+    estimates = [subset_simulation(CrashLimitState(config, "dive", 40.0, False, threads=t), 50,
+                                   seed=3) for t in (1, 2)]
+    assert estimates[0]["p"] == estimates[1]["p"]
+    assert estimates[0]["thresholds"] == estimates[1]["thresholds"]
+
+
+def test_the_command(tmp_path, capsys):
+    out = tmp_path / "r.json"
+    assert main(["mc", "rare", "examples/paper.toml", "--strategy", "dive", "--hc", "40",
+                 "--samples-per-level", "20", "--repeat", "2", "--out", str(out), "--json"]) == 0
+    payload = json.loads(capsys.readouterr().out)
+    assert payload["strategy"] == "dive" and payload["pilot"] is False
+    assert len(payload["repetitions"]) == 2 and payload["runs"] >= 80
+    assert json.loads(out.read_text())["mean"]["p"] == payload["mean"]["p"]
+    assert main(["mc", "rare", "examples/paper.toml", "--strategy", "dive", "--hc", "0"]) == 2
+    assert "--hc" in capsys.readouterr().err
+
+
+@pytest.mark.slow
+def test_the_interval_over_repetitions_covers():
+    # what --repeat K reports: a t interval over K independent repetitions, which does not rely
+    # on OpenTURNS' CoV
+    covered, groups, k = 0, 20, 4
+    for j in range(groups):
+        values = np.array([subset_simulation(_linear, 500, seed=1000 + k * j + i)["p"]
+                           for i in range(k)])
+        half = stats.t.ppf(0.975, k - 1) * values.std(ddof=1) / math.sqrt(k)
+        covered += values.mean() - half <= P_TRUE <= values.mean() + half
+    assert covered >= 17
+
+
+@pytest.mark.slow
+def test_the_validation_example_runs(tmp_path):
+    import importlib.util
+    from pathlib import Path
+
+    example = Path(__file__).parent.parent / "examples" / "rare_event_validation.py"
+    spec = importlib.util.spec_from_file_location("rare_event_validation", example)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    summary = module.main(["--out", str(tmp_path), "--samples", "100", "--repeat", "2",
+                           "--per-level", "50", "--threads", "1"])
+    assert summary["plain_monte_carlo"]["runs"] == 100 and summary["repetitions"] == 2
+    assert 0 <= summary["covered"] <= 2 and (tmp_path / "rare_validation.json").exists()

@@ -1,0 +1,95 @@
+"""``windshear mc rare``: a small P(crash) of one case by subset simulation."""
+
+from __future__ import annotations
+
+import math
+import sys
+
+from windshear.cli.common import SEED, THREADS, UserError, finite_float, integer_in, output_file, print_json
+
+
+def register(sub) -> None:
+    rare = sub.add_parser(
+        "rare", help="a small P(crash) of one case by subset simulation (OpenTURNS)",
+        description="Estimate P(alarm and crash) per encounter for one case of CONFIG when it "
+                    "is small, by subset simulation over the microburst's and the pilot's "
+                    "parameters (OpenTURNS, pip install 'windshear[rare]'). Every evaluation "
+                    "flies the noise of one study sample (common random numbers); --repeat K "
+                    "repeats with K seeds and K noise samples. docs/precision.md.")
+    rare.add_argument("config", metavar="CONFIG", help="study configuration (its distributions)")
+    rare.add_argument("--strategy", choices=("pitch", "dive", "altitude"), required=True)
+    rare.add_argument("--hc", type=finite_float, default=40.0, metavar="M",
+                      help="commanded altitude of dive/altitude guidance, m (default 40)")
+    rare.add_argument("--pilot", choices=("on", "off"), default="off",
+                      help="with the pilot model or the controller alone (default off: no "
+                           "noise, so the estimate is unconditional)")
+    rare.add_argument("--samples-per-level", type=integer_in(10, 1_000_000), default=1000,
+                      metavar="N", help="runs per subset level (default 1000)")
+    rare.add_argument("--seed", type=SEED, default=0, metavar="S",
+                      help="OpenTURNS seed of the first repetition (default 0)")
+    rare.add_argument("--repeat", type=integer_in(1, 1000), default=4, metavar="K",
+                      help="independent repetitions, seeds S..S+K-1, noise samples S..S+K-1; "
+                           "their t interval is the honest one (default 4; 1 gives "
+                           "OpenTURNS' own interval, which is too narrow)")
+    rare.add_argument("--threads", type=THREADS, default=2, metavar="K")
+    rare.add_argument("--backend", choices=("auto", "c", "vm"), default="auto")
+    rare.add_argument("--out", type=output_file, metavar="FILE", help="write the result as JSON")
+    rare.add_argument("--json", action="store_true", help="print the result as JSON")
+    rare.set_defaults(handler=rare_handler)
+
+
+def rare_handler(args) -> int:
+    from windshear.study.config import ConfigError, load_config
+
+    try:
+        import openturns  # noqa: F401
+    except ImportError:
+        raise UserError("mc rare needs OpenTURNS: pip install 'windshear[rare]'") from None
+    try:
+        config = load_config(args.config)
+    except ConfigError as error:
+        raise UserError(str(error)) from None
+    if not 0.0 < args.hc <= 1000.0:
+        raise UserError(f"--hc = {args.hc:g} is out of range; allowed (0, 1000]")
+    from windshear.montecarlo.rare_events import rare_crash_probability
+
+    def progress(repetition, runs):
+        # the number of levels is not known in advance: runs so far, per repetition
+        print(f"\rrepetition {repetition + 1}/{args.repeat}: {runs} runs "
+              f"({runs // args.samples_per_level} levels)", end="", file=sys.stderr, flush=True)
+
+    def keep(finished, failed):
+        if args.out:
+            from windshear.study.files import write_json
+
+            write_json(args.out, {"partial": True, "repetitions": finished, "failed": failed})
+
+    try:
+        result = rare_crash_probability(config, args.strategy, args.hc, args.pilot == "on",
+                                        args.samples_per_level, args.seed, args.repeat,
+                                        backend=args.backend, threads=args.threads,
+                                        progress=progress, on_repetition=keep)
+    except RuntimeError as error:
+        raise UserError(str(error)) from None
+    print(file=sys.stderr)
+    for failure in result["failed_repetitions"]:
+        print(f"seed {failure['seed']}: OpenTURNS failed ({failure['error']}) after "
+              f"{failure['runs']} runs; left out of the mean", file=sys.stderr)
+    if args.out:
+        from windshear.study.files import write_json
+
+        write_json(args.out, result)
+    if args.json:
+        print_json(result)
+        return 0
+    for r in result["repetitions"]:
+        print(f"seed {r['seed']}: P = {r['p']:.3e}, CoV {r['cov']:.2f}, 95 % "
+              f"[{r['ci'][0]:.2e}, {r['ci'][1]:.2e}] (lognormal [{r['ci_lognormal'][0]:.2e}, "
+              f"{r['ci_lognormal'][1]:.2e}]), {r['levels']} levels, {r['runs']} runs")
+    mean = result["mean"]
+    spread = "" if math.isnan(mean["ci"][0]) else \
+        f", over the repetitions 95 % [{mean['ci'][0]:.2e}, {mean['ci'][1]:.2e}]"
+    print(f"P(alarm and crash) per encounter = {mean['p']:.3e}{spread}; {result['runs']} runs in "
+          f"all (plain Monte Carlo would need about {result['plain_mc_runs_same_cov']:.3g} for "
+          f"the same CoV)")
+    return 0

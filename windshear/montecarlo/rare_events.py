@@ -1,0 +1,330 @@
+"""P(crash) when it is small: subset simulation (OpenTURNS) over the microburst and the pilot.
+
+Plain Monte Carlo needs about ``(1 - p) / (p CoV^2)`` runs, a million for p = 1e-4 at 10 %.
+Subset simulation (Au & Beck 2001; OpenTURNS' ``SubsetSampling``) writes the small probability
+as a product of conditional probabilities of nested events, each near ``p0 = 0.1``, and samples
+each level by Markov chains started from the previous level's failures: about
+``N log10(1/p)`` runs for N per level.
+
+The limit state is ``g(z) = h_min`` of one case (strategy, h_c, pilot or not) as a function of
+z in R^10, standard normal: ``u = Phi(z)`` are the uniform numbers that the study's
+distributions map to the 5 microburst and 5 pilot parameters, as in
+:func:`windshear.study.sampling.draw_sample`. The event is ``g <= 0``: ground contact, or loss
+of control (``g = min(h_min, 0) - 1``), after the alarm fired. An encounter whose alarm never
+fires is safe (``g = start altitude``). The probability is *per encounter*, P(alarm and crash),
+not per escape as in ``mc report``: a rare event is rare among encounters.
+
+The noise. A Markov chain needs a deterministic g, so every evaluation flies the same
+observation and motor noise (and turbulence), those of sample ``noise_sample`` of the study:
+common random numbers. The estimate is then P(crash | that noise realisation). Without the
+pilot (and turbulence) there is no noise and it is the unconditional probability. With the
+pilot, the average over independent noise samples is unbiased for the unconditional one, and
+the spread across them adds the noise's share of the uncertainty.
+
+Runs whose numerics failed or whose start could not be trimmed cannot be placed on either side
+of the threshold; they are counted as safe and reported (``n_failed``, ``n_no_trim``).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from scipy import stats
+
+from windshear.guidance.outcome import lost
+from windshear.guidance.strategies import Strategy
+from windshear.montecarlo.chunks import process_runner
+from windshear.study.config import StudyConfig
+from windshear.study.sampling import draw_pilot, draw_sample
+from windshear.symbolic.microburst import PARAMETER_NAMES
+
+DIMENSION = 10
+"""Inputs of the limit state: 5 microburst, 5 pilot parameters."""
+_U_MAX = 1.0 - 2.0**-53
+"""Largest uniform number passed to a quantile function (Phi(z) rounds to 1 beyond z = 8.3)."""
+
+
+class CrashLimitState:
+    """``g(z)`` of one case: h_min of the escape (m), <= 0 for a lost aircraft.
+
+    Parameters
+    ----------
+    config : StudyConfig
+        The study: its distributions, settings and airframe.
+    strategy : Strategy or str
+        The escape strategy.
+    h_c : float
+        Commanded altitude, m (ignored by pitch guidance).
+    pilot_on : bool
+        With the pilot model or the controller alone.
+    noise_sample : int
+        Whose noise every evaluation flies (common random numbers).
+    backend : str
+        ``"auto"``, ``"c"`` or ``"vm"``.
+    threads : int
+        Threads of the batch map.
+    """
+
+    def __init__(self, config: StudyConfig, strategy, h_c: float, pilot_on: bool,
+                 noise_sample: int = 0, backend: str = "auto", threads: int = 2):
+        self.config = config
+        self.strategy = Strategy.parse(strategy)
+        self.h_c = math.nan if self.strategy is Strategy.PITCH else float(h_c)
+        self.pilot_on = bool(pilot_on)
+        self.noise_sample = int(noise_sample)
+        self.runner, self.backend = process_runner(config.airframe, config.settings, backend,
+                                                   threads)
+        self.template = draw_sample(config, self.noise_sample)
+        self.runs = 0
+        self.counts = {"n_failed": 0, "n_no_trim": 0, "n_no_alarm": 0}
+
+    def samples(self, z) -> list[dict]:
+        """The encounters of the standard-normal points z (n, 10).
+
+        Parameters
+        ----------
+        z : array_like (n, 10)
+            Points in standard space.
+        """
+        u = np.clip(stats.norm.cdf(np.asarray(z, dtype=float)), 0.0, _U_MAX)
+        samples = []
+        for row in u:
+            microburst = np.array([float(self.config.microburst[name].from_uniform(v))
+                                   for name, v in zip(PARAMETER_NAMES, row[:5])])
+            samples.append({**self.template, "microburst": microburst,
+                            "pilot": draw_pilot(self.config.pilot, row[5:])})
+        return samples
+
+    def __call__(self, z) -> np.ndarray:
+        """g at the points z (n, 10): one batch of n runs.
+
+        Parameters
+        ----------
+        z : array_like (n, 10)
+            Points in standard space.
+        """
+        samples = self.samples(z)
+        trims = self.runner.prepare(samples)
+        columns = self.runner.evaluate(self.strategy, self.h_c, self.pilot_on, samples, trims)
+        self.runs += len(samples)
+        ok = columns["status"] == "ok"
+        escaped = columns["escaped"] & ok
+        self.counts["n_failed"] += int(np.sum(columns["status"] == "nan"))
+        self.counts["n_no_trim"] += int(np.sum(columns["status"] == "no_trim"))
+        self.counts["n_no_alarm"] += int(np.sum(ok & ~columns["escaped"]))
+        h_min = np.asarray(columns["h_min_m"], dtype=float)
+        g = np.where(lost(columns), np.minimum(np.nan_to_num(h_min, nan=0.0), 0.0) - 1.0, h_min)
+        return np.where(escaped, g, self.config.settings.start_altitude_m)
+
+
+def subset_simulation(limit_state, samples_per_level: int = 1000,
+                      conditional_probability: float = 0.1, seed: int = 0,
+                      confidence: float = 0.95, progress=None) -> dict:
+    """P(g(Z) <= 0) for Z standard normal in R^10, by OpenTURNS' subset sampling.
+
+    Parameters
+    ----------
+    limit_state : callable
+        ``g(z) -> (n,)`` for points z (n, 10), evaluated one level's batch at a time.
+    samples_per_level : int
+        N, the runs of each level.
+    conditional_probability : float
+        p0 of each level.
+    seed : int
+        OpenTURNS' random generator seed: the same seed gives the same estimate.
+    confidence : float
+        Level of the interval.
+    progress : callable, optional
+        ``progress(runs)`` after every batch (the levels' number is not known in advance).
+
+    Returns
+    -------
+    dict
+        ``p``, ``cov`` (OpenTURNS' coefficient of variation, with the chains' correlation),
+        ``ci`` (normal, clipped at 0, and lognormal), ``levels``, ``runs``, ``thresholds``.
+    """
+    import openturns as ot
+
+    runs = [0]
+
+    def batch(points):
+        values = np.asarray(limit_state(np.asarray(points)), dtype=float).reshape(-1, 1)
+        runs[0] += len(points)
+        if progress is not None:
+            progress(runs[0])
+        return values
+
+    model = ot.PythonFunction(DIMENSION, 1, func_sample=batch)
+    output = ot.CompositeRandomVector(model, ot.RandomVector(ot.Normal(DIMENSION)))
+    event = ot.ThresholdEvent(output, ot.LessOrEqual(), 0.0)
+    ot.RandomGenerator.SetSeed(int(seed))
+    algorithm = ot.SubsetSampling(event, 2.0, conditional_probability)
+    # a block advances every chain by one step in one batch of runs (N p0 chains per level);
+    # the outer loop is the chains' length, 1 / p0. One block of N would move each chain once
+    # and, on a linear test, doubled the estimator's spread
+    chains = max(1, int(round(samples_per_level * conditional_probability)))
+    algorithm.setBlockSize(chains)
+    algorithm.setMaximumOuterSampling(max(1, int(samples_per_level) // chains))
+    algorithm.run()
+    result = algorithm.getResult()
+    return _estimate(float(result.getProbabilityEstimate()),
+                     float(result.getCoefficientOfVariation()), confidence,
+                     {"method": "subset simulation", "levels": int(algorithm.getStepsNumber()),
+                      "runs": runs[0],
+                      "thresholds": [float(t) for t in algorithm.getThresholdPerStep()],
+                      "samples_per_level": chains * max(1, int(samples_per_level) // chains),
+                      "conditional_probability": conditional_probability, "seed": int(seed)})
+
+
+def cross_entropy_sampling(limit_state, samples_per_level: int = 1000, quantile: float = 0.1,
+                           seed: int = 0, confidence: float = 0.95, progress=None) -> dict:
+    """P(g(Z) <= 0) for Z standard normal in R^10, by OpenTURNS' cross-entropy importance
+    sampling in standard space (a normal auxiliary density, mean and spread adapted level by
+    level towards the failure domain).
+
+    Its final estimate is an importance-sampling mean over independent draws, so its
+    variance needs no correlation correction; it assumes one failure region that a normal
+    density can cover.
+
+    Parameters
+    ----------
+    limit_state : callable
+        ``g(z) -> (n,)`` for points z (n, 10).
+    samples_per_level : int
+        N, the runs of each level (one batch: the draws are independent).
+    quantile : float
+        The quantile of g that sets each intermediate threshold.
+    seed : int
+        OpenTURNS' random generator seed.
+    confidence : float
+        Level of the interval.
+    progress : callable, optional
+        ``progress(runs)`` after every batch.
+
+    Returns
+    -------
+    dict
+        As :func:`subset_simulation`.
+    """
+    import openturns as ot
+
+    runs = [0]
+
+    def batch(points):
+        values = np.asarray(limit_state(np.asarray(points)), dtype=float).reshape(-1, 1)
+        runs[0] += len(points)
+        if progress is not None:
+            progress(runs[0])
+        return values
+
+    model = ot.PythonFunction(DIMENSION, 1, func_sample=batch)
+    output = ot.CompositeRandomVector(model, ot.RandomVector(ot.Normal(DIMENSION)))
+    event = ot.ThresholdEvent(output, ot.LessOrEqual(), 0.0)
+    ot.RandomGenerator.SetSeed(int(seed))
+    algorithm = ot.StandardSpaceCrossEntropyImportanceSampling(event, quantile)
+    algorithm.setBlockSize(int(samples_per_level))
+    algorithm.setMaximumOuterSampling(1)
+    algorithm.run()
+    result = algorithm.getResult()
+    return _estimate(float(result.getProbabilityEstimate()),
+                     float(result.getCoefficientOfVariation()), confidence,
+                     {"method": "cross-entropy importance sampling", "runs": runs[0],
+                      "levels": runs[0] // int(samples_per_level),
+                      "samples_per_level": int(samples_per_level), "quantile": quantile,
+                      "seed": int(seed)})
+
+
+def _estimate(p: float, cov: float, confidence: float, details: dict) -> dict:
+    """The estimate with its normal (clipped at 0) and lognormal intervals."""
+    z = float(stats.norm.ppf(0.5 + confidence / 2))
+    s = math.sqrt(math.log1p(cov**2)) if p > 0 and math.isfinite(cov) else math.nan
+    return {"p": p, "cov": cov, "ci": [max(0.0, p * (1 - z * cov)), p * (1 + z * cov)],
+            "ci_lognormal": ([p * math.exp(-z * s - s * s / 2), p * math.exp(z * s - s * s / 2)]
+                             if p > 0 else [math.nan, math.nan]),
+            "confidence": confidence, **details}
+
+
+METHODS = {"subset": subset_simulation, "cross-entropy": cross_entropy_sampling}
+"""The rare-event estimators of :func:`rare_crash_probability`."""
+
+
+def rare_crash_probability(config: StudyConfig, strategy, h_c: float, pilot_on: bool,
+                           samples_per_level: int = 1000, seed: int = 0, repeat: int = 1,
+                           backend: str = "auto", threads: int = 2, progress=None,
+                           on_repetition=None, method: str = "subset") -> dict:
+    """Subset simulation of one case, ``repeat`` times (seeds and noise samples ``seed`` ..
+    ``seed + repeat - 1``), with the mean over the repetitions and its t interval.
+
+    Parameters
+    ----------
+    config : StudyConfig
+        The study's distributions and models.
+    strategy : str
+        pitch, dive or altitude.
+    h_c : float
+        Commanded altitude, m.
+    pilot_on : bool
+        With the pilot model.
+    samples_per_level : int
+        Runs per level.
+    seed : int
+        First seed.
+    repeat : int
+        Repetitions.
+    backend : str
+        ``"auto"``, ``"c"`` or ``"vm"``.
+    threads : int
+        Threads of the batch map.
+    progress : callable, optional
+        ``progress(repetition, runs)`` after every batch.
+    on_repetition : callable, optional
+        ``on_repetition(finished, failed)`` after every finished repetition (a long run keeps
+        what it has computed).
+    method : {"subset", "cross-entropy"}
+        The estimator (:data:`METHODS`).
+    """
+    import windshear
+
+    repetitions, runs, failures = [], 0, []
+    for k in range(repeat):
+        limit_state = CrashLimitState(config, strategy, h_c, pilot_on, noise_sample=seed + k,
+                                      backend=backend, threads=threads)
+        report = None if progress is None else (lambda runs, k=k: progress(k, runs))
+        try:
+            estimate = METHODS[method](limit_state, samples_per_level, seed=seed + k,
+                                       progress=report)
+        except (TypeError, RuntimeError) as error:
+            # OpenTURNS raises from inside its estimator (e.g. a negative variance estimate of
+            # the chains' correlation); the repetition is reported, the others are kept
+            failures.append({"seed": seed + k, "error": str(error).strip().splitlines()[-1],
+                             "runs": limit_state.runs})
+            runs += limit_state.runs
+            continue
+        estimate.update(limit_state.counts, noise_sample=seed + k)
+        repetitions.append(estimate)
+        runs += limit_state.runs
+        if on_repetition is not None:
+            on_repetition(repetitions, failures)
+    if not repetitions:
+        raise RuntimeError(f"every repetition failed: {failures[0]['error']}")
+    repeat = len(repetitions)
+    values = np.array([r["p"] for r in repetitions])
+    mean = float(values.mean())
+    if repeat > 1:
+        half = float(stats.t.ppf(0.975, repeat - 1) * values.std(ddof=1) / math.sqrt(repeat))
+        interval = [max(0.0, mean - half), mean + half]
+    else:
+        interval = [math.nan, math.nan]
+    cov = repetitions[0]["cov"] if repeat == 1 else (
+        float(values.std(ddof=1) / mean / math.sqrt(repeat)) if mean > 0 else math.nan)
+    plain = (1.0 - mean) / (mean * cov**2) if mean > 0 and cov > 0 else math.nan
+    return {"windshear_version": windshear.__version__, "strategy": Strategy.parse(strategy).label,
+            "h_c_m": None if Strategy.parse(strategy) is Strategy.PITCH else float(h_c),
+            "pilot": bool(pilot_on), "seed": seed, "configuration": config.raw,
+            "estimator": f"{method} (OpenTURNS), P(alarm and crash) per encounter",
+            "noise": "common random numbers: each repetition flies one study sample's noise",
+            "samples_per_level": samples_per_level, "repetitions": repetitions, "runs": runs,
+            "failed_repetitions": failures,
+            "mean": {"p": mean, "ci": interval, "cov": cov},
+            "plain_mc_runs_same_cov": plain}
