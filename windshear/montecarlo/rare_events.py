@@ -177,64 +177,6 @@ def subset_simulation(limit_state, samples_per_level: int = 1000,
                       "conditional_probability": conditional_probability, "seed": int(seed)})
 
 
-def cross_entropy_sampling(limit_state, samples_per_level: int = 1000, quantile: float = 0.1,
-                           seed: int = 0, confidence: float = 0.95, progress=None) -> dict:
-    """P(g(Z) <= 0) for Z standard normal in R^10, by OpenTURNS' cross-entropy importance
-    sampling in standard space (a normal auxiliary density, mean and spread adapted level by
-    level towards the failure domain).
-
-    Its final estimate is an importance-sampling mean over independent draws, so its
-    variance needs no correlation correction; it assumes one failure region that a normal
-    density can cover.
-
-    Parameters
-    ----------
-    limit_state : callable
-        ``g(z) -> (n,)`` for points z (n, 10).
-    samples_per_level : int
-        N, the runs of each level (one batch: the draws are independent).
-    quantile : float
-        The quantile of g that sets each intermediate threshold.
-    seed : int
-        OpenTURNS' random generator seed.
-    confidence : float
-        Level of the interval.
-    progress : callable, optional
-        ``progress(runs)`` after every batch.
-
-    Returns
-    -------
-    dict
-        As :func:`subset_simulation`.
-    """
-    import openturns as ot
-
-    runs = [0]
-
-    def batch(points):
-        values = np.asarray(limit_state(np.asarray(points)), dtype=float).reshape(-1, 1)
-        runs[0] += len(points)
-        if progress is not None:
-            progress(runs[0])
-        return values
-
-    model = ot.PythonFunction(DIMENSION, 1, func_sample=batch)
-    output = ot.CompositeRandomVector(model, ot.RandomVector(ot.Normal(DIMENSION)))
-    event = ot.ThresholdEvent(output, ot.LessOrEqual(), 0.0)
-    ot.RandomGenerator.SetSeed(int(seed))
-    algorithm = ot.StandardSpaceCrossEntropyImportanceSampling(event, quantile)
-    algorithm.setBlockSize(int(samples_per_level))
-    algorithm.setMaximumOuterSampling(1)
-    algorithm.run()
-    result = algorithm.getResult()
-    return _estimate(float(result.getProbabilityEstimate()),
-                     float(result.getCoefficientOfVariation()), confidence,
-                     {"method": "cross-entropy importance sampling", "runs": runs[0],
-                      "levels": runs[0] // int(samples_per_level),
-                      "samples_per_level": int(samples_per_level), "quantile": quantile,
-                      "seed": int(seed)})
-
-
 def _estimate(p: float, cov: float, confidence: float, details: dict) -> dict:
     """The estimate with its normal (clipped at 0) and lognormal intervals."""
     z = float(stats.norm.ppf(0.5 + confidence / 2))
@@ -245,14 +187,10 @@ def _estimate(p: float, cov: float, confidence: float, details: dict) -> dict:
             "confidence": confidence, **details}
 
 
-METHODS = {"subset": subset_simulation, "cross-entropy": cross_entropy_sampling}
-"""The rare-event estimators of :func:`rare_crash_probability`."""
-
-
 def rare_crash_probability(config: StudyConfig, strategy, h_c: float, pilot_on: bool,
                            samples_per_level: int = 1000, seed: int = 0, repeat: int = 1,
                            backend: str = "auto", threads: int = 2, progress=None,
-                           on_repetition=None, method: str = "subset") -> dict:
+                           on_repetition=None) -> dict:
     """Subset simulation of one case, ``repeat`` times (seeds and noise samples ``seed`` ..
     ``seed + repeat - 1``), with the mean over the repetitions and its t interval.
 
@@ -281,8 +219,6 @@ def rare_crash_probability(config: StudyConfig, strategy, h_c: float, pilot_on: 
     on_repetition : callable, optional
         ``on_repetition(finished, failed)`` after every finished repetition (a long run keeps
         what it has computed).
-    method : {"subset", "cross-entropy"}
-        The estimator (:data:`METHODS`).
     """
     import windshear
 
@@ -292,8 +228,8 @@ def rare_crash_probability(config: StudyConfig, strategy, h_c: float, pilot_on: 
                                       backend=backend, threads=threads)
         report = None if progress is None else (lambda runs, k=k: progress(k, runs))
         try:
-            estimate = METHODS[method](limit_state, samples_per_level, seed=seed + k,
-                                       progress=report)
+            estimate = subset_simulation(limit_state, samples_per_level, seed=seed + k,
+                                         progress=report)
         except (TypeError, RuntimeError) as error:
             # OpenTURNS raises from inside its estimator (e.g. a negative variance estimate of
             # the chains' correlation); the repetition is reported, the others are kept
@@ -322,7 +258,8 @@ def rare_crash_probability(config: StudyConfig, strategy, h_c: float, pilot_on: 
     return {"windshear_version": windshear.__version__, "strategy": Strategy.parse(strategy).label,
             "h_c_m": None if Strategy.parse(strategy) is Strategy.PITCH else float(h_c),
             "pilot": bool(pilot_on), "seed": seed, "configuration": config.raw,
-            "estimator": f"{method} (OpenTURNS), P(alarm and crash) per encounter",
+            "estimator": "subset simulation (OpenTURNS SubsetSampling), P(alarm and crash) "
+                         "per encounter",
             "noise": "common random numbers: each repetition flies one study sample's noise",
             "samples_per_level": samples_per_level, "repetitions": repetitions, "runs": runs,
             "failed_repetitions": failures,
