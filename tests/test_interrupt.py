@@ -39,7 +39,10 @@ def test_interrupted_study_resumes_to_the_uninterrupted_table(tmp_path, signal_n
     subprocess.run(command(config, reference), check=True, capture_output=True)
 
     out = tmp_path / "interrupted"
-    process = subprocess.Popen(command(config, out), stderr=subprocess.PIPE, text=True)
+    # a shell's background job starts with SIGINT ignored, and a child inherits that: give the
+    # study the default disposition, as a terminal's foreground job has
+    process = subprocess.Popen(command(config, out), stderr=subprocess.PIPE, text=True,
+                               preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     wait_for_chunks(out, 2, process)
     os.kill(process.pid, signal_number)
     _, stderr = process.communicate(timeout=120)
@@ -58,16 +61,28 @@ def test_interrupted_study_resumes_to_the_uninterrupted_table(tmp_path, signal_n
 def test_deferred_interrupt_sets_a_flag_and_a_second_one_raises():
     from windshear.study.interrupt import deferred_interrupt
 
+    def wait(condition):
+        # the kernel may hand the signal to another thread (numpy's, OpenTURNS'); the main
+        # thread runs the Python handler only once that thread has run, which on a loaded
+        # machine can take longer than any fixed sleep
+        deadline = time.monotonic() + 5.0
+        while not condition() and time.monotonic() < deadline:
+            time.sleep(0.001)
+
+    # as in a foreground process (a background job's SIGINT is ignored, and deferred_interrupt
+    # then rightly installs nothing)
+    outer = signal.signal(signal.SIGINT, signal.default_int_handler)
     before = signal.getsignal(signal.SIGINT)
     with deferred_interrupt() as interrupted:
         assert not interrupted()
         os.kill(os.getpid(), signal.SIGINT)
-        time.sleep(0.01)   # the handler runs at the next bytecode boundary
+        wait(interrupted)
         assert interrupted()
         with pytest.raises(KeyboardInterrupt):
             os.kill(os.getpid(), signal.SIGINT)
-            time.sleep(0.01)
+            wait(lambda: False)
     assert signal.getsignal(signal.SIGINT) is before
+    signal.signal(signal.SIGINT, outer)
 
 
 def test_a_folder_is_resumed_only_with_the_same_plan(tmp_path, capsys):
