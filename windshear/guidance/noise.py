@@ -27,12 +27,18 @@ def standard_noise(seed, n_samples: int) -> np.ndarray:
     n_samples : int
         Noise samples.
     """
-    sequence = seed if isinstance(seed, np.random.SeedSequence) else np.random.SeedSequence(seed)
-    return np.random.default_rng(sequence).standard_normal((2, n_samples))
+    return np.random.default_rng(_sequence(seed)).standard_normal((2, n_samples))
 
 
 def _sequence(seed) -> np.random.SeedSequence:
     return seed if isinstance(seed, np.random.SeedSequence) else np.random.SeedSequence(seed)
+
+
+def _child(seed, key: int) -> np.random.SeedSequence:
+    """The child ``spawn_key + (key,)`` of a run's noise sequence: 1 its extensions, 2 its
+    turbulence."""
+    sequence = _sequence(seed)
+    return np.random.SeedSequence(sequence.entropy, spawn_key=tuple(sequence.spawn_key) + (key,))
 
 
 def turbulence_sequence(seed) -> np.random.SeedSequence:
@@ -45,8 +51,7 @@ def turbulence_sequence(seed) -> np.random.SeedSequence:
     seed : int or numpy.random.SeedSequence
         The seed of the pilot noise (:func:`standard_noise`).
     """
-    sequence = _sequence(seed)
-    return np.random.SeedSequence(sequence.entropy, spawn_key=tuple(sequence.spawn_key) + (2,))
+    return _child(seed, 2)
 
 
 def turbulence_draws(seed, n_samples: int) -> tuple:
@@ -118,5 +123,4 @@ def extension_base(seed) -> np.random.SeedSequence:
     seed : int or numpy.random.SeedSequence
         The run's noise seed.
     """
-    sequence = seed if isinstance(seed, np.random.SeedSequence) else np.random.SeedSequence(seed)
-    return np.random.SeedSequence(sequence.entropy, spawn_key=tuple(sequence.spawn_key) + (1,))
+    return _child(seed, 1)
