@@ -117,14 +117,8 @@ def test_an_rqmc_study_is_the_same_for_any_chunking(tmp_path):
 
 
 @pytest.mark.slow
-def test_the_variance_ratio_example_runs(tmp_path):
-    import importlib.util
-    from pathlib import Path
-
-    example = Path(__file__).parent.parent / "examples" / "qmc_variance_ratio.py"
-    spec = importlib.util.spec_from_file_location("qmc_variance_ratio", example)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
+def test_the_variance_ratio_example_runs(tmp_path, load_example):
+    module = load_example("qmc_variance_ratio")
     summary = module.main(["--out", str(tmp_path), "--points", "8", "--scramblings", "8",
                            "--cases", "1", "--threads", "1"])
     assert summary["samples"] == 64 and len(summary["cases"]) == 3

@@ -94,14 +94,8 @@ def test_the_interval_over_repetitions_covers():
 
 
 @pytest.mark.slow
-def test_the_validation_example_runs(tmp_path):
-    import importlib.util
-    from pathlib import Path
-
-    example = Path(__file__).parent.parent / "examples" / "rare_event_validation.py"
-    spec = importlib.util.spec_from_file_location("rare_event_validation", example)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
+def test_the_validation_example_runs(tmp_path, load_example):
+    module = load_example("rare_event_validation")
     summary = module.main(["--out", str(tmp_path), "--samples", "100", "--repeat", "2",
                            "--per-level", "50", "--threads", "1"])
     assert summary["plain_monte_carlo"]["runs"] == 100 and summary["repetitions"] == 2

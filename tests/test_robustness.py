@@ -69,6 +69,11 @@ def _crashed(row):
     return row["crashed"] == "true" or row["loss_of_control"] == "true"
 
 
+def _escaped_in_both(a, b):
+    return [s for s in a if a[s]["escaped"] == "true" and b[s]["escaped"] == "true"
+            and a[s]["status"] == "ok" and b[s]["status"] == "ok"]
+
+
 def test_small_study_base_is_the_plain_study_and_pairs_are_recomputed(tmp_path):
     config = _config(ob={"microburst": {"model": "oseguera-bowles"}},
                      rough={"turbulence": {"intensity": "moderate"}})
@@ -91,14 +96,13 @@ def test_small_study_base_is_the_plain_study_and_pairs_are_recomputed(tmp_path):
         rows = tables[variant["variant"]]
         pitch = {r["sample"]: r for r in rows if r["strategy"] == "pitch"}
         dive = {r["sample"]: r for r in rows if r["strategy"] == "dive"}
-        both = [s for s in pitch if pitch[s]["escaped"] == "true" and dive[s]["escaped"] == "true"
-                and pitch[s]["status"] == "ok" and dive[s]["status"] == "ok"]
+        both = _escaped_in_both(pitch, dive)
+        assert both  # these encounters alarm: the difference below is a real one
         expected = (np.mean([_crashed(pitch[s]) for s in both])
-                    - np.mean([_crashed(dive[s]) for s in both])) if both else float("nan")
+                    - np.mean([_crashed(dive[s]) for s in both]))
         pair = variant["pairs"][0]
         assert (pair["strategy_a"], pair["strategy_b"], pair["n"]) == ("pitch", "dive", len(both))
-        if both:
-            assert pair["difference"] == pytest.approx(expected, abs=1e-15)
+        assert pair["difference"] == pytest.approx(expected, abs=1e-15)
     assert summary["variants"][0]["cases"][0]["vs_base"]["difference"] == 0.0
     assert summary["variants"][0]["pilot_effects"] == []  # this study flies with the pilot only
     saved = json.loads((tmp_path / "r" / "robustness.json").read_text())
@@ -115,11 +119,17 @@ def test_pilot_effects_are_paired_over_the_same_encounters(tmp_path):
     summary = run_robustness(config, tmp_path / "r", backend="vm", progress=False)
     for variant in summary["variants"]:
         (effect,) = variant["pilot_effects"]
-        cases = {c["pilot"]: c for c in variant["cases"]}
         assert effect["strategy"] == "pitch" and effect["h_c_m"] is None
-        if effect["n"] == cases[True]["n"] == cases[False]["n"]:
-            assert effect["difference"] == pytest.approx(
-                cases[True]["p_crash"] - cases[False]["p_crash"], abs=1e-15)
+        # recomputed from the rows: with minus without the pilot, same samples
+        with open(tmp_path / "r" / variant["variant"] / "samples.csv") as f:
+            rows = list(csv.DictReader(f))
+        on = {r["sample"]: r for r in rows if r["pilot"] == "true"}
+        off = {r["sample"]: r for r in rows if r["pilot"] == "false"}
+        both = _escaped_in_both(on, off)
+        assert both and effect["n"] == len(both)
+        assert effect["difference"] == pytest.approx(
+            np.mean([_crashed(on[s]) for s in both]) - np.mean([_crashed(off[s]) for s in both]),
+            abs=1e-15)
     assert summary["pilot_conclusions"][0]["verdicts"].keys() == {"base", "rough"}
     tables = (tmp_path / "r" / "robustness.md").read_text()
     # the case table (2 variants x 2 pilot settings), the pair table (none: one strategy) and

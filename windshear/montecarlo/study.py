@@ -196,7 +196,7 @@ def run_study(config: StudyConfig, out_dir, threads: int = 1, chunk_size: int = 
         "cases": [case_key(*case) for case in cases],
         **({"design": design.plan()} if design is not None else {}),
         **({"target": target.as_dict()} if target is not None else {})}, resume)
-    invalid, stages = [], []
+    invalid, stages, merged = [], [], None
     compute_started = time.perf_counter()
     for k, samples in enumerate(sizes):
         tasks = plan_tasks(config.replace(samples=samples), chunks_dir, chunk_size, backend,
@@ -206,7 +206,7 @@ def run_study(config: StudyConfig, out_dir, threads: int = 1, chunk_size: int = 
             break
         # the precision reached after this stage, from the samples so far (index-keyed, so
         # they are the first N of the study whatever the chunking)
-        merge_chunks(chunks_dir, cases, samples, chunk_size)
+        merged = merge_chunks(chunks_dir, cases, samples, chunk_size)
         summaries = streamed_case_summaries(out_dir / "samples.csv", target.confidence)
         unmet = unmet_cases(summaries, target)
         stages.append({"samples": samples, "unmet_cases": len(unmet),
@@ -250,7 +250,9 @@ def run_study(config: StudyConfig, out_dir, threads: int = 1, chunk_size: int = 
     if failures:
         write_json(out_dir / "metadata.json", {**metadata, "complete": False})
         raise StudyIncomplete(out_dir, failures)
-    metadata["runs"] = merge_chunks(chunks_dir, cases, config.samples, chunk_size)
+    # a precision target merged its last stage already
+    metadata["runs"] = merged if merged is not None else merge_chunks(chunks_dir, cases,
+                                                                      config.samples, chunk_size)
     metadata["complete"] = True
     metadata["files"] = {"samples.csv": "per-run table (CSV export)",
                          PARQUET_FILE: "the same runs, typed, one row group per case"}

@@ -12,24 +12,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from windshear.guidance.noise import turbulence_draws
+from windshear.guidance.noise import extension_base, turbulence_draws
 from windshear.guidance.pilot import PilotParameters
 from windshear.study.config import PILOT_FIELDS, StudyConfig, config_from_dict
 from windshear.study.qmc import qmc_uniforms
 from windshear.symbolic.microburst import PARAMETER_NAMES
-
-
-def sample_generator(seed: int, index: int) -> np.random.Generator:
-    """The random generator of sample ``index``: ``SeedSequence(seed, spawn_key=(index,))``.
-
-    Parameters
-    ----------
-    seed : int
-        The study's seed.
-    index : int
-        Sample index.
-    """
-    return np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(int(index),)))
 
 
 def draw_pilot(distributions: dict, uniforms) -> PilotParameters:
@@ -60,7 +47,9 @@ def draw_sample(config: StudyConfig, index: int) -> dict:
     index : int
         Sample index.
     """
-    rng = sample_generator(config.seed, index)
+    # one sequence per sample; its children (1,) and (2,) are the extensions' and the turbulence's
+    sequence = np.random.SeedSequence(config.seed, spawn_key=(int(index),))
+    rng = np.random.default_rng(sequence)
     uniforms = rng.random(10)
     if config.sampling == "rqmc":
         # the scrambled Sobol' point replaces them; the noise below stays the plain study's
@@ -70,10 +59,9 @@ def draw_sample(config: StudyConfig, index: int) -> dict:
     pilot = draw_pilot(config.pilot, uniforms[5:])
     noise = rng.standard_normal((2, config.settings.noise_samples))
     sample = {"microburst": microburst, "pilot": pilot, "noise": noise,
-              "extension_seed": np.random.SeedSequence(config.seed, spawn_key=(int(index), 1))}
+              "extension_seed": extension_base(sequence)}
     if config.settings.turbulence:
-        start, gusts = turbulence_draws(np.random.SeedSequence(config.seed, spawn_key=(int(index),)),
-                                        config.settings.noise_samples)
+        start, gusts = turbulence_draws(sequence, config.settings.noise_samples)
         sample["noise"] = np.vstack([noise, gusts])
         sample["turbulence_start"] = start
     return sample
