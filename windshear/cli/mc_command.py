@@ -198,19 +198,23 @@ def _emit(cases, metadata, as_json, out_dir) -> None:
         print_json(summary)
         return
     print(f"{'strategy':>9s} {'h_c':>5s} {'pilot':>6s} {'n':>5s} {'P(crash) [95%]':>24s} "
-          f"{'+-':>6s} {'P(LOC)':>7s} {'P(stall)':>9s} {'no alarm':>8s} {'excluded':>8s}")
+          f"{'+-':>6s} {'P(LOC)':>7s} {'P(stall)':>9s} {'no alarm':>8s} {'lost':>5s} "
+          f"{'excluded':>8s}")
     for c in cases:
         h_c = "-" if c["h_c_m"] is None else f"{c['h_c_m']:g}"
         lo, hi = c["p_crash_ci"]
         print(f"{c['strategy']:>9s} {h_c:>5s} {'yes' if c['pilot'] else 'no':>6s} {c['n']:5d} "
               f"{c['p_crash']:8.3f} [{lo:.3f}, {hi:.3f}] {c['p_crash_half_width']:6.3f} "
               f"{c['p_loss_of_control']:7.3f} {c['p_stall']:9.3f} "
-              f"{c['n_no_alarm']:8d} {excluded(c):8d}")
+              f"{c['n_no_alarm']:8d} {c['crashes_without_alarm']:5d} {excluded(c):8d}")
     print(f"({summary['estimator']}, {metadata['samples']} samples per case, {metadata['runs']} "
           f"runs; same microbursts and pilots for every case: differences are paired; P(crash) "
           f"counts ground contact and loss of control (LOC, the state left the model's "
           f"envelope); 95 % limits {cases[0]['interval'] if cases else ''}, +- their "
-          f"half-width; excluded = non-finite or untrimmable start; results in {out_dir})")
+          f"half-width; lost = of the no-alarm runs, aircraft lost all the same (off the "
+          f"runway or outside the touchdown limits); excluded = non-finite or untrimmable "
+          f"start; results in {out_dir})")
+    _report_lost_without_alarm(cases)
     target = metadata.get("target")
     if target:
         verdict = "met" if target["met"] else "NOT met (the sample cap was reached)"
@@ -222,6 +226,19 @@ def _emit(cases, metadata, as_json, out_dir) -> None:
     if undecided:
         print(f"{undecided} escape(s) still below the start height and descending after every "
               f"extension: outcome 'undecided', in n but not in P(crash)")
+
+
+def _report_lost_without_alarm(cases) -> None:
+    """Say, with its limits, how often an aircraft was lost before any alarm."""
+    for c in cases:
+        if c["crashes_without_alarm"]:
+            lo, hi = c["p_crash_without_alarm_ci"]
+            h_c = "" if c["h_c_m"] is None else f" h_c {c['h_c_m']:g} m"
+            print(f"{c['strategy']}{h_c} {'with' if c['pilot'] else 'without'} the pilot: "
+                  f"{c['crashes_without_alarm']} aircraft lost before any alarm, P(crash without "
+                  f"alarm) {c['p_crash_without_alarm']:.4f} [{lo:.4f}, {hi:.4f}] over "
+                  f"{c['n_flown']} flown runs; P(lost) per encounter "
+                  f"{c['p_lost_per_encounter']:.4f}")
 
 
 def _estimator(metadata) -> str:

@@ -108,9 +108,22 @@ def run(args) -> int:
             print(f"{args.strategy}: escape at {s['t_escape_s']:.2f} s, h_min {s['h_min_m']:.1f} m, "
                   f"v_min {s['v_min_m_s']:.1f} m/s, alpha_max {s['alpha_max_deg']:.1f} deg, "
                   f"stall prevention {'yes' if s['stall_triggered'] else 'no'}, {outcome}")
-        elif s["outcome"] == "loss_of_control":
-            print(f"{args.strategy}: LOSS OF CONTROL on the approach, before the alarm fired")
         else:
-            print(f"{args.strategy}: the F-factor alarm never fired; the approach continued "
-                  f"to the runway")
+            print(f"{args.strategy}: {_without_alarm_text(s)}")
     return 0
+
+
+def _without_alarm_text(summary) -> str:
+    """What became of a run whose F-factor alarm never fired."""
+    contact = summary["ground_contact"]
+    if summary["outcome"] == "loss_of_control":
+        return "LOSS OF CONTROL on the approach, before the F-factor alarm fired"
+    if contact is None:
+        return ("the F-factor alarm never fired; still flying at the end of the run "
+                f"({summary['end_state']['h_m']:.0f} m up)")
+    where = (f"at x = {contact['x_m']:.0f} m from the threshold, descending "
+             f"{contact['sink_rate_m_s']:.1f} m/s, bank {contact['bank_deg']:.1f} deg")
+    if summary["landed"]:
+        return f"the F-factor alarm never fired; landed on the runway {where}"
+    return (f"CRASHED without the F-factor alarm: reached the ground {where} (not "
+            f"{', '.join(contact['limits_broken'])})")

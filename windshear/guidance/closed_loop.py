@@ -38,7 +38,7 @@ import casadi as ca
 from windshear.guidance.altitude_hold import bumpless_integral, hold_filter_derivative, hold_pid
 from windshear.guidance.climb_rate import climb_rate_pitch_command, scheduled_climb_rate
 from windshear.guidance.discrete_delay import delayed, pack_flags, push, unpack_flags
-from windshear.guidance.lateral import aileron_command, rudder_command
+from windshear.guidance.lateral import aileron_command, localizer_bank_command, rudder_command
 from windshear.guidance.layout import Layout
 from windshear.guidance.ndi_pitch import ndi_elevator_command, ndi_terms_function
 from windshear.guidance.neuromuscular import neuromuscular_derivative
@@ -47,6 +47,7 @@ from windshear.guidance.settings import GuidanceSettings
 from windshear.guidance.stall_prevention import stall_latch
 from windshear.guidance.step_mean import step_mean_output
 from windshear.guidance.strategies import Strategy, next_mode
+from windshear.guidance.touchdown import ground_velocity_ned_m_s, within_touchdown_limits
 from windshear.symbolic.aircraft import Aircraft
 from windshear.symbolic.dryden import N_TURBULENCE_STATES, filter_derivative, gust_ned_m_s
 from windshear.symbolic.envelope import Envelope
@@ -352,7 +353,10 @@ class ClosedLoop:
         elevator_input = elevator_ndi + pilot * p["motor_std_rad"] * noise[1]
         elevator_target = ca.if_else(pilot, self._lag_seen(z["elevator_lag_rad"], elevator_input,
                                                            p), elevator_ndi)
-        targets = ca.vertcat(elevator_target, aileron_command(x[6], x[3], s),
+        # the approach holds the centreline; the escape levels the wings
+        bank_command = ca.if_else(flags["escaped"], 0.0, localizer_bank_command(
+            x[10], ground_velocity_ned_m_s(x)[1], s))
+        targets = ca.vertcat(elevator_target, aileron_command(x[6], x[3], s, bank_command),
                              rudder_command(x[5], seen["beta"], s))
         rates = ca.vertcat(airframe.elevator_rate_rad_s, airframe.aileron_rate_rad_s,
                            airframe.rudder_rate_rad_s)
@@ -395,6 +399,11 @@ class ClosedLoop:
         """6. The next state: integrated states, discrete states and the run's summaries."""
         x, escaped, airspeed, alpha = seen["x"], flags["escaped"], seen["airspeed"], seen["alpha"]
         h_next = zc_next["aircraft"][11]
+        ground = h_next <= 0.0
+        # after the alarm every ground contact is a crash; before it, only one on the runway
+        # within the touchdown limits is a landing (touchdown.py)
+        landing = ca.logic_and(1 - escaped,
+                               within_touchdown_limits(zc_next["aircraft"], self.settings))
         h_low = ca.fmin(x[11], h_next)
         new_low = ca.logic_and(escaped, h_low < z["h_min_m"])
         time_next = z["time_s"] + self.settings.time_step_s
@@ -407,8 +416,8 @@ class ClosedLoop:
             "h_min_m": ca.if_else(new_low, h_low, z["h_min_m"]),
             "t_escape_s": flags["t_escape"], "escaped": escaped,
             "stall_triggered": ca.logic_or(z["stall_triggered"], flags["stall_now"]),
-            "crashed": ca.logic_or(z["crashed"], ca.logic_and(escaped, h_next <= 0.0)),
-            "landed": ca.logic_or(z["landed"], ca.logic_and(1 - escaped, h_next <= 0.0)),
+            "crashed": ca.logic_or(z["crashed"], ca.logic_and(ground, 1 - landing)),
+            "landed": ca.logic_or(z["landed"], ca.logic_and(ground, landing)),
             "v_min_m_s": ca.if_else(escaped, ca.fmin(z["v_min_m_s"], airspeed), z["v_min_m_s"]),
             "alpha_max_rad": ca.if_else(escaped, ca.fmax(z["alpha_max_rad"], alpha),
                                         z["alpha_max_rad"]),

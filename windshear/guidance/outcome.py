@@ -8,8 +8,11 @@ Status (is the run's number evidence at all?):
 
 Outcome of an ``"ok"`` run:
 
-- ``"no_alarm"``: the F-factor alarm never fired; the approach went on (not an escape; ``landed``
-  says whether it reached the runway);
+- ``"crashed_without_alarm"``: the F-factor alarm never fired and the aircraft reached the ground
+  anywhere but on the runway within the touchdown limits (:mod:`windshear.guidance.touchdown`):
+  a crash, counted, never a landing;
+- ``"no_alarm"``: the F-factor alarm never fired and the aircraft was not lost (not an escape;
+  ``landed`` says whether it landed on the runway within the limits, else it was still flying);
 - ``"crashed"``: ground contact after the alarm;
 - ``"loss_of_control"``: the state left the envelope where the model means something
   (:mod:`windshear.symbolic.envelope`: tumbling, inverted, alpha past 90 deg); the aircraft is
@@ -19,7 +22,9 @@ Outcome of an ``"ok"`` run:
 - ``"survived"``: every other escape.
 
 The probability of losing the aircraft counts ``crashed`` and ``loss_of_control`` over all
-escapes (``escaped``); neither is ever dropped from a denominator.
+escapes (``escaped``); neither is ever dropped from a denominator. The aircraft lost without
+the alarm (``crashed_without_alarm``, or ``loss_of_control`` with ``escaped`` false) are counted
+over every flown run (:func:`lost_without_alarm`, :mod:`windshear.montecarlo.report`).
 """
 
 from __future__ import annotations
@@ -38,7 +43,8 @@ BOOLEAN_COLUMNS = ("escaped", "stall_triggered", "crashed", "loss_of_control", "
 TEXT_COLUMNS = ("outcome", "status")
 INTEGER_COLUMNS = ("extensions",)
 
-OUTCOMES = ("survived", "crashed", "loss_of_control", "undecided", "no_alarm")
+OUTCOMES = ("survived", "crashed", "loss_of_control", "undecided", "no_alarm",
+            "crashed_without_alarm")
 
 
 def climb_rate_m_s(aircraft_states) -> np.ndarray:
@@ -100,8 +106,9 @@ def summaries_from_states(layout: Layout, z_end, start_altitude_m: float, clippe
     lost = (z["left_envelope"] > 0.5) & finite & ~crashed
     undecided = undecided_mask(layout, z_end, start_altitude_m)
     outcome = np.select(
-        [~finite, lost, ~escaped, crashed, undecided],
-        ["", "loss_of_control", "no_alarm", "crashed", "undecided"], "survived").astype(object)
+        [~finite, lost, ~escaped & crashed, ~escaped, crashed, undecided],
+        ["", "loss_of_control", "crashed_without_alarm", "no_alarm", "crashed", "undecided"],
+        "survived").astype(object)
 
     def over_escape(values):
         return np.where(escaped, values, np.nan)
@@ -136,6 +143,21 @@ def lost(columns: dict, rows=slice(None)) -> np.ndarray:
         The runs to look at.
     """
     return np.asarray(columns["crashed"])[rows] | np.asarray(columns["loss_of_control"])[rows]
+
+
+def lost_without_alarm(columns: dict, rows=slice(None)) -> np.ndarray:
+    """Aircraft lost (ground contact off the runway or loss of control) before any alarm, among
+    finite runs (rows of summary columns).
+
+    Parameters
+    ----------
+    columns : dict
+        Summary columns (:data:`SUMMARY_COLUMNS`).
+    rows : slice or index array
+        The runs to look at.
+    """
+    return (lost(columns, rows) & ~np.asarray(columns["escaped"])[rows]
+            & (np.asarray(columns["status"])[rows] == "ok"))
 
 
 def escapes(columns: dict, rows=slice(None)) -> np.ndarray:

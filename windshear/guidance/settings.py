@@ -79,6 +79,18 @@ class GuidanceSettings:
     the glide path (:func:`windshear.guidance.run_setup.start_position`); docs/results.md."""
     aim_point_x_m: float = 300.0
     """Glide-path touchdown aim point past the threshold (typical ILS aim point)."""
+    runway_length_m: float = 3000.0
+    """Runway length past the threshold (x = 0), m: about 10 000 ft, a runway a 747 lands on. A
+    run reaching the ground anywhere else is a crash (:mod:`windshear.guidance.touchdown`)."""
+    runway_half_width_m: float = 22.5
+    """Half the runway width, m (45 m: ICAO Annex 14's width for code letter E, the 747's)."""
+    touchdown_sink_rate_max_m_s: float = 5.08
+    """Largest descent rate at ground contact that counts as a landing, m/s: 1000 ft/min, the
+    stabilised-approach limit (Flight Safety Foundation ALAR Briefing Note 7.1). The model has no
+    flare, so the unflared glide path's 3.9 m/s must pass; a faster descent is a crash."""
+    touchdown_bank_max_rad: float = math.radians(10.0)
+    """Largest bank at ground contact that counts as upright, rad (a stated assumption: the
+    order of a large jet's wingtip and engine-pod clearance, not a certified 747 value)."""
     glide_path_gain_1_s: float = 0.2
     """Climb-rate correction per metre of glide-path error, 1/s (5 s time constant)."""
     autothrottle_gain_1_m_s: float = 0.05
@@ -139,6 +151,12 @@ class GuidanceSettings:
     """Rudder per rad/s of yaw rate (yaw damper)."""
     sideslip_gain: float = 0.5
     """Rudder per rad of sideslip."""
+    localizer_frequency_rad_s: float = 0.15
+    """Natural frequency of the approach's centreline tracking (a localizer loop, damping 0.7),
+    rad/s: a deviation decays in about 30 s, well below the roll loop's bandwidth; 0 turns the
+    loop off (wings level on the approach, windshear 0.6)."""
+    localizer_bank_max_rad: float = math.radians(10.0)
+    """Largest bank the localizer loop commands, rad."""
 
     def __post_init__(self):
         for name, value in asdict(self).items():
@@ -224,6 +242,10 @@ SETTING_RANGES = {
     "start_altitude_m": (0.0, 2000.0, True, False),
     "start_clear_of_outflow": (0.0, 5.0, False, False),
     "aim_point_x_m": (-3000.0, 3000.0, False, False),
+    "runway_length_m": (0.0, 10000.0, True, False),
+    "runway_half_width_m": (0.0, 200.0, True, False),
+    "touchdown_sink_rate_max_m_s": (0.0, 30.0, True, False),
+    "touchdown_bank_max_rad": (0.0, 90.0 * _DEG, True, False),
     "glide_path_gain_1_s": (0.0, 10.0, False, False),
     "autothrottle_gain_1_m_s": (0.0, 10.0, False, False),
     "f_factor_threshold": (0.0, 1.0, True, False),
@@ -246,6 +268,8 @@ SETTING_RANGES = {
     "roll_rate_gain_s": (0.0, 20.0, False, False),
     "yaw_rate_gain_s": (0.0, 20.0, False, False),
     "sideslip_gain": (0.0, 20.0, False, False),
+    "localizer_frequency_rad_s": (0.0, 2.0, False, False),
+    "localizer_bank_max_rad": (0.0, 30.0 * _DEG, False, False),
 }
 """Allowed range of every setting (SI, radians), checked on construction."""
 

@@ -34,6 +34,7 @@ from windshear.guidance.run_setup import (
 )
 from windshear.guidance.settings import GuidanceSettings
 from windshear.guidance.strategies import Strategy
+from windshear.guidance.touchdown import ground_contact
 from windshear.symbolic.airframe import Airframe, load_airframe
 from windshear.symbolic.microburst import PARAMETER_NAMES
 from windshear.symbolic.states import STATE_NAMES
@@ -46,8 +47,9 @@ class SimulationResult:
     ``summary`` keys (SI, angles in degrees at this user-facing edge): the columns of
     :data:`windshear.guidance.outcome.SUMMARY_COLUMNS` (h_min_m is the minimum altitude from the
     escape start to the end, NaN if the alarm never fired; ``outcome`` is survived, crashed,
-    loss_of_control, undecided or no_alarm; ``status`` "ok" or "nan"; ``extensions`` how many
-    horizons an undecided run was flown on), and end_state (13 states, SI).
+    loss_of_control, undecided, no_alarm or crashed_without_alarm; ``status`` "ok" or "nan"; ``extensions`` how many
+    horizons an undecided run was flown on), end_state (13 states, SI) and ground_contact (where
+    and how it reached the ground, :func:`windshear.guidance.touchdown.ground_contact`, or None).
     ``history`` (when requested): dict of 1-D arrays over time, names with units.
 
     Attributes
@@ -130,6 +132,9 @@ def summarize(loop: ClosedLoop, z_end: np.ndarray, delay_clipped: bool = False,
             summary[name] = float(value)
     z = loop.layout.split(np.asarray(z_end, dtype=float).ravel())
     summary["end_state"] = dict(zip(STATE_NAMES, (float(v) for v in z["aircraft"])))
+    # where the aircraft reached the ground and which touchdown limits it broke (None aloft)
+    summary["ground_contact"] = (ground_contact(z["aircraft"], loop.settings)
+                                 if summary["crashed"] or summary["landed"] else None)
     return summary
 
 

@@ -10,9 +10,12 @@ The limit state is ``g(z) = h_min`` of one case (strategy, h_c, pilot or not) as
 z in R^10, standard normal: ``u = Phi(z)`` are the uniform numbers that the study's
 distributions map to the 5 microburst and 5 pilot parameters, as in
 :func:`windshear.study.sampling.draw_sample`. The event is ``g <= 0``: ground contact, or loss
-of control (``g = min(h_min, 0) - 1``), after the alarm fired. An encounter whose alarm never
-fires is safe (``g = start altitude``). The probability is *per encounter*, P(alarm and crash),
-not per escape as in ``mc report``: a rare event is rare among encounters.
+of control (``g = min(h_min, 0) - 1``), alarm or not: an aircraft that reaches the ground off the
+runway without the alarm (:mod:`windshear.guidance.touchdown`) is lost too (``g = -1``). An
+encounter whose alarm never fires and whose aircraft is not lost is safe (``g = start
+altitude``). The probability is *per encounter*, P(aircraft lost), not per escape as in
+``mc report``: a rare event is rare among encounters; ``n_lost_without_alarm`` says how many
+of the runs were lost before any alarm.
 
 The noise. A Markov chain needs a deterministic g, so every evaluation flies the same
 observation and motor noise (and turbulence), those of sample ``noise_sample`` of the study:
@@ -32,7 +35,7 @@ import math
 import numpy as np
 from scipy import stats
 
-from windshear.guidance.outcome import lost
+from windshear.guidance.outcome import lost, lost_without_alarm
 from windshear.guidance.strategies import Strategy
 from windshear.montecarlo.chunks import process_runner
 from windshear.study.config import StudyConfig
@@ -77,7 +80,8 @@ class CrashLimitState:
                                                    threads)
         self.template = draw_sample(config, self.noise_sample)
         self.runs = 0
-        self.counts = {"n_failed": 0, "n_no_trim": 0, "n_no_alarm": 0}
+        self.counts = {"n_failed": 0, "n_no_trim": 0, "n_no_alarm": 0,
+                       "n_lost_without_alarm": 0}
 
     def samples(self, z) -> list[dict]:
         """The encounters of the standard-normal points z (n, 10).
@@ -113,9 +117,12 @@ class CrashLimitState:
         self.counts["n_failed"] += int(np.sum(columns["status"] == "nan"))
         self.counts["n_no_trim"] += int(np.sum(columns["status"] == "no_trim"))
         self.counts["n_no_alarm"] += int(np.sum(ok & ~columns["escaped"]))
+        self.counts["n_lost_without_alarm"] += int(np.sum(lost_without_alarm(columns)))
         h_min = np.asarray(columns["h_min_m"], dtype=float)
-        g = np.where(lost(columns), np.minimum(np.nan_to_num(h_min, nan=0.0), 0.0) - 1.0, h_min)
-        return np.where(escaped, g, self.config.settings.start_altitude_m)
+        g = np.where(escaped, h_min, self.config.settings.start_altitude_m)
+        # a lost aircraft fails, alarm or not (its h_min is NaN without an escape)
+        return np.where(lost(columns) & ok,
+                        np.minimum(np.nan_to_num(h_min, nan=0.0), 0.0) - 1.0, g)
 
 
 def subset_simulation(limit_state, samples_per_level: int = 1000,
@@ -258,7 +265,7 @@ def rare_crash_probability(config: StudyConfig, strategy, h_c: float, pilot_on: 
     return {"windshear_version": windshear.__version__, "strategy": Strategy.parse(strategy).label,
             "h_c_m": None if Strategy.parse(strategy) is Strategy.PITCH else float(h_c),
             "pilot": bool(pilot_on), "seed": seed, "configuration": config.raw,
-            "estimator": "subset simulation (OpenTURNS SubsetSampling), P(alarm and crash) "
+            "estimator": "subset simulation (OpenTURNS SubsetSampling), P(aircraft lost) "
                          "per encounter",
             "noise": "common random numbers: each repetition flies one study sample's noise",
             "samples_per_level": samples_per_level, "repetitions": repetitions, "runs": runs,

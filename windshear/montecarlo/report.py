@@ -6,8 +6,12 @@ numerics stayed finite. An aircraft that is lost is never dropped from that deno
 ``p_crash`` counts ground contact *and* loss of control (the state left the model's envelope,
 :mod:`windshear.guidance.outcome`), and both are reported beside it (``p_ground_contact``,
 ``p_loss_of_control``, each with its limits). In the CDF a lost aircraft counts as reaching
-h_min <= 0, so F(0) = P(crash). Counted apart, never silently: runs whose alarm never fired
-(``n_no_alarm``), runs that went non-finite (``n_failed``, status "nan"), samples whose approach
+h_min <= 0, so F(0) = P(crash). An aircraft lost before any alarm (it reached the ground off the
+runway or outside the touchdown limits, :mod:`windshear.guidance.touchdown`, or left the
+envelope) is counted over every flown run (``n_flown``): ``p_crash_without_alarm`` beside
+``p_crash``, and ``p_lost_per_encounter`` (lost with or without the alarm, over ``n_flown``).
+Counted apart, never silently: runs whose alarm never fired (``n_no_alarm``, the lost ones
+among them included), runs that went non-finite (``n_failed``, status "nan"), samples whose approach
 could not be trimmed (``n_no_trim``), escapes still undecided after every extension
 (``n_undecided``, in ``n`` but not crashes), and runs in deep stall beyond the stall model
 (``n_beyond_aero_data``, in the statistics).
@@ -17,7 +21,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from windshear.guidance.outcome import escape_h_min, lost
+from windshear.guidance.outcome import escape_h_min, lost, lost_without_alarm
 from windshear.montecarlo.statistics import (
     anderson_burstein,
     clopper_pearson,
@@ -107,7 +111,11 @@ def case_summaries(table: dict, confidence: float = 0.95,
         crashes = ground + out_of_control
         stalls = int(np.sum(table["stall_triggered"][mask] & escaped))
         h_min = escape_h_min(table, mask)
+        flown = int(np.sum(ok))
+        without_alarm = int(np.sum(lost_without_alarm(table, mask)))
         crash = _probability(crashes, n, confidence)
+        crash_without_alarm = _probability(without_alarm, flown, confidence)
+        crash_any = _probability(crashes + without_alarm, flown, confidence)
         ground_contact = _probability(ground, n, confidence)
         loss = _probability(out_of_control, n, confidence)
         stall = _probability(stalls, n, confidence)
@@ -126,6 +134,11 @@ def case_summaries(table: dict, confidence: float = 0.95,
             "p_crash": crash["p"], "p_crash_ci": crash["ci"],
             "p_crash_half_width": 0.5 * (crash["ci"][1] - crash["ci"][0]),
             "p_crash_ci_anderson_burstein": crash["ci_anderson_burstein"],
+            # the aircraft lost before any alarm, over every flown run: never out of a count
+            "n_flown": flown, "crashes_without_alarm": without_alarm,
+            "p_crash_without_alarm": crash_without_alarm["p"],
+            "p_crash_without_alarm_ci": crash_without_alarm["ci"],
+            "p_lost_per_encounter": crash_any["p"], "p_lost_per_encounter_ci": crash_any["ci"],
             "ground_contacts": ground,
             "p_ground_contact": ground_contact["p"], "p_ground_contact_ci": ground_contact["ci"],
             "losses_of_control": out_of_control,

@@ -1,0 +1,136 @@
+"""A crash is never a landing: reaching the ground is a landing only on the runway, upright, at a
+stabilised descent rate, and only before the alarm (windshear.guidance.touchdown)."""
+
+import math
+
+import casadi as ca
+import numpy as np
+import pytest
+from hypothesis import assume, example, given, settings, strategies as st
+
+from windshear.guidance.outcome import lost_without_alarm
+from windshear.guidance.settings import GuidanceSettings
+from windshear.guidance.simulate import simulate
+from windshear.guidance.touchdown import ground_contact, touchdown_checks
+from windshear.montecarlo.report import case_summaries
+from windshear.symbolic.microburst import ring_outflow_m_s
+from windshear.symbolic.trim import TrimError
+from windshear.symbolic.units import STANDARD_GRAVITY_M_S2
+
+STRONGEST = (10.0, 10.0, 2000.0, -1500.0, 0.0)
+
+
+def test_the_strongest_allowed_burst_without_alarm_is_a_crash_short_of_the_runway():
+    summary = simulate("pitch", microburst=STRONGEST).summary
+    assert not summary["escaped"] and summary["crashed"] and not summary["landed"]
+    assert summary["outcome"] == "crashed_without_alarm"
+    contact = summary["ground_contact"]
+    assert contact["x_m"] < -2000.0 and "past the threshold" in contact["limits_broken"]
+
+
+def test_a_weak_burst_lands_on_the_runway_and_a_crosswind_one_is_held_on_the_centreline():
+    for microburst in ((0.5, 0.5, 2000.0, -1500.0, 0.0), (0.8, 0.8, 2000.0, -500.0, 500.0)):
+        summary = simulate("pitch", microburst=microburst).summary
+        assert summary["outcome"] == "no_alarm" and summary["landed"] and not summary["crashed"]
+        contact = summary["ground_contact"]
+        assert contact["limits_broken"] == [] and abs(contact["y_m"]) < 2.0
+    # without the localizer loop (windshear 0.6) the crosswind blew it 19 m off the centreline
+    drift = simulate("pitch", microburst=(0.8, 0.8, 2000.0, -500.0, 500.0),
+                     settings=GuidanceSettings(localizer_frequency_rad_s=0.0)).summary
+    assert abs(drift["ground_contact"]["y_m"]) > 10.0
+
+
+def test_why_the_alarm_is_silent_at_the_strongest_bursts():
+    """From f_r of about 8.25 (D = 2 km) the ring's outflow exceeds the approach airspeed: the
+    ground speed falls to zero before the core, the aircraft is blown back, and along the reversed
+    ground track the airspeed-losing shear reads as a falling tailwind (F < 0.1). Along the air's
+    direction (the heading) the same shear gives F > 0.1."""
+    assert ring_outflow_m_s(8.25, 2000.0) == pytest.approx(75.0, abs=0.1)
+    run = simulate("pitch", microburst=STRONGEST, history=True)
+    h = run.history
+    contact = np.flatnonzero(np.asarray(h["h_m"]) <= 0.0)[0]
+    t, x = np.asarray(h["time_s"])[:contact], np.asarray(h["x_m"])[:contact]
+    assert np.max(h["f_factor"][:contact]) < run.settings.f_factor_threshold
+    turn = int(np.argmax(x))
+    assert 0 < turn < contact - 100 and x[turn] < STRONGEST[3] - STRONGEST[2] / 2  # never in the core
+    wind_x = np.asarray(h["wind_north_m_s"])[:contact]
+    along_heading = (np.gradient(wind_x, t) / STANDARD_GRAVITY_M_S2
+                     - np.asarray(h["wind_up_m_s"])[:contact] / np.asarray(h["airspeed_m_s"])[:contact])
+    assert np.max(along_heading[turn:]) > run.settings.f_factor_threshold
+
+
+def test_touchdown_checks_on_hand_made_states():
+    s = GuidanceSettings()
+    x = ca.SX.sym("x", 13)
+    checks = ca.Function("checks", [x], [ca.vertcat(*touchdown_checks(x, s).values())])
+
+    def state(x_m=300.0, y_m=0.0, sink=3.0, phi_deg=0.0, u=70.0):
+        values = np.zeros(13)
+        values[0], values[9], values[10], values[6] = u, x_m, y_m, math.radians(phi_deg)
+        values[7] = -math.asin(sink / u)  # nose down by the descent angle, w = 0
+        return values
+
+    assert np.all(np.asarray(checks(state())).ravel() == 1)
+    broken = {"short": (state(x_m=-1.0), "past the threshold"),
+              "long": (state(x_m=3001.0), "before the runway's end"),
+              "wide": (state(y_m=23.0), "within the runway's width"),
+              "backward": (state(u=-5.0, sink=0.0), "moving forward"),
+              "banked": (state(phi_deg=11.0), "upright"),
+              "hard": (state(sink=5.2), "descent rate within the limit")}
+    for label, (values, name) in broken.items():
+        assert ground_contact(values, s)["limits_broken"] == [name], label
+
+
+ENCOUNTERS = st.tuples(st.floats(0.0, 10.0), st.floats(0.0, 10.0), st.floats(1000.0, 3000.0),
+                       st.floats(-2500.0, -500.0), st.floats(-500.0, 500.0))
+
+
+@pytest.mark.slow
+@settings(max_examples=25, deadline=None, derandomize=True)
+@given(ENCOUNTERS)
+@example(STRONGEST)
+@example((9.0, 1.0, 3000.0, -2500.0, -500.0))
+@example((0.3, 0.3, 1000.0, -500.0, 500.0))
+def test_every_run_reaching_the_ground_off_the_runway_is_a_crash(microburst):
+    try:
+        summary = simulate("pitch", microburst=microburst).summary
+    except TrimError:
+        assume(False)  # the start cannot be trimmed: a "no_trim" sample, never flown
+    end = summary["end_state"]
+    if end["h_m"] > 0.0 and not summary["loss_of_control"]:
+        assert not summary["crashed"] and not summary["landed"]
+        return
+    if summary["loss_of_control"]:
+        return  # lost: counted as such (tests/test_outcome.py)
+    s = GuidanceSettings()
+    on_runway = 0.0 <= end["x_m"] <= s.runway_length_m and abs(end["y_m"]) <= s.runway_half_width_m
+    assert summary["crashed"] != summary["landed"]
+    if not on_runway or summary["escaped"]:
+        assert summary["crashed"]
+    if summary["landed"]:
+        assert not summary["escaped"] and summary["ground_contact"]["limits_broken"] == []
+
+
+def test_the_report_counts_aircraft_lost_without_alarm_over_every_flown_run():
+    n = 10
+    table = {"strategy": np.array(["pitch"] * n), "h_c_m": np.full(n, np.nan),
+             "pilot": np.zeros(n, bool), "sample": np.arange(n),
+             "status": np.array(["ok"] * 9 + ["nan"], dtype=object),
+             "escaped": np.array([1, 1, 1, 1, 1, 1, 0, 0, 0, 0], bool),
+             "crashed": np.array([1, 0, 0, 0, 0, 0, 1, 1, 0, 0], bool),
+             "loss_of_control": np.zeros(n, bool), "stall_triggered": np.zeros(n, bool),
+             "h_min_m": np.array([-1, 50, 60, 70, 80, 90] + [np.nan] * 4, float),
+             "outcome": np.array(["crashed"] + ["survived"] * 5 + ["crashed_without_alarm"] * 2
+                                 + ["no_alarm", ""], dtype=object),
+             "extensions": np.zeros(n, int), "alpha_max_deg": np.full(n, 10.0),
+             "delay_clipped": np.zeros(n, bool)}
+    assert list(lost_without_alarm(table)) == [False] * 6 + [True, True, False, False]
+    case = case_summaries(table)[0]
+    assert (case["n"], case["crashes"], case["p_crash"]) == (6, 1, pytest.approx(1 / 6))
+    assert (case["n_flown"], case["crashes_without_alarm"]) == (9, 2)
+    assert case["p_crash_without_alarm"] == pytest.approx(2 / 9)
+    assert case["p_lost_per_encounter"] == pytest.approx(3 / 9)
+    from scipy import stats
+    low, high = case["p_crash_without_alarm_ci"]
+    assert low == pytest.approx(stats.beta.ppf(0.025, 2, 8)) and high == pytest.approx(
+        stats.beta.ppf(0.975, 3, 7))

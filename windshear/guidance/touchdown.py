@@ -1,0 +1,130 @@
+"""When reaching the ground is a landing: on the runway, upright, at a stabilised descent rate.
+
+A run whose aircraft reaches the ground (h <= 0) with the escape not started has *landed* only
+if, at that moment, every one of these holds (limits in
+:class:`windshear.guidance.settings.GuidanceSettings`):
+
+- on the runway: ``0 <= x <= runway_length_m`` past the threshold (x = 0, the paper's
+  coordinates) and ``|y| <= runway_half_width_m``;
+- moving forward along it: ground velocity along +x positive;
+- upright: ``|phi| <= touchdown_bank_max_rad``;
+- descending no faster than ``touchdown_sink_rate_max_m_s`` (1000 ft/min, the stabilised-approach
+  limit of the Flight Safety Foundation's ALAR Briefing Note 7.1; the model has no flare, so the
+  limit is the one a stabilised approach meets before the flare, not the gear's).
+
+Anything else is a crash, alarm or not (:mod:`windshear.guidance.outcome`). After an escape has
+started every ground contact is a crash, as before.
+"""
+
+from __future__ import annotations
+
+import casadi as ca
+import numpy as np
+
+from windshear.symbolic.kinematics import body_to_ned
+
+
+def ground_velocity_ned_m_s(aircraft_states):
+    """Ground velocity, NED (m/s): the body velocity rotated by the Euler angles
+    (:func:`windshear.symbolic.kinematics.body_to_ned`).
+
+    Parameters
+    ----------
+    aircraft_states : casadi.SX (13,)
+        Aircraft states (:mod:`windshear.symbolic.states`).
+    """
+    x = aircraft_states
+    return ca.mtimes(body_to_ned(x[6], x[7], x[8]), x[0:3])
+
+
+def climb_rate_expression(aircraft_states):
+    """dh/dt (m/s, up positive) of the aircraft states (13,), as a CasADi expression.
+
+    Parameters
+    ----------
+    aircraft_states : casadi.SX (13,)
+        Aircraft states.
+    """
+    return -ground_velocity_ned_m_s(aircraft_states)[2]
+
+
+def touchdown_checks(aircraft_states, settings) -> dict:
+    """Each touchdown limit as a CasADi expression, 1 where it holds, by name.
+
+    Parameters
+    ----------
+    aircraft_states : casadi.SX (13,)
+        Aircraft states at ground contact.
+    settings : windshear.guidance.settings.GuidanceSettings
+        The runway and the touchdown limits.
+    """
+    x = aircraft_states
+    return {
+        "past the threshold": x[9] >= 0.0,
+        "before the runway's end": x[9] <= settings.runway_length_m,
+        "within the runway's width": ca.fabs(x[10]) <= settings.runway_half_width_m,
+        "moving forward": ground_velocity_ned_m_s(x)[0] > 0.0,
+        "upright": ca.fabs(x[6]) <= settings.touchdown_bank_max_rad,
+        "descent rate within the limit":
+            -climb_rate_expression(x) <= settings.touchdown_sink_rate_max_m_s,
+    }
+
+
+def east_speed_expression(aircraft_states):
+    """Ground velocity along +y (m/s), the second row of the body-to-NED rotation.
+
+    Parameters
+    ----------
+    aircraft_states : casadi.SX (13,)
+        Aircraft states.
+    """
+    x = aircraft_states
+    u, v, w, phi, theta, psi = x[0], x[1], x[2], x[6], x[7], x[8]
+    return (u * ca.cos(theta) * ca.sin(psi)
+            + v * (ca.sin(phi) * ca.sin(theta) * ca.sin(psi) + ca.cos(phi) * ca.cos(psi))
+            + w * (ca.cos(phi) * ca.sin(theta) * ca.sin(psi) - ca.sin(phi) * ca.cos(psi)))
+
+
+def within_touchdown_limits(aircraft_states, settings):
+    """1 where reaching the ground with these states is a landing, else 0 (CasADi expression).
+
+    Parameters
+    ----------
+    aircraft_states : casadi.SX (13,)
+        Aircraft states at ground contact.
+    settings : windshear.guidance.settings.GuidanceSettings
+        The runway and the touchdown limits.
+    """
+    checks = list(touchdown_checks(aircraft_states, settings).values())
+    result = checks[0]
+    for check in checks[1:]:
+        result = ca.logic_and(result, check)
+    return result
+
+
+def ground_contact(aircraft_states, settings) -> dict:
+    """Where and how the aircraft reached the ground, and which touchdown limits it broke.
+
+    Parameters
+    ----------
+    aircraft_states : array_like (13,)
+        Aircraft states at ground contact (SI).
+    settings : windshear.guidance.settings.GuidanceSettings
+        The runway and the touchdown limits.
+
+    Returns
+    -------
+    dict
+        ``x_m``, ``y_m``, ``sink_rate_m_s``, ``bank_deg`` and ``limits_broken`` (names of
+        :func:`touchdown_checks` that fail).
+    """
+    x_sym = ca.SX.sym("x", 13)
+    checks = touchdown_checks(x_sym, settings)
+    values = ca.Function("touchdown", [x_sym], [ca.vertcat(*checks.values()),
+                                                -climb_rate_expression(x_sym)])
+    held, sink = values(np.asarray(aircraft_states, dtype=float))
+    held = np.asarray(held).ravel()
+    state = np.asarray(aircraft_states, dtype=float)
+    return {"x_m": float(state[9]), "y_m": float(state[10]), "sink_rate_m_s": float(sink),
+            "bank_deg": float(np.degrees(state[6])),
+            "limits_broken": [name for name, ok in zip(checks, held) if ok < 0.5]}
