@@ -50,10 +50,10 @@ def test_the_limit_state_is_the_simulators_h_min():
     for value, sample in zip(values, g.samples(z)):
         run = simulate("dive", h_c=40.0, microburst=sample["microburst"], pilot=None)
         s = run.summary
-        if not s["escaped"]:
+        if s["outcome"] in ("crashed", "loss_of_control", "crashed_without_alarm"):
+            assert value <= 0.0  # lost, alarm or not
+        elif not s["escaped"]:
             assert value == config.settings.start_altitude_m
-        elif s["outcome"] in ("crashed", "loss_of_control"):
-            assert value <= 0.0
         else:
             assert value == pytest.approx(s["h_min_m"], abs=1e-9) and value > 0.0
     assert g.runs == 6
@@ -71,10 +71,12 @@ def test_threads_do_not_change_the_estimate():
 def test_the_command(tmp_path, capsys):
     out = tmp_path / "r.json"
     assert main(["mc", "rare", "examples/paper.toml", "--strategy", "dive", "--hc", "40",
-                 "--samples-per-level", "20", "--repeat", "2", "--out", str(out), "--json"]) == 0
+                 "--samples-per-level", "100", "--repeat", "2", "--out", str(out), "--json",
+                 "--backend", "vm"]) == 0
     payload = json.loads(capsys.readouterr().out)
     assert payload["strategy"] == "dive" and payload["pilot"] is False
-    assert len(payload["repetitions"]) == 2 and payload["runs"] >= 80
+    assert len(payload["repetitions"]) == 2 and payload["runs"] >= 400
+    assert payload["usable"] is True and payload["unusable_because"] == []
     assert json.loads(out.read_text())["mean"]["p"] == payload["mean"]["p"]
     assert main(["mc", "rare", "examples/paper.toml", "--strategy", "dive", "--hc", "0"]) == 2
     assert "--hc" in capsys.readouterr().err
@@ -100,3 +102,43 @@ def test_the_validation_example_runs(tmp_path, load_example):
                            "--per-level", "50", "--threads", "1"])
     assert summary["plain_monte_carlo"]["runs"] == 100 and summary["repetitions"] == 2
     assert 0 <= summary["covered"] <= 2 and (tmp_path / "rare_validation.json").exists()
+
+
+def test_settings_that_cannot_support_an_estimate_are_refused_before_any_run(capsys):
+    with pytest.raises(SystemExit) as exit_status:
+        main(["mc", "rare", "examples/paper.toml", "--strategy", "dive",
+              "--samples-per-level", "10"])
+    assert exit_status.value.code == 2 and "--samples-per-level" in capsys.readouterr().err
+    from windshear.montecarlo.rare_events import rare_crash_probability
+
+    with pytest.raises(ValueError, match="samples_per_level = 50 is too small: at least 100"):
+        rare_crash_probability(config_from_dict({}), "dive", 40.0, False, 50)
+
+
+def test_a_degenerate_or_failed_repetition_makes_the_estimate_unusable(monkeypatch, tmp_path,
+                                                                       capsys):
+    from windshear.montecarlo import rare_events
+
+    calls = iter([{"p": 7.2e-7, "cov": 0.0, "ci": [7.2e-7, 7.2e-7], "ci_lognormal": [0, 0],
+                   "levels": 6, "runs": 600, "seed": 0},
+                  RuntimeError("variance estimate must be >= 0")])
+
+    def fake(limit_state, *args, **kwargs):
+        value = next(calls)
+        if isinstance(value, Exception):
+            raise value
+        return dict(value)
+
+    monkeypatch.setattr(rare_events, "subset_simulation", fake)
+    monkeypatch.setattr(rare_events, "CrashLimitState",
+                        lambda *a, **k: type("G", (), {"runs": 0, "counts": {}})())
+    out = tmp_path / "r.json"
+    assert main(["mc", "rare", "examples/paper.toml", "--strategy", "dive", "--repeat", "2",
+                 "--out", str(out)]) == 1
+    captured = capsys.readouterr()
+    assert "NOT USABLE" in captured.out and "no interval (degenerate)" in captured.out
+    assert "plain Monte Carlo would need" not in captured.out
+    assert "variance estimate must be >= 0" in captured.err
+    saved = json.loads(out.read_text())
+    assert saved["usable"] is False and saved["failed_repetitions"][0]["seed"] == 1
+    assert len(saved["unusable_because"]) == 2

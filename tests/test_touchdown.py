@@ -6,7 +6,8 @@ import math
 import casadi as ca
 import numpy as np
 import pytest
-from hypothesis import assume, example, given, settings, strategies as st
+from hypothesis import assume, example, given, settings
+from hypothesis import strategies as st
 
 from windshear.guidance.outcome import lost_without_alarm
 from windshear.guidance.settings import GuidanceSettings
@@ -28,16 +29,18 @@ def test_the_strongest_allowed_burst_without_alarm_is_a_crash_short_of_the_runwa
     assert contact["x_m"] < -2000.0 and "past the threshold" in contact["limits_broken"]
 
 
-def test_a_weak_burst_lands_on_the_runway_and_a_crosswind_one_is_held_on_the_centreline():
-    for microburst in ((0.5, 0.5, 2000.0, -1500.0, 0.0), (0.8, 0.8, 2000.0, -500.0, 500.0)):
-        summary = simulate("pitch", microburst=microburst).summary
-        assert summary["outcome"] == "no_alarm" and summary["landed"] and not summary["crashed"]
-        contact = summary["ground_contact"]
-        assert contact["limits_broken"] == [] and abs(contact["y_m"]) < 2.0
-    # without the localizer loop (windshear 0.6) the crosswind blew it 19 m off the centreline
-    drift = simulate("pitch", microburst=(0.8, 0.8, 2000.0, -500.0, 500.0),
-                     settings=GuidanceSettings(localizer_frequency_rad_s=0.0)).summary
-    assert abs(drift["ground_contact"]["y_m"]) > 10.0
+def test_a_weak_burst_lands_and_a_crosswind_drifts_off_the_runway_unless_the_localizer_holds_it():
+    summary = simulate("pitch", microburst=(0.5, 0.5, 2000.0, -1500.0, 0.0)).summary
+    assert summary["outcome"] == "no_alarm" and summary["landed"] and not summary["crashed"]
+    assert summary["ground_contact"]["limits_broken"] == []
+    # wings level on the approach (the default): the outflow's cross component blows it sideways
+    crosswind = (0.3, 1.5, 3000.0, -2500.0, 500.0)
+    drift = simulate("pitch", microburst=crosswind).summary
+    assert drift["outcome"] == "crashed_without_alarm"
+    assert drift["ground_contact"]["limits_broken"] == ["within the runway's width"]
+    held = simulate("pitch", microburst=crosswind,
+                    settings=GuidanceSettings(localizer_frequency_rad_s=0.15)).summary
+    assert held["landed"] and abs(held["ground_contact"]["y_m"]) < 2.0
 
 
 def test_why_the_alarm_is_silent_at_the_strongest_bursts():

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import functools
-import json
 import math
 import sys
 from pathlib import Path
@@ -436,7 +435,9 @@ def report_handler(args) -> int:
                             f"failed): run the same 'windshear mc run ... --out {folder}' again "
                             f"with --resume")
         raise UserError(f"{folder} has no samples.csv and metadata.json; run 'windshear mc run'")
-    metadata = json.loads((folder / "metadata.json").read_text())
+    from windshear.study.table_records import verified_study
+
+    metadata = verified_study(folder, ("samples.csv",))
     cases = streamed_case_summaries(folder / "samples.csv", points_per_scrambling=_points(metadata))
     if args.figures:
         write_study_figures(folder / "samples.csv", args.figures, cases)

@@ -11,7 +11,7 @@ from windshear.cli.common import SEED, THREADS, UserError, finite_float, integer
 def register(sub) -> None:
     rare = sub.add_parser(
         "rare", help="a small P(crash) of one case by subset simulation (OpenTURNS)",
-        description="Estimate P(alarm and crash) per encounter for one case of CONFIG when it "
+        description="Estimate P(aircraft lost) per encounter for one case of CONFIG when it "
                     "is small, by subset simulation over the microburst's and the pilot's "
                     "parameters (OpenTURNS, pip install 'windshear[rare]'). Every evaluation "
                     "flies the noise of one study sample (common random numbers); --repeat K "
@@ -23,8 +23,9 @@ def register(sub) -> None:
     rare.add_argument("--pilot", choices=("on", "off"), default="off",
                       help="with the pilot model or the controller alone (default off: no "
                            "noise, so the estimate is unconditional)")
-    rare.add_argument("--samples-per-level", type=integer_in(10, 1_000_000), default=1000,
-                      metavar="N", help="runs per subset level (default 1000)")
+    rare.add_argument("--samples-per-level", type=integer_in(100, 1_000_000), default=1000,
+                      metavar="N", help="runs per subset level, 100 to 10^6 (at least 10 Markov "
+                                        "chains per level; default 1000)")
     rare.add_argument("--seed", type=SEED, default=0, metavar="S",
                       help="OpenTURNS seed of the first repetition (default 0)")
     rare.add_argument("--repeat", type=integer_in(1, 1000), default=4, metavar="K",
@@ -64,13 +65,10 @@ def rare_handler(args) -> int:
 
             write_json(args.out, {"partial": True, "repetitions": finished, "failed": failed})
 
-    try:
-        result = rare_crash_probability(config, args.strategy, args.hc, args.pilot == "on",
-                                        args.samples_per_level, args.seed, args.repeat,
-                                        backend=args.backend, threads=args.threads,
-                                        progress=progress, on_repetition=keep)
-    except RuntimeError as error:
-        raise UserError(str(error)) from None
+    result = rare_crash_probability(config, args.strategy, args.hc, args.pilot == "on",
+                                    args.samples_per_level, args.seed, args.repeat,
+                                    backend=args.backend, threads=args.threads,
+                                    progress=progress, on_repetition=keep)
     print(file=sys.stderr)
     for failure in result["failed_repetitions"]:
         print(f"seed {failure['seed']}: OpenTURNS failed ({failure['error']}) after "
@@ -81,15 +79,29 @@ def rare_handler(args) -> int:
         write_json(args.out, result)
     if args.json:
         print_json(result)
-        return 0
+    else:
+        _print_text(result)
+    if not result["usable"]:
+        print("mc rare: the estimate is not usable: " + "; ".join(result["unusable_because"])
+              + ". Raise --samples-per-level or --repeat.", file=sys.stderr)
+        return 1
+    return 0
+
+
+def _print_text(result) -> None:
     for r in result["repetitions"]:
-        print(f"seed {r['seed']}: P = {r['p']:.3e}, CoV {r['cov']:.2f}, 95 % "
-              f"[{r['ci'][0]:.2e}, {r['ci'][1]:.2e}] (lognormal [{r['ci_lognormal'][0]:.2e}, "
-              f"{r['ci_lognormal'][1]:.2e}]), {r['levels']} levels, {r['runs']} runs")
+        interval = (f"95 % [{r['ci'][0]:.2e}, {r['ci'][1]:.2e}] (lognormal "
+                    f"[{r['ci_lognormal'][0]:.2e}, {r['ci_lognormal'][1]:.2e}])"
+                    if math.isfinite(r["cov"]) and r["cov"] > 0 else "no interval (degenerate)")
+        print(f"seed {r['seed']}: P = {r['p']:.3e}, CoV {r['cov']:.2f}, {interval}, "
+              f"{r['levels']} levels, {r['runs']} runs")
     mean = result["mean"]
+    if not result["usable"]:
+        print(f"P(aircraft lost) per encounter: NOT USABLE (mean of the finished repetitions "
+              f"{mean['p']:.3e}); {result['runs']} runs in all")
+        return
     spread = "" if math.isnan(mean["ci"][0]) else \
         f", over the repetitions 95 % [{mean['ci'][0]:.2e}, {mean['ci'][1]:.2e}]"
-    print(f"P(alarm and crash) per encounter = {mean['p']:.3e}{spread}; {result['runs']} runs in "
+    print(f"P(aircraft lost) per encounter = {mean['p']:.3e}{spread}; {result['runs']} runs in "
           f"all (plain Monte Carlo would need about {result['plain_mc_runs_same_cov']:.3g} for "
           f"the same CoV)")
-    return 0

@@ -151,10 +151,12 @@ class GuidanceSettings:
     """Rudder per rad/s of yaw rate (yaw damper)."""
     sideslip_gain: float = 0.5
     """Rudder per rad of sideslip."""
-    localizer_frequency_rad_s: float = 0.15
-    """Natural frequency of the approach's centreline tracking (a localizer loop, damping 0.7),
-    rad/s: a deviation decays in about 30 s, well below the roll loop's bandwidth; 0 turns the
-    loop off (wings level on the approach, windshear 0.6)."""
+    localizer_frequency_rad_s: float = 0.0
+    """Natural frequency of the approach's centreline tracking (a localizer loop, damping 0.7,
+    :func:`windshear.guidance.lateral.localizer_bank_command`), rad/s; 0, the default, keeps the
+    wings level on the approach as in the paper (which controls only the elevator) and windshear
+    0.6. 0.15 rad/s holds a crosswind approach within a few metres of the centreline, but the
+    aircraft is then banked when the alarm fires, which changes the escapes (docs/model.md)."""
     localizer_bank_max_rad: float = math.radians(10.0)
     """Largest bank the localizer loop commands, rad."""
 

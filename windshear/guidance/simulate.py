@@ -47,9 +47,10 @@ class SimulationResult:
     ``summary`` keys (SI, angles in degrees at this user-facing edge): the columns of
     :data:`windshear.guidance.outcome.SUMMARY_COLUMNS` (h_min_m is the minimum altitude from the
     escape start to the end, NaN if the alarm never fired; ``outcome`` is survived, crashed,
-    loss_of_control, undecided, no_alarm or crashed_without_alarm; ``status`` "ok" or "nan"; ``extensions`` how many
-    horizons an undecided run was flown on), end_state (13 states, SI) and ground_contact (where
-    and how it reached the ground, :func:`windshear.guidance.touchdown.ground_contact`, or None).
+    loss_of_control, undecided, no_alarm or crashed_without_alarm; ``status`` "ok" or "nan";
+    ``extensions`` how many horizons an undecided run was flown on), end_state (13 states, SI)
+    and ground_contact (where and how it reached the ground,
+    :func:`windshear.guidance.touchdown.ground_contact`, or None).
     ``history`` (when requested): dict of 1-D arrays over time, names with units.
 
     Attributes

@@ -19,6 +19,7 @@ import numpy as np
 
 from windshear.montecarlo.results import COLUMN_KINDS, SAMPLE_COLUMNS, iter_case_tables, read_samples
 from windshear.study.files import atomic_writer
+from windshear.study.table_records import DamagedStudyError, verified_study
 
 PARQUET_FILE = "samples.parquet"
 METADATA_KEY = b"windshear"
@@ -94,10 +95,12 @@ def load_study_frame(out_dir):
     if not path.exists():
         import pandas as pd
 
+        metadata = verified_study(folder, ("samples.csv",))
         frame = pd.DataFrame(read_samples(folder / "samples.csv"))
-        frame.attrs["windshear"] = json.loads((folder / "metadata.json").read_text())
+        frame.attrs["windshear"] = metadata
         return frame
-    table = pq.read_table(path)
+    verified_study(folder, (PARQUET_FILE,))
+    table = _read_parquet(pq, path)
     frame = table.to_pandas()
     frame.attrs["windshear"] = json.loads(table.schema.metadata[METADATA_KEY])
     return frame
@@ -115,6 +118,18 @@ def read_parquet_columns(out_dir, columns) -> dict:
     """
     import pyarrow.parquet as pq
 
-    table = pq.read_table(Path(out_dir) / PARQUET_FILE, columns=list(columns))
+    verified_study(out_dir, (PARQUET_FILE,))
+    table = _read_parquet(pq, Path(out_dir) / PARQUET_FILE, columns=list(columns))
     return {name: np.asarray(table.column(name).to_numpy(zero_copy_only=False))
             for name in columns}
+
+
+def _read_parquet(pq, path, **options):
+    """pyarrow's table, or one line naming the file if it is not Parquet (a folder without
+    checksums, written before windshear 0.7, is only checked here)."""
+    import pyarrow as pa
+
+    try:
+        return pq.read_table(path, **options)
+    except (pa.ArrowInvalid, OSError) as error:
+        raise DamagedStudyError(f"{path} is damaged: pyarrow cannot read it ({error})") from None

@@ -44,6 +44,10 @@ from windshear.symbolic.microburst import PARAMETER_NAMES
 
 DIMENSION = 10
 """Inputs of the limit state: 5 microburst, 5 pilot parameters."""
+MIN_CHAINS_PER_LEVEL = 10
+"""Fewest Markov chains per level (``N p0``): each level's threshold is the p0-quantile of its N
+runs and its CoV an estimate over its chains; on fewer than 10 both are noise (``--samples-
+per-level 10`` gave 7e-7, 1e-2 and 6e-6 with a CoV of 0)."""
 _U_MAX = 1.0 - 2.0**-53
 """Largest uniform number passed to a quantile function (Phi(z) rounds to 1 beyond z = 8.3)."""
 
@@ -229,6 +233,7 @@ def rare_crash_probability(config: StudyConfig, strategy, h_c: float, pilot_on: 
     """
     import windshear
 
+    check_subset_settings(samples_per_level)
     repetitions, runs, failures = [], 0, []
     for k in range(repeat):
         limit_state = CrashLimitState(config, strategy, h_c, pilot_on, noise_sample=seed + k,
@@ -249,19 +254,18 @@ def rare_crash_probability(config: StudyConfig, strategy, h_c: float, pilot_on: 
         runs += limit_state.runs
         if on_repetition is not None:
             on_repetition(repetitions, failures)
-    if not repetitions:
-        raise RuntimeError(f"every repetition failed: {failures[0]['error']}")
     repeat = len(repetitions)
     values = np.array([r["p"] for r in repetitions])
-    mean = float(values.mean())
+    mean = float(values.mean()) if repeat else math.nan
     if repeat > 1:
         half = float(stats.t.ppf(0.975, repeat - 1) * values.std(ddof=1) / math.sqrt(repeat))
         interval = [max(0.0, mean - half), mean + half]
     else:
         interval = [math.nan, math.nan]
-    cov = repetitions[0]["cov"] if repeat == 1 else (
-        float(values.std(ddof=1) / mean / math.sqrt(repeat)) if mean > 0 else math.nan)
-    plain = (1.0 - mean) / (mean * cov**2) if mean > 0 and cov > 0 else math.nan
+    cov = (math.nan if repeat == 0 else repetitions[0]["cov"] if repeat == 1 else
+           float(values.std(ddof=1) / mean / math.sqrt(repeat)) if mean > 0 else math.nan)
+    problems = unusable_because(repetitions, failures)
+    plain = (1.0 - mean) / (mean * cov**2) if mean > 0 and cov > 0 and not problems else math.nan
     return {"windshear_version": windshear.__version__, "strategy": Strategy.parse(strategy).label,
             "h_c_m": None if Strategy.parse(strategy) is Strategy.PITCH else float(h_c),
             "pilot": bool(pilot_on), "seed": seed, "configuration": config.raw,
@@ -271,4 +275,50 @@ def rare_crash_probability(config: StudyConfig, strategy, h_c: float, pilot_on: 
             "samples_per_level": samples_per_level, "repetitions": repetitions, "runs": runs,
             "failed_repetitions": failures,
             "mean": {"p": mean, "ci": interval, "cov": cov},
+            "usable": not problems, "unusable_because": problems,
             "plain_mc_runs_same_cov": plain}
+
+
+def check_subset_settings(samples_per_level: int,
+                          conditional_probability: float = 0.1) -> None:
+    """Refuse, before any run, settings whose levels cannot support an estimate.
+
+    Parameters
+    ----------
+    samples_per_level : int
+        N, the runs of each level.
+    conditional_probability : float
+        p0 of each level.
+    """
+    fewest = int(math.ceil(MIN_CHAINS_PER_LEVEL / conditional_probability))
+    if int(samples_per_level) < fewest:
+        raise ValueError(
+            f"samples_per_level = {samples_per_level} is too small: at least {fewest} "
+            f"({MIN_CHAINS_PER_LEVEL} Markov chains per level at p0 = {conditional_probability:g}); "
+            f"fewer give level thresholds and a CoV that are noise")
+
+
+def unusable_because(repetitions: list, failures: list) -> list:
+    """Why the repetitions' mean is not an estimate to report (empty when it is).
+
+    A failed repetition is not missing at random (OpenTURNS fails on the same chains that make
+    an estimate unstable), so the mean of the others is not reported as if it were complete. A
+    repetition whose CoV is 0 or not finite, or that found no failure, gives no interval.
+
+    Parameters
+    ----------
+    repetitions : list of dict
+        The finished repetitions.
+    failures : list of dict
+        The failed ones.
+    """
+    problems = [f"repetition with seed {f['seed']} failed ({f['error']})" for f in failures]
+    if not repetitions:
+        problems.append("no repetition finished")
+    for r in repetitions:
+        if not (math.isfinite(r["cov"]) and r["cov"] > 0.0):
+            problems.append(f"repetition with seed {r['seed']} is degenerate (CoV {r['cov']}: "
+                            f"its chains did not spread)")
+        elif not r["p"] > 0.0:
+            problems.append(f"repetition with seed {r['seed']} found no failure")
+    return problems

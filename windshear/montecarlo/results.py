@@ -16,6 +16,7 @@ import numpy as np
 
 from windshear.guidance.outcome import BOOLEAN_COLUMNS, INTEGER_COLUMNS, SUMMARY_COLUMNS, TEXT_COLUMNS
 from windshear.study.files import atomic_write_text, csv_text, write_json  # noqa: F401 (re-exported)
+from windshear.study.table_records import DamagedStudyError
 
 INPUT_COLUMNS = ("sample", "strategy", "h_c_m", "pilot", "f_r", "f_h", "D_m", "x_c_m", "y_c_m",
                  "reaction_delay_s", "neuromuscular_lag_s", "altitude_noise_variance_m2",
@@ -57,7 +58,7 @@ def read_samples(path) -> dict:
     with open(path, newline="") as stream:
         reader = csv.reader(stream)
         positions = _positions(next(reader, []), path)
-        return _table(reader, positions)
+        return _table(reader, positions, path)
 
 
 def iter_case_tables(path, block_rows: int = 2048):
@@ -88,15 +89,15 @@ def iter_case_tables(path, block_rows: int = 2048):
         for row in reader:
             key = tuple(row[k] for k in keys)
             if key != current and (block or parts):
-                yield _joined(parts + [_table(block, positions)])
+                yield _joined(parts + [_table(block, positions, path)])
                 parts, block = [], []
             current = key
             block.append(row)
             if len(block) == block_rows:
-                parts.append(_table(block, positions))
+                parts.append(_table(block, positions, path))
                 block = []
         if block or parts:
-            yield _joined(parts + [_table(block, positions)])
+            yield _joined(parts + [_table(block, positions, path)])
 
 
 def _joined(parts: list) -> dict:
@@ -114,11 +115,19 @@ def _positions(header, path) -> list:
     return [(name, header.index(name), _CONVERT[COLUMN_KINDS[name]]) for name in SAMPLE_COLUMNS]
 
 
-def _table(rows, positions) -> dict:
+def _table(rows, positions, path) -> dict:
     values = {name: [] for name, _, _ in positions}
+    width = max(position for _, position, _ in positions) + 1
     for row in rows:
-        for name, position, to_value in positions:
-            values[name].append(to_value(row[position]))
+        try:
+            for name, position, to_value in positions:
+                values[name].append(to_value(row[position]))
+        except (IndexError, ValueError):
+            # a row cut short or edited: one line naming the file, never a traceback
+            raise DamagedStudyError(
+                f"{path} is damaged: a row has {len(row)} fields where {width} or more were "
+                f"written, or a value that is not its column's type (cut short or changed)"
+            ) from None
     table = {}
     for name in SAMPLE_COLUMNS:
         table[name] = np.array(values.pop(name), dtype=_DTYPE[COLUMN_KINDS[name]])

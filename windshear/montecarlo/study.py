@@ -32,6 +32,7 @@ from windshear.study.files import atomic_writer, write_json
 from windshear.study.interrupt import deferred_interrupt
 from windshear.study.plan import PLAN_FILE, StudyFolderError, claim_folder
 from windshear.study.progress import Progress
+from windshear.study.table_records import TABLE_FILES, file_record, verified_study
 
 
 def case_key(strategy, h_c, pilot_on) -> str:
@@ -257,6 +258,9 @@ def run_study(config: StudyConfig, out_dir, threads: int = 1, chunk_size: int = 
     metadata["files"] = {"samples.csv": "per-run table (CSV export)",
                          PARQUET_FILE: "the same runs, typed, one row group per case"}
     write_parquet(out_dir / "samples.csv", metadata)
+    # every reader checks the tables against these records (windshear.study.table_records)
+    metadata["tables"] = {name: file_record(out_dir / name, metadata["runs"])
+                          for name in TABLE_FILES}
     write_json(out_dir / "metadata.json", metadata)
     return metadata
 
@@ -348,9 +352,6 @@ def load_study(out_dir) -> tuple[dict, dict]:
         Columns of samples.csv (:func:`windshear.montecarlo.results.read_samples`) and
         metadata.json.
     """
-    import json
-
     out_dir = Path(out_dir)
-    with open(out_dir / "metadata.json") as stream:
-        metadata = json.load(stream)
+    metadata = verified_study(out_dir, ("samples.csv",))
     return read_samples(out_dir / "samples.csv"), metadata

@@ -33,7 +33,7 @@ from windshear.study.config import StudyConfig
 from windshear.study.executors import LocalExecutor
 from windshear.study.files import atomic_write_text, csv_text, write_json
 from windshear.study.interrupt import deferred_interrupt
-from windshear.study.plan import claim_folder
+from windshear.study.plan import claim_folder, read_json_object
 from windshear.study.progress import Progress
 from windshear.study.sampling import draw_sample
 from windshear.symbolic.microburst import PARAMETER_NAMES
@@ -229,7 +229,7 @@ def run_regret_study(config: StudyConfig, samples: int, out_dir, h_c: float = 40
                                f"the others are in {folder}: run the same command again to retry")
     rows = []
     for index in range(samples):
-        row = json.loads((folder / f"{index:06d}.json").read_text())
+        row = read_json_object(folder / f"{index:06d}.json", "encounter result")
         rows.append({k: (math.nan if row.get(k) is None else row[k]) for k in REGRET_COLUMNS})
     atomic_write_text(out / "regret.csv", csv_text(rows, REGRET_COLUMNS))
     write_json(out / "metadata.json", {

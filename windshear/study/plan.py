@@ -22,6 +22,28 @@ class StudyFolderError(ValueError):
     """The output folder holds another study, or pieces of this one without --resume."""
 
 
+def read_json_object(path, what: str = "file") -> dict:
+    """A JSON object from ``path``, or one clear error naming the file.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        The file.
+    what : str
+        What the file is, for the message.
+    """
+    path = Path(path)
+    try:
+        value = json.loads(path.read_bytes().decode("utf-8"))
+    except (UnicodeDecodeError, json.JSONDecodeError) as error:
+        raise StudyFolderError(f"{path} is not a readable {what} ({type(error).__name__}: "
+                               f"{error}); it was changed or damaged after it was written") \
+            from None
+    if not isinstance(value, dict):
+        raise StudyFolderError(f"{path} is not a readable {what} (not a JSON object)")
+    return value
+
+
 def _normalise(plan: dict) -> dict:
     # a JSON round trip, so that tuples and lists compare equal
     return json.loads(json.dumps(plan, sort_keys=True, default=str))
@@ -68,7 +90,7 @@ def claim_folder(folder, plan: dict, resume: bool, pieces: str = "chunk*.csv") -
     wanted = _normalise(plan)
     existing_pieces = any(folder.glob(pieces)) if folder.exists() else False
     if path.exists():
-        saved = json.loads(path.read_text())
+        saved = read_json_object(path, "study plan")
         if not resume:
             raise StudyFolderError(
                 f"{folder} already holds a study: add --resume to continue it, or choose "
