@@ -51,6 +51,7 @@ def test_interrupted_study_resumes_to_the_uninterrupted_table(tmp_path, signal_n
     if signal_number == signal.SIGINT:
         assert process.returncode == 130
         assert "--resume" in stderr and "Traceback" not in stderr
+        assert "Ctrl-C: stopping once the work in hand is finished" in stderr
     for chunk in (out / "chunks").glob("chunk*.csv"):
         assert (reference / "chunks" / chunk.name).read_text() == chunk.read_text()
 
@@ -105,3 +106,15 @@ def test_a_folder_is_resumed_only_with_the_same_plan(tmp_path, capsys):
     assert (tmp_path / "out" / "samples.csv").read_text() == table
     assert main(base + ["--chunk", "2", "--resume"]) == 0      # the same plan resumes
     assert (tmp_path / "out" / "samples.csv").read_text() == table
+
+
+def test_the_first_ctrl_c_says_at_once_what_it_will_do(capsys):
+    from windshear.study.interrupt import deferred_interrupt
+
+    with deferred_interrupt() as requested:
+        signal.raise_signal(signal.SIGINT)
+        assert requested()
+        err = capsys.readouterr().err
+        assert "stopping once the work in hand is finished" in err and "--resume" in err
+        with pytest.raises(KeyboardInterrupt, match="twice"):
+            signal.raise_signal(signal.SIGINT)

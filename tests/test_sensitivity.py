@@ -199,3 +199,54 @@ def test_uncertain_model_parameters_reach_the_runs():
                                            "high": 18.0}}})), 1)
     row = design.draw(config, 3)
     assert math.radians(12.0) <= row["run_parameters"]["stall_alpha_rad"] <= math.radians(18.0)
+
+
+def test_the_saltelli_rows_are_salibs_built_in_blocks():
+    from SALib.sample import sobol
+
+    from windshear.study.sensitivity_design import saltelli_unit_rows
+
+    factors = 4
+    problem = {"num_vars": factors, "names": list("abcd"), "bounds": [[0.0, 1.0]] * factors}
+    with pytest.warns(UserWarning):
+        reference = sobol.sample(problem, 37, calc_second_order=False, scramble=True, seed=8)
+    assert np.array_equal(saltelli_unit_rows(0, 37, factors, 8), reference)
+    block = saltelli_unit_rows(16, 30, factors, 8)
+    assert np.array_equal(block, reference[16 * (factors + 2): 30 * (factors + 2)])
+
+
+def test_a_run_reads_its_rows_from_blocks_equal_to_the_whole_design(monkeypatch):
+    from windshear.study import sensitivity_design
+
+    monkeypatch.setattr(sensitivity_design, "BLOCK_BASE_SAMPLES", 8)
+    config = config_from_dict({})
+    design = SensitivityDesign("sobol", 21, study_factors(config), 4)
+    whole = design.values()
+    for row in range(design.rows):
+        assert np.array_equal(design.row_values(row), whole[row])
+    # value by value, as windshear 0.6 mapped them: the vectorised quantiles are the same
+    column = [float(design.factors[0].distribution.from_uniform(u)) for u in design.unit()[:, 0]]
+    assert np.array_equal(whole[:, 0], column)
+
+
+def test_a_design_larger_than_the_machine_is_refused_at_once(monkeypatch):
+    import time
+
+    from windshear.study import sensitivity_design
+
+    monkeypatch.setattr(sensitivity_design, "physical_memory_bytes", lambda: 4 * 2**30)
+    started = time.perf_counter()
+    with pytest.raises(ValueError, match=r"samples = 1000000 needs about 3.6 GiB.*allowed up to"):
+        SensitivityDesign("sobol", 1_000_000, study_factors(config_from_dict({})), 1)
+    assert time.perf_counter() - started < 1.0
+
+
+def test_imprecise_indices_are_marked_and_small_designs_warned():
+    from windshear.montecarlo.sensitivity import imprecise
+
+    assert imprecise(2.438, 0.1, 4.0) and imprecise(0.05, -0.02, 0.1)
+    assert not imprecise(0.4, 0.35, 0.45) and not imprecise(0.2, None, None)
+    assert imprecise(-0.3, -0.5, -0.1)  # a share of variance below 0
+    factors = study_factors(config_from_dict({}))
+    assert SensitivityDesign("sobol", 3, factors, 1).warnings
+    assert SensitivityDesign("sobol", 512, factors, 1).warnings == []

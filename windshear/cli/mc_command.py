@@ -386,6 +386,8 @@ def sensitivity_handler(args) -> int:
                                    study_factors(config), config.seed)
     except ValueError as error:
         raise UserError(f"--samples/--method: {error}") from None
+    for warning in design.warnings:  # at once, before hours of runs
+        print(f"windshear mc sensitivity: warning: {warning}", file=sys.stderr)
     result = _run_chunked(args, functools.partial(run_sensitivity, config, args.out, design))
     if result is None:
         return 1
@@ -395,7 +397,10 @@ def sensitivity_handler(args) -> int:
         return 0
     _print_indices(result)
     print(f"(indices.csv, sensitivity.json and {figure.name} in {args.out}; "
-          f"{result['runs']} runs)")
+          f"{result['runs']} runs; * imprecise: the bootstrap interval is wider than the index, "
+          f"or the index is outside [0, 1])")
+    for warning in result["warnings"]:
+        print(f"warning: {warning}")
     return 0
 
 
@@ -409,7 +414,10 @@ def _print_indices(result) -> None:
         label = f"{case['strategy']:>9s} {h_c:>5s} {'pilot' if case['pilot'] else 'alone':>6s}"
         for response, key in (("h_min", measure), ("crash", "pawn")):
             values = [case[response].get(n, {}).get(key, (None,))[0] for n in names]
-            shown = " ".join("   -  " if v is None else f"{v:6.3f}" for v in values)
+            marked = set(case[response].get("imprecise", ()))
+            shown = " ".join("   -   " if v is None else
+                             f"{v:6.3f}{'*' if f'{n} {key}' in marked else ' '}"
+                             for n, v in zip(names, values))
             print(f"{label} {response:>6s} {shown}")
 
 

@@ -30,13 +30,30 @@ from pathlib import Path
 import numpy as np
 
 from windshear.montecarlo.results import iter_case_tables
-from windshear.study.files import atomic_write_text, csv_text, write_json
+from windshear.study.files import atomic_write_text, atomic_writer, csv_text, write_json
 from windshear.study.sensitivity_design import SensitivityDesign
 
 INDEX_COLUMNS = ("strategy", "h_c_m", "pilot", "response", "measure", "factor", "value",
-                 "ci_low", "ci_high", "critical", "n")
+                 "ci_low", "ci_high", "imprecise", "critical", "n")
 """Columns of ``indices.csv``: one row per case, response, measure and factor (limits empty
-where the measure has none; ``critical``: PAWN's screening threshold)."""
+where the measure has none; ``imprecise``: :func:`imprecise`; ``critical``: PAWN's screening
+threshold)."""
+
+
+def imprecise(value, low, high) -> bool:
+    """Whether an index says little: its bootstrap interval is wider than the index itself, or
+    the index (an estimate of a share of variance) lies outside [0, 1]. False without limits.
+
+    Parameters
+    ----------
+    value, low, high : float or None
+        The index and its limits.
+    """
+    if value is None:
+        return False
+    if not -0.0 <= value <= 1.0 and (low is not None or high is not None):
+        return True
+    return low is not None and high is not None and (high - low) > abs(value)
 
 PAWN_SLICES = 10
 """Conditioning intervals of PAWN (SALib's default S = 10)."""
@@ -217,6 +234,11 @@ def case_indices(design: SensitivityDesign, table: dict, values, confidence: flo
                                               confidence, max(resamples // 5, 20))
     result["crash"] = moment_free_indices(design, values, lost, finished, "pawn", confidence,
                                           max(resamples // 5, 20))
+    for response in ("h_min", "crash"):
+        block = result[response]
+        block["imprecise"] = [f"{factor} {measure}" for factor, measures in block.items()
+                              if isinstance(measures, dict)
+                              for measure, triple in measures.items() if imprecise(*triple)]
     return result
 
 
@@ -253,13 +275,14 @@ def index_rows(cases: list[dict]) -> list[dict]:
         for response in ("h_min", "crash"):
             block = case[response]
             for factor, measures in block.items():
-                if factor in ("n", "critical"):
+                if factor in ("n", "critical", "imprecise"):
                     continue
                 for measure, (value, low, high) in measures.items():
                     rows.append({"strategy": case["strategy"], "h_c_m": case["h_c_m"],
                                  "pilot": case["pilot"], "response": response,
                                  "measure": measure, "factor": factor, "value": value,
                                  "ci_low": low, "ci_high": high,
+                                 "imprecise": imprecise(value, low, high),
                                  "critical": block.get("critical"), "n": block["n"]})
     return rows
 
@@ -297,20 +320,40 @@ def run_sensitivity(config, out_dir, design: SensitivityDesign, confidence: floa
 
     out_dir = Path(out_dir)
     metadata = run_study(config, out_dir, design=design, **study_options)
-    values = design.values()
-    atomic_write_text(out_dir / "design.csv", csv_text(
-        [{"row": i, "base_sample": i // design.rows_per_group, **dict(zip(design.names, row))}
-         for i, row in enumerate(values)], ["row", "base_sample", *design.names]))
+    write_design_csv(design, out_dir / "design.csv")
     cases = study_indices(design, out_dir / "samples.csv", confidence, resamples)
     atomic_write_text(out_dir / "indices.csv", csv_text(index_rows(cases), INDEX_COLUMNS))
     result = {"design": design.plan(), "factor_groups": {f.name: f.group for f in design.factors},
               "seed": config.seed, "confidence": confidence, "bootstrap_resamples": resamples,
               "runs": metadata["runs"], "windshear_version": metadata["windshear_version"],
               "salib_version": _salib_version(), "scipy_version": _scipy_version(),
-              "timings_s": metadata["timings_s"],
+              "timings_s": metadata["timings_s"], "warnings": design.warnings,
               "cases": cases}
     write_json(out_dir / "sensitivity.json", result)
     return result
+
+
+def write_design_csv(design: SensitivityDesign, path, block_rows: int = 20_000) -> None:
+    """The design's rows in the factors' units as CSV, written a block of rows at a time.
+
+    Parameters
+    ----------
+    design : SensitivityDesign
+        The design.
+    path : str or pathlib.Path
+        Where to write (atomically).
+    block_rows : int
+        Rows formatted at a time.
+    """
+    columns = ["row", "base_sample", *design.names]
+    values = design.values()
+    with atomic_writer(path) as stream:
+        for start in range(0, design.rows, block_rows):
+            rows = [{"row": i, "base_sample": i // design.rows_per_group,
+                     **dict(zip(design.names, values[i]))}
+                    for i in range(start, min(start + block_rows, design.rows))]
+            text = csv_text(rows, columns)
+            stream.write(text if start == 0 else text.partition("\n")[2])
 
 
 def _salib_version() -> str:

@@ -10,16 +10,26 @@ raises KeyboardInterrupt from plain Python, where it propagates. A second Ctrl-C
 from __future__ import annotations
 
 import signal
+import sys
 import threading
 from contextlib import contextmanager
 
+STOP_MESSAGE = ("Ctrl-C: stopping once the work in hand is finished; everything finished is "
+                "kept, and the same command with --resume continues. Ctrl-C again stops at once.")
+"""What the first Ctrl-C prints, at once: the deferral is never silent."""
+
 
 @contextmanager
-def deferred_interrupt():
+def deferred_interrupt(message: str = STOP_MESSAGE):
     """Context giving ``requested() -> bool``; restores the previous SIGINT handler on exit.
 
     Outside the main thread, or when SIGINT is ignored (a background job), nothing is installed
     and ``requested`` is always False.
+
+    Parameters
+    ----------
+    message : str
+        Printed on stderr at the first Ctrl-C, saying what it will do.
     """
     if threading.current_thread() is not threading.main_thread():
         yield lambda: False
@@ -34,6 +44,7 @@ def deferred_interrupt():
         if state["requested"]:
             raise KeyboardInterrupt("interrupted twice")
         state["requested"] = True
+        print(f"\n{message}", file=sys.stderr, flush=True)
 
     signal.signal(signal.SIGINT, handler)
     try:

@@ -65,6 +65,56 @@ def study_factors(config: StudyConfig) -> tuple:
             + tuple(Factor(n, "model", d) for n, d in config.uncertain.items()))
 
 
+BLOCK_BASE_SAMPLES = 4096
+"""Base samples whose rows are built at a time: the design is never held whole while it runs."""
+MIN_BASE_SAMPLES = 2
+"""Fewest base samples a design accepts (the estimators need two)."""
+RELIABLE_BASE_SAMPLES = 512
+"""Below this, a result carries a warning, printed before the runs start and with the indices:
+Saltelli's estimators on few base samples give indices outside [0, 1] (N = 3 gave ST = 2.44)
+and bootstrap limits wider than most indices (docs/sensitivity.md uses N = 8192). Every index
+whose limits are wider than itself is marked (:func:`windshear.montecarlo.sensitivity.
+imprecise`) whatever N."""
+
+
+def saltelli_unit_rows(start: int, stop: int, factors: int, seed: int) -> np.ndarray:
+    """Rows of base samples ``start .. stop - 1`` of Saltelli's design (no second order), in the
+    unit cube, vectorised: equal, bit for bit, to the same rows of SALib's
+    ``sobol.sample(..., calc_second_order=False, scramble=True, seed=seed)``
+    (tests/test_sensitivity.py), which fills them one value at a time.
+
+    Base sample i is point i of a scrambled 2D-dimensional Sobol' sequence (scipy), A_i its
+    first D coordinates and B_i the last D; its D + 2 rows are A_i, A_i with column k taken
+    from B_i for each k, and B_i.
+
+    Parameters
+    ----------
+    start, stop : int
+        Base-sample range.
+    factors : int
+        D.
+    seed : int
+        The study's seed (the scrambling).
+    """
+    import warnings
+
+    from scipy.stats import qmc
+
+    sequence = qmc.Sobol(d=2 * factors, scramble=True, seed=seed)
+    if start:
+        sequence.fast_forward(start)
+    with warnings.catch_warnings():
+        # scipy advises a power of 2; other N are valid, only less balanced (as SALib says)
+        warnings.simplefilter("ignore", UserWarning)
+        points = sequence.random(stop - start)
+    a, b = points[:, :factors], points[:, factors:]
+    rows = np.repeat(a[:, None, :], factors + 2, axis=1)
+    columns = np.arange(factors)
+    rows[:, 1 + columns, columns] = b
+    rows[:, -1, :] = b
+    return rows.reshape(-1, factors)
+
+
 @functools.lru_cache(maxsize=8)
 def unit_rows(method: str, base_samples: int, factors: int, seed: int) -> np.ndarray:
     """SALib's design in the unit cube (rows x factors), the same for the same arguments.
@@ -80,23 +130,43 @@ def unit_rows(method: str, base_samples: int, factors: int, seed: int) -> np.nda
     seed : int
         The study's seed.
     """
-    import warnings
-
-    from SALib.sample import latin, sobol
-
-    problem = {"num_vars": factors, "names": [f"x{i}" for i in range(factors)],
-               "bounds": [[0.0, 1.0]] * factors}
     if method == "sobol":
-        with warnings.catch_warnings():
-            # SALib advises a power of 2; other N are valid, only less balanced
-            warnings.simplefilter("ignore", UserWarning)
-            rows = sobol.sample(problem, base_samples, calc_second_order=False, scramble=True,
-                                seed=seed)
+        rows = saltelli_unit_rows(0, base_samples, factors, seed)
     else:
-        rows = latin.sample(problem, base_samples, seed=seed)
-    rows = np.asarray(rows, dtype=float)
+        from SALib.sample import latin
+
+        problem = {"num_vars": factors, "names": [f"x{i}" for i in range(factors)],
+                   "bounds": [[0.0, 1.0]] * factors}
+        rows = np.asarray(latin.sample(problem, base_samples, seed=seed), dtype=float)
     rows.setflags(write=False)
     return rows
+
+
+def design_bytes(method: str, base_samples: int, factors: int) -> int:
+    """Memory the analysis of a design holds, bytes: the factors' values of every row (PAWN of
+    the crash indicator conditions on them) and SALib's working copies, about four times.
+
+    Parameters
+    ----------
+    method : str
+        One of :data:`METHODS`.
+    base_samples : int
+        N.
+    factors : int
+        D.
+    """
+    rows = base_samples * (factors + 2 if method == "sobol" else 1)
+    return 4 * rows * factors * 8
+
+
+def physical_memory_bytes() -> int:
+    """This machine's physical memory, bytes (0 where the system does not say)."""
+    import os
+
+    try:
+        return int(os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES"))
+    except (ValueError, OSError, AttributeError):
+        return 0
 
 
 @dataclass(frozen=True)
@@ -123,8 +193,25 @@ class SensitivityDesign:
     def __post_init__(self):
         if self.method not in METHODS:
             raise ValueError(f"method = {self.method!r}; allowed: {', '.join(METHODS)}")
-        if self.base_samples < 2:
-            raise ValueError(f"samples = {self.base_samples}; allowed >= 2")
+        if self.base_samples < MIN_BASE_SAMPLES:
+            raise ValueError(f"samples = {self.base_samples}; allowed >= {MIN_BASE_SAMPLES}")
+        need, have = (design_bytes(self.method, self.base_samples, len(self.factors)),
+                      physical_memory_bytes())
+        if have and need > have // 2:
+            largest = self.base_samples * (have // 2) // need
+            raise ValueError(
+                f"samples = {self.base_samples} needs about {need / 2**30:.1f} GiB to analyse "
+                f"({self.rows:,} rows x {len(self.factors)} factors) and this machine has "
+                f"{have / 2**30:.1f} GiB: allowed up to about {largest:,} here")
+
+    @property
+    def warnings(self) -> list[str]:
+        """What the result of this design should be read with."""
+        if self.base_samples < RELIABLE_BASE_SAMPLES:
+            return [f"only {self.base_samples} base samples (< {RELIABLE_BASE_SAMPLES}): the "
+                    f"indices are indicative at best, some may lie outside [0, 1]; those marked "
+                    f"imprecise have bootstrap limits wider than the index"]
+        return []
 
     @property
     def names(self) -> list[str]:
@@ -147,8 +234,20 @@ class SensitivityDesign:
 
     def values(self) -> np.ndarray:
         """The design in the factors' units (rows x factors): each column through its quantile
-        function, value by value as :meth:`draw` maps them (computed once per process)."""
+        function, as :meth:`draw` maps them (computed once per process, for the analysis)."""
         return _design_values(self)
+
+    def row_values(self, index: int) -> np.ndarray:
+        """Row ``index`` in the factors' units, from the block of base samples that holds it
+        (a run never builds the whole design).
+
+        Parameters
+        ----------
+        index : int
+            Row index.
+        """
+        block = index // (BLOCK_BASE_SAMPLES * self.rows_per_group)
+        return _block_values(self, block)[index - block * BLOCK_BASE_SAMPLES * self.rows_per_group]
 
     def plan(self) -> dict:
         """What decides the rows, for the study folder's plan."""
@@ -166,7 +265,7 @@ class SensitivityDesign:
         index : int
             Row index.
         """
-        values = dict(zip(self.names, self.values()[index]))
+        values = dict(zip(self.names, self.row_values(index)))
         # base sample j of mc run, for its noise and extension seed; the factors replace its draws
         sample = draw_sample(config, index // self.rows_per_group)
         sample["microburst"] = np.array([values[name] for name in PARAMETER_NAMES])
@@ -197,11 +296,26 @@ def run_parameter_overrides(values: dict) -> dict:
     return overrides
 
 
-@functools.lru_cache(maxsize=4)
-def _design_values(design: SensitivityDesign) -> np.ndarray:
-    # a module-level cache, not an attribute: the design travels to every worker with its tasks
-    unit = design.unit()
-    values = np.column_stack([[float(f.distribution.from_uniform(u)) for u in unit[:, k]]
+def _to_factor_units(design: SensitivityDesign, unit: np.ndarray) -> np.ndarray:
+    """Each column of unit-cube rows through its factor's quantile function, vectorised."""
+    values = np.column_stack([np.asarray(f.distribution.from_uniform(unit[:, k]), dtype=float)
                               for k, f in enumerate(design.factors)])
     values.setflags(write=False)
     return values
+
+
+@functools.lru_cache(maxsize=4)
+def _design_values(design: SensitivityDesign) -> np.ndarray:
+    # a module-level cache, not an attribute: the design travels to every worker with its tasks
+    return _to_factor_units(design, design.unit())
+
+
+@functools.lru_cache(maxsize=2)
+def _block_values(design: SensitivityDesign, block: int) -> np.ndarray:
+    start = block * BLOCK_BASE_SAMPLES
+    stop = min(start + BLOCK_BASE_SAMPLES, design.base_samples)
+    if design.method == "sobol":
+        unit = saltelli_unit_rows(start, stop, len(design.factors), design.seed)
+    else:  # a Latin hypercube is one permutation of all its rows: no block of its own
+        unit = design.unit()[start:stop]
+    return _to_factor_units(design, unit)
