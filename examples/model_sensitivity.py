@@ -70,7 +70,13 @@ def main(argv=None) -> int:
     parser.add_argument("--variants", nargs="*", default=None,
                         help="names in examples/sensitivity/ (default: all)")
     args = parser.parse_args(argv)
-    names = args.variants or sorted(p.stem for p in (HERE / "sensitivity").glob("*.toml"))
+    declared = sorted(p.stem for p in (HERE / "sensitivity").glob("*.toml"))
+    names = declared if args.variants is None else [n for n in args.variants if n.strip()]
+    unknown = [n for n in names if n not in declared]
+    if not names or unknown:
+        # an empty selection is an error, never "all"
+        parser.error(f"--variants: {'an empty selection' if not names else ', '.join(unknown)}"
+                     f"; declared: {', '.join(declared)}")
     reference = (load_study(args.reference)[0] if args.reference is not None
                  else run(HERE / "paper.toml", args.out / "reference", args.samples, args.threads))
     result = {}

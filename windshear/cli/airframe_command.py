@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from windshear.cli.common import (
+    UserError,
     bounded,
     command_group,
     finite_float,
@@ -35,6 +36,10 @@ def register(subparsers) -> None:
     polar.set_defaults(handler=run_polar)
 
 
+MAX_POLAR_POINTS = 100_000
+"""Most angles a polar table gets (a 1e-9 deg step would have asked for 745 GiB)."""
+
+
 def run_polar(args) -> int:
     from windshear.symbolic.airframe import load_airframe
     from windshear.symbolic.polar import polar_figure, polar_regimes, polar_table
@@ -42,6 +47,11 @@ def run_polar(args) -> int:
     bounded("--from", args.alpha_from, -89.0, 90.0)
     bounded("--to", args.alpha_to, args.alpha_from, 90.0, low_open=True)
     bounded("--step", args.step, 0.0, 90.0, low_open=True)
+    points = (args.alpha_to - args.alpha_from) / args.step
+    if points > MAX_POLAR_POINTS:
+        raise UserError(f"--step {args.step:g} gives {points:.3g} angles from --from to --to; "
+                        f"allowed at most {MAX_POLAR_POINTS} (a step of at least "
+                        f"{(args.alpha_to - args.alpha_from) / MAX_POLAR_POINTS:.3g} deg)")
     airframe = load_airframe(args.airframe)
     alpha = np.append(np.arange(args.alpha_from, args.alpha_to, args.step), args.alpha_to)
     table = polar_table(airframe, alpha)

@@ -82,7 +82,6 @@ def run_hold_gains(args) -> int:
     from windshear.guidance.settings import GuidanceSettings
     from windshear.montecarlo.calibration import grid, reference_settings, run_identification
     from windshear.montecarlo.calibration_figures import gain_posterior_figure
-    from windshear.study.files import write_json
 
     settings = reference_settings(GuidanceSettings())
     candidates = grid(args.grid_pi, args.grid_d)
@@ -95,6 +94,11 @@ def run_hold_gains(args) -> int:
             f"s_pi {task.candidate.scale_pi:5.2f} s_d {task.candidate.scale_d:5.2f}")
         print(f"[{len(done)}/{total}] seed {task.seed}: {what}", file=sys.stderr, flush=True)
 
+    if args.out:
+        from windshear.study.owned_files import refuse_foreign, write_owned_json
+
+        refuse_foreign(Path(args.out) / name for name in ("calibration.json",
+                                                          "hold_gain_posterior.png"))
     executor = executor_from(args)
     threads = args.threads or (1 if args.workers or args.scheduler else 2)
     try:
@@ -110,7 +114,7 @@ def run_hold_gains(args) -> int:
     result["margins"] = margin_table(settings, scales=[s for s in args.grid_pi if s in args.grid_d])
     if args.out:
         Path(args.out).mkdir(parents=True, exist_ok=True)
-        write_json(Path(args.out) / "calibration.json", result)
+        write_owned_json(Path(args.out) / "calibration.json", result)
         gain_posterior_figure(result, Path(args.out) / "hold_gain_posterior.png")
     if args.json:
         print_json({k: v for k, v in result.items() if k != "settings"})

@@ -44,6 +44,21 @@ def finite_float(text: str) -> float:
     return value
 
 
+def name_list(text: str) -> list[str]:
+    """argparse type: comma-separated names, none empty, none twice (an empty selection is an
+    error, never "all")."""
+    names = [name.strip() for name in text.split(",")]
+    if not any(names):
+        raise argparse.ArgumentTypeError("an empty selection; give one or more names, or leave "
+                                         "the option out for all")
+    if not all(names):
+        raise argparse.ArgumentTypeError(f"an empty name in {text!r}")
+    repeated = sorted({name for name in names if names.count(name) > 1})
+    if repeated:
+        raise argparse.ArgumentTypeError(f"{', '.join(repeated)} given more than once")
+    return names
+
+
 def integer_in(low: int, high: int):
     """argparse type: an integer in [low, high], checked before any computation starts."""
     def parse(text: str) -> int:

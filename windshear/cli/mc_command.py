@@ -15,6 +15,7 @@ from windshear.cli.common import (
     command_group,
     executor_from,
     integer_in,
+    name_list,
     output_dir,
     print_json,
 )
@@ -96,8 +97,8 @@ def register(subparsers) -> None:
                     "DIR/robustness_pilot.png, DIR/robustness_no_pilot.png.")
     robustness.add_argument("config", metavar="CONFIG",
                             help="study configuration with [robustness.variants]")
-    robustness.add_argument("--variants", metavar="NAMES",
-                            help="comma-separated subset of the declared variants")
+    robustness.add_argument("--variants", metavar="NAMES", type=name_list,
+                            help="comma-separated subset of the declared variants (default: all)")
     _common(robustness)
     robustness.set_defaults(handler=robustness_handler)
 
@@ -167,6 +168,11 @@ def _execute(config, args, figures_dir=None, target=None) -> int:
     from windshear.montecarlo.report import streamed_case_summaries
     from windshear.montecarlo.study import run_study
 
+    if figures_dir is not None:
+        from windshear.montecarlo.figures import FIGURE_NAMES
+        from windshear.study.owned_files import refuse_foreign
+
+        refuse_foreign(Path(figures_dir) / name for name in FIGURE_NAMES)
     metadata = _run_chunked(args, functools.partial(run_study, config, args.out, target=target))
     if metadata is None:
         return 1
@@ -313,9 +319,8 @@ def robustness_handler(args) -> int:
     if config.uncertain or config.sweep:
         raise UserError("[uncertain] and [sweep] belong to 'mc sensitivity' and 'mc sweep'; "
                         "remove them to compare models")
-    names = None
-    if args.variants:
-        names = [n.strip() for n in args.variants.split(",") if n.strip()]
+    names = args.variants
+    if names is not None:
         unknown = [n for n in names if n not in config.robustness]
         if unknown:
             raise UserError(f"--variants {', '.join(unknown)}: not declared; declared: "

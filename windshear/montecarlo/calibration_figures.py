@@ -6,6 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
+from windshear.study.owned_files import save_owned_figure
 from windshear.symbolic.plotting import headless_pyplot
 
 
@@ -50,6 +51,6 @@ def gain_posterior_figure(result: dict, path) -> Path:
     fig.colorbar(image, ax=axes[0][-1], label="posterior")
     fig.tight_layout()
     path = Path(path)
-    fig.savefig(path, dpi=130)
+    save_owned_figure(fig, path, dpi=130)
     plt.close(fig)
     return path

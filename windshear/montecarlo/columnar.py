@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from windshear.montecarlo.results import COLUMN_KINDS, SAMPLE_COLUMNS, iter_case_tables, read_samples
-from windshear.study.files import atomic_writer
+from windshear.study.owned_files import owned_writer
 from windshear.study.table_records import DamagedStudyError, verified_study
 
 PARQUET_FILE = "samples.parquet"
@@ -59,7 +59,7 @@ def write_parquet(samples_csv, metadata: dict, path=None) -> Path:
     samples_csv = Path(samples_csv)
     path = Path(path) if path is not None else samples_csv.with_name(PARQUET_FILE)
     schema = _schema(metadata)
-    with atomic_writer(path, binary=True) as stream:
+    with owned_writer(path, binary=True) as stream:
         with pq.ParquetWriter(stream, schema) as writer:
             for table in iter_case_tables(samples_csv):
                 columns = [pa.array(table[name].tolist() if COLUMN_KINDS[name] == "str"

@@ -15,6 +15,7 @@ import numpy as np
 from windshear.guidance.outcome import escape_h_min
 from windshear.montecarlo.report import case_masks, case_summaries
 from windshear.montecarlo.statistics import empirical_cdf
+from windshear.study.owned_files import save_owned_figure
 from windshear.symbolic.plotting import headless_pyplot
 
 STYLES = {"pitch": ("-", "o"), "dive": ("--", "s"), "altitude": ("-.", "^")}
@@ -59,6 +60,12 @@ CDF_CASES = {
                             (("pitch", None, False), "without pilot", "--")],
 }
 """The cases of each CDF figure: ((strategy, h_c or None, pilot), label, line style)."""
+
+
+FIGURE_NAMES = ("fig05_p_crash_pilot.png", "fig07_p_crash_no_pilot.png", "fig09_p_crash_dive.png",
+                "fig10_p_crash_altitude.png", "fig12_p_stall_pilot.png", *CDF_CASES)
+"""Every figure a study's figures folder may get (checked before a study starts,
+:func:`windshear.study.owned_files.refuse_foreign`)."""
 
 
 def _cdf_plot(ax, escape_h_min_by_case, selections):
@@ -177,7 +184,7 @@ def draw_figures(cases: list, escape_h_min_by_case: dict, out_dir) -> list[Path]
     def save(fig, name):
         path = out_dir / name
         fig.tight_layout()
-        fig.savefig(path, dpi=130)
+        save_owned_figure(fig, path, dpi=130)
         plt.close(fig)
         written.append(path)
 

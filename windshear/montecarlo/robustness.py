@@ -28,7 +28,8 @@ from windshear.montecarlo.report import streamed_case_summaries
 from windshear.montecarlo.results import iter_case_tables
 from windshear.montecarlo.robustness_tables import robustness_markdown
 from windshear.study.config import StudyConfig
-from windshear.study.files import atomic_write_text, csv_text, write_json
+from windshear.study.files import csv_text
+from windshear.study.owned_files import refuse_foreign, write_owned_json, write_owned_text
 
 PAIR_COLUMNS = ("variant", "pilot", "h_c_m", "strategy_a", "strategy_b", "n", "p_crash_a",
                 "p_crash_b", "difference", "ci_low", "ci_high", "verdict", "vs_base")
@@ -267,6 +268,8 @@ def run_robustness(config: StudyConfig, out_dir, names=None, confidence: float =
     from windshear.montecarlo.study import run_study
 
     out_dir = Path(out_dir)
+    refuse_foreign(out_dir / name for name in ("robustness.json", "pairs.csv", "robustness.md",
+                                               "robustness_pilot.png", "robustness_no_pilot.png"))
     results = []
     for name, variant in robustness_variants(config, names):
         folder = out_dir / name
@@ -292,9 +295,9 @@ def run_robustness(config: StudyConfig, out_dir, names=None, confidence: float =
                "common_random_numbers": True, "variants": results,
                "conclusions": conclusions(results),
                "pilot_conclusions": conclusions(results, "pilot_effects")}
-    write_json(out_dir / "robustness.json", summary)
-    atomic_write_text(out_dir / "pairs.csv", csv_text(pair_rows(results), PAIR_COLUMNS))
-    atomic_write_text(out_dir / "robustness.md", robustness_markdown(summary))
+    write_owned_json(out_dir / "robustness.json", summary)
+    write_owned_text(out_dir / "pairs.csv", csv_text(pair_rows(results), PAIR_COLUMNS))
+    write_owned_text(out_dir / "robustness.md", robustness_markdown(summary))
     return summary
 
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from windshear.study.owned_files import save_owned_figure
 from windshear.symbolic.plotting import headless_pyplot
 
 STRATEGY_STYLE = {"pitch": ("tab:blue", "s"), "dive": ("tab:green", "o"),
@@ -51,7 +52,7 @@ def robustness_figures(summary: dict, out_dir, columns: int = 4) -> list[Path]:
         fig.tight_layout()
         path = Path(out_dir) / f"robustness_{'pilot' if pilot else 'no_pilot'}.png"
         path.parent.mkdir(parents=True, exist_ok=True)
-        fig.savefig(path, dpi=130)
+        save_owned_figure(fig, path, dpi=130)
         plt.close(fig)
         written.append(path)
     return written

@@ -30,7 +30,8 @@ from pathlib import Path
 import numpy as np
 
 from windshear.montecarlo.results import iter_case_tables
-from windshear.study.files import atomic_write_text, atomic_writer, csv_text, write_json
+from windshear.study.files import csv_text
+from windshear.study.owned_files import owned_writer, refuse_foreign, write_owned_json, write_owned_text
 from windshear.study.sensitivity_design import SensitivityDesign
 
 INDEX_COLUMNS = ("strategy", "h_c_m", "pilot", "response", "measure", "factor", "value",
@@ -319,17 +320,19 @@ def run_sensitivity(config, out_dir, design: SensitivityDesign, confidence: floa
     from windshear.montecarlo.study import run_study
 
     out_dir = Path(out_dir)
+    refuse_foreign(out_dir / name for name in ("design.csv", "indices.csv", "sensitivity.json",
+                                               "sensitivity.png"))
     metadata = run_study(config, out_dir, design=design, **study_options)
     write_design_csv(design, out_dir / "design.csv")
     cases = study_indices(design, out_dir / "samples.csv", confidence, resamples)
-    atomic_write_text(out_dir / "indices.csv", csv_text(index_rows(cases), INDEX_COLUMNS))
+    write_owned_text(out_dir / "indices.csv", csv_text(index_rows(cases), INDEX_COLUMNS))
     result = {"design": design.plan(), "factor_groups": {f.name: f.group for f in design.factors},
               "seed": config.seed, "confidence": confidence, "bootstrap_resamples": resamples,
               "runs": metadata["runs"], "windshear_version": metadata["windshear_version"],
               "salib_version": _salib_version(), "scipy_version": _scipy_version(),
               "timings_s": metadata["timings_s"], "warnings": design.warnings,
               "cases": cases}
-    write_json(out_dir / "sensitivity.json", result)
+    write_owned_json(out_dir / "sensitivity.json", result)
     return result
 
 
@@ -347,7 +350,7 @@ def write_design_csv(design: SensitivityDesign, path, block_rows: int = 20_000) 
     """
     columns = ["row", "base_sample", *design.names]
     values = design.values()
-    with atomic_writer(path) as stream:
+    with owned_writer(path) as stream:
         for start in range(0, design.rows, block_rows):
             rows = [{"row": i, "base_sample": i // design.rows_per_group,
                      **dict(zip(design.names, values[i]))}

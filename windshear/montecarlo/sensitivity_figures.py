@@ -12,6 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
+from windshear.study.owned_files import save_owned_figure
 from windshear.symbolic.plotting import headless_pyplot
 
 FIGURE_H_C_M = 40.0
@@ -96,6 +97,6 @@ def sensitivity_figure(result: dict, path) -> Path:
     fig.tight_layout()
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=130)
+    save_owned_figure(fig, path, dpi=130)
     plt.close(fig)
     return path

@@ -28,8 +28,8 @@ from windshear.montecarlo.report import streamed_case_summaries
 from windshear.montecarlo.results import read_samples
 from windshear.study.config import StudyConfig
 from windshear.study.executors import LocalExecutor
-from windshear.study.files import atomic_writer, write_json
 from windshear.study.interrupt import deferred_interrupt
+from windshear.study.owned_files import owned_writer, refuse_foreign, write_owned_json
 from windshear.study.plan import PLAN_FILE, StudyFolderError, claim_folder
 from windshear.study.progress import Progress
 from windshear.study.table_records import TABLE_FILES, file_record, verified_study
@@ -185,10 +185,13 @@ def run_study(config: StudyConfig, out_dir, threads: int = 1, chunk_size: int = 
     _, backend = process_runner(config.airframe, config.settings, backend, threads)
     build_s = time.perf_counter() - started
     cases = config.cases()
-    foreign = [name for name in ("samples.csv", "metadata.json") if (out_dir / name).exists()]
-    if foreign and not (chunks_dir / PLAN_FILE).exists():
+    # before any run: never a file of the folder this study did not write, nor the results of
+    # another study whose plan (and chunks) are gone
+    refuse_foreign(out_dir / name for name in ("samples.csv", PARQUET_FILE, "metadata.json"))
+    finished = [name for name in ("samples.csv", "metadata.json") if (out_dir / name).exists()]
+    if finished and not (chunks_dir / PLAN_FILE).exists():
         raise StudyFolderError(
-            f"{out_dir} already holds {' and '.join(foreign)} that this study did not write "
+            f"{out_dir} already holds {' and '.join(finished)} of a study this one did not write "
             f"(no {chunks_dir / PLAN_FILE}); choose another output folder")
     claim_folder(chunks_dir, {
         "windshear_version": windshear.__version__, "seed": config.seed,
@@ -249,7 +252,7 @@ def run_study(config: StudyConfig, out_dir, threads: int = 1, chunk_size: int = 
            if target is not None else {}),
     }
     if failures:
-        write_json(out_dir / "metadata.json", {**metadata, "complete": False})
+        write_owned_json(out_dir / "metadata.json", {**metadata, "complete": False})
         raise StudyIncomplete(out_dir, failures)
     # a precision target merged its last stage already
     metadata["runs"] = merged if merged is not None else merge_chunks(chunks_dir, cases,
@@ -261,7 +264,7 @@ def run_study(config: StudyConfig, out_dir, threads: int = 1, chunk_size: int = 
     # every reader checks the tables against these records (windshear.study.table_records)
     metadata["tables"] = {name: file_record(out_dir / name, metadata["runs"])
                           for name in TABLE_FILES}
-    write_json(out_dir / "metadata.json", metadata)
+    write_owned_json(out_dir / "metadata.json", metadata)
     return metadata
 
 
@@ -314,7 +317,7 @@ def merge_chunks(chunks_dir: Path, cases, samples: int, chunk_size: int) -> int:
         Samples per chunk.
     """
     runs, header = 0, None
-    with atomic_writer(chunks_dir.parent / "samples.csv") as out:
+    with owned_writer(chunks_dir.parent / "samples.csv") as out:
         # chunk after chunk, never the whole table in memory; chunks of a case are visited in
         # sample order and hold their rows in sample order, so the file is sorted as it is written
         for case in cases:

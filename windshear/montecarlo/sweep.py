@@ -20,7 +20,8 @@ from windshear.montecarlo.pairing import paired_crash_difference
 from windshear.montecarlo.report import streamed_case_summaries
 from windshear.montecarlo.results import iter_case_tables
 from windshear.study.config import StudyConfig
-from windshear.study.files import atomic_write_text, csv_text, write_json
+from windshear.study.files import csv_text
+from windshear.study.owned_files import refuse_foreign, write_owned_json, write_owned_text
 
 SWEEP_COLUMNS = ("variant", "axis_values", "strategy", "h_c_m", "pilot", "n", "p_crash",
                  "p_crash_ci_low", "p_crash_ci_high", "vs_base", "vs_base_ci_low",
@@ -82,6 +83,7 @@ def run_sweep(config: StudyConfig, out_dir, confidence: float = 0.95, **study_op
     from windshear.montecarlo.study import run_study
 
     out_dir = Path(out_dir)
+    refuse_foreign(out_dir / name for name in ("sweep.json", "sweep.csv", "sweep.png"))
     variants = sweep_variants(config)
     results = []
     for k, variant in enumerate(variants):
@@ -101,8 +103,8 @@ def run_sweep(config: StudyConfig, out_dir, confidence: float = 0.95, **study_op
                "base": results[0]["values"], "seed": config.seed, "samples": config.samples,
                "confidence": confidence, "common_random_numbers": True,
                "variants": results, "best": best_variants(results)}
-    write_json(out_dir / "sweep.json", summary)
-    atomic_write_text(out_dir / "sweep.csv", csv_text(sweep_rows(results), SWEEP_COLUMNS))
+    write_owned_json(out_dir / "sweep.json", summary)
+    write_owned_text(out_dir / "sweep.csv", csv_text(sweep_rows(results), SWEEP_COLUMNS))
     return summary
 
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from windshear.study.owned_files import save_owned_figure
 from windshear.symbolic.plotting import headless_pyplot
 
 
@@ -45,6 +46,6 @@ def sweep_figure(summary: dict, path) -> Path:
     fig.tight_layout()
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=130)
+    save_owned_figure(fig, path, dpi=130)
     plt.close(fig)
     return path

@@ -31,8 +31,9 @@ from windshear.optimal.strategy_benchmark import (
 )
 from windshear.study.config import StudyConfig
 from windshear.study.executors import LocalExecutor
-from windshear.study.files import atomic_write_text, csv_text, write_json
+from windshear.study.files import atomic_write_text, csv_text
 from windshear.study.interrupt import deferred_interrupt
+from windshear.study.owned_files import refuse_foreign, save_owned_figure, write_owned_json, write_owned_text
 from windshear.study.plan import claim_folder, read_json_object
 from windshear.study.progress import Progress
 from windshear.study.sampling import draw_sample
@@ -203,6 +204,7 @@ def run_regret_study(config: StudyConfig, samples: int, out_dir, h_c: float = 40
         On Ctrl-C, after the encounter in hand (the finished ones are kept).
     """
     out = Path(out_dir)
+    refuse_foreign(out / name for name in ("regret.csv", "metadata.json", "regret.png"))
     folder = out / "encounters"
     # rerunning the command resumes, but only the same study: same seed, h_c, mesh, version
     claim_folder(folder, {"windshear_version": windshear.__version__, "seed": config.seed,
@@ -231,8 +233,8 @@ def run_regret_study(config: StudyConfig, samples: int, out_dir, h_c: float = 40
     for index in range(samples):
         row = read_json_object(folder / f"{index:06d}.json", "encounter result")
         rows.append({k: (math.nan if row.get(k) is None else row[k]) for k in REGRET_COLUMNS})
-    atomic_write_text(out / "regret.csv", csv_text(rows, REGRET_COLUMNS))
-    write_json(out / "metadata.json", {
+    write_owned_text(out / "regret.csv", csv_text(rows, REGRET_COLUMNS))
+    write_owned_json(out / "metadata.json", {
         "windshear_version": windshear.__version__, "casadi_version": ca.__version__,
         "seed": config.seed, "samples": samples, "configuration": config.raw,
         "h_c_m": h_c, "intervals": intervals, "pilot": "Table 1 means, noise seed = sample",
@@ -294,5 +296,5 @@ def regret_figure(rows: list[dict], path) -> None:
     axes.grid(True, alpha=0.3)
     axes.legend(fontsize=8)
     figure.tight_layout()
-    figure.savefig(path, dpi=120)
+    save_owned_figure(figure, path, dpi=120)
     plt.close(figure)

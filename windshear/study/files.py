@@ -1,8 +1,9 @@
 """Files of a study: written atomically, so an interrupted run never leaves half a file.
 
 Every file goes to a temporary name in the same folder and is renamed into place
-(``os.replace`` is atomic on POSIX and Windows). CSV text uses ``true``/``false`` for booleans
-and an empty field for NaN; JSON is strict (NaN and infinities become null).
+(``os.replace`` is atomic on POSIX and Windows), with the mode the umask gives a new file. CSV
+text uses ``true``/``false`` for booleans and an empty field for NaN; JSON is strict (NaN and
+infinities become null).
 """
 
 from __future__ import annotations
@@ -17,6 +18,10 @@ import tempfile
 from pathlib import Path
 
 import numpy as np
+
+_UMASK = os.umask(0)
+os.umask(_UMASK)
+"""The process's umask, read once at import (reading it means setting it)."""
 
 
 def atomic_write_text(path, text: str) -> None:
@@ -53,6 +58,8 @@ def atomic_writer(path, binary: bool = False):
     try:
         with (os.fdopen(handle, "wb") if binary else os.fdopen(handle, "w", newline="")) as stream:
             yield stream
+        # mkstemp creates the file 0600; a result file gets the mode any new file would get
+        os.chmod(temporary, 0o666 & ~_UMASK)
         os.replace(temporary, path)
     except BaseException:
         if os.path.exists(temporary):

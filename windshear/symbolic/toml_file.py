@@ -31,3 +31,8 @@ def read_toml(path, error: type[Exception], what: str) -> dict:
         raise error(f"cannot read {what} {path}: {failure.strerror}") from None
     except tomllib.TOMLDecodeError as failure:
         raise error(f"{what} {path} is not valid TOML: {failure}") from None
+    except UnicodeDecodeError as failure:
+        # TOML is UTF-8 by definition: a Latin-1 or binary file is not one
+        raise error(f"{what} {path} is not UTF-8 text (byte {failure.start}: "
+                    f"{failure.object[failure.start:failure.start + 1]!r}); TOML files are "
+                    f"UTF-8") from None
