@@ -99,10 +99,10 @@ def load_study_frame(out_dir):
         frame = pd.DataFrame(read_samples(folder / "samples.csv"))
         frame.attrs["windshear"] = metadata
         return frame
-    verified_study(folder, (PARQUET_FILE,))
-    table = _read_parquet(pq, path)
-    frame = table.to_pandas()
-    frame.attrs["windshear"] = json.loads(table.schema.metadata[METADATA_KEY])
+    metadata = verified_study(folder, (PARQUET_FILE,))
+    frame = _read_parquet(pq, path).to_pandas()
+    # metadata.json: the file's own copy was written before the tables' checksums existed
+    frame.attrs["windshear"] = metadata
     return frame
 
 
