@@ -30,16 +30,22 @@ def test_outcome_precedence_on_scripted_final_states():
         "undecided": _states(loop, escaped=1.0, h_m=20.0, w_m_s=2.0),
         "crashed": _states(loop, escaped=1.0, crashed=1.0, h_m=-0.1, w_m_s=5.0),
         "loss_of_control": _states(loop, escaped=1.0, left_envelope=1.0, h_m=80.0, w_m_s=9.0),
-        "no_alarm": _states(loop, h_m=100.0),
+        "no_alarm": _states(loop, landed=1.0, h_m=-0.01, w_m_s=3.0),
+        "crashed_without_alarm": _states(loop, crashed=1.0, h_m=-0.1, w_m_s=20.0),
     }
     z_end = np.column_stack(list(cases.values()))
     nan_run = z_end[:, :1].copy()
     nan_run[0] = np.nan
     z_end = np.hstack([z_end, nan_run])
-    columns = summaries_from_states(loop.layout, z_end, start, np.zeros(6, bool), np.zeros(6))
+    columns = summaries_from_states(loop.layout, z_end, start, np.zeros(7, bool), np.zeros(7))
     assert list(columns["outcome"]) == [*cases, ""]
-    assert list(columns["status"]) == ["ok"] * 5 + ["nan"]
-    assert list(columns["loss_of_control"]) == [False, False, False, True, False, False]
+    assert list(columns["status"]) == ["ok"] * 6 + ["nan"]
+    assert list(columns["loss_of_control"]) == [False, False, False, True, False, False, False]
+    # an approach without alarm still in the air has no outcome yet: flown on, then undecided
+    aloft = _states(loop, h_m=100.0)
+    assert undecided_mask(loop.layout, aloft[:, None], start)[0]
+    assert summaries_from_states(loop.layout, aloft[:, None], start, [False], [2])[
+        "outcome"][0] == "undecided"
     # climbing below the start height is decided (survived), descending is not
     climbing = _states(loop, escaped=1.0, h_m=20.0, w_m_s=-2.0)
     assert not undecided_mask(loop.layout, climbing[:, None], start)[0]

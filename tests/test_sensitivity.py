@@ -137,8 +137,14 @@ def test_cli_prints_the_indices_as_json(tmp_path, capsys):
     out = tmp_path / "sens"
     assert main(["mc", "sensitivity", str(config), "--samples", "2", "--out", str(out),
                  "--backend", "vm", "--json"]) == 0
-    payload = json.loads(capsys.readouterr().out)
+    captured = capsys.readouterr()
+    payload = json.loads(captured.out)
     assert payload["design"]["method"] == "sobol" and len(payload["cases"]) == 1
+    # two base samples: warned before the runs and in the result, wide indices marked
+    assert "warning: only 2 base samples" in captured.err and payload["warnings"]
+    assert "imprecise" in payload["cases"][0]["h_min"]
+    rows = (out / "indices.csv").read_text().splitlines()
+    assert rows[0].split(",")[9] == "imprecise"
     assert set(payload["factor_groups"]) >= {"f_r", "reaction_delay_s"}
     assert (out / "sensitivity.png").exists() and (out / "indices.csv").exists()
 

@@ -227,6 +227,10 @@ def _emit(cases, metadata, as_json, out_dir) -> None:
         print(f"precision target +-{target['half_width']:g}: {verdict} after "
               f"{metadata['samples']} samples (checked every {target['step']}, cap "
               f"{target['cap']}); widest half-width {widest:.4f}")
+    aloft = sum(c["n_undecided_without_alarm"] for c in cases)
+    if aloft:
+        print(f"{aloft} approach(es) without alarm still in the air after every extension: "
+              f"outcome 'undecided', neither landed nor counted as crashes")
     undecided = sum(c["n_undecided"] for c in cases)
     if undecided:
         print(f"{undecided} escape(s) still below the start height and descending after every "

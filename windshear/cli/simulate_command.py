@@ -119,8 +119,9 @@ def _without_alarm_text(summary) -> str:
     if summary["outcome"] == "loss_of_control":
         return "LOSS OF CONTROL on the approach, before the F-factor alarm fired"
     if contact is None:
-        return ("the F-factor alarm never fired; still flying at the end of the run "
-                f"({summary['end_state']['h_m']:.0f} m up)")
+        return (f"the F-factor alarm never fired; still in the air after "
+                f"{summary['t_end_s']:.0f} s, {summary['end_state']['h_m']:.0f} m up (undecided: "
+                f"neither landed nor crashed)")
     where = (f"at x = {contact['x_m']:.0f} m from the threshold, descending "
              f"{contact['sink_rate_m_s']:.1f} m/s, bank {contact['bank_deg']:.1f} deg")
     if summary["landed"]:

@@ -11,14 +11,15 @@ Outcome of an ``"ok"`` run:
 - ``"crashed_without_alarm"``: the F-factor alarm never fired and the aircraft reached the ground
   anywhere but on the runway within the touchdown limits (:mod:`windshear.guidance.touchdown`):
   a crash, counted, never a landing;
-- ``"no_alarm"``: the F-factor alarm never fired and the aircraft was not lost (not an escape;
-  ``landed`` says whether it landed on the runway within the limits, else it was still flying);
+- ``"no_alarm"``: the F-factor alarm never fired and the aircraft landed on the runway within
+  the limits (not an escape);
 - ``"crashed"``: ground contact after the alarm;
 - ``"loss_of_control"``: the state left the envelope where the model means something
   (:mod:`windshear.symbolic.envelope`: tumbling, inverted, alpha past 90 deg); the aircraft is
   lost, and the run is frozen there;
-- ``"undecided"``: at the end of the (extended) horizon the aircraft is still below the approach's
-  start height and descending; see :data:`windshear.guidance.settings.GuidanceSettings.max_extensions`;
+- ``"undecided"``: at the end of the (extended) horizon an escape is still below the approach's
+  start height and descending, or an approach whose alarm never fired is still in the air; see
+  :data:`windshear.guidance.settings.GuidanceSettings.max_extensions` (``escaped`` tells which);
 - ``"survived"``: every other escape.
 
 The probability of losing the aircraft counts ``crashed`` and ``loss_of_control`` over all
@@ -62,7 +63,9 @@ def climb_rate_m_s(aircraft_states) -> np.ndarray:
 
 
 def undecided_mask(layout: Layout, z_end, start_altitude_m: float) -> np.ndarray:
-    """Escaped runs, neither crashed nor lost, still below the start height and descending.
+    """Runs with no outcome yet: escapes, neither crashed nor lost, still below the start height
+    and descending; and approaches whose alarm never fired that are still in the air (they have
+    neither landed nor crashed: a crash without alarm may be yet to come).
 
     Parameters
     ----------
@@ -76,9 +79,11 @@ def undecided_mask(layout: Layout, z_end, start_altitude_m: float) -> np.ndarray
     z = layout.split(np.asarray(z_end, dtype=float).reshape(layout.size, -1))
     x = z["aircraft"]
     with np.errstate(invalid="ignore"):
-        return ((z["escaped"] > 0.5) & (z["crashed"] < 0.5) & (z["left_envelope"] < 0.5)
-                & (x[11] < start_altitude_m) & (climb_rate_m_s(x) < 0.0)
-                & np.all(np.isfinite(z_end.reshape(layout.size, -1)), axis=0))
+        going_on = ((z["crashed"] < 0.5) & (z["left_envelope"] < 0.5)
+                    & np.all(np.isfinite(z_end.reshape(layout.size, -1)), axis=0))
+        escaping = (z["escaped"] > 0.5) & (x[11] < start_altitude_m) & (climb_rate_m_s(x) < 0.0)
+        approaching = (z["escaped"] < 0.5) & (z["landed"] < 0.5)
+        return going_on & (escaping | approaching)
 
 
 def summaries_from_states(layout: Layout, z_end, start_altitude_m: float, clipped,
@@ -106,8 +111,8 @@ def summaries_from_states(layout: Layout, z_end, start_altitude_m: float, clippe
     lost = (z["left_envelope"] > 0.5) & finite & ~crashed
     undecided = undecided_mask(layout, z_end, start_altitude_m)
     outcome = np.select(
-        [~finite, lost, ~escaped & crashed, ~escaped, crashed, undecided],
-        ["", "loss_of_control", "crashed_without_alarm", "no_alarm", "crashed", "undecided"],
+        [~finite, lost, ~escaped & crashed, undecided, ~escaped, crashed],
+        ["", "loss_of_control", "crashed_without_alarm", "undecided", "no_alarm", "crashed"],
         "survived").astype(object)
 
     def over_escape(values):

@@ -126,6 +126,9 @@ def case_summaries(table: dict, confidence: float = 0.95,
             "n_failed": int(np.sum(table["status"][mask] == "nan")),
             "n_no_trim": int(np.sum(table["status"][mask] == "no_trim")),
             "n_undecided": int(np.sum((table["outcome"][mask] == "undecided") & escaped)),
+            # approaches without alarm still in the air after every extension: not landed
+            "n_undecided_without_alarm": int(np.sum((table["outcome"][mask] == "undecided")
+                                                    & ~table["escaped"][mask] & ok)),
             "n_extended": int(np.sum((table["extensions"][mask] > 0) & escaped)),
             "n_beyond_aero_data": int(np.sum(escaped & (np.nan_to_num(
                 table["alpha_max_deg"][mask], nan=0.0) > beyond_aero_data_deg))),
