@@ -162,6 +162,8 @@ MODEL_VARIANTS = {
     "start_clear_of_outflow": "every approach starts at least D from the microburst's centre "
                               "(farther out and higher on the glide path), horizon 90 s",
     "hold_gains_0_1": "windshear 0.1's hold gains (excluded by the likelihood, calibration.md)",
+    "localizer_loop": "the approach holds the runway centreline (localizer loop, 0.15 rad/s) "
+                      "instead of keeping the wings level",
 }
 """What each variant of examples/sensitivity/ changes (its configuration, not a result)."""
 

@@ -125,3 +125,23 @@ def test_the_model_sensitivity_table_is_the_stored_comparison(load_example):
     assert tables.model_sensitivity_table(result) in _page("results.md")
     for rows in result.values():  # every row carries the exact test a verdict needs
         assert all("mcnemar_p" in row for row in rows)
+
+
+def test_the_localizer_loop_statement_is_the_stored_comparison(load_example):
+    tables = load_example("paper_tables")
+    rows = _data("sensitivity", "sensitivity.json")["localizer_loop"]
+    up, down = sum(r["difference"] > 0 for r in rows), sum(r["difference"] < 0 for r in rows)
+    largest = max(r["difference"] for r in rows)
+    significant = sum(map(tables.significant, rows))
+    second = _data("sensitivity", "localizer_loop_seed12345.json")
+    study = next(s for s in _data("paper", "studies.json") if s["seed"] == second["seed"])
+    differences = [b["crashes"] - a["crashes"] for a, b in zip(study["cases"], second["cases"])]
+    assert all((a["strategy"], a["h_c_m"], a["pilot"]) == (b["strategy"], b["h_c_m"], b["pilot"])
+               for a, b in zip(study["cases"], second["cases"]))
+    page = " ".join(_page("results.md").split())
+    assert (f"P(crash) rises in {up} of {len(rows)} cases on seed 20070301 and falls in "
+            f"{'none' if down == 0 else down}, by at most {largest:+.3f} ({significant} cases "
+            f"significant). On seed 12345 it rises in {sum(d > 0 for d in differences)} of "
+            f"{len(differences)} and falls in "
+            f"{'none' if not any(d < 0 for d in differences) else sum(d < 0 for d in differences)}"
+            ) in page

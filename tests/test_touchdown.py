@@ -29,18 +29,23 @@ def test_the_strongest_allowed_burst_without_alarm_is_a_crash_short_of_the_runwa
     assert contact["x_m"] < -2000.0 and "past the threshold" in contact["limits_broken"]
 
 
-def test_a_weak_burst_lands_and_a_crosswind_drifts_off_the_runway_unless_the_localizer_holds_it():
+def test_a_weak_burst_lands_and_the_runways_width_counts_only_with_the_localizer_loop():
     summary = simulate("pitch", microburst=(0.5, 0.5, 2000.0, -1500.0, 0.0)).summary
     assert summary["outcome"] == "no_alarm" and summary["landed"] and not summary["crashed"]
     assert summary["ground_contact"]["limits_broken"] == []
-    # wings level on the approach (the default): the outflow's cross component blows it sideways
+    # wings level on the approach (the default): the outflow's cross component blows it 30 m
+    # sideways, which nothing in the model corrects, so it is not held against the aircraft
     crosswind = (0.3, 1.5, 3000.0, -2500.0, 500.0)
     drift = simulate("pitch", microburst=crosswind).summary
-    assert drift["outcome"] == "crashed_without_alarm"
-    assert drift["ground_contact"]["limits_broken"] == ["within the runway's width"]
+    assert drift["landed"] and abs(drift["ground_contact"]["y_m"]) > 22.5
     held = simulate("pitch", microburst=crosswind,
                     settings=GuidanceSettings(localizer_frequency_rad_s=0.15)).summary
     assert held["landed"] and abs(held["ground_contact"]["y_m"]) < 2.0
+    # with the loop on, a landing off the runway's width is a crash
+    wide = GuidanceSettings(localizer_frequency_rad_s=0.15, runway_half_width_m=0.2)
+    off = simulate("pitch", microburst=crosswind, settings=wide).summary
+    assert off["outcome"] == "crashed_without_alarm"
+    assert off["ground_contact"]["limits_broken"] == ["within the runway's width"]
 
 
 def test_why_the_alarm_is_silent_at_the_strongest_bursts():
@@ -63,7 +68,7 @@ def test_why_the_alarm_is_silent_at_the_strongest_bursts():
 
 
 def test_touchdown_checks_on_hand_made_states():
-    s = GuidanceSettings()
+    s = GuidanceSettings(localizer_frequency_rad_s=0.15)
     x = ca.SX.sym("x", 13)
     checks = ca.Function("checks", [x], [ca.vertcat(*touchdown_checks(x, s).values())])
 
@@ -106,7 +111,7 @@ def test_every_run_reaching_the_ground_off_the_runway_is_a_crash(microburst):
     if summary["loss_of_control"]:
         return  # lost: counted as such (tests/test_outcome.py)
     s = GuidanceSettings()
-    on_runway = 0.0 <= end["x_m"] <= s.runway_length_m and abs(end["y_m"]) <= s.runway_half_width_m
+    on_runway = 0.0 <= end["x_m"] <= s.runway_length_m  # the width counts with the localizer
     assert summary["crashed"] != summary["landed"]
     if not on_runway or summary["escaped"]:
         assert summary["crashed"]

@@ -83,7 +83,8 @@ class GuidanceSettings:
     """Runway length past the threshold (x = 0), m: about 10 000 ft, a runway a 747 lands on. A
     run reaching the ground anywhere else is a crash (:mod:`windshear.guidance.touchdown`)."""
     runway_half_width_m: float = 22.5
-    """Half the runway width, m (45 m: ICAO Annex 14's width for code letter E, the 747's)."""
+    """Half the runway width, m (45 m: ICAO Annex 14's width for code letter E, the 747's);
+    checked at touchdown only when the localizer loop holds the centreline."""
     touchdown_sink_rate_max_m_s: float = 5.08
     """Largest descent rate at ground contact that counts as a landing, m/s: 1000 ft/min, the
     stabilised-approach limit (Flight Safety Foundation ALAR Briefing Note 7.1). The model has no

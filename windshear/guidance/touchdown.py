@@ -5,7 +5,11 @@ if, at that moment, every one of these holds (limits in
 :class:`windshear.guidance.settings.GuidanceSettings`):
 
 - on the runway: ``0 <= x <= runway_length_m`` past the threshold (x = 0, the paper's
-  coordinates) and ``|y| <= runway_half_width_m``;
+  coordinates) and, when the approach holds the centreline (``localizer_frequency_rad_s`` > 0,
+  :func:`windshear.guidance.lateral.localizer_bank_command`), ``|y| <= runway_half_width_m``.
+  The paper's approach keeps the wings level and nothing corrects the outflow's sideways drift
+  (up to 35 m at touchdown in the paper's study, where a pilot would have flown the localizer),
+  so by default the lateral position is not a crash criterion;
 - moving forward along it: ground velocity along +x positive;
 - upright: ``|phi| <= touchdown_bank_max_rad``;
 - descending no faster than ``touchdown_sink_rate_max_m_s`` (1000 ft/min, the stabilised-approach
@@ -59,10 +63,14 @@ def touchdown_checks(aircraft_states, settings) -> dict:
         The runway and the touchdown limits.
     """
     x = aircraft_states
+    # without the localizer loop nothing flies the aircraft back to the centreline, so where it
+    # lands across the runway is the model's, not a pilot's: the width is checked only with it
+    width = ({"within the runway's width": ca.fabs(x[10]) <= settings.runway_half_width_m}
+             if settings.localizer_frequency_rad_s > 0.0 else {})
     return {
         "past the threshold": x[9] >= 0.0,
         "before the runway's end": x[9] <= settings.runway_length_m,
-        "within the runway's width": ca.fabs(x[10]) <= settings.runway_half_width_m,
+        **width,
         "moving forward": ground_velocity_ned_m_s(x)[0] > 0.0,
         "upright": ca.fabs(x[6]) <= settings.touchdown_bank_max_rad,
         "descent rate within the limit":

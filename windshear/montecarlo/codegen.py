@@ -19,13 +19,59 @@ from pathlib import Path
 
 import casadi as ca
 
-COMPILER_FLAGS = ("-O3", "-fPIC", "-shared", "-fvisibility=hidden", "-DGCC_HASCLASSVISIBILITY")
+COMPILER_FLAGS = ("-O3", "-fPIC", "-shared", "-fvisibility=hidden", "-DGCC_HASCLASSVISIBILITY",
+                  "-fno-math-errno")
 """Flags of the generated code. Hidden visibility (with CasADi's macro that keeps the entry
 points exported) lets the compiler inline the generated helpers (``casadi_sq``, ``casadi_fmin``)
-instead of calling them through the PLT: about 10 % faster, bit for bit the same results. No
-flag that changes floating-point semantics (``-ffast-math`` and its parts, ``-march=native``
-with FMA contraction): results must not depend on the machine that compiled them, and a NaN
-must stay a NaN (tests/test_batch.py)."""
+instead of calling them through the PLT: about 10 % faster, bit for bit the same results.
+``-fno-math-errno`` lets sqrt be one instruction instead of a call that may set errno: the
+result is the same (a negative argument gives NaN either way), only errno is not set. No flag
+that changes floating-point values (``-ffast-math``'s others, ``-march=native`` with FMA
+contraction): results must not depend on the machine that compiled them, and a NaN must stay a
+NaN (tests/test_batch.py)."""
+
+
+def libm_returns_second_on_ties() -> bool:
+    """Whether this machine's libm ``fmin(x, y)`` and ``fmax(x, y)`` return y when x and y compare
+    equal (glibc's x86-64 ``minsd``/``maxsd``: ``fmin(-0.0, +0.0)`` is +0.0), rather than x
+    (glibc's generic C code). Only signed zeros tell the two apart; the inline versions below
+    follow what CasADi's VM gets from the same libm, so the two stay bit for bit equal."""
+    import ctypes
+    import ctypes.util
+    import math
+
+    name = ctypes.util.find_library("m")
+    if name is None:
+        return True
+    fmin = ctypes.CDLL(name).fmin
+    fmin.restype, fmin.argtypes = ctypes.c_double, [ctypes.c_double, ctypes.c_double]
+    return math.copysign(1.0, fmin(-0.0, 0.0)) > 0.0
+
+
+def inline_min_max(source: str) -> str:
+    """The generated C with ``casadi_fmin`` and ``casadi_fmax`` as comparisons instead of calls.
+
+    Without ``-ffast-math`` gcc cannot inline libm's fmin/fmax (about 170 calls per step). The
+    comparisons keep their semantics: the other argument when one is NaN, the NaN when both
+    are, and libm's choice on ties (:func:`libm_returns_second_on_ties`), which decides signed
+    zeros. tests/test_batch.py checks the compiled runs against the VM bit for bit; a source in
+    which CasADi's helpers are not found is returned unchanged.
+
+    Parameters
+    ----------
+    source : str
+        CasADi's generated C.
+    """
+    less, greater = ("<", ">") if libm_returns_second_on_ties() else ("<=", ">=")
+    for name, operator in (("fmin", less), ("fmax", greater)):
+        start = source.find(f"casadi_real casadi_{name}(casadi_real x, casadi_real y) {{")
+        end = source.find("\n}\n", start)
+        if start < 0 or end < 0:
+            continue
+        body = (f"casadi_real casadi_{name}(casadi_real x, casadi_real y) {{\n"
+                f"  return (x {operator} y || y != y) ? x : y;\n}}\n")
+        source = source[:start] + body + source[end + 3:]
+    return source
 
 
 def cache_directory() -> Path:
@@ -63,6 +109,7 @@ def function_hash(function: ca.Function) -> str:
     digest = hashlib.sha256()
     digest.update(function.serialize().encode())
     digest.update(" ".join(COMPILER_FLAGS).encode())
+    digest.update(f"inline min/max, ties to y: {libm_returns_second_on_ties()}".encode())
     digest.update(ca.__version__.encode())
     return digest.hexdigest()[:20]
 
@@ -97,6 +144,7 @@ def compile_function(function: ca.Function, out_dir=None, compiler: str | None =
         generator.add(function)
         generator.generate(work + os.sep)
         source = Path(work) / source_name
+        source.write_text(inline_min_max(source.read_text()))
         partial = Path(work) / library.name
         command = [compiler, *COMPILER_FLAGS, str(source), "-o", str(partial), "-lm"]
         run = subprocess.run(command, capture_output=True, text=True)
