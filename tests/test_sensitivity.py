@@ -256,3 +256,21 @@ def test_imprecise_indices_are_marked_and_small_designs_warned():
     factors = study_factors(config_from_dict({}))
     assert SensitivityDesign("sobol", 3, factors, 1).warnings
     assert SensitivityDesign("sobol", 512, factors, 1).warnings == []
+
+
+def test_a_run_of_a_million_sample_design_starts_at_once(monkeypatch):
+    import time
+
+    from windshear.study import sensitivity_design
+
+    def whole_design(design):
+        raise AssertionError("a run must not build the whole design")
+
+    monkeypatch.setattr(sensitivity_design, "physical_memory_bytes", lambda: 64 * 2**30)
+    monkeypatch.setattr(sensitivity_design, "_design_values", whole_design)
+    config = config_from_dict({})
+    design = SensitivityDesign("sobol", 1_000_000, study_factors(config), 2)
+    started = time.perf_counter()
+    last = design.draw(config, design.rows - 1)
+    assert time.perf_counter() - started < 5.0  # one block, not 12 million rows value by value
+    assert last["microburst"].shape == (5,)

@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 from windshear.guidance.outcome import lost_without_alarm
 from windshear.guidance.settings import GuidanceSettings
 from windshear.guidance.simulate import simulate
-from windshear.guidance.touchdown import ground_contact, touchdown_checks
+from windshear.guidance.touchdown import ground_contact, hard_landing_mask, touchdown_checks
 from windshear.montecarlo.report import case_summaries
 from windshear.symbolic.microburst import ring_outflow_m_s
 from windshear.symbolic.trim import TrimError
@@ -83,10 +83,17 @@ def test_touchdown_checks_on_hand_made_states():
               "long": (state(x_m=3001.0), "before the runway's end"),
               "wide": (state(y_m=23.0), "within the runway's width"),
               "backward": (state(u=-5.0, sink=0.0), "moving forward"),
-              "banked": (state(phi_deg=11.0), "upright"),
-              "hard": (state(sink=5.2), "descent rate within the limit")}
+              "banked": (state(phi_deg=11.0), "upright")}
     for label, (values, name) in broken.items():
         assert ground_contact(values, s)["limits_broken"] == [name], label
+    # faster than 1000 ft/min on the runway: a hard landing, not a crash
+    hard = ground_contact(state(sink=5.2), s)
+    assert hard["limits_broken"] == [] and hard["hard"]
+    assert not ground_contact(state(sink=5.0), s)["hard"]
+    landed, states = np.array([True, True, False]), np.column_stack(
+        [state(sink=5.2), state(sink=5.0), state(sink=9.0)])
+    assert list(hard_landing_mask(landed, states, s.touchdown_sink_rate_max_m_s)) == [
+        True, False, False]
 
 
 ENCOUNTERS = st.tuples(st.floats(0.0, 10.0), st.floats(0.0, 10.0), st.floats(1000.0, 3000.0),
@@ -112,11 +119,13 @@ def test_every_run_reaching_the_ground_off_the_runway_is_a_crash(microburst):
         return  # lost: counted as such (tests/test_outcome.py)
     s = GuidanceSettings()
     on_runway = 0.0 <= end["x_m"] <= s.runway_length_m  # the width counts with the localizer
-    assert summary["crashed"] != summary["landed"]
+    hard = summary["outcome"] == "hard_landing"
+    assert summary["crashed"] != (summary["landed"] or hard)
     if not on_runway or summary["escaped"]:
         assert summary["crashed"]
-    if summary["landed"]:
-        assert not summary["escaped"] and summary["ground_contact"]["limits_broken"] == []
+    if summary["landed"] or hard:
+        contact = summary["ground_contact"]
+        assert not summary["escaped"] and contact["limits_broken"] == [] and contact["hard"] == hard
 
 
 def test_the_report_counts_aircraft_lost_without_alarm_over_every_flown_run():
@@ -142,3 +151,25 @@ def test_the_report_counts_aircraft_lost_without_alarm_over_every_flown_run():
     low, high = case["p_crash_without_alarm_ci"]
     assert low == pytest.approx(stats.beta.ppf(0.025, 2, 8)) and high == pytest.approx(
         stats.beta.ppf(0.975, 3, 7))
+
+
+def test_a_pilot_who_reaches_the_runway_too_fast_lands_hard_and_is_counted(tmp_path):
+    """Sample 488 of the paper study on seed 12345: the pilot's noise brings the unflared approach
+    onto the runway at 5.3 m/s, above 1000 ft/min: a hard landing, not a crash, not landed."""
+    from windshear.guidance.compiled_run import compiled_loop
+    from windshear.guidance.strategies import Strategy
+    from windshear.montecarlo.batch import BatchRunner
+    from windshear.study.config import load_config
+    from windshear.study.sampling import draw_sample
+
+    config = load_config("examples/paper.toml").replace(seed=12345)
+    loop, _, run = compiled_loop(config.airframe, config.settings)
+    runner = BatchRunner(loop, run, threads=1)
+    samples = [draw_sample(config, 488)]
+    columns = runner.evaluate(Strategy.PITCH, math.nan, True, samples, runner.prepare(samples))
+    assert columns["outcome"][0] == "hard_landing"
+    assert not columns["landed"][0] and not columns["crashed"][0] and not columns["escaped"][0]
+    table = {**columns, "strategy": np.array(["pitch"]), "h_c_m": np.array([np.nan]),
+             "pilot": np.array([True]), "sample": np.array([488])}
+    case = case_summaries(table)[0]
+    assert case["hard_landings"] == 1 and case["crashes_without_alarm"] == 0

@@ -227,6 +227,11 @@ def _emit(cases, metadata, as_json, out_dir) -> None:
         print(f"precision target +-{target['half_width']:g}: {verdict} after "
               f"{metadata['samples']} samples (checked every {target['step']}, cap "
               f"{target['cap']}); widest half-width {widest:.4f}")
+    hard = sum(c["hard_landings"] for c in cases)
+    if hard:
+        print(f"{hard} approach(es) without alarm reached the runway descending faster than "
+              f"1000 ft/min (no flare in the model): outcome 'hard_landing', neither landed nor "
+              f"counted as crashes")
     aloft = sum(c["n_undecided_without_alarm"] for c in cases)
     if aloft:
         print(f"{aloft} approach(es) without alarm still in the air after every extension: "

@@ -126,5 +126,9 @@ def _without_alarm_text(summary) -> str:
              f"{contact['sink_rate_m_s']:.1f} m/s, bank {contact['bank_deg']:.1f} deg")
     if summary["landed"]:
         return f"the F-factor alarm never fired; landed on the runway {where}"
+    if summary["outcome"] == "hard_landing":
+        return (f"the F-factor alarm never fired; HARD LANDING on the runway {where}: faster than "
+                f"a stabilised approach's 1000 ft/min, and the model has no flare (neither a "
+                f"landing within the limits nor a crash)")
     return (f"CRASHED without the F-factor alarm: reached the ground {where} (not "
             f"{', '.join(contact['limits_broken'])})")

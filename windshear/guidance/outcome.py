@@ -13,6 +13,9 @@ Outcome of an ``"ok"`` run:
   a crash, counted, never a landing;
 - ``"no_alarm"``: the F-factor alarm never fired and the aircraft landed on the runway within
   the limits (not an escape);
+- ``"hard_landing"``: the alarm never fired and the aircraft reached the runway upright but
+  descending faster than the touchdown limit (the model has no flare): neither landed nor lost,
+  counted on its own;
 - ``"crashed"``: ground contact after the alarm;
 - ``"loss_of_control"``: the state left the envelope where the model means something
   (:mod:`windshear.symbolic.envelope`: tumbling, inverted, alpha past 90 deg); the aircraft is
@@ -30,9 +33,12 @@ over every flown run (:func:`lost_without_alarm`, :mod:`windshear.montecarlo.rep
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from windshear.guidance.layout import Layout
+from windshear.guidance.touchdown import hard_landing_mask
 
 SUMMARY_COLUMNS = ("h_min_m", "t_escape_s", "escaped", "stall_triggered", "crashed",
                    "loss_of_control", "landed", "outcome", "v_min_m_s", "alpha_max_deg", "t_h_min_s",
@@ -45,7 +51,7 @@ TEXT_COLUMNS = ("outcome", "status")
 INTEGER_COLUMNS = ("extensions",)
 
 OUTCOMES = ("survived", "crashed", "loss_of_control", "undecided", "no_alarm",
-            "crashed_without_alarm")
+            "crashed_without_alarm", "hard_landing")
 
 
 def climb_rate_m_s(aircraft_states) -> np.ndarray:
@@ -87,7 +93,7 @@ def undecided_mask(layout: Layout, z_end, start_altitude_m: float) -> np.ndarray
 
 
 def summaries_from_states(layout: Layout, z_end, start_altitude_m: float, clipped,
-                          extensions) -> dict:
+                          extensions, sink_rate_max_m_s: float = math.inf) -> dict:
     """Summary columns (numpy arrays over runs) from final closed-loop states (nz x n).
 
     Parameters
@@ -102,6 +108,10 @@ def summaries_from_states(layout: Layout, z_end, start_altitude_m: float, clippe
         Whether each run's reaction delay was clipped to the register span.
     extensions : array_like of int (n,)
         Horizons each run was flown on (:func:`fly_until_decided`).
+    sink_rate_max_m_s : float
+        Descent rate above which a landing is a hard landing, m/s
+        (:func:`windshear.guidance.touchdown.hard_landing_mask`; the settings'
+        ``touchdown_sink_rate_max_m_s``).
     """
     z_end = np.asarray(z_end, dtype=float).reshape(layout.size, -1)
     z = layout.split(z_end)
@@ -110,10 +120,11 @@ def summaries_from_states(layout: Layout, z_end, start_altitude_m: float, clippe
     crashed = (z["crashed"] > 0.5) & finite
     lost = (z["left_envelope"] > 0.5) & finite & ~crashed
     undecided = undecided_mask(layout, z_end, start_altitude_m)
+    hard = hard_landing_mask((z["landed"] > 0.5) & finite, z["aircraft"], sink_rate_max_m_s)
     outcome = np.select(
-        [~finite, lost, ~escaped & crashed, undecided, ~escaped, crashed],
-        ["", "loss_of_control", "crashed_without_alarm", "undecided", "no_alarm", "crashed"],
-        "survived").astype(object)
+        [~finite, lost, ~escaped & crashed, undecided, hard, ~escaped, crashed],
+        ["", "loss_of_control", "crashed_without_alarm", "undecided", "hard_landing",
+         "no_alarm", "crashed"], "survived").astype(object)
 
     def over_escape(values):
         return np.where(escaped, values, np.nan)
@@ -125,7 +136,7 @@ def summaries_from_states(layout: Layout, z_end, start_altitude_m: float, clippe
         "stall_triggered": z["stall_triggered"] > 0.5,
         "crashed": crashed,
         "loss_of_control": lost,
-        "landed": z["landed"] > 0.5,
+        "landed": (z["landed"] > 0.5) & ~hard,
         "outcome": outcome,
         "v_min_m_s": over_escape(z["v_min_m_s"]),
         "alpha_max_deg": over_escape(np.degrees(z["alpha_max_rad"])),

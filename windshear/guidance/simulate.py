@@ -119,7 +119,8 @@ def summarize(loop: ClosedLoop, z_end: np.ndarray, delay_clipped: bool = False,
         Further horizons flown.
     """
     columns = summaries_from_states(loop.layout, np.asarray(z_end, dtype=float).reshape(-1, 1),
-                                    loop.settings.start_altitude_m, [delay_clipped], [extensions])
+                                    loop.settings.start_altitude_m, [delay_clipped], [extensions],
+                                    loop.settings.touchdown_sink_rate_max_m_s)
     summary = {}
     for name, values in columns.items():
         value = values[0]
@@ -135,7 +136,7 @@ def summarize(loop: ClosedLoop, z_end: np.ndarray, delay_clipped: bool = False,
     summary["end_state"] = dict(zip(STATE_NAMES, (float(v) for v in z["aircraft"])))
     # where the aircraft reached the ground and which touchdown limits it broke (None aloft)
     summary["ground_contact"] = (ground_contact(z["aircraft"], loop.settings)
-                                 if summary["crashed"] or summary["landed"] else None)
+                                 if z["crashed"] > 0.5 or z["landed"] > 0.5 else None)
     return summary
 
 

@@ -11,13 +11,16 @@ if, at that moment, every one of these holds (limits in
   (up to 35 m at touchdown in the paper's study, where a pilot would have flown the localizer),
   so by default the lateral position is not a crash criterion;
 - moving forward along it: ground velocity along +x positive;
-- upright: ``|phi| <= touchdown_bank_max_rad``;
-- descending no faster than ``touchdown_sink_rate_max_m_s`` (1000 ft/min, the stabilised-approach
-  limit of the Flight Safety Foundation's ALAR Briefing Note 7.1; the model has no flare, so the
-  limit is the one a stabilised approach meets before the flare, not the gear's).
+- upright: ``|phi| <= touchdown_bank_max_rad``.
 
 Anything else is a crash, alarm or not (:mod:`windshear.guidance.outcome`). After an escape has
 started every ground contact is a crash, as before.
+
+A landing descending faster than ``touchdown_sink_rate_max_m_s`` (1000 ft/min, the
+stabilised-approach limit of the Flight Safety Foundation's ALAR Briefing Note 7.1) is a *hard
+landing*: on the runway and upright, but outside the limits, so not "landed", and not a crash
+either. The model has no flare, and whether a flare would have saved it is beyond it; it is
+counted and reported on its own (:func:`hard_landing_mask`).
 """
 
 from __future__ import annotations
@@ -73,8 +76,6 @@ def touchdown_checks(aircraft_states, settings) -> dict:
         **width,
         "moving forward": ground_velocity_ned_m_s(x)[0] > 0.0,
         "upright": ca.fabs(x[6]) <= settings.touchdown_bank_max_rad,
-        "descent rate within the limit":
-            -climb_rate_expression(x) <= settings.touchdown_sink_rate_max_m_s,
     }
 
 
@@ -94,7 +95,8 @@ def east_speed_expression(aircraft_states):
 
 
 def within_touchdown_limits(aircraft_states, settings):
-    """1 where reaching the ground with these states is a landing, else 0 (CasADi expression).
+    """1 where reaching the ground with these states is a landing (hard or not), else 0: a crash
+    (CasADi expression).
 
     Parameters
     ----------
@@ -123,8 +125,9 @@ def ground_contact(aircraft_states, settings) -> dict:
     Returns
     -------
     dict
-        ``x_m``, ``y_m``, ``sink_rate_m_s``, ``bank_deg`` and ``limits_broken`` (names of
-        :func:`touchdown_checks` that fail).
+        ``x_m``, ``y_m``, ``sink_rate_m_s``, ``bank_deg``, ``limits_broken`` (names of
+        :func:`touchdown_checks` that fail: a crash) and ``hard`` (descending faster than the
+        limit).
     """
     x_sym = ca.SX.sym("x", 13)
     checks = touchdown_checks(x_sym, settings)
@@ -135,4 +138,24 @@ def ground_contact(aircraft_states, settings) -> dict:
     state = np.asarray(aircraft_states, dtype=float)
     return {"x_m": float(state[9]), "y_m": float(state[10]), "sink_rate_m_s": float(sink),
             "bank_deg": float(np.degrees(state[6])),
-            "limits_broken": [name for name, ok in zip(checks, held) if ok < 0.5]}
+            "limits_broken": [name for name, ok in zip(checks, held) if ok < 0.5],
+            "hard": bool(float(sink) > settings.touchdown_sink_rate_max_m_s)}
+
+
+def hard_landing_mask(landed, aircraft_states, sink_rate_max_m_s: float) -> np.ndarray:
+    """Landings (on the runway, upright) whose descent rate at contact exceeds the limit.
+
+    Parameters
+    ----------
+    landed : array_like of bool (n,)
+        Runs frozen by a landing.
+    aircraft_states : numpy.ndarray (13, n)
+        Their states at contact.
+    sink_rate_max_m_s : float
+        The limit, m/s.
+    """
+    x = np.asarray(aircraft_states, dtype=float).reshape(13, -1)
+    u, v, w, phi, theta = x[0], x[1], x[2], x[6], x[7]
+    climb = u * np.sin(theta) - v * np.sin(phi) * np.cos(theta) - w * np.cos(phi) * np.cos(theta)
+    with np.errstate(invalid="ignore"):
+        return np.asarray(landed, dtype=bool) & (-climb > sink_rate_max_m_s)

@@ -159,7 +159,8 @@ class BatchRunner:
                                           for j in columns]),
             self.loop.layout, settings.start_altitude_m, settings.max_extensions)
         return summaries_from_states(self.loop.layout, z_end, settings.start_altitude_m,
-                                     np.array(clipped), extensions)
+                                     np.array(clipped), extensions,
+                                     settings.touchdown_sink_rate_max_m_s)
 
     def run_columns(self, z0: np.ndarray, noise: np.ndarray, parameters: np.ndarray) -> np.ndarray:
         """Final states of n runs (columns of z0 and parameters; noise 2 x n*M side by side),

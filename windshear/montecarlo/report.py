@@ -11,7 +11,8 @@ runway or outside the touchdown limits, :mod:`windshear.guidance.touchdown`, or 
 envelope) is counted over every flown run (``n_flown``): ``p_crash_without_alarm`` beside
 ``p_crash``, and ``p_lost_per_encounter`` (lost with or without the alarm, over ``n_flown``).
 Counted apart, never silently: runs whose alarm never fired (``n_no_alarm``, the lost ones
-among them included), runs that went non-finite (``n_failed``, status "nan"), samples whose approach
+among them included; ``hard_landings``, those that reached the runway faster than the touchdown
+limit, neither landed nor lost), runs that went non-finite (``n_failed``, status "nan"), samples whose approach
 could not be trimmed (``n_no_trim``), escapes still undecided after every extension
 (``n_undecided``, in ``n`` but not crashes), and runs in deep stall beyond the stall model
 (``n_beyond_aero_data``, in the statistics).
@@ -116,6 +117,7 @@ def case_summaries(table: dict, confidence: float = 0.95,
         crash = _probability(crashes, n, confidence)
         crash_without_alarm = _probability(without_alarm, flown, confidence)
         crash_any = _probability(crashes + without_alarm, flown, confidence)
+        hard = int(np.sum((table["outcome"][mask] == "hard_landing") & ok))
         ground_contact = _probability(ground, n, confidence)
         loss = _probability(out_of_control, n, confidence)
         stall = _probability(stalls, n, confidence)
@@ -142,6 +144,8 @@ def case_summaries(table: dict, confidence: float = 0.95,
             "p_crash_without_alarm": crash_without_alarm["p"],
             "p_crash_without_alarm_ci": crash_without_alarm["ci"],
             "p_lost_per_encounter": crash_any["p"], "p_lost_per_encounter_ci": crash_any["ci"],
+            # on the runway but faster than the touchdown limit: neither landed nor lost
+            "hard_landings": hard,
             "ground_contacts": ground,
             "p_ground_contact": ground_contact["p"], "p_ground_contact_ci": ground_contact["ci"],
             "losses_of_control": out_of_control,
