@@ -145,3 +145,17 @@ def test_the_localizer_loop_statement_is_the_stored_comparison(load_example):
             f"{len(differences)} and falls in "
             f"{'none' if not any(d < 0 for d in differences) else sum(d < 0 for d in differences)}"
             ) in page
+
+
+def test_the_runs_without_alarm_statement_is_the_stored_studies():
+    studies = {s["seed"]: s["cases"] for s in _data("paper", "studies.json")}
+    counts = {seed: sorted({c["n_no_alarm"] for c in cases}) for seed, cases in studies.items()}
+    assert counts == {20070301: [33], 12345: [35], 987654: [29, 30]}
+    assert all(c["crashes_without_alarm"] == 0 for cases in studies.values() for c in cases)
+    hard = {seed: [c for c in cases if c["hard_landings"]] for seed, cases in studies.items()}
+    assert [len(v) for v in hard.values()] == [0, 21, 0]
+    assert all(c["pilot"] and c["hard_landings"] == 1 for c in hard[12345])
+    page = " ".join(_page("results.md").split())
+    assert ("On the three seeds there are 33, 35 and 29 to 30 of them per case. None was lost. On "
+            "seed 12345 one sample's approach reached the runway faster than 1000 ft/min in every "
+            "one of the 21 cases with the pilot") in page
