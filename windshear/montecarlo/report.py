@@ -12,8 +12,8 @@ envelope) is counted over every flown run (``n_flown``): ``p_crash_without_alarm
 ``p_crash``, and ``p_lost_per_encounter`` (lost with or without the alarm, over ``n_flown``).
 Counted apart, never silently: runs whose alarm never fired (``n_no_alarm``, the lost ones
 among them included; ``hard_landings``, those that reached the runway faster than the touchdown
-limit, neither landed nor lost), runs that went non-finite (``n_failed``, status "nan"), samples whose approach
-could not be trimmed (``n_no_trim``), escapes still undecided after every extension
+limit, neither landed nor lost), runs that went non-finite (``n_failed``, status "nan"),
+samples whose approach could not be trimmed (``n_no_trim``), escapes still undecided after every extension
 (``n_undecided``, in ``n`` but not crashes), and runs in deep stall beyond the stall model
 (``n_beyond_aero_data``, in the statistics).
 """
