@@ -72,6 +72,33 @@ def kernel(tables: dict | None = None) -> dict:
     return report
 
 
+def stand_in_us_per_step(steps: int = 20_000) -> float:
+    """Microseconds per step of a fixed 13-state RK4 stand-in kernel, compiled like the study.
+
+    Issue 23's machine-independent unit: the study's cost is divided by this kernel's, timed in
+    the same run. The kernel is a damped chain of pendulum-like states (sines and products, about
+    the transcendental density of the aircraft's right-hand side), folded over ``steps`` steps.
+    """
+    import casadi as ca
+
+    from windshear.montecarlo.codegen import load_compiled
+    from windshear.symbolic.integrators import rk4_step
+
+    x = ca.SX.sym("x", 13)
+
+    def derivative(state):
+        shifted = ca.vertcat(state[1:], state[0])
+        return -0.1 * state + ca.sin(shifted) - 0.01 * state * shifted
+
+    step = ca.Function("stand_in_step", [x], [rk4_step(derivative, x, 0.01)])
+    kernel = load_compiled(step.fold(steps))
+    start_state = ca.DM.ones(13) * 0.1
+    kernel(start_state)
+    start = time.perf_counter()
+    kernel(start_state)
+    return 1e6 * (time.perf_counter() - start) / steps
+
+
 def rows(full: bool) -> list[dict]:
     """The table of the issue, measured: (what, value, unit, target, met)."""
     table = []
@@ -83,6 +110,13 @@ def rows(full: bool) -> list[dict]:
     paper = study(500)
     add("mc run examples/paper.toml (21,000 runs)", paper["wall_s"], "s", "<= 30 s",
         paper["wall_s"] <= 30.0)
+    # issue 23: the study in stand-in steps per simulated 0.02 s (two 0.01 s steps per run-step),
+    # on 2 cores: wall time x 2 cores / (runs x 3,000 simulated 0.02 s) / the stand-in's step
+    stand_in = stand_in_us_per_step()
+    per_step = 1e6 * paper["wall_s"] * 2 / (21_000 * 3_000) / stand_in
+    add("stand-in kernel, 13-state RK4 step (compiled)", stand_in, "us", "(unit)", None)
+    add("mc run examples/paper.toml in stand-in steps per simulated 0.02 s", per_step, "",
+        "<= 0.75 (issue 23)", per_step <= 0.75)
     small, large = study(100), study(1000)
     add("peak memory of mc run, 100 samples", small["peak_rss_mb"], "MB", "(reference)", None)
     add("peak memory of mc run, 1,000 samples", large["peak_rss_mb"], "MB",
@@ -97,16 +131,17 @@ def rows(full: bool) -> list[dict]:
     landing = command(["optimal", "abort-landing", "--k", "1.0", "--json"])
     add("optimal abort-landing --k 1.0", landing["wall_s"], "s", "<= 2 s", landing["wall_s"] <= 2.0)
     escape = command(["optimal", "escape", "--fr", "2", "--fh", "2", "--json"])
-    add("optimal escape --fr 2 --fh 2", escape["wall_s"], "s", "<= 5 s", escape["wall_s"] <= 5.0)
+    add("optimal escape --fr 2 --fh 2", escape["wall_s"], "s", "<= 8 s (issue 23; 5 s issue 12)",
+        escape["wall_s"] <= 8.0)
     if full:
         with tempfile.TemporaryDirectory() as folder:
             regret = command(["optimal", "regret", "--samples", "30", "--out", folder,
                               "--workers", "2", "--quiet", "--json"])
-        add("optimal regret --samples 30 --workers 2", regret["wall_s"], "s", "<= 120 s",
-            regret["wall_s"] <= 120.0)
+        add("optimal regret --samples 30 --workers 2", regret["wall_s"], "s",
+            "<= 180 s (issue 23; 120 s issue 12)", regret["wall_s"] <= 180.0)
     else:
-        add("optimal regret --samples 30 --workers 2", None, "s", "<= 120 s", None,
-            "not measured (--full)")
+        add("optimal regret --samples 30 --workers 2", None, "s",
+            "<= 180 s (issue 23; 120 s issue 12)", None, "not measured (--full)")
     numbers = kernel()
     add("instructions per step (SX)", numbers["instructions_per_step"], "", "(reported)", None)
     for threads in (1, 2):
