@@ -8,13 +8,14 @@ from windshear.optimal.homotopy import solve_with_homotopy
 from windshear.optimal.problem import MaxMinAltitudeProblem, SolverFailure
 
 
-def falling_mass(h0=10.0, v0=-5.0, horizon=10.0, intervals=20):
+def falling_mass(h0=10.0, v0=-5.0, horizon=10.0, intervals=20, threads=2):
     """h'' = u + a, |u| <= 1, a a parameter (0 here): the best is u = +1 throughout, so
     min h = h0 - v0^2 / (2 (1 + a)) at t = -v0 / (1 + a)."""
     x, u, t, a = ca.SX.sym("x", 2), ca.SX.sym("u"), ca.SX.sym("t"), ca.SX.sym("a")
     f = ca.Function("f", [x, u, t, a], [ca.vertcat(x[1], u + a)])
     problem = MaxMinAltitudeProblem(f, intervals, altitude_row=0,
-                                    state_scale=(10.0, 5.0), control_scale=(1.0,), substeps=1)
+                                    state_scale=(10.0, 5.0), control_scale=(1.0,), substeps=1,
+                                    threads=threads)
     problem.set_start([h0, v0], horizon)
     problem.set_parameters([0.0])
     problem.bound_control(0, -1.0, 1.0)
@@ -119,3 +120,9 @@ def test_homotopy_that_stalls_is_a_failure():
 
     with pytest.raises(SolverFailure, match="stalled"):
         solve_with_homotopy(solve, 1.0, 0.5, max_halvings=2)
+
+
+def test_the_threaded_step_gives_the_same_iterates_bit_for_bit():
+    one, two = falling_mass(threads=1).solve(), falling_mass(threads=2).solve()
+    assert one.iterations == two.iterations
+    assert np.array_equal(one.states, two.states) and np.array_equal(one.controls, two.controls)

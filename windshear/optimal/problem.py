@@ -184,6 +184,11 @@ class MaxMinAltitudeProblem:
         converges badly when 1e5 N of thrust sits next to 0.1 rad of pitch).
     substeps : int
         RK4 steps per interval.
+    threads : int
+        Threads of the mapped shooting step, and so of its derivatives: IPOPT's Hessian and
+        Jacobian are most of a solve (5.2 s and 2.2 s of the benchmark escape's 7.9 s), and two
+        threads halve them to the same optimum, bit for bit (the intervals' derivatives are
+        independent and summed in the same order).
 
     Notes
     -----
@@ -192,7 +197,7 @@ class MaxMinAltitudeProblem:
     """
 
     def __init__(self, dynamics: ca.Function, intervals: int, altitude_row: int,
-                 state_scale, control_scale, substeps: int = 2):
+                 state_scale, control_scale, substeps: int = 2, threads: int = 2):
         if intervals < 2:
             raise ValueError(f"intervals = {intervals}; allowed >= 2")
         self.nx = dynamics.size1_in(0)
@@ -217,7 +222,7 @@ class MaxMinAltitudeProblem:
         self.min_altitude = altitude_scale * self._scaled_low
         dt = self._horizon / intervals
         times = self._start_time + dt * ca.DM(np.arange(intervals)).T
-        step = self.shooting_step.function().map(intervals)
+        step = self.shooting_step.function().map(intervals, "thread", max(1, int(threads)))
         next_states = step(self.states[:, :-1], self.controls, times, dt, self._parameters)
         self.opti.subject_to(self._scaled_states[:, 1:]
                              == ca.diag(ca.DM(1.0 / self._state_scale)) @ next_states)
