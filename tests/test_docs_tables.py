@@ -159,3 +159,17 @@ def test_the_runs_without_alarm_statement_is_the_stored_studies():
     assert ("On the three seeds there are 33, 35 and 29 to 30 of them per case. None was lost. On "
             "seed 12345 one sample's approach reached the runway faster than 1000 ft/min in every "
             "one of the 21 cases with the pilot") in page
+
+
+def test_the_benchmark_table_is_the_stored_measurement():
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location(
+        "targets", Path(__file__).resolve().parents[1] / "benchmarks" / "targets.py")
+    targets = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(targets)
+    table = _data("benchmark", "targets.json")
+    assert targets.markdown(table) in _page("validation.md")
+    per_step = next(r for r in table if "stand-in steps" in r["what"])
+    assert f"{per_step['value']:.1f} stand-in steps per simulated 0.02 s" in " ".join(
+        _page("validation.md").split())
