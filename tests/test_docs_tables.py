@@ -173,3 +173,14 @@ def test_the_benchmark_table_is_the_stored_measurement():
     per_step = next(r for r in table if "stand-in steps" in r["what"])
     assert f"{per_step['value']:.1f} stand-in steps per simulated 0.02 s" in " ".join(
         _page("validation.md").split())
+
+
+def test_the_coarser_steps_are_further_from_converged_as_the_page_says():
+    comparisons = _data("time_step", "time_step_study.json")["comparisons"]
+    names = ["dt0.02_step_mean", "dt0.025_step_mean", "dt0.0333333_step_mean", "dt0.05_step_mean"]
+    pilot = [comparisons[n]["discordant"]["pilot"] for n in names]
+    assert all(p["only_other"] > p["only_reference"] for p in pilot[1:])
+    largest = [p["largest_abs_difference"] for p in pilot]
+    assert largest == sorted(largest)
+    assert "the largest per-case difference grows with the step" in " ".join(
+        _page("validation.md").split())
