@@ -61,3 +61,31 @@ def test_mean_of_a_linear_filter_against_the_matrix_exponential():
     value = _mean(lambda x: ca.mtimes(ca.DM(a), x) + ca.DM(b * u),
                   lambda x: ca.dot(ca.DM(c), x), x0, dt)
     assert value == pytest.approx(end[3] / dt, rel=1e-7)
+
+
+@pytest.mark.slow
+def test_the_default_step_stays_within_tolerance_of_a_finer_one_on_the_same_encounters(tmp_path):
+    """A small study (30 samples, the pilot, pitch and altitude 30 m guidance: the case the coarse
+    steps of windshear 0.5 biased most) at the default 0.01 s and at 0.005 s: every case's paired
+    difference in P(crash) has an interval containing 0 and an exact McNemar p above 0.05, and the
+    median |dh_min| is under 0.05 m (docs/validation.md's 500-sample study: 0.019 m at the
+    default, 0.034 to 0.076 m for the unconverged loops). windshear 0.5's loop (0.02 s, filters
+    sampled at the step's start) fails the same check on the same encounters."""
+    from windshear.analyses.step_convergence import compare_runs
+    from windshear.montecarlo import load_study_frame
+    from windshear.montecarlo.study import run_study
+    from windshear.study.config import config_from_dict
+
+    raw = {"study": {"samples": 30, "seed": 20070301, "strategies": ["pitch", "altitude"],
+                     "commanded_altitudes_m": [30], "pilot": [True]}}
+    frames = {}
+    for dt, sampling in ((0.005, "step_mean"), (0.01, "step_mean"), (0.02, "step_start")):
+        config = config_from_dict({**raw, "simulation": {"time_step_s": dt,
+                                                         "pilot_filter_sampling": sampling}})
+        run_study(config, tmp_path / f"dt{dt}", backend="vm", threads=2, progress=False)
+        frames[dt] = load_study_frame(tmp_path / f"dt{dt}")
+    comparison = compare_runs(frames[0.005], frames[0.01])
+    for case in comparison["cases"]:
+        assert case["ci"][0] <= 0.0 <= case["ci"][1] and case["mcnemar_p"] > 0.05, case
+    assert comparison["abs_dh_min_m"]["median"] < 0.05
+    assert compare_runs(frames[0.005], frames[0.02])["abs_dh_min_m"]["median"] > 0.05
