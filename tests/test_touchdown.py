@@ -9,7 +9,7 @@ import pytest
 from hypothesis import assume, example, given, settings
 from hypothesis import strategies as st
 
-from windshear.guidance.outcome import lost_without_alarm
+from windshear.guidance.outcome import climb_rate_m_s, lost_without_alarm
 from windshear.guidance.settings import GuidanceSettings
 from windshear.guidance.simulate import simulate
 from windshear.guidance.touchdown import ground_contact, hard_landing_mask, touchdown_checks
@@ -92,7 +92,9 @@ def test_touchdown_checks_on_hand_made_states():
     assert not ground_contact(state(sink=5.0), s)["hard"]
     landed, states = np.array([True, True, False]), np.column_stack(
         [state(sink=5.2), state(sink=5.0), state(sink=9.0)])
-    assert list(hard_landing_mask(landed, states, s.touchdown_sink_rate_max_m_s)) == [
+    sink = -climb_rate_m_s(states)
+    assert np.allclose(sink, [5.2, 5.0, 9.0])
+    assert list(hard_landing_mask(landed, sink, s.touchdown_sink_rate_max_m_s)) == [
         True, False, False]
 
 

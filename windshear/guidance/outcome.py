@@ -120,7 +120,8 @@ def summaries_from_states(layout: Layout, z_end, start_altitude_m: float, clippe
     crashed = (z["crashed"] > 0.5) & finite
     lost = (z["left_envelope"] > 0.5) & finite & ~crashed
     undecided = undecided_mask(layout, z_end, start_altitude_m)
-    hard = hard_landing_mask((z["landed"] > 0.5) & finite, z["aircraft"], sink_rate_max_m_s)
+    hard = hard_landing_mask((z["landed"] > 0.5) & finite, -climb_rate_m_s(z["aircraft"]),
+                             sink_rate_max_m_s)
     outcome = np.select(
         [~finite, lost, ~escaped & crashed, undecided, hard, ~escaped, crashed],
         ["", "loss_of_control", "crashed_without_alarm", "undecided", "hard_landing",

@@ -79,21 +79,6 @@ def touchdown_checks(aircraft_states, settings) -> dict:
     }
 
 
-def east_speed_expression(aircraft_states):
-    """Ground velocity along +y (m/s), the second row of the body-to-NED rotation.
-
-    Parameters
-    ----------
-    aircraft_states : casadi.SX (13,)
-        Aircraft states.
-    """
-    x = aircraft_states
-    u, v, w, phi, theta, psi = x[0], x[1], x[2], x[6], x[7], x[8]
-    return (u * ca.cos(theta) * ca.sin(psi)
-            + v * (ca.sin(phi) * ca.sin(theta) * ca.sin(psi) + ca.cos(phi) * ca.cos(psi))
-            + w * (ca.cos(phi) * ca.sin(theta) * ca.sin(psi) - ca.sin(phi) * ca.cos(psi)))
-
-
 def within_touchdown_limits(aircraft_states, settings):
     """1 where reaching the ground with these states is a landing (hard or not), else 0: a crash
     (CasADi expression).
@@ -142,20 +127,17 @@ def ground_contact(aircraft_states, settings) -> dict:
             "hard": bool(float(sink) > settings.touchdown_sink_rate_max_m_s)}
 
 
-def hard_landing_mask(landed, aircraft_states, sink_rate_max_m_s: float) -> np.ndarray:
+def hard_landing_mask(landed, sink_rate_m_s, sink_rate_max_m_s: float) -> np.ndarray:
     """Landings (on the runway, upright) whose descent rate at contact exceeds the limit.
 
     Parameters
     ----------
     landed : array_like of bool (n,)
         Runs frozen by a landing.
-    aircraft_states : numpy.ndarray (13, n)
-        Their states at contact.
+    sink_rate_m_s : array_like (n,)
+        Their descent rates at contact, m/s (down positive).
     sink_rate_max_m_s : float
         The limit, m/s.
     """
-    x = np.asarray(aircraft_states, dtype=float).reshape(13, -1)
-    u, v, w, phi, theta = x[0], x[1], x[2], x[6], x[7]
-    climb = u * np.sin(theta) - v * np.sin(phi) * np.cos(theta) - w * np.cos(phi) * np.cos(theta)
     with np.errstate(invalid="ignore"):
-        return np.asarray(landed, dtype=bool) & (-climb > sink_rate_max_m_s)
+        return np.asarray(landed, dtype=bool) & (np.asarray(sink_rate_m_s) > sink_rate_max_m_s)

@@ -112,12 +112,7 @@ def case_summaries(table: dict, confidence: float = 0.95,
         crashes = ground + out_of_control
         stalls = int(np.sum(table["stall_triggered"][mask] & escaped))
         h_min = escape_h_min(table, mask)
-        flown = int(np.sum(ok))
-        without_alarm = int(np.sum(lost_without_alarm(table, mask)))
         crash = _probability(crashes, n, confidence)
-        crash_without_alarm = _probability(without_alarm, flown, confidence)
-        crash_any = _probability(crashes + without_alarm, flown, confidence)
-        hard = int(np.sum((table["outcome"][mask] == "hard_landing") & ok))
         ground_contact = _probability(ground, n, confidence)
         loss = _probability(out_of_control, n, confidence)
         stall = _probability(stalls, n, confidence)
@@ -128,9 +123,6 @@ def case_summaries(table: dict, confidence: float = 0.95,
             "n_failed": int(np.sum(table["status"][mask] == "nan")),
             "n_no_trim": int(np.sum(table["status"][mask] == "no_trim")),
             "n_undecided": int(np.sum((table["outcome"][mask] == "undecided") & escaped)),
-            # approaches without alarm still in the air after every extension: not landed
-            "n_undecided_without_alarm": int(np.sum((table["outcome"][mask] == "undecided")
-                                                    & ~table["escaped"][mask] & ok)),
             "n_extended": int(np.sum((table["extensions"][mask] > 0) & escaped)),
             "n_beyond_aero_data": int(np.sum(escaped & (np.nan_to_num(
                 table["alpha_max_deg"][mask], nan=0.0) > beyond_aero_data_deg))),
@@ -139,13 +131,7 @@ def case_summaries(table: dict, confidence: float = 0.95,
             "p_crash": crash["p"], "p_crash_ci": crash["ci"],
             "p_crash_half_width": 0.5 * (crash["ci"][1] - crash["ci"][0]),
             "p_crash_ci_anderson_burstein": crash["ci_anderson_burstein"],
-            # the aircraft lost before any alarm, over every flown run: never out of a count
-            "n_flown": flown, "crashes_without_alarm": without_alarm,
-            "p_crash_without_alarm": crash_without_alarm["p"],
-            "p_crash_without_alarm_ci": crash_without_alarm["ci"],
-            "p_lost_per_encounter": crash_any["p"], "p_lost_per_encounter_ci": crash_any["ci"],
-            # on the runway but faster than the touchdown limit: neither landed nor lost
-            "hard_landings": hard,
+            **_without_alarm(table, mask, ok, crashes, confidence),
             "ground_contacts": ground,
             "p_ground_contact": ground_contact["p"], "p_ground_contact_ci": ground_contact["ci"],
             "losses_of_control": out_of_control,
@@ -165,6 +151,22 @@ def case_summaries(table: dict, confidence: float = 0.95,
             cases[-1].update(_replicate_probabilities(table, mask, escaped, confidence,
                                                       points_per_scrambling))
     return cases
+
+
+def _without_alarm(table, mask, ok, crashes: int, confidence: float) -> dict:
+    """The runs whose alarm never fired, over every flown run of the case: the aircraft lost
+    before any alarm (never out of a count), the hard landings, the approaches still in the air
+    after every extension, and P(lost) per encounter with the escapes' crashes."""
+    flown = int(np.sum(ok))
+    lost_count = int(np.sum(lost_without_alarm(table, mask)))
+    without = _probability(lost_count, flown, confidence)
+    any_lost = _probability(crashes + lost_count, flown, confidence)
+    outcome, escaped = table["outcome"][mask], table["escaped"][mask]
+    return {"n_flown": flown, "crashes_without_alarm": lost_count,
+            "p_crash_without_alarm": without["p"], "p_crash_without_alarm_ci": without["ci"],
+            "p_lost_per_encounter": any_lost["p"], "p_lost_per_encounter_ci": any_lost["ci"],
+            "hard_landings": int(np.sum((outcome == "hard_landing") & ok)),
+            "n_undecided_without_alarm": int(np.sum((outcome == "undecided") & ~escaped & ok))}
 
 
 def _replicate_probabilities(table, mask, escaped, confidence, points) -> dict:

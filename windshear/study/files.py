@@ -24,6 +24,23 @@ os.umask(_UMASK)
 """The process's umask, read once at import (reading it means setting it)."""
 
 
+def sha256_of(path) -> str:
+    """SHA-256 of a file's bytes (hex), read a megabyte at a time.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        The file.
+    """
+    import hashlib
+
+    digest = hashlib.sha256()
+    with open(path, "rb") as stream:
+        for block in iter(lambda: stream.read(1 << 20), b""):
+            digest.update(block)
+    return digest.hexdigest()
+
+
 def atomic_write_text(path, text: str) -> None:
     """Write ``text`` to ``path`` through a temporary file renamed into place.
 

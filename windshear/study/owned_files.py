@@ -15,23 +15,14 @@ user's choice and are written as asked.
 from __future__ import annotations
 
 import contextlib
-import hashlib
 import json
 from pathlib import Path
 
-from windshear.study.files import atomic_write_text, atomic_writer, json_ready
+from windshear.study.files import atomic_write_text, atomic_writer, json_ready, sha256_of
 from windshear.study.plan import StudyFolderError
 
 MANIFEST = "owned_files.json"
 """The manifest of the files windshear wrote in a folder: name to SHA-256."""
-
-
-def _digest(path: Path) -> str:
-    digest = hashlib.sha256()
-    with open(path, "rb") as stream:
-        for block in iter(lambda: stream.read(1 << 20), b""):
-            digest.update(block)
-    return digest.hexdigest()
 
 
 def _manifest(folder: Path) -> dict:
@@ -78,7 +69,7 @@ def refuse_foreign(paths) -> None:
 def _record(path: Path) -> None:
     folder = path.parent
     manifest = _manifest(folder)
-    manifest[path.name] = _digest(path)
+    manifest[path.name] = sha256_of(path)
     atomic_write_text(folder / MANIFEST, json.dumps(manifest, indent=1, sort_keys=True) + "\n")
 
 

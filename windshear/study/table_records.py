@@ -14,9 +14,9 @@ the run count of its metadata.json, the only record it has.
 
 from __future__ import annotations
 
-import hashlib
 from pathlib import Path
 
+from windshear.study.files import sha256_of
 from windshear.study.plan import StudyFolderError, read_json_object
 
 TABLE_FILES = ("samples.csv", "samples.parquet")
@@ -38,13 +38,7 @@ def file_record(path, rows: int) -> dict:
     rows : int
         Its data rows (runs).
     """
-    digest = hashlib.sha256()
-    size = 0
-    with open(path, "rb") as stream:
-        for block in iter(lambda: stream.read(_BLOCK_BYTES), b""):
-            digest.update(block)
-            size += len(block)
-    return {"bytes": size, "sha256": digest.hexdigest(), "rows": int(rows)}
+    return {"bytes": Path(path).stat().st_size, "sha256": sha256_of(path), "rows": int(rows)}
 
 
 def _csv_rows(path: Path) -> int:
