@@ -76,13 +76,16 @@ PARAMETER_LAYOUT = Layout([
 ])
 """Per-run parameters of the closed loop."""
 
-def state_layout(settings: GuidanceSettings) -> Layout:
+def state_layout(settings: GuidanceSettings, record_altitude: bool = False) -> Layout:
     """Layout of the closed-loop state z for the given settings.
 
     Parameters
     ----------
     settings : GuidanceSettings
         The Pade order and the delay registers' length depend on it.
+    record_altitude : bool
+        Append a register of the observed altitude (m, newest first) after every other block:
+        the approach prefix's (:mod:`windshear.guidance.shared_approach`).
     """
     n = settings.pade_order
     registers = settings.register_length
@@ -97,6 +100,7 @@ def state_layout(settings: GuidanceSettings) -> Layout:
         ("h_min_m", 1), ("t_escape_s", 1), ("escaped", 1), ("stall_triggered", 1),
         ("crashed", 1), ("landed", 1), ("v_min_m_s", 1), ("alpha_max_rad", 1),
         ("t_h_min_s", 1), ("left_envelope", 1), ("time_s", 1),
+        *([("register_altitude_m", registers)] if record_altitude else []),
     ])
 
 
@@ -117,10 +121,12 @@ class ClosedLoop:
         Guidance, pilot-model and simulation constants (default: the documented defaults).
     envelope : windshear.symbolic.envelope.Envelope
         Bounds of the meaningful states; a run that leaves them is frozen and counted as lost.
+    record_altitude : bool
+        Also keep a register of the observed altitude (:func:`state_layout`).
     """
 
     def __init__(self, aircraft: Aircraft | None = None, settings: GuidanceSettings | None = None,
-                 envelope: Envelope = ENVELOPE):
+                 envelope: Envelope = ENVELOPE, record_altitude: bool = False):
         self.settings = settings if settings is not None else GuidanceSettings()
         self.aircraft = aircraft if aircraft is not None else Aircraft(
             microburst_model=self.settings.microburst)
@@ -128,7 +134,7 @@ class ClosedLoop:
             raise ValueError(f"the aircraft flies {self.aircraft.microburst_model} but the "
                              f"settings select {self.settings.microburst}")
         self.envelope = envelope
-        self.layout = state_layout(self.settings)
+        self.layout = state_layout(self.settings, record_altitude)
         self.continuous = Layout([(name, self.layout.sizes[name]) for name in CONTINUOUS_BLOCKS
                                   if name in self.layout.sizes])
         self.stall_speed_m_s = (self.settings.stall_speed_factor
@@ -425,4 +431,6 @@ class ClosedLoop:
             "left_envelope": ca.logic_or(z["left_envelope"], self.envelope.outside(
                 x[6], x[7], alpha, seen["beta"], airspeed, seen["y"][OUTPUT_INDEX["mach"]])),
             "time_s": time_next,
+            **({"register_altitude_m": push(z["register_altitude_m"], seen["h_observed"])}
+               if "register_altitude_m" in self.layout.sizes else {}),
         })

@@ -38,10 +38,32 @@ def run_function(loop: ClosedLoop) -> tuple:
     """
     settings = loop.settings
     step = loop.step_function()
+    held = period_unless_decided(loop, step)
+    z = ca.MX.sym("z", loop.layout.size)
+    p = ca.MX.sym("p", PARAMETER_LAYOUT.size)
+    m = settings.noise_samples
+    outer = held.fold(m)
+    noise_run = ca.MX.sym("noise", loop.noise_size, m)
+    run = ca.Function("run_summary", [z, noise_run, p], [outer(z, noise_run, ca.repmat(p, 1, m))],
+                      ["z0", "noise", "p"], ["z_end"])
+    return step, run
+
+
+def period_unless_decided(loop: ClosedLoop, step: ca.Function) -> ca.Function:
+    """``noise_period_unless_decided(z, noise, p) -> z``: one noise period of ``substeps``
+    steps with the noise held, skipped (the state returned unchanged) when the run is decided.
+
+    Parameters
+    ----------
+    loop : ClosedLoop
+        The closed loop.
+    step : casadi.Function
+        Its step Function.
+    """
     z = ca.MX.sym("z", loop.layout.size)
     noise = ca.MX.sym("noise", loop.noise_size)
     p = ca.MX.sym("p", PARAMETER_LAYOUT.size)
-    k = settings.substeps
+    k = loop.settings.substeps
     inner = step.fold(k)
     held = ca.Function("noise_period", [z, noise, p],
                        [inner(z, ca.repmat(noise, 1, k), ca.repmat(p, 1, k))])
@@ -53,11 +75,5 @@ def run_function(loop: ClosedLoop) -> tuple:
     slices = loop.layout.slices
     decided = (z[slices["crashed"].start] + z[slices["landed"].start]
                + z[slices["left_envelope"].start]) > 0
-    held = ca.Function("noise_period_unless_decided", [z, noise, p],
+    return ca.Function("noise_period_unless_decided", [z, noise, p],
                        [period_or_frozen(decided, z, noise, p)])
-    m = settings.noise_samples
-    outer = held.fold(m)
-    noise_run = ca.MX.sym("noise", loop.noise_size, m)
-    run = ca.Function("run_summary", [z, noise_run, p], [outer(z, noise_run, ca.repmat(p, 1, m))],
-                      ["z0", "noise", "p"], ["z_end"])
-    return step, run

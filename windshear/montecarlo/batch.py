@@ -136,6 +136,19 @@ class BatchRunner:
         return full
 
     def _evaluate_valid(self, strategy, h_c, pilot_on, samples, trims, hold_gain_scale) -> dict:
+        z0, noise, parameters, clipped = self.case_inputs(strategy, h_c, pilot_on, samples, trims,
+                                                          hold_gain_scale)
+        return self.finish(self.run_columns(z0, noise, parameters), parameters, samples, clipped)
+
+    def case_inputs(self, strategy, h_c, pilot_on, samples, trims, hold_gain_scale=(1.0, 1.0)):
+        """(z0 (nz, n), noise (rows, n M), parameters (np, n), delay clipped (n,)) of one case
+        over samples that all have a trimmed start.
+
+        Parameters
+        ----------
+        strategy, h_c, pilot_on, samples, trims, hold_gain_scale
+            As in :meth:`evaluate` (``trims`` without None).
+        """
         settings = self.loop.settings
         z0s, ps, noises, clipped = [], [], [], []
         for sample, start in zip(samples, trims):
@@ -149,8 +162,23 @@ class BatchRunner:
             ps.append(p)
             noises.append(sample["noise"])
             clipped.append(was_clipped)
-        z0, parameters = np.column_stack(z0s), np.column_stack(ps)
-        z_end = self.run_columns(z0, np.hstack(noises), parameters)
+        return np.column_stack(z0s), np.hstack(noises), np.column_stack(ps), np.array(clipped)
+
+    def finish(self, z_end, parameters, samples, clipped) -> dict:
+        """Summary columns of runs that ended in ``z_end``: undecided ones flown on first.
+
+        Parameters
+        ----------
+        z_end : numpy.ndarray (nz, n)
+            End states of the plain horizon.
+        parameters : numpy.ndarray (np, n)
+            Their parameters.
+        samples : list of dict
+            Their samples (for the extensions' noise).
+        clipped : numpy.ndarray of bool (n,)
+            Whether each run's delay was clipped.
+        """
+        settings = self.loop.settings
         z_end, extensions = fly_until_decided(
             self.run_columns, z_end, parameters,
             lambda k, columns: np.hstack([extension_noise(samples[j]["extension_seed"], k,
@@ -159,8 +187,37 @@ class BatchRunner:
                                           for j in columns]),
             self.loop.layout, settings.start_altitude_m, settings.max_extensions)
         return summaries_from_states(self.loop.layout, z_end, settings.start_altitude_m,
-                                     np.array(clipped), extensions,
-                                     settings.touchdown_sink_rate_max_m_s)
+                                     clipped, extensions, settings.touchdown_sink_rate_max_m_s)
+
+    def mapped_call(self, function: ca.Function, z0: np.ndarray, noise: np.ndarray,
+                    parameters: np.ndarray, *rows) -> list:
+        """The outputs of ``function(z0, noise, p, *rows)`` over n runs in one thread map, padded
+        to a multiple of the thread count (the thread map needs it) and cut back to n.
+
+        Parameters
+        ----------
+        function : casadi.Function
+            A per-run Function whose first inputs are (z0, noise[M], p).
+        z0, noise, parameters : numpy.ndarray
+            As in :meth:`run_columns`.
+        *rows : numpy.ndarray (k, n)
+            Further per-run inputs.
+        """
+        n = z0.shape[1]
+        padded = int(math.ceil(n / self.threads) * self.threads)
+        m, extra = noise.shape[1] // n, padded - n
+        inputs = [z0, noise, parameters, *rows]
+        if extra:
+            inputs = [np.hstack([x, np.tile(x[:, -m:], (1, extra))]) if k == 1 else
+                      np.hstack([x, np.repeat(x[:, -1:], extra, axis=1)])
+                      for k, x in enumerate(inputs)]
+        key = (function.name(), id(function), padded)
+        if key not in self._maps:
+            self._maps[key] = (function.map(padded, "thread", self.threads) if self.threads > 1
+                               else function.map(padded, "serial"))
+        outputs = self._maps[key](*inputs)
+        outputs = outputs if isinstance(outputs, (list, tuple)) else [outputs]
+        return [np.array(out)[:, :n] for out in outputs]
 
     def run_columns(self, z0: np.ndarray, noise: np.ndarray, parameters: np.ndarray) -> np.ndarray:
         """Final states of n runs (columns of z0 and parameters; noise 2 x n*M side by side),

@@ -77,6 +77,26 @@ def process_runner(airframe, settings, backend: str, threads: int) -> tuple:
     return BatchRunner(loop, function, threads), used
 
 
+@functools.lru_cache(maxsize=4)
+def process_shared_approach(airframe, settings, backend: str):
+    """This process's :class:`~windshear.montecarlo.approach_sharing.SharedApproach`, built once
+    per airframe, settings and backend ("c" or "vm", the one the runs use).
+
+    Parameters
+    ----------
+    airframe : windshear.symbolic.airframe.Airframe
+        The airframe of the study.
+    settings : GuidanceSettings
+        Its guidance settings.
+    backend : str
+        "c" or "vm".
+    """
+    from windshear.guidance.compiled_run import compiled_loop
+    from windshear.montecarlo.approach_sharing import shared_approach_functions
+
+    return shared_approach_functions(compiled_loop(airframe, settings)[0], backend)
+
+
 def compute_chunk(task: ChunkTask, on_case=None) -> dict:
     """CSV text of each case of the task, keyed by the case tuple's index in ``task.cases``.
 
@@ -90,19 +110,22 @@ def compute_chunk(task: ChunkTask, on_case=None) -> dict:
     on_case : callable, optional
         Progress callback.
     """
-    runner, _ = process_runner(task.config.airframe, task.config.settings, task.backend,
-                               task.threads)
+    from windshear.montecarlo.approach_sharing import evaluate_cases
+
+    runner, backend = process_runner(task.config.airframe, task.config.settings, task.backend,
+                                     task.threads)
     draw = task.design.draw if task.design is not None else draw_sample
     samples = [draw(task.config, i) for i in range(task.start, task.stop)]
     trims = runner.prepare(samples)
+    # the approach before the alarm flown once per sample, every case branched from it: the
+    # same table, bit for bit, as each case from the start (tests/test_shared_approach.py)
+    shared = process_shared_approach(task.config.airframe, task.config.settings, backend)
     texts = {}
-    for k, (strategy, h_c, pilot_on) in enumerate(task.cases):
-        columns = runner.evaluate(strategy, h_c, pilot_on, samples, trims)
+    columns_by_case = evaluate_cases(runner, shared, task.cases, samples, trims, on_case)
+    for k, ((strategy, h_c, pilot_on), columns) in enumerate(zip(task.cases, columns_by_case)):
         rows = [sample_row(task.start + j, strategy, h_c, pilot_on, sample, columns, j)
                 for j, sample in enumerate(samples)]
         texts[k] = rows_to_csv(rows)
-        if on_case is not None:
-            on_case(len(samples))
     return texts
 
 

@@ -1,0 +1,153 @@
+"""The approach flown once per encounter, every case branched from it at the alarm.
+
+Until the F-factor alarm fires the strategy and h_c change nothing the aircraft does: the mode
+stays "approach", the throttle is the autothrottle's, and the pitch command tracks the glide
+path. What differs between the cases of one sample, pilot setting and observation channel
+(pitch or altitude noise) is only state that is never read before the escape (the hold filter
+and integrator, recomputed every step until the hold engages) and the flag register's
+"altitude reached" bits, which compare the observed altitude with each case's h_c.
+
+So the approach is flown once by a *prefix* loop that also records the observed altitude
+(:func:`windshear.guidance.closed_loop.state_layout`), up to the start of the noise period in
+which the alarm fires (:func:`approach_prefix_function`). Each case then rebuilds its register
+exactly from that record (:func:`branch_states`: the same comparison on the same numbers, the
+same integer codes) and flies on from there (:func:`run_from_function`), skipping the periods
+already flown. The per-run table is the same, bit for bit, as flying every case from the start
+(tests/test_shared_approach.py).
+"""
+
+from __future__ import annotations
+
+import casadi as ca
+import numpy as np
+
+from windshear.guidance.closed_loop import PARAMETER_LAYOUT, ClosedLoop
+from windshear.guidance.compiled_run import period_unless_decided
+
+UNSEEN_ALTITUDE_M = 1e30
+"""What the altitude register holds before the run's first step: compared with any h_c it is
+never "reached", as the flag register's initial zeros say."""
+
+
+def prefix_loop(loop: ClosedLoop) -> ClosedLoop:
+    """The loop of the same aircraft and settings that also records the observed altitude.
+
+    Parameters
+    ----------
+    loop : ClosedLoop
+        A case's loop.
+    """
+    return ClosedLoop(loop.aircraft, loop.settings, loop.envelope, record_altitude=True)
+
+
+def prefix_initial_state(z0: np.ndarray, registers: int) -> np.ndarray:
+    """A case's initial states (nz,) or (nz, n) with the altitude register appended.
+
+    Parameters
+    ----------
+    z0 : numpy.ndarray
+        Initial states of the case loop.
+    registers : int
+        The register's length.
+    """
+    z0 = np.asarray(z0, dtype=float)
+    shape = (registers,) + z0.shape[1:]
+    return np.concatenate([z0, np.full(shape, UNSEEN_ALTITUDE_M)])
+
+
+def approach_prefix_function(prefix: ClosedLoop) -> ca.Function:
+    """``approach_prefix(z0, noise[M], p) -> (z_branch, periods)``: the prefix loop flown noise
+    period by noise period until the one in which the alarm fires, k; the branch is the start of
+    period k - 1 (``periods`` = k - 1; z0 and 0 when k = 0; period M - 1 if it never fires).
+
+    Why one period early: the hold filter and integrator are the case's own only from the first
+    step that recomputes them, and an alarm in a period's first step could engage the hold at
+    once (the reached flag already set), reading them. Period k - 1 has no alarm, so its steps
+    recompute both before any case can use them.
+
+    Parameters
+    ----------
+    prefix : ClosedLoop
+        A loop with the altitude register (:func:`prefix_loop`).
+    """
+    period = period_unless_decided(prefix, prefix.step_function())
+    nz = prefix.layout.size
+    escaped_index = prefix.layout.slices["escaped"].start
+    # s = [state at the start of the previous period, of this one, periods done, stopped]
+    s = ca.MX.sym("s", 2 * nz + 2)
+    noise = ca.MX.sym("noise", prefix.noise_size)
+    p = ca.MX.sym("p", PARAMETER_LAYOUT.size)
+    previous, z, periods = s[:nz], s[nz:2 * nz], s[2 * nz]
+    z_next = period(z, noise, p)
+    escaped = z_next[escaped_index] > 0.5
+    advance = ca.Function("advance", [s, noise, p], [ca.vertcat(
+        ca.if_else(escaped, previous, z), ca.if_else(escaped, z, z_next),
+        periods + (1 - escaped), escaped)])
+    hold = ca.Function("hold", [s, noise, p], [s])
+    advance_or_hold = ca.Function.conditional("advance_or_hold", [advance], hold)
+    prefix_period = ca.Function("prefix_period", [s, noise, p],
+                                [advance_or_hold(s[2 * nz + 1] > 0.5, s, noise, p)])
+    m = prefix.settings.noise_samples
+    z0, noise_run = ca.MX.sym("z0", nz), ca.MX.sym("noise", prefix.noise_size, m)
+    end = prefix_period.fold(m)(ca.vertcat(z0, z0, 0.0, 0.0), noise_run, ca.repmat(p, 1, m))
+    done = end[2 * nz]
+    branch = ca.if_else(done > 0.5, end[:nz], end[nz:2 * nz])
+    return ca.Function("approach_prefix", [z0, noise_run, p], [branch, ca.fmax(done - 1.0, 0.0)],
+                       ["z0", "noise", "p"], ["z_branch", "periods"])
+
+
+def run_from_function(loop: ClosedLoop) -> ca.Function:
+    """``run_from(z_branch, noise[M], p, periods) -> z_end``: the case's run from the branch,
+    the first ``periods`` noise periods skipped (already flown by the prefix).
+
+    Parameters
+    ----------
+    loop : ClosedLoop
+        A case's loop.
+    """
+    period = period_unless_decided(loop, loop.step_function())
+    z = ca.MX.sym("z", loop.layout.size)
+    noise = ca.MX.sym("noise", loop.noise_size)
+    p = ca.MX.sym("p", PARAMETER_LAYOUT.size)
+    index, start = ca.MX.sym("index"), ca.MX.sym("start")
+    skip = ca.Function("skip", [z, noise, p], [z])
+    skip_or_period = ca.Function.conditional("skip_or_period", [skip], period)
+    after_branch = ca.Function("after_branch", [z, noise, p, index, start],
+                               [skip_or_period(index >= start, z, noise, p)])
+    m = loop.settings.noise_samples
+    noise_run = ca.MX.sym("noise", loop.noise_size, m)
+    end = after_branch.fold(m)(z, noise_run, ca.repmat(p, 1, m), ca.DM(np.arange(m)).T,
+                               ca.repmat(start, 1, m))
+    return ca.Function("run_from", [z, noise_run, p, start], [end],
+                       ["z_branch", "noise", "p", "periods"], ["z_end"])
+
+
+def branch_states(prefix: ClosedLoop, loop: ClosedLoop, z_branch, h_c_m) -> np.ndarray:
+    """The case loop's states at the branch (nz, n), its flag register rebuilt for its h_c.
+
+    The register holds integer codes stall + 2 reached + 4 shear-exited
+    (:func:`windshear.guidance.discrete_delay.pack_flags`). Stall and shear do not depend on
+    the case; "reached" is ``|h_observed - h_c| <= altitude_band_m``, recomputed on the recorded
+    altitudes exactly as the step computes it.
+
+    Parameters
+    ----------
+    prefix : ClosedLoop
+        The prefix loop.
+    loop : ClosedLoop
+        The case's loop.
+    z_branch : numpy.ndarray (nz_prefix, n)
+        The prefix's branch states.
+    h_c_m : array_like (n,)
+        The case's commanded altitude in each run's parameters (the placeholder for pitch), m.
+    """
+    z_branch = np.asarray(z_branch, dtype=float).reshape(prefix.layout.size, -1)
+    states = z_branch[:loop.layout.size].copy()
+    flags = loop.layout.slices["register_flags"]
+    codes = states[flags]
+    altitudes = z_branch[prefix.layout.slices["register_altitude_m"]]
+    shear = codes >= 4.0
+    stall = (codes - 4.0 * shear) - 2.0 * ((codes - 4.0 * shear) >= 2.0) >= 1.0
+    reached = np.abs(altitudes - np.asarray(h_c_m, dtype=float)) <= loop.settings.altitude_band_m
+    states[flags] = 1.0 * stall + 2.0 * reached + 4.0 * shear
+    return states

@@ -1,0 +1,106 @@
+"""Every case of a chunk from one approach per sample (:mod:`windshear.guidance.shared_approach`).
+
+``evaluate_cases`` gives the same summary columns as :meth:`BatchRunner.evaluate` case by case,
+bit for bit (tests/test_shared_approach.py), with the approach before the alarm flown once per
+sample, pilot setting and observation channel instead of once per case.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import casadi as ca
+
+from windshear.guidance.closed_loop import PARAMETER_LAYOUT, ClosedLoop
+from windshear.guidance.outcome import SUMMARY_COLUMNS, failed_columns
+from windshear.guidance.shared_approach import branch_states, prefix_initial_state
+from windshear.guidance.strategies import Strategy
+from windshear.montecarlo.batch import BatchRunner
+
+
+@dataclass
+class SharedApproach:
+    """The prefix loop and the two Functions a chunk's cases share the approach with.
+
+    Parameters
+    ----------
+    prefix : ClosedLoop
+        The loop that records the observed altitude.
+    approach_prefix : casadi.Function
+        ``approach_prefix(z0, noise, p) -> (z_branch, periods)``, compiled or the VM.
+    run_from : casadi.Function
+        ``run_from(z_branch, noise, p, periods) -> z_end``, compiled or the VM.
+    """
+
+    prefix: ClosedLoop
+    approach_prefix: ca.Function
+    run_from: ca.Function
+
+
+def evaluate_cases(runner: BatchRunner, shared: SharedApproach, cases, samples: list,
+                   trims: list, on_case=None) -> list[dict]:
+    """Summary columns of every case (strategy, h_c, pilot) over the samples, in case order.
+
+    Parameters
+    ----------
+    runner : BatchRunner
+        The chunk's runner (its loop, thread map and extensions).
+    shared : SharedApproach
+        The approach's Functions.
+    cases : sequence of (Strategy, float, bool)
+        The cases.
+    samples, trims : list
+        As in :meth:`BatchRunner.evaluate`.
+    on_case : callable, optional
+        ``on_case(runs)`` after each case (progress).
+    """
+    valid = [i for i, trim in enumerate(trims) if trim is not None]
+    flown = [samples[i] for i in valid]
+    starts = [trims[i] for i in valid]
+    branches, results = {}, []
+    h_c_row = PARAMETER_LAYOUT.slices["h_c_m"].start
+    for strategy, h_c, pilot_on in cases:
+        full = failed_columns(len(samples), "no_trim")
+        if valid:
+            z0, noise, parameters, clipped = runner.case_inputs(strategy, h_c, pilot_on, flown,
+                                                                starts)
+            # the approach depends on the pilot and on which signal the pilot's eye is on
+            key = (bool(pilot_on), Strategy.parse(strategy) is Strategy.ALTITUDE)
+            if key not in branches:
+                z0_prefix = prefix_initial_state(z0, runner.loop.settings.register_length)
+                branches[key] = runner.mapped_call(shared.approach_prefix, z0_prefix, noise,
+                                                   parameters)
+            z_branch, periods = branches[key]
+            states = branch_states(shared.prefix, runner.loop, z_branch,
+                                   parameters[h_c_row])
+            z_end = runner.mapped_call(shared.run_from, states, noise, parameters, periods)[0]
+            columns = runner.finish(z_end, parameters, flown, clipped)
+            for name in SUMMARY_COLUMNS:
+                full[name][valid] = columns[name]
+        results.append(full)
+        if on_case is not None:
+            on_case(len(samples))
+    return results
+
+
+def shared_approach_functions(loop: ClosedLoop, backend: str) -> SharedApproach:
+    """The :class:`SharedApproach` of a loop, compiled like its run (``backend``: "c" or "vm").
+
+    Parameters
+    ----------
+    loop : ClosedLoop
+        A case's loop.
+    backend : str
+        The backend the study's runs use.
+    """
+    from windshear.guidance.shared_approach import (
+        approach_prefix_function,
+        prefix_loop,
+        run_from_function,
+    )
+    from windshear.montecarlo.codegen import compiled_or_vm
+
+    prefix = prefix_loop(loop)
+    functions = [approach_prefix_function(prefix), run_from_function(loop)]
+    built = [compiled_or_vm(f, backend)[0] for f in functions]
+    return SharedApproach(prefix, *built)
