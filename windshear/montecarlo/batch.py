@@ -80,12 +80,6 @@ class BatchRunner:
         self.threads = threads
         self._maps = {}
 
-    def _mapped(self, n: int) -> ca.Function:
-        if n not in self._maps:
-            self._maps[n] = self.run.map(n, "thread", self.threads) if self.threads > 1 \
-                else self.run.map(n, "serial")
-        return self._maps[n]
-
     def prepare(self, samples: list[dict]) -> list:
         """Trim once per sample (it depends only on the microburst); reused by every case.
 
@@ -232,12 +226,4 @@ class BatchRunner:
         parameters : numpy.ndarray (np, n)
             Run parameters.
         """
-        n = z0.shape[1]
-        padded = int(math.ceil(n / self.threads) * self.threads)
-        m = noise.shape[1] // n
-        extra = padded - n
-        if extra:
-            z0 = np.hstack([z0, np.repeat(z0[:, -1:], extra, axis=1)])
-            parameters = np.hstack([parameters, np.repeat(parameters[:, -1:], extra, axis=1)])
-            noise = np.hstack([noise, np.tile(noise[:, -m:], (1, extra))])
-        return np.array(self._mapped(padded)(z0, noise, parameters))[:, :n]
+        return self.mapped_call(self.run, z0, noise, parameters)[0]
