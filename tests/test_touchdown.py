@@ -175,3 +175,28 @@ def test_a_pilot_who_reaches_the_runway_too_fast_lands_hard_and_is_counted(tmp_p
              "pilot": np.array([True]), "sample": np.array([488])}
     case = case_summaries(table)[0]
     assert case["hard_landings"] == 1 and case["crashes_without_alarm"] == 0
+
+
+def test_the_paper_studys_wings_level_approaches_that_drift_off_the_runways_width():
+    """docs/model.md: on seed 987654 two samples' approaches with the pilot touch down 24 and 35 m
+    off the centreline (the runway is 45 m wide); without the localizer loop that is not held
+    against them, so they land."""
+    from windshear.guidance.compiled_run import compiled_loop
+    from windshear.guidance.run_setup import initial_conditions, run_parameters
+    from windshear.guidance.strategies import Strategy
+    from windshear.study.config import load_config
+    from windshear.study.sampling import draw_sample
+
+    config = load_config("examples/paper.toml").replace(seed=987654)
+    loop, _, run = compiled_loop(config.airframe, config.settings)
+    offsets = []
+    for index in (74, 467):
+        sample = draw_sample(config, index)
+        z0, trim = initial_conditions(loop, sample["microburst"], sample["pilot"])
+        p, _ = run_parameters(Strategy.PITCH, 1.0, sample["microburst"], sample["pilot"],
+                              config.settings, trim.throttle)
+        z = loop.layout.split(np.array(run(z0, sample["noise"], p)).ravel())
+        contact = ground_contact(z["aircraft"], config.settings)
+        assert z["landed"] == 1.0 and z["escaped"] == 0.0 and contact["limits_broken"] == []
+        offsets.append(abs(contact["y_m"]))
+    assert [round(y) for y in offsets] == [24, 35], offsets
