@@ -54,17 +54,24 @@ def test_why_the_alarm_is_silent_at_the_strongest_bursts():
     ground track the airspeed-losing shear reads as a falling tailwind (F < 0.1). Along the air's
     direction (the heading) the same shear gives F > 0.1."""
     assert ring_outflow_m_s(8.25, 2000.0) == pytest.approx(75.0, abs=0.1)
+    from scipy import stats
+
+    # docs/model.md: f_r of 8.25 or more has probability 1.6e-6 under the paper's Rayleigh
+    assert stats.rayleigh(scale=2.0 / math.sqrt(math.pi / 2.0)).sf(8.25) == pytest.approx(
+        1.6e-6, rel=0.05)
     run = simulate("pitch", microburst=STRONGEST, history=True)
     h = run.history
     contact = np.flatnonzero(np.asarray(h["h_m"]) <= 0.0)[0]
     t, x = np.asarray(h["time_s"])[:contact], np.asarray(h["x_m"])[:contact]
     assert np.max(h["f_factor"][:contact]) < run.settings.f_factor_threshold
+    assert round(float(np.max(h["f_factor"][:contact])), 3) == 0.074  # docs/model.md
     turn = int(np.argmax(x))
     assert 0 < turn < contact - 100 and x[turn] < STRONGEST[3] - STRONGEST[2] / 2  # never in the core
     wind_x = np.asarray(h["wind_north_m_s"])[:contact]
     along_heading = (np.gradient(wind_x, t) / STANDARD_GRAVITY_M_S2
                      - np.asarray(h["wind_up_m_s"])[:contact] / np.asarray(h["airspeed_m_s"])[:contact])
     assert np.max(along_heading[turn:]) > run.settings.f_factor_threshold
+    assert round(float(np.nanmax(along_heading[turn:])), 2) == 0.21  # docs/model.md
 
 
 def test_touchdown_checks_on_hand_made_states():
