@@ -23,6 +23,7 @@ import numpy as np
 
 from windshear.guidance.closed_loop import PARAMETER_LAYOUT, ClosedLoop
 from windshear.guidance.compiled_run import period_unless_decided
+from windshear.guidance.discrete_delay import pack_flags, unpack_flags
 
 UNSEEN_ALTITUDE_M = 1e30
 """What the altitude register holds before the run's first step: compared with any h_c it is
@@ -125,10 +126,11 @@ def run_from_function(loop: ClosedLoop) -> ca.Function:
 def branch_states(prefix: ClosedLoop, loop: ClosedLoop, z_branch, h_c_m) -> np.ndarray:
     """The case loop's states at the branch (nz, n), its flag register rebuilt for its h_c.
 
-    The register holds integer codes stall + 2 reached + 4 shear-exited
-    (:func:`windshear.guidance.discrete_delay.pack_flags`). Stall and shear do not depend on
-    the case; "reached" is ``|h_observed - h_c| <= altitude_band_m``, recomputed on the recorded
-    altitudes exactly as the step computes it.
+    The register holds the codes of :func:`windshear.guidance.discrete_delay.pack_flags` of
+    (stall, reached, shear exited), decoded and packed again here by the same functions on numpy
+    arrays. Stall and shear do not depend on the case; "reached" is
+    ``|h_observed - h_c| <= altitude_band_m``, recomputed on the recorded altitudes exactly as
+    the step computes it.
 
     Parameters
     ----------
@@ -144,10 +146,8 @@ def branch_states(prefix: ClosedLoop, loop: ClosedLoop, z_branch, h_c_m) -> np.n
     z_branch = np.asarray(z_branch, dtype=float).reshape(prefix.layout.size, -1)
     states = z_branch[:loop.layout.size].copy()
     flags = loop.layout.slices["register_flags"]
-    codes = states[flags]
+    stall, _, shear = unpack_flags(states[flags], 3)
     altitudes = z_branch[prefix.layout.slices["register_altitude_m"]]
-    shear = codes >= 4.0
-    stall = (codes - 4.0 * shear) - 2.0 * ((codes - 4.0 * shear) >= 2.0) >= 1.0
     reached = np.abs(altitudes - np.asarray(h_c_m, dtype=float)) <= loop.settings.altitude_band_m
-    states[flags] = 1.0 * stall + 2.0 * reached + 4.0 * shear
+    states[flags] = pack_flags([stall, reached, shear])
     return states

@@ -9,6 +9,7 @@ the compiler flags and the CasADi version, in ``$WINDSHEAR_CACHE`` (default
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import os
 import shutil
@@ -31,6 +32,7 @@ contraction): results must not depend on the machine that compiled them, and a N
 NaN (tests/test_batch.py)."""
 
 
+@functools.lru_cache(maxsize=1)
 def libm_returns_second_on_ties() -> bool:
     """Whether this machine's libm ``fmin(x, y)`` and ``fmax(x, y)`` return y when x and y compare
     equal (glibc's x86-64 ``minsd``/``maxsd``: ``fmin(-0.0, +0.0)`` is +0.0), rather than x

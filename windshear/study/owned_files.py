@@ -19,7 +19,7 @@ import json
 from pathlib import Path
 
 from windshear.study.files import atomic_write_text, atomic_writer, json_ready, sha256_of
-from windshear.study.plan import StudyFolderError
+from windshear.study.plan import StudyFolderError, read_json_object
 
 MANIFEST = "owned_files.json"
 """The manifest of the files windshear wrote in a folder: name to SHA-256."""
@@ -27,14 +27,7 @@ MANIFEST = "owned_files.json"
 
 def _manifest(folder: Path) -> dict:
     path = folder / MANIFEST
-    if not path.exists():
-        return {}
-    try:
-        value = json.loads(path.read_text(encoding="utf-8"))
-    except (UnicodeDecodeError, json.JSONDecodeError):
-        raise StudyFolderError(f"{path} is damaged (not JSON); windshear cannot tell which "
-                               f"files in {folder} it wrote: choose another folder") from None
-    return value if isinstance(value, dict) else {}
+    return read_json_object(path, "manifest of windshear's files") if path.exists() else {}
 
 
 def is_foreign(path) -> bool:
