@@ -43,7 +43,7 @@ def _options(parser) -> dict:
 
 
 def test_the_table_covers_every_subcommand():
-    assert len(COMMANDS) == 19 and LONG | RESUMABLE | CONFIGURED <= set(COMMANDS)
+    assert len(COMMANDS) == 20 and LONG | RESUMABLE | CONFIGURED <= set(COMMANDS)
     assert DISTRIBUTED <= LONG
 
 
@@ -109,6 +109,7 @@ def test_the_shared_options_mean_the_same_everywhere(command):
     (["optimal", "regret", "--out", "OUT", "--hc", "0"], "windshear optimal regret: error:"),
     (["simulate", "--strategy", "dive", "--hc", "0"], "windshear simulate: error:"),
     (["airframe", "polar", "--from", "90"], "windshear airframe polar: error:"),
+    (["airframe", "modes", "--speed", "40"], "windshear airframe modes: error:"),
 ])
 def test_every_error_is_prefixed_with_its_command(argv, prefix, capsys, tmp_path):
     argv = [str(tmp_path / a) if a == "OUT" else a for a in argv]

@@ -24,9 +24,11 @@ def input_errors() -> tuple:
     from windshear.study.config import ConfigError
     from windshear.study.plan import StudyFolderError
     from windshear.symbolic.airframe import AirframeError
+    from windshear.symbolic.modes import ModeError
     from windshear.symbolic.trim import TrimError
 
-    return (UserError, AirframeError, TrimError, ConfigError, StudyFolderError, CompilerError)
+    return (UserError, AirframeError, TrimError, ConfigError, StudyFolderError, CompilerError,
+            ModeError)
 
 
 def command_group(subparsers, name: str, help: str, description: str):
