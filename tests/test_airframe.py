@@ -56,7 +56,7 @@ def test_missing_field_is_named(section, field):
 def test_non_physical_fields_are_named():
     raw = raw_default()
     raw["mass"]["mass_kg"] = -1.0
-    with pytest.raises(AirframeError, match="'mass_kg' must be positive"):
+    with pytest.raises(AirframeError, match=r"'mass_kg' must lie in \(0, 2e\+06\], got -1"):
         airframe_from_dict(raw)
     raw = raw_default()
     raw["aerodynamics"]["alpha_star_deg"] = 19.0

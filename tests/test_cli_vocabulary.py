@@ -7,7 +7,7 @@ import re
 import pytest
 
 from windshear.base.backends import BACKENDS
-from windshear.cli.common import SEED, THREADS, output_dir, strategy_spec
+from windshear.cli.common import SEED, THREADS, airframe_file, output_dir, strategy_spec
 from windshear.cli.main import build_parser, main
 
 LONG = {"mc run", "mc paper", "mc sensitivity", "mc sweep", "mc robustness", "mc rare", "mc design",
@@ -62,7 +62,7 @@ def test_every_option_says_what_it_is(command):
 RANGE = re.compile(r"\d\s*to\s*[-\d]|[\[(]\s*-?[\d.]+(\s*deg)?,\s*[-\d]|at least|at most|"
                    r"0 < |2\^63|any finite")
 """How a help text states a range: "1 to 256", "[0.05, 20]", "(0, 1000]", "any finite value"."""
-PATHS = ("output_dir", "output_file", "plot_file", "name_list", "strategy_spec",
+PATHS = ("airframe_file", "output_dir", "output_file", "plot_file", "name_list", "strategy_spec",
          "_parameter_value")
 """Option types that are not numbers (paths, lists, a strategy's name, a strategy's NAME=VALUE,
 whose range the strategy declares and checks)."""
@@ -92,6 +92,8 @@ def test_the_shared_options_mean_the_same_everywhere(command):
         assert set(options["--pilot"].choices) <= {"none", "mean", "sample"}
     if "--hc" in options:
         assert "(0, 1000] m" in options["--hc"].help
+    if "--airframe" in options:
+        assert options["--airframe"].type is airframe_file
     if "--strategy" in options:
         assert options["--strategy"].type is strategy_spec
         assert "FILE.py:CLASS" in options["--strategy"].help
@@ -124,3 +126,13 @@ def test_the_demo_table_says_why_n_is_below_the_samples_and_gives_limits():
             "p_crash_ci": [0.03, 0.24], "n_no_alarm": 1, "n_failed": 0, "n_no_trim": 0}
     line = demo_table([case], 40).splitlines()[1]
     assert "[0.030, 0.240]" in line and line.endswith("1 no alarm")
+
+
+NOT_FLYING = {"mc report", "mc conclusions", "optimal abort-landing"}
+"""Commands without --airframe: two read a study folder (whose configuration names its airframe),
+and the abort landing is the point-mass benchmark of its own published aircraft."""
+
+
+@pytest.mark.parametrize("command", sorted(set(COMMANDS) - NOT_FLYING))
+def test_every_command_that_flies_takes_an_airframe_file(command):
+    assert "--airframe" in _options(COMMANDS[command]), f"{command}: no --airframe"

@@ -344,6 +344,8 @@ class CalibrationTask:
         ``"auto"``, ``"c"`` or ``"vm"``.
     threads : int
         Threads of the CasADi map.
+    airframe_file : str or None
+        An airframe TOML file to fly instead of the packaged 747-100.
     """
     seed: int
     samples: int
@@ -351,6 +353,7 @@ class CalibrationTask:
     noise_seeds: int
     backend: str = "auto"
     threads: int = 1
+    airframe_file: str | None = None
 
 
 def task_config(task: CalibrationTask):
@@ -368,7 +371,10 @@ def task_config(task: CalibrationTask):
     """
     from windshear.study.config import config_from_dict
 
-    config = config_from_dict({"study": {"samples": task.samples, "seed": task.seed}})
+    raw = {"study": {"samples": task.samples, "seed": task.seed}}
+    if task.airframe_file is not None:
+        raw["airframe"] = {"file": task.airframe_file}
+    config = config_from_dict(raw)
     return config.replace(settings=reference_settings(config.settings))
 
 
@@ -415,7 +421,7 @@ def _run_tasks(tasks: list, executor, progress) -> dict:
 
 def run_identification(samples: int, candidates: list, seeds, noise_seeds: int = 20,
                        executor=None, backend: str = "auto", threads: int = 1,
-                       progress=None) -> dict:
+                       progress=None, airframe_file: str | None = None) -> dict:
     """The identification on each seed and on all seeds' samples pooled.
 
     Parameters
@@ -436,6 +442,8 @@ def run_identification(samples: int, candidates: list, seeds, noise_seeds: int =
         Threads of the CasADi map in each task.
     progress : callable, optional
         Called with each finished :class:`CalibrationTask`.
+    airframe_file : str, optional
+        An airframe TOML file to fly instead of the packaged 747-100.
 
     Returns
     -------
@@ -446,7 +454,8 @@ def run_identification(samples: int, candidates: list, seeds, noise_seeds: int =
     from windshear.study.executors import LocalExecutor
 
     executor = executor if executor is not None else LocalExecutor(retries=0)
-    tasks = [CalibrationTask(int(seed), samples, candidate, noise_seeds, backend, threads)
+    tasks = [CalibrationTask(int(seed), samples, candidate, noise_seeds, backend, threads,
+                             airframe_file)
              for seed in seeds for candidate in [*candidates, None]]
     results = _run_tasks(tasks, executor, progress)
     per_seed, pooled = [], None

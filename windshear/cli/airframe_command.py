@@ -7,6 +7,7 @@ import numpy as np
 
 from windshear.cli.common import (
     UserError,
+    add_airframe_argument,
     bounded,
     command_group,
     finite_float,
@@ -31,7 +32,7 @@ def register(subparsers) -> None:
                        help="last angle of attack, above --from, at most 90 deg (default 90)")
     polar.add_argument("--step", type=finite_float, default=1.0, metavar="DEG",
                        help="spacing, (0, 90] deg (default 1)")
-    polar.add_argument("--airframe", metavar="TOML", help="airframe data file (default: 747-100)")
+    add_airframe_argument(polar)
     polar.add_argument("--plot", type=plot_file, metavar="FILE", help="write the polar figure")
     polar.add_argument("--csv", type=output_file, metavar="FILE", help="write the table as CSV")
     polar.add_argument("--json", action="store_true", help="print one JSON object")
@@ -61,7 +62,7 @@ def _register_modes(commands) -> None:
                        help="flight-path angle, -20 to 20 deg (default: the reference's, 0)")
     modes.add_argument("--altitude", type=finite_float, metavar="M",
                        help="altitude, 0 to 11000 m (default: the reference's, 0)")
-    modes.add_argument("--airframe", metavar="TOML", help="airframe data file (default: 747-100)")
+    add_airframe_argument(modes)
     modes.add_argument("--json", action="store_true", help="print one JSON object")
     set_handler(modes, run_modes)
 

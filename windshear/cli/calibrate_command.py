@@ -8,6 +8,7 @@ import sys
 from windshear.base.provenance import provenance
 from windshear.cli.common import (
     SEED,
+    add_airframe_argument,
     add_backend_argument,
     add_executor_arguments,
     add_out_folder,
@@ -65,6 +66,7 @@ def register(subparsers) -> None:
     add_backend_argument(hold)
     add_out_folder(hold, "calibration.json and hold_gain_posterior.png")
     add_quiet_argument(hold)
+    add_airframe_argument(hold)
     hold.add_argument("--json", action="store_true", help="print one JSON object")
     add_executor_arguments(hold, "candidates")
     set_handler(hold, run_hold_gains)
@@ -109,11 +111,12 @@ def run_hold_gains(args) -> int:
     threads = args.threads or (1 if args.workers or args.scheduler else 2)
     try:
         result = run_identification(args.samples, candidates, args.seeds, args.noise_seeds,
-                                    executor, args.backend, threads, progress)
+                                    executor, args.backend, threads, progress, args.airframe)
     finally:
         executor.close()
     result.update(**provenance(), backend=args.backend,
-                  command="windshear calibrate hold-gains", settings=settings.as_dict())
+                  command="windshear calibrate hold-gains", settings=settings.as_dict(),
+                  airframe_file=args.airframe)
     from windshear.guidance.hold_margins import margin_table
 
     # the linear reason (docs/calibration.md): margins of the hold loop along the gain scale

@@ -4,7 +4,15 @@ from __future__ import annotations
 
 import time
 
-from windshear.cli.common import UserError, bounded, finite_float, output_dir, print_json, set_handler
+from windshear.cli.common import (
+    UserError,
+    add_airframe_argument,
+    bounded,
+    finite_float,
+    output_dir,
+    print_json,
+    set_handler,
+)
 
 
 def register(subparsers) -> None:
@@ -17,6 +25,7 @@ def register(subparsers) -> None:
     parser.add_argument("--dt", type=finite_float, metavar="S",
                         help="time step, [0.0001, 0.1] s; must divide the 0.1 s noise period "
                              "(default: the settings' time_step_s, 0.01 s)")
+    add_airframe_argument(parser)
     parser.add_argument("--json", action="store_true", help="print one JSON object")
     set_handler(parser, run)
 
@@ -35,7 +44,7 @@ def run(args) -> int:
         raise UserError(str(error)) from None
     if find_compiler() is None:
         raise UserError("no C compiler found: install gcc or set CC")
-    _, _, function = compiled_loop(load_airframe(), settings)
+    _, _, function = compiled_loop(load_airframe(args.airframe), settings)
     start = time.perf_counter()
     try:
         library = compile_function(function, args.out)

@@ -215,6 +215,56 @@ def config_with_strategies(config, names: list, designing: bool = False):
         raise UserError(str(error)) from None
 
 
+def airframe_file(text: str) -> str:
+    """An argparse type: an airframe TOML file, loaded and validated now (so that a bad field is
+    named before anything runs); its absolute path is kept, so that a study records where it was."""
+
+    from windshear.symbolic.airframe import AirframeError, load_airframe
+
+    try:
+        load_airframe(text)
+    except AirframeError as error:
+        raise argparse.ArgumentTypeError(str(error)) from None
+    return str(Path(text).expanduser().resolve())
+
+
+def add_airframe_argument(parser) -> None:
+    """--airframe PATH: fly another airframe file (docs/airframe.md) instead of the 747-100."""
+    parser.add_argument("--airframe", type=airframe_file, metavar="TOML",
+                        help="airframe data file (schema in docs/airframe.md; default: the "
+                             "configuration's, else the packaged 747-100)")
+
+
+def config_with_airframe(config, path: str | None):
+    """The configuration flying ``--airframe`` (its ``[airframe]`` overrides kept), parsed again
+    so that everything derived from it follows (robustness variants, the recorded plan).
+
+    Parameters
+    ----------
+    config : StudyConfig
+        The loaded configuration.
+    path : str or None
+        The ``--airframe`` value (None: the configuration unchanged).
+
+    Returns
+    -------
+    StudyConfig
+    """
+    import copy
+
+    from windshear.study.config import ConfigError, config_from_dict
+
+    if path is None:
+        return config
+    raw = copy.deepcopy(config.raw)
+    table = raw.get("airframe") if isinstance(raw.get("airframe"), dict) else {}
+    raw["airframe"] = {**table, "file": path}
+    try:
+        return config_from_dict(raw)
+    except ConfigError as error:
+        raise UserError(f"--airframe: {error}") from None
+
+
 def _parameter_value(text: str) -> tuple:
     name, sep, value = text.partition("=")
     if not sep or "." not in name:

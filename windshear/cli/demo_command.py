@@ -6,9 +6,11 @@ from __future__ import annotations
 from pathlib import Path
 
 from windshear.cli.common import (
+    add_airframe_argument,
     add_out_folder,
     add_quiet_argument,
     add_threads_argument,
+    config_with_airframe,
     integer_in,
     print_json,
     set_handler,
@@ -26,6 +28,7 @@ def register(subparsers) -> None:
                              "500)")
     add_threads_argument(parser)
     add_quiet_argument(parser)
+    add_airframe_argument(parser)
     parser.add_argument("--json", action="store_true",
                         help="print the files written and every case's summary as JSON")
     set_handler(parser, run)
@@ -44,7 +47,8 @@ def run(args) -> int:
     figure_4(figures[0])
     figure_11(figures[1])
     # rerunning the demo reuses its finished study (the plan check refuses other settings)
-    run_study(paper_study().replace(samples=args.samples), out / "study", threads=args.threads,
+    config = config_with_airframe(paper_study(), args.airframe).replace(samples=args.samples)
+    run_study(config, out / "study", threads=args.threads,
               chunk_size=min(args.samples, 100), resume=True, progress=not args.quiet)
     table, _ = load_study(out / "study")
     written = write_figures(table, out / "figures")

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from windshear.cli.common import add_out_folder, print_json, set_handler
+from windshear.cli.common import add_airframe_argument, add_out_folder, print_json, set_handler
 
 FORMATS = ("png", "pdf", "svg")
 
@@ -19,6 +19,7 @@ def register(subparsers) -> None:
     add_out_folder(parser, "figNUMBER.FORMAT", required=True)
     parser.add_argument("--format", choices=FORMATS, default="png",
                         help="png, pdf or svg (default png)")
+    add_airframe_argument(parser)
     parser.add_argument("--json", action="store_true", help="print the runs' summaries as JSON")
     set_handler(parser, run)
 
@@ -30,7 +31,11 @@ def run(args) -> int:
     path = Path(args.out) / f"fig{args.number}.{args.format}"
     refuse_foreign([path])
     path.parent.mkdir(parents=True, exist_ok=True)
-    results = figure_4(path) if args.number == 4 else figure_11(path)
+    from windshear.symbolic.airframe import load_airframe
+
+    airframe = load_airframe(args.airframe) if args.airframe else None
+    results = figure_4(path, airframe=airframe) if args.number == 4 \
+        else figure_11(path, airframe=airframe)
     summaries = {("/".join(str(k) for k in key) if isinstance(key, tuple) else key):
                  {k: v for k, v in r.summary.items() if k != "end_state"}
                  for key, r in results.items()}

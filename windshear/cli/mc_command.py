@@ -9,6 +9,7 @@ from pathlib import Path
 
 from windshear.cli.common import (
     UserError,
+    add_airframe_argument,
     add_backend_argument,
     add_executor_arguments,
     add_out_folder,
@@ -19,6 +20,7 @@ from windshear.cli.common import (
     add_threads_argument,
     command_group,
     command_prefix,
+    config_with_airframe,
     config_with_strategies,
     executor_from,
     integer_in,
@@ -164,6 +166,7 @@ def _common(parser, samples_help: str = "samples per case") -> None:
     add_seed_argument(parser)
     add_strategy_argument(parser, "fly this strategy instead of the configuration's; repeat it "
                           "for several", repeat=True)
+    add_airframe_argument(parser)
     add_threads_argument(parser, default=None,
                          where="default 2 in-process, 1 per Dask worker")
     parser.add_argument("--chunk", type=integer_in(1, 100_000), default=100, metavar="N",
@@ -185,6 +188,7 @@ def _load(path):
 
 
 def _override(config, args, designing: bool = False):
+    config = config_with_airframe(config, getattr(args, "airframe", None))
     if getattr(args, "strategy", None):
         config = config_with_strategies(config, args.strategy, designing)
     changes = {}
@@ -453,7 +457,7 @@ def sensitivity_handler(args) -> int:
     from windshear.analyses.sensitivity_design import SensitivityDesign, study_factors
     from windshear.analyses.sensitivity_figures import sensitivity_figure
 
-    config = _load(args.config)
+    config = config_with_airframe(_load(args.config), args.airframe)
     if args.strategy:
         config = config_with_strategies(config, args.strategy)
     if args.seed is not None:

@@ -7,6 +7,7 @@ import sys
 from windshear.cli.common import (
     SEED,
     UserError,
+    add_airframe_argument,
     add_commanded_altitude_argument,
     add_executor_arguments,
     add_microburst_arguments,
@@ -20,6 +21,7 @@ from windshear.cli.common import (
     command_group,
     command_prefix,
     commanded_altitude_from,
+    config_with_airframe,
     config_with_strategies,
     executor_from,
     finite_float,
@@ -72,6 +74,7 @@ def register(subparsers) -> None:
                         help="write altitude and alpha against time")
     escape.add_argument("--csv", type=output_file, metavar="FILE",
                         help="write the optimal node history as CSV")
+    add_airframe_argument(escape)
     escape.add_argument("--json", action="store_true", help="print one JSON object")
     set_handler(escape, run_escape)
 
@@ -90,6 +93,7 @@ def register(subparsers) -> None:
     add_strategy_argument(regret, "compare this strategy with the optimum instead of the "
                           "configuration's; repeat it for several", repeat=True)
     add_commanded_altitude_argument(regret)
+    add_airframe_argument(regret)
     regret.add_argument("--intervals", type=integer_in(20, 800), default=100, metavar="N",
                         help="shooting intervals of each optimal escape, 20 to 800 (default 100)")
     add_resume_argument(regret, "encounters")
@@ -136,6 +140,12 @@ def run_abort_landing(args) -> int:
     return 0
 
 
+def _airframe(args):
+    from windshear.symbolic.airframe import load_airframe
+
+    return load_airframe(args.airframe) if args.airframe else None
+
+
 def run_escape(args) -> int:
     from windshear.guidance.strategies import PAPER_STRATEGIES
     from windshear.optimal.problem import SolverFailure
@@ -147,7 +157,7 @@ def run_escape(args) -> int:
         args.strategy or [s.label for s in PAPER_STRATEGIES], args.parameter)
     try:
         result = escape_benchmark(microburst, h_c=args.hc, intervals=args.intervals,
-                                  pilot_seed=args.pilot_seed,
+                                  pilot_seed=args.pilot_seed, airframe=_airframe(args),
                                   strategies=strategies)
     except NoEscape as error:
         raise UserError(str(error)) from None
@@ -188,6 +198,7 @@ def run_regret(args) -> int:
 
     commanded_altitude_from(args)
     config = load_config(args.config) if args.config else paper_study()
+    config = config_with_airframe(config, args.airframe)
     if args.strategy:
         config = config_with_strategies(config, args.strategy)
     if args.seed is not None:

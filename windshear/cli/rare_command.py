@@ -9,6 +9,7 @@ from pathlib import Path
 from windshear.cli.common import (
     SEED,
     UserError,
+    add_airframe_argument,
     add_backend_argument,
     add_commanded_altitude_argument,
     add_executor_arguments,
@@ -19,6 +20,7 @@ from windshear.cli.common import (
     add_threads_argument,
     command_prefix,
     commanded_altitude_from,
+    config_with_airframe,
     executor_from,
     integer_in,
     print_json,
@@ -61,6 +63,7 @@ def register(sub) -> None:
     add_executor_arguments(rare, "slices of each level's runs")
     add_out_folder(rare, f"{RESULT_FILE} (written after each repetition, then complete)")
     add_quiet_argument(rare)
+    add_airframe_argument(rare)
     rare.add_argument("--json", action="store_true", help="print the result as JSON")
     set_handler(rare, rare_handler)
 
@@ -105,6 +108,7 @@ def _checked_config(args):
     except ConfigError as error:
         raise UserError(str(error)) from None
     commanded_altitude_from(args)
+    config = config_with_airframe(config, args.airframe)
     return config if args.seed is None else config.replace(seed=args.seed)
 
 

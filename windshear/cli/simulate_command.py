@@ -5,6 +5,7 @@ from __future__ import annotations
 from windshear.cli.common import (
     SEED,
     UserError,
+    add_airframe_argument,
     add_commanded_altitude_argument,
     add_microburst_arguments,
     add_parameter_argument,
@@ -30,6 +31,7 @@ def register(subparsers) -> None:
     add_parameter_argument(parser)
     add_commanded_altitude_argument(parser)
     add_microburst_arguments(parser)
+    add_airframe_argument(parser)
     parser.add_argument("--microburst-model", choices=("paper", "oseguera-bowles", "vicroy"),
                         default="paper",
                         help="wind field: the paper's eqs. (17)-(20), Oseguera & Bowles 1988 or "
@@ -68,6 +70,7 @@ def run(args) -> int:
     from windshear.guidance.pilot import PilotParameters
     from windshear.guidance.settings import GuidanceSettings
     from windshear.guidance.simulate import simulate
+    from windshear.symbolic.airframe import load_airframe
 
     commanded_altitude_from(args)
     if args.dt is not None:
@@ -94,7 +97,8 @@ def run(args) -> int:
     want_history = bool(args.plot or args.csv)
     (strategy,) = strategies_with_parameters([args.strategy], args.parameter)
     result = simulate(strategy, h_c=args.hc, microburst=microburst, pilot=pilot,
-                      pilot_seed=args.pilot_seed, settings=settings, history=want_history)
+                      pilot_seed=args.pilot_seed, settings=settings, history=want_history,
+                      airframe=load_airframe(args.airframe) if args.airframe else None)
     if args.csv:
         write_history_csv(args.csv, result.history)
     if args.plot:

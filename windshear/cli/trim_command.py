@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 
-from windshear.cli.common import bounded, finite_float, print_json, set_handler
+from windshear.cli.common import add_airframe_argument, bounded, finite_float, print_json, set_handler
 
 
 def register(subparsers) -> None:
@@ -25,7 +25,7 @@ def register(subparsers) -> None:
                         metavar=("NORTH", "EAST", "UP"),
                         help="steady wind, m/s: along the approach, lateral, up, any finite "
                              "values (default calm)")
-    parser.add_argument("--airframe", metavar="TOML", help="airframe data file (default: 747-100)")
+    add_airframe_argument(parser)
     parser.add_argument("--json", action="store_true", help="print one JSON object")
     set_handler(parser, run)
 

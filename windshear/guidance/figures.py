@@ -64,7 +64,7 @@ def history_title(result) -> str:
 
 
 def figure_4(path, h_c: float = DEFAULT_COMMANDED_ALTITUDE_M, microburst=DEFAULT_MICROBURST,
-             settings=None):
+             settings=None, airframe=None):
     """Fig. 4: altitude histories of pitch, dive and altitude guidance, no pilot.
 
     Parameters
@@ -77,6 +77,8 @@ def figure_4(path, h_c: float = DEFAULT_COMMANDED_ALTITUDE_M, microburst=DEFAULT
         [f_r, f_h, D_m, x_c_m, y_c_m], eq. (26).
     settings : GuidanceSettings, optional
         Default: the documented defaults.
+    airframe : Airframe, optional
+        Default: the packaged 747-100.
 
     Returns
     -------
@@ -88,7 +90,7 @@ def figure_4(path, h_c: float = DEFAULT_COMMANDED_ALTITUDE_M, microburst=DEFAULT
     results = {}
     for strategy, style in (("pitch", "-"), ("dive", "--"), ("altitude", "-.")):
         result = simulate(strategy, h_c=h_c, microburst=microburst, pilot=None,
-                          settings=settings, history=True)
+                          settings=settings, history=True, airframe=airframe)
         results[strategy] = result
         h = result.history
         label = strategy if strategy == "pitch" else f"{strategy} (h_c = {h_c:g} m)"
@@ -109,7 +111,7 @@ def figure_4(path, h_c: float = DEFAULT_COMMANDED_ALTITUDE_M, microburst=DEFAULT
     return results
 
 
-def figure_11(path, h_c: float = 50.0, settings=None, pilot_seed=0):
+def figure_11(path, h_c: float = 50.0, settings=None, pilot_seed=0, airframe=None):
     """Fig. 11: altitude guidance at h_c = 50 m, three encounters, without and with the pilot
     at the mean parameters of Table 1.
 
@@ -123,6 +125,8 @@ def figure_11(path, h_c: float = 50.0, settings=None, pilot_seed=0):
         Default: the documented defaults.
     pilot_seed : int
         Noise seed of the pilot runs.
+    airframe : Airframe, optional
+        Default: the packaged 747-100.
 
     Returns
     -------
@@ -138,7 +142,8 @@ def figure_11(path, h_c: float = 50.0, settings=None, pilot_seed=0):
         for pilot, style, label in ((None, "--", "without pilot"),
                                     (PilotParameters.mean(), "-", "with pilot")):
             result = simulate("altitude", h_c=h_c, microburst=microburst, pilot=pilot,
-                              pilot_seed=pilot_seed, settings=settings, history=True)
+                              pilot_seed=pilot_seed, settings=settings, history=True,
+                              airframe=airframe)
             results[(f_r, f_h, label)] = result
             h = result.history
             ax.plot(h["time_s"], h["h_m"], style, color="k", label=label)

@@ -258,7 +258,7 @@ def run_regret_study(config: StudyConfig, samples: int, out_dir,
     # resuming continues only the same study: same seed, h_c, mesh, version
     claim_folder(folder, {"windshear_version": windshear.__version__, "seed": config.seed,
                           "configuration": config.raw, "h_c_m": h_c, "intervals": intervals,
-                          **config.plugin_records()},
+                          **config.model_records()},
                  resume=resume, pieces="*.json")
     names = [s.label for s in config.strategies]
     columns = regret_columns(names)
@@ -273,7 +273,7 @@ def run_regret_study(config: StudyConfig, samples: int, out_dir,
     write_owned_text(out / "regret.csv", csv_text(rows, columns))
     write_owned_json(out / "metadata.json", {
         **provenance(seed=config.seed, configuration=config.raw), "samples": samples,
-        "configuration": config.raw, **config.plugin_records(),
+        "configuration": config.raw, **config.model_records(),
         "h_c_m": h_c, "intervals": intervals, "pilot": "Table 1 means, noise seed = sample",
         "executor": executor.name, "summary": regret_summary(rows, names)})
     return rows

@@ -33,7 +33,14 @@ from windshear.study.strategy_axes import (
     strategy_value,
     with_strategy_values,
 )
-from windshear.symbolic.airframe import Airframe, AirframeError, airframe_with_overrides, load_airframe
+from windshear.symbolic.airframe import (
+    Airframe,
+    AirframeError,
+    airframe_record,
+    airframe_with_overrides,
+    default_airframe,
+    load_airframe,
+)
 from windshear.symbolic.dryden import INTENSITY_W20_KT, intensity_w20_m_s
 from windshear.symbolic.microburst import PARAMETER_NAMES
 from windshear.symbolic.microburst_models import MATCHES, MODELS
@@ -100,8 +107,9 @@ class StudyConfig:
     pilot: dict
     settings: GuidanceSettings
     raw: dict = field(default_factory=dict, compare=False, repr=False)
-    airframe: Airframe = field(default_factory=load_airframe)
-    """The airliner: the packaged 747-100 with the configuration's [airframe] overrides."""
+    airframe: Airframe = field(default_factory=lambda: default_airframe())
+    """The airliner: ``[airframe] file`` (default the packaged 747-100) with the
+    configuration's [airframe] overrides."""
     uncertain: dict = field(default_factory=dict)
     """Model parameters declared uncertain, name to distribution (``[uncertain]``)."""
     sweep: dict = field(default_factory=dict)
@@ -174,10 +182,12 @@ class StudyConfig:
         value = getattr(self.settings, _setting_name(key))
         return math.degrees(value) if key in _ANGLE_SETTINGS else float(value)
 
-    def plugin_records(self) -> dict:
-        """``{"plugin_strategies": [...]}`` of a study that flies plug-in strategies (spec,
-        values and source hash: a study folder refuses to resume after the file changed), else
-        an empty dict, so that a study of the paper's strategies records what it always did.
+    def model_records(self) -> dict:
+        """What a plan and its metadata record of the models beyond the paper's: each plug-in
+        strategy (``plugin_strategies``: spec, values and source hash) and an airframe other than
+        the packaged 747 (``airframe``: name and a hash of every field's value), so that a study
+        folder refuses to resume after a plug-in's file or the airframe changed. A study of the
+        paper's strategies on the 747 records what it always did (an empty dict).
 
         Returns
         -------
@@ -185,7 +195,10 @@ class StudyConfig:
             The block to merge into a plan and its metadata.
         """
         plugins = [s.record() for s in self.strategies if s not in PAPER_STRATEGIES]
-        return {"plugin_strategies": plugins} if plugins else {}
+        records = {"plugin_strategies": plugins} if plugins else {}
+        if self.airframe != default_airframe():
+            records["airframe"] = airframe_record(self.airframe)
+        return records
 
     def _designed(self) -> tuple:
         if not self.design:
@@ -770,12 +783,21 @@ def _check_axis_value(field_name, name, value, settings, strategies) -> None:
 
 
 def _airframe_section(raw: dict) -> Airframe:
-    """[airframe]: overrides of the packaged 747's data-file fields."""
-    overrides = raw.get("airframe", {})
-    if not isinstance(overrides, dict):
-        _fail("[airframe]", overrides, "must be a table of data-file fields to override")
+    """[airframe]: an airframe file (``file``, relative to the working directory; default the
+    packaged 747-100) and overrides of its fields."""
+    table = raw.get("airframe", {})
+    if not isinstance(table, dict):
+        _fail("[airframe]", table, "must be a table: file = \"PATH\" and data-file fields to "
+              "override")
+    path = table.get("file")
+    if path is not None and (not isinstance(path, str) or not path.strip()):
+        _fail("airframe.file", path, "must be the path of an airframe TOML file "
+              "(docs/airframe.md)")
+    overrides = {k: v for k, v in table.items() if k != "file"}
     try:
-        return airframe_with_overrides(overrides) if overrides else load_airframe()
+        if overrides:
+            return airframe_with_overrides(overrides, path)
+        return load_airframe(path) if path is not None else default_airframe()
     except AirframeError as error:
         raise ConfigError(f"airframe: {error}") from None
 

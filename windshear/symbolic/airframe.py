@@ -2,8 +2,10 @@
 
 The default airframe is the Boeing 747-100 in landing configuration,
 ``windshear/symbolic/data/b747_100.toml``, where every field cites its source. A user can load
-another airframe from a TOML file with the same fields (:func:`load_airframe`); a missing,
-unknown or non-physical field raises :class:`AirframeError` naming the field.
+another airframe from a TOML file with the same fields (:func:`load_airframe`; the schema, with
+each field's unit, default and range, is :mod:`windshear.symbolic.airframe_schema` and
+docs/airframe.md); a missing, unknown or non-physical field raises :class:`AirframeError` naming
+the field.
 
 Angles are stored in degrees in the file (``*_deg``) and in radians in :class:`Airframe`
 (``*_rad``). All other quantities are SI with the unit in the name.
@@ -11,8 +13,11 @@ Angles are stored in degrees in the file (``*_deg``) and in radians in :class:`A
 
 from __future__ import annotations
 
+import functools
+import hashlib
+import json
 import math
-from dataclasses import dataclass, fields
+from dataclasses import asdict, dataclass, fields
 from importlib import resources
 from pathlib import Path
 
@@ -20,6 +25,9 @@ import numpy as np
 
 from windshear.base.toml_file import read_toml
 from windshear.base.units import STANDARD_GRAVITY_M_S2, deg2rad
+from windshear.symbolic.airframe_schema import FIELDS as _SCHEMA
+from windshear.symbolic.airframe_schema import SECTIONS as _SECTIONS
+from windshear.symbolic.airframe_schema import range_error, with_defaults
 
 
 class AirframeError(ValueError):
@@ -201,7 +209,8 @@ class Airframe:
         return math.sqrt(2.0 * self.weight_n / (density_kg_m3 * self.wing_area_m2 * self.lift_max))
 
 
-_SECTIONS = ("geometry", "mass", "aerodynamics", "controls", "propulsion")
+SCHEMA_SECTION = {row[1]: row[0] for row in _SCHEMA}
+"""The section of each field of the airframe file."""
 _ARRAYS = ("max_thrust_mach", "max_thrust_fraction", "idle_thrust_mach", "idle_thrust_fraction",
            "ground_effect_height_ft", "ground_effect_lift", "ground_effect_drag_height_ft",
            "ground_effect_drag")
@@ -216,6 +225,34 @@ def default_airframe_path() -> Path:
         The data file.
     """
     return Path(str(resources.files("windshear.symbolic").joinpath("data/b747_100.toml")))
+
+
+@functools.lru_cache(maxsize=1)
+def default_airframe() -> Airframe:
+    """The packaged Boeing 747-100 (read once; :class:`Airframe` is immutable).
+
+    Returns
+    -------
+    Airframe
+    """
+    return load_airframe()
+
+
+def airframe_record(airframe: Airframe) -> dict:
+    """What a result records of an airframe: its name and the SHA-256 of every field's value.
+
+    Parameters
+    ----------
+    airframe : Airframe
+        The airframe.
+
+    Returns
+    -------
+    dict
+        ``{"name", "values_sha256"}``.
+    """
+    values = json.dumps(asdict(airframe), sort_keys=True, default=list)
+    return {"name": airframe.name, "values_sha256": hashlib.sha256(values.encode()).hexdigest()}
 
 
 def load_airframe(path: str | Path | None = None) -> Airframe:
@@ -236,7 +273,7 @@ def load_airframe(path: str | Path | None = None) -> Airframe:
     Airframe
         The validated airframe (SI).
     """
-    path = Path(path) if path is not None else default_airframe_path()
+    path = Path(path).expanduser() if path is not None else default_airframe_path()
     return airframe_from_dict(read_toml(path, AirframeError, "airframe file"), source=str(path))
 
 
@@ -259,14 +296,15 @@ def airframe_with_overrides(overrides: dict, path: str | Path | None = None) -> 
     Airframe
         The validated airframe (SI).
     """
-    path = Path(path) if path is not None else default_airframe_path()
+    path = Path(path).expanduser() if path is not None else default_airframe_path()
     raw = read_toml(path, AirframeError, "airframe file")
     for key, value in overrides.items():
-        sections = [name for name in _SECTIONS if isinstance(raw.get(name), dict)
-                    and key in raw[name]]
-        if not sections:
-            raise AirframeError(f"airframe.{key}: unknown field (see {path.name})")
-        raw[sections[0]][key] = value
+        if key not in SCHEMA_SECTION:
+            raise AirframeError(f"airframe.{key}: unknown field (docs/airframe.md lists them)")
+        section = raw.setdefault(SCHEMA_SECTION[key], {})
+        if not isinstance(section, dict):
+            raise AirframeError(f"{path}: [{SCHEMA_SECTION[key]}] must be a table")
+        section[key] = value
     return airframe_from_dict(raw, source=f"{path} with overrides")
 
 
@@ -290,7 +328,7 @@ def airframe_from_dict(raw: dict, source: str = "<dict>") -> Airframe:
     Airframe
         The validated airframe (SI).
     """
-    flat = _flattened(raw, source)
+    flat = with_defaults(_flattened(raw, source))
     expected = {f.name for f in fields(Airframe)}
     file_names = {_file_name(name): name for name in expected}
     for key in flat:
@@ -301,6 +339,9 @@ def airframe_from_dict(raw: dict, source: str = "<dict>") -> Airframe:
         if file_key not in flat:
             raise AirframeError(f"{source}: missing field '{file_key}'")
         values[name] = _field_value(name, file_key, flat[file_key], source)
+        problem = range_error(file_key, flat[file_key])
+        if problem:
+            raise AirframeError(f"{source}: field '{file_key}' {problem}")
     airframe = Airframe(**values)
     _check_physical(airframe, source)
     return airframe
