@@ -37,7 +37,7 @@ def register(subparsers) -> None:
 def run(args) -> int:
     from windshear.guidance.figures import figure_4, figure_11
     from windshear.montecarlo.figures import write_figures
-    from windshear.montecarlo.report import case_summaries
+    from windshear.montecarlo.report import aero_data_limit_deg, case_summaries
     from windshear.montecarlo.study import load_study, run_study
     from windshear.study.config import paper_study
 
@@ -52,7 +52,7 @@ def run(args) -> int:
               chunk_size=min(args.samples, 100), resume=True, progress=not args.quiet)
     table, _ = load_study(out / "study")
     written = write_figures(table, out / "figures")
-    cases = case_summaries(table)
+    cases = case_summaries(table, beyond_aero_data_deg=aero_data_limit_deg(config.airframe))
     if args.json:
         print_json({"figures": [str(f) for f in figures] + [str(f) for f in written],
                     "samples_csv": str(out / "study" / "samples.csv"), "cases": cases})

@@ -35,7 +35,7 @@ from windshear.guidance.run_setup import (
 from windshear.guidance.settings import GuidanceSettings
 from windshear.guidance.strategies import parse_strategy
 from windshear.guidance.touchdown import ground_contact
-from windshear.symbolic.airframe import Airframe, load_airframe
+from windshear.symbolic.airframe import Airframe, airframe_record, default_airframe
 from windshear.symbolic.microburst import PARAMETER_NAMES
 from windshear.symbolic.states import STATE_NAMES
 
@@ -71,6 +71,8 @@ class SimulationResult:
         As above.
     pilot_seed : int or None
         The noise seed used (None without a pilot).
+    airframe : Airframe or None
+        The airframe flown (None: the packaged 747-100).
     """
 
     strategy: EscapeStrategy
@@ -81,6 +83,7 @@ class SimulationResult:
     summary: dict
     history: dict | None = field(default=None, repr=False)
     pilot_seed: int | None = None
+    airframe: Airframe | None = None
 
     def as_dict(self) -> dict:
         """Summary with what reproduces it: inputs, seed, time step, package versions.
@@ -106,6 +109,8 @@ class SimulationResult:
             "h_c_m": self.h_c_m if self.strategy.needs_commanded_altitude else None,
             "microburst": dict(zip(PARAMETER_NAMES, self.microburst)),
             "pilot": None if self.pilot is None else self.pilot.as_dict(),
+            "airframe": airframe_record(self.airframe if self.airframe is not None
+                                        else default_airframe()),
             **self.summary,
         }
 
@@ -195,7 +200,7 @@ def simulate(strategy="pitch", h_c: float = DEFAULT_COMMANDED_ALTITUDE_M, microb
             isinstance(pilot_seed, (int, np.integer)) and pilot_seed >= 0):
         raise ValueError(f"pilot_seed = {pilot_seed!r} must be a non-negative integer")
     settings = settings if settings is not None else GuidanceSettings()
-    airframe = airframe if airframe is not None else load_airframe()
+    airframe = airframe if airframe is not None else default_airframe()
     loop, step, run = compiled_loop(airframe, settings, (strategy,))
     noise, turbulence_start = run_noise(pilot_seed, settings.noise_samples, settings.turbulence)
     z0, trim = initial_conditions(loop, microburst, pilot, turbulence_start=turbulence_start)
@@ -220,6 +225,7 @@ def simulate(strategy="pitch", h_c: float = DEFAULT_COMMANDED_ALTITUDE_M, microb
         recorded = history_table(loop, trajectory, p)
     return SimulationResult(strategy, float(h_c), microburst, pilot, settings,
                             summarize(loop, z_end, clipped, extensions), recorded,
-                            pilot_seed if isinstance(pilot_seed, (int, np.integer)) else None)
+                            pilot_seed if isinstance(pilot_seed, (int, np.integer)) else None,
+                            airframe)
 
 

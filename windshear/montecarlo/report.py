@@ -20,6 +20,8 @@ samples whose approach could not be trimmed (``n_no_trim``), escapes still undec
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 
 from windshear.guidance.outcome import escape_h_min, lost, lost_without_alarm, without_outcome
@@ -70,13 +72,36 @@ def _probability(count, n, confidence):
             "ci_anderson_burstein": list(anderson_burstein(count, n, confidence))}
 
 
-def _default_beyond_aero_data_deg() -> float:
-    """alpha past the default airframe's aerodynamic data, deg."""
-    from windshear.symbolic.airframe import load_airframe
+def aero_data_limit_deg(airframe=None) -> float:
+    """alpha past an airframe's aerodynamic data, deg
+    (:func:`windshear.symbolic.envelope.beyond_aerodynamic_data_rad`).
+
+    Parameters
+    ----------
+    airframe : Airframe, optional
+        Default: the packaged 747-100.
+
+    Returns
+    -------
+    float
+    """
+    from windshear.symbolic.airframe import default_airframe
     from windshear.symbolic.envelope import beyond_aerodynamic_data_rad
 
-    a = load_airframe()
+    a = airframe if airframe is not None else default_airframe()
     return float(np.degrees(beyond_aerodynamic_data_rad(a.alpha_star_rad, a.alpha_stall_rad)))
+
+
+def study_aero_data_limit_deg(samples_path) -> float:
+    """:func:`aero_data_limit_deg` of the airframe a study folder's metadata names (the packaged
+    747 when there is no metadata yet)."""
+    from windshear.study.plan import read_json_object
+
+    metadata = Path(samples_path).parent / "metadata.json"
+    record = read_json_object(metadata, "study metadata").get("airframe") \
+        if metadata.exists() else None
+    # a study records an airframe other than the packaged 747 with its limit
+    return float(record["aero_data_limit_deg"]) if record else aero_data_limit_deg()
 
 
 def _run_counts(table: dict, mask, ok, escaped, beyond_aero_data_deg: float) -> dict:
@@ -125,7 +150,7 @@ def case_summaries(table: dict, confidence: float = 0.95,
         One summary per case, in the table's case order.
     """
     if beyond_aero_data_deg is None:
-        beyond_aero_data_deg = _default_beyond_aero_data_deg()
+        beyond_aero_data_deg = aero_data_limit_deg()
     cases = []
     masks = list(case_masks(table))
     for strategy, h_c, pilot, mask in masks:
@@ -241,7 +266,8 @@ def streamed_case_summaries(path, confidence: float = 0.95,
     confidence : float
         Level of the intervals.
     beyond_aero_data_deg : float, optional
-        As in :func:`case_summaries`.
+        As in :func:`case_summaries` (default: that of the airframe the folder's metadata.json
+        names).
     points_per_scrambling : int
         As in :func:`case_summaries` (0: plain Monte Carlo).
 
@@ -252,6 +278,8 @@ def streamed_case_summaries(path, confidence: float = 0.95,
     """
     from windshear.montecarlo.results import iter_case_tables
 
+    if beyond_aero_data_deg is None:
+        beyond_aero_data_deg = study_aero_data_limit_deg(path)
     # first pass: the pitch cases, the reference of every paired difference
     pitch = {}
     for table in iter_case_tables(path):

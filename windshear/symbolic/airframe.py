@@ -249,10 +249,17 @@ def airframe_record(airframe: Airframe) -> dict:
     Returns
     -------
     dict
-        ``{"name", "values_sha256"}``.
+        ``{"name", "values_sha256", "aero_data_limit_deg"}``: the last is the angle of attack
+        past which a run has left the aerodynamic data
+        (:func:`windshear.symbolic.envelope.beyond_aerodynamic_data_rad`), which a study's
+        report counts.
     """
+    from windshear.symbolic.envelope import beyond_aerodynamic_data_rad
+
     values = json.dumps(asdict(airframe), sort_keys=True, default=list)
-    return {"name": airframe.name, "values_sha256": hashlib.sha256(values.encode()).hexdigest()}
+    limit = beyond_aerodynamic_data_rad(airframe.alpha_star_rad, airframe.alpha_stall_rad)
+    return {"name": airframe.name, "values_sha256": hashlib.sha256(values.encode()).hexdigest(),
+            "aero_data_limit_deg": math.degrees(float(limit))}
 
 
 def load_airframe(path: str | Path | None = None) -> Airframe:
@@ -330,7 +337,7 @@ def airframe_from_dict(raw: dict, source: str = "<dict>") -> Airframe:
     """
     flat = with_defaults(_flattened(raw, source))
     expected = {f.name for f in fields(Airframe)}
-    file_names = {_file_name(name): name for name in expected}
+    file_names = {file_field_name(name): name for name in expected}
     for key in flat:
         if key not in file_names:
             raise AirframeError(f"{source}: unknown field '{key}'")
@@ -379,7 +386,18 @@ def _field_value(name: str, file_key: str, value, source: str):
     return deg2rad(float(value)) if file_key.endswith(("_deg", "_deg_s")) else float(value)
 
 
-def _file_name(name: str) -> str:
+def file_field_name(name: str) -> str:
+    """The data file's name of an :class:`Airframe` field (``*_rad`` there is ``*_deg`` here).
+
+    Parameters
+    ----------
+    name : str
+        The dataclass field.
+
+    Returns
+    -------
+    str
+    """
     return name.replace("_rad_s", "_deg_s").replace("_rad", "_deg")
 
 
@@ -409,7 +427,7 @@ def _check_tables(a: Airframe, fail) -> None:
 
 def _check_physical(a: Airframe, source: str) -> None:
     def fail(field: str, message: str):
-        raise AirframeError(f"{source}: field '{_file_name(field)}' {message}")
+        raise AirframeError(f"{source}: field '{file_field_name(field)}' {message}")
 
     for field in ("wing_area_m2", "span_m", "chord_m", "mass_kg", "ixx_kg_m2", "iyy_kg_m2",
                   "izz_kg_m2", "static_thrust_per_engine_n", "engine_time_constant_s",

@@ -193,7 +193,7 @@ def schema_markdown() -> str:
     lines = ["| section | field | unit | meaning | default | allowed |", "|---|---|---|---|---|---|"]
     for section, key, unit, meaning, default, bounds in FIELDS:
         if bounds is None:
-            allowed = "a list of numbers (see below)"
+            allowed = "a list of numbers (the table rules above)"
         else:
             low, high = bounds
             allowed = f"{'(' if key in OPEN_LOW else '['}{low:g}, {high:g}]"

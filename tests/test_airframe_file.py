@@ -1,0 +1,137 @@
+"""A user's own airframe file: its schema, --airframe on the commands, [airframe] file, records."""
+
+import json
+import math
+import subprocess
+import sys
+from dataclasses import fields
+from pathlib import Path
+
+import pytest
+
+from windshear.base.toml_file import read_toml
+from windshear.symbolic.airframe import (
+    Airframe,
+    AirframeError,
+    airframe_from_dict,
+    airframe_record,
+    default_airframe,
+    file_field_name,
+    load_airframe,
+)
+from windshear.symbolic.airframe_schema import FIELDS, schema_markdown
+
+ROOT = Path(__file__).parent.parent
+EXAMPLE = ROOT / "examples" / "airframes" / "b747_100_flaps20.toml"
+
+
+def _raw():
+    return read_toml(ROOT / "windshear" / "symbolic" / "data" / "b747_100.toml", AirframeError,
+                     "airframe file")
+
+
+def test_the_schema_lists_every_field_once_and_the_page_shows_it():
+    names = [row[1] for row in FIELDS]
+    assert len(names) == len(set(names))
+    assert set(names) == {file_field_name(f.name) for f in fields(Airframe)} - {"name"}
+    assert schema_markdown() in (ROOT / "docs" / "airframe.md").read_text()
+
+
+def test_optional_fields_take_their_documented_defaults():
+    raw = _raw()
+    for key in ("ground_effect_height_ft", "ground_effect_lift", "ground_effect_drag_height_ft",
+                "ground_effect_drag", "flat_plate_drag", "drag_abs_beta"):
+        del raw["aerodynamics"][key]
+    del raw["controls"]["stabilizer_deg"]
+    a = airframe_from_dict(raw)
+    assert set(a.ground_effect_lift) == {1.0} and set(a.ground_effect_drag) == {1.0}
+    assert a.flat_plate_drag == pytest.approx(1.11 + 0.018 * a.span_m**2 / a.wing_area_m2)
+    assert a.drag_abs_beta == 0.0 and a.stabilizer_rad == 0.0
+
+
+@pytest.mark.parametrize("section, key, value, message", [
+    ("geometry", "chord_m", 0.0, r"'chord_m' must lie in \(0, 50\], got 0"),
+    ("aerodynamics", "pitch_pitch_rate", 5.0, r"'pitch_pitch_rate' must lie in \[-100, 0\]"),
+    ("controls", "elevator_rate_deg_s", 4000.0, r"'elevator_rate_deg_s' must lie in \(0, 500\]"),
+    ("propulsion", "engine_count", 40, r"'engine_count' must lie in \[1, 16\]"),
+])
+def test_a_value_out_of_range_is_named_with_its_range(section, key, value, message):
+    raw = _raw()
+    raw[section][key] = value
+    with pytest.raises(AirframeError, match=message):
+        airframe_from_dict(raw)
+
+
+def test_the_example_differs_from_the_747_and_records_itself():
+    example = load_airframe(EXAMPLE)
+    assert example != default_airframe()
+    assert example.lift_flap == 0.33 and example.lift_max == pytest.approx(1.92, abs=0.01)
+    assert airframe_record(example) != airframe_record(default_airframe())
+    assert airframe_record(load_airframe(EXAMPLE)) == airframe_record(example)
+
+
+def test_the_compiled_loop_follows_the_airframe():
+    from windshear.guidance.compiled_run import compiled_loop
+    from windshear.guidance.settings import GuidanceSettings
+
+    settings = GuidanceSettings()
+    first = compiled_loop(load_airframe(EXAMPLE), settings)
+    assert compiled_loop(load_airframe(EXAMPLE), settings) is first
+    assert compiled_loop(default_airframe(), settings)[0].aircraft.airframe == default_airframe()
+    assert first[0].aircraft.airframe.lift_flap == 0.33
+
+
+def test_simulate_flies_the_example_file():
+    flown = subprocess.run([sys.executable, "-m", "windshear", "simulate", "--strategy", "pitch",
+                            "--airframe", str(EXAMPLE), "--json"], capture_output=True, text=True)
+    assert flown.returncode == 0, flown.stderr
+    result = json.loads(flown.stdout)
+    assert result["status"] == "ok" and math.isfinite(result["h_min_m"])
+    assert result["airframe"] == airframe_record(load_airframe(EXAMPLE))
+    bad = subprocess.run([sys.executable, "-m", "windshear", "simulate", "--strategy", "pitch",
+                          "--airframe", str(ROOT / "README.md")], capture_output=True, text=True)
+    assert bad.returncode == 2 and "--airframe" in bad.stderr
+
+
+def test_the_configuration_names_a_file_and_keeps_its_overrides(tmp_path):
+    from windshear.study.config import ConfigError, config_from_dict
+
+    config = config_from_dict({"airframe": {"file": str(EXAMPLE), "ground_effect_scale": 0.0}})
+    assert config.airframe.lift_flap == 0.33 and config.airframe.ground_effect_scale == 0.0
+    assert config.model_records()["airframe"]["name"].startswith("Boeing 747-100, power")
+    assert "airframe" not in config_from_dict({}).model_records()
+    with pytest.raises(ConfigError, match="airframe.file"):
+        config_from_dict({"airframe": {"file": 3}})
+    with pytest.raises(ConfigError, match="cannot read"):
+        config_from_dict({"airframe": {"file": str(tmp_path / "absent.toml")}})
+    variant = config_from_dict({"robustness": {"variants": {"flaps20": {
+        "airframe": {"file": str(EXAMPLE)}}}}})
+    assert variant.robustness["flaps20"]["airframe"]["file"] == str(EXAMPLE)
+
+
+def test_a_study_refuses_to_resume_with_another_airframe(tmp_path):
+    from windshear.cli.main import main
+    from windshear.study.plan import StudyFolderError  # noqa: F401 (the error main reports)
+
+    config = tmp_path / "small.toml"
+    config.write_text('[study]\nsamples = 1\nstrategies = ["pitch"]\npilot = [false]\n')
+    out = tmp_path / "study"
+    common = ["mc", "run", str(config), "--out", str(out), "--backend", "vm", "--quiet"]
+    assert main([*common, "--airframe", str(EXAMPLE)]) == 0
+    metadata = json.loads((out / "metadata.json").read_text())
+    assert metadata["airframe"] == airframe_record(load_airframe(EXAMPLE))
+    assert metadata["configuration"]["airframe"]["file"] == str(EXAMPLE.resolve())
+    assert main([*common, "--airframe", str(EXAMPLE), "--resume"]) == 0
+    assert main([*common, "--resume"]) == 2  # the packaged 747: another plan
+
+
+def test_a_studys_report_counts_past_its_own_airframes_data(tmp_path):
+    from windshear.montecarlo.report import aero_data_limit_deg, study_aero_data_limit_deg
+
+    samples = tmp_path / "samples.csv"
+    assert study_aero_data_limit_deg(samples) == aero_data_limit_deg()  # no metadata: the 747
+    record = airframe_record(load_airframe(EXAMPLE))
+    (tmp_path / "metadata.json").write_text(json.dumps({"airframe": {**record,
+                                                                    "aero_data_limit_deg": 5.0}}))
+    assert study_aero_data_limit_deg(samples) == 5.0
+    assert record["aero_data_limit_deg"] == pytest.approx(aero_data_limit_deg(load_airframe(EXAMPLE)))
