@@ -135,3 +135,21 @@ def test_a_studys_report_counts_past_its_own_airframes_data(tmp_path):
                                                                     "aero_data_limit_deg": 5.0}}))
     assert study_aero_data_limit_deg(samples) == 5.0
     assert record["aero_data_limit_deg"] == pytest.approx(aero_data_limit_deg(load_airframe(EXAMPLE)))
+
+
+def test_a_robustness_variant_flies_another_airframe_on_the_same_encounters(tmp_path):
+    from windshear.cli.main import main
+    from windshear.montecarlo.results import read_samples
+
+    config = tmp_path / "variants.toml"
+    config.write_text('[study]\nsamples = 2\nstrategies = ["pitch"]\npilot = [false]\n'
+                      f'[robustness.variants.flaps20]\nairframe = {{ file = "{EXAMPLE}" }}\n')
+    out = tmp_path / "robustness"
+    assert main(["mc", "robustness", str(config), "--out", str(out), "--backend", "vm",
+                 "--quiet"]) == 0
+    base, flaps20 = (read_samples(out / name / "samples.csv") for name in ("base", "flaps20"))
+    assert base["f_r"].tolist() == flaps20["f_r"].tolist()  # the same encounters
+    assert base["h_min_m"].tolist() != flaps20["h_min_m"].tolist()
+    metadata = json.loads((out / "flaps20" / "metadata.json").read_text())
+    assert metadata["airframe"]["name"].startswith("Boeing 747-100, power approach")
+    assert "airframe" not in json.loads((out / "base" / "metadata.json").read_text())
