@@ -33,6 +33,11 @@ LONGITUDINAL_ROWS = ("axial force X", "normal force Z", "pitching moment M")
 LATERAL_ROWS = ("side force Y", "rolling moment L'", "yawing moment N'")
 
 
+def _condition(reference) -> ReferenceCondition:
+    return reference if isinstance(reference, ReferenceCondition) \
+        else reference_condition(reference)
+
+
 def mode_rows(ours: AirframeModes, source: AirframeModes) -> list:
     """One row per compared number: mode, quantity, ours, the source's, ours / source - 1.
 
@@ -73,8 +78,7 @@ def modal_comparison(reference: str | ReferenceCondition = "b747-fc1",
         ``reference`` (name, label, flight condition), ``trim`` (ours), ``ours`` and
         ``source`` (the modes), ``rows`` (:func:`mode_rows`) and the two models' ``blocks``.
     """
-    condition = reference if isinstance(reference, ReferenceCondition) \
-        else reference_condition(reference)
+    condition = _condition(reference)
     ours, trim, blocks = airframe_modes(
         aircraft, condition.airspeed_m_s if airspeed_m_s is None else airspeed_m_s,
         condition.gamma_rad if gamma_rad is None else gamma_rad,
@@ -138,8 +142,7 @@ def with_source_inertia(reference: str | ReferenceCondition = "b747-fc1",
     """
     from dataclasses import replace
 
-    condition = reference if isinstance(reference, ReferenceCondition) \
-        else reference_condition(reference)
+    condition = _condition(reference)
     airframe = (aircraft if aircraft is not None else Aircraft()).airframe
     ixx, iyy, izz, ixz = condition.inertia_kg_m2
     changed = replace(airframe, ixx_kg_m2=ixx, iyy_kg_m2=iyy, izz_kg_m2=izz, ixz_kg_m2=ixz)
