@@ -153,3 +153,17 @@ def test_a_robustness_variant_flies_another_airframe_on_the_same_encounters(tmp_
     metadata = json.loads((out / "flaps20" / "metadata.json").read_text())
     assert metadata["airframe"]["name"].startswith("Boeing 747-100, power approach")
     assert "airframe" not in json.loads((out / "base" / "metadata.json").read_text())
+
+
+def test_the_configuration_example_is_the_paper_study_beside_the_power_approach(monkeypatch):
+    from windshear.study.config import load_config
+
+    monkeypatch.chdir(ROOT)  # its airframe file is relative to the repository's root
+    example = load_config(ROOT / "examples" / "airframe_configurations.toml")
+    paper = load_config(ROOT / "examples" / "paper.toml")
+    assert (example.cases(), example.samples, example.seed, example.settings, example.airframe) \
+        == (paper.cases(), paper.samples, paper.seed, paper.settings, paper.airframe)
+    pa, slow = example.variant("flaps20_pa"), example.variant("flaps20_75")
+    assert pa.airframe == slow.airframe == load_airframe(EXAMPLE)
+    assert pa.settings.approach_airspeed_m_s == pytest.approx(278 * 0.3048, abs=0.01)
+    assert slow.settings == paper.settings
