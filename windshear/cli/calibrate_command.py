@@ -14,6 +14,7 @@ from windshear.cli.common import (
     add_out_folder,
     add_quiet_argument,
     add_threads_argument,
+    airframe_from,
     command_group,
     executor_from,
     integer_in,
@@ -89,6 +90,7 @@ def run_hold_gains(args) -> int:
     from windshear.analyses.calibration_figures import gain_posterior_figure
     from windshear.guidance.settings import GuidanceSettings
 
+    airframe_from(args)  # read and checked here, before any task runs
     settings = reference_settings(GuidanceSettings())
     candidates = grid(args.grid_pi, args.grid_d)
     total = (len(candidates) + 1) * len(args.seeds)

@@ -7,6 +7,7 @@ import time
 from windshear.cli.common import (
     UserError,
     add_airframe_argument,
+    airframe_from,
     bounded,
     finite_float,
     output_dir,
@@ -44,7 +45,8 @@ def run(args) -> int:
         raise UserError(str(error)) from None
     if find_compiler() is None:
         raise UserError("no C compiler found: install gcc or set CC")
-    _, _, function = compiled_loop(load_airframe(args.airframe), settings)
+    airframe = airframe_from(args)
+    _, _, function = compiled_loop(airframe if airframe is not None else load_airframe(), settings)
     start = time.perf_counter()
     try:
         library = compile_function(function, args.out)

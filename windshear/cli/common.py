@@ -216,16 +216,32 @@ def config_with_strategies(config, names: list, designing: bool = False):
 
 
 def airframe_file(text: str) -> str:
-    """An argparse type: an airframe TOML file, loaded and validated now (so that a bad field is
-    named before anything runs); its absolute path is kept, so that a study records where it was."""
+    """An argparse type: an airframe TOML file's absolute path, so that a study records where it
+    was. The handlers read and check the file before anything runs (an
+    :class:`~windshear.symbolic.airframe.AirframeError` names the field)."""
+    return str(Path(text).expanduser().resolve())
 
+
+def airframe_from(args):
+    """The ``--airframe`` file's airframe, read and checked (None without the option).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line.
+
+    Returns
+    -------
+    Airframe or None
+    """
     from windshear.symbolic.airframe import AirframeError, load_airframe
 
+    if getattr(args, "airframe", None) is None:
+        return None
     try:
-        load_airframe(text)
+        return load_airframe(args.airframe)
     except AirframeError as error:
-        raise argparse.ArgumentTypeError(str(error)) from None
-    return str(Path(text).expanduser().resolve())
+        raise UserError(f"--airframe: {error}") from None
 
 
 def add_airframe_argument(parser) -> None:

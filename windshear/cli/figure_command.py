@@ -4,7 +4,13 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from windshear.cli.common import add_airframe_argument, add_out_folder, print_json, set_handler
+from windshear.cli.common import (
+    add_airframe_argument,
+    add_out_folder,
+    airframe_from,
+    print_json,
+    set_handler,
+)
 
 FORMATS = ("png", "pdf", "svg")
 
@@ -31,9 +37,7 @@ def run(args) -> int:
     path = Path(args.out) / f"fig{args.number}.{args.format}"
     refuse_foreign([path])
     path.parent.mkdir(parents=True, exist_ok=True)
-    from windshear.symbolic.airframe import load_airframe
-
-    airframe = load_airframe(args.airframe) if args.airframe else None
+    airframe = airframe_from(args)
     results = figure_4(path, airframe=airframe) if args.number == 4 \
         else figure_11(path, airframe=airframe)
     summaries = {("/".join(str(k) for k in key) if isinstance(key, tuple) else key):

@@ -17,6 +17,7 @@ from windshear.cli.common import (
     add_resume_argument,
     add_seed_argument,
     add_strategy_argument,
+    airframe_from,
     bounded,
     command_group,
     command_prefix,
@@ -140,12 +141,6 @@ def run_abort_landing(args) -> int:
     return 0
 
 
-def _airframe(args):
-    from windshear.symbolic.airframe import load_airframe
-
-    return load_airframe(args.airframe) if args.airframe else None
-
-
 def run_escape(args) -> int:
     from windshear.guidance.strategies import PAPER_STRATEGIES
     from windshear.optimal.problem import SolverFailure
@@ -153,11 +148,12 @@ def run_escape(args) -> int:
 
     microburst = microburst_from(args)
     commanded_altitude_from(args)
+    airframe = airframe_from(args)
     strategies = strategies_with_parameters(
         args.strategy or [s.label for s in PAPER_STRATEGIES], args.parameter)
     try:
         result = escape_benchmark(microburst, h_c=args.hc, intervals=args.intervals,
-                                  pilot_seed=args.pilot_seed, airframe=_airframe(args),
+                                  pilot_seed=args.pilot_seed, airframe=airframe,
                                   strategies=strategies)
     except NoEscape as error:
         raise UserError(str(error)) from None

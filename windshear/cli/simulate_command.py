@@ -10,6 +10,7 @@ from windshear.cli.common import (
     add_microburst_arguments,
     add_parameter_argument,
     add_strategy_argument,
+    airframe_from,
     bounded,
     commanded_altitude_from,
     finite_float,
@@ -70,7 +71,6 @@ def run(args) -> int:
     from windshear.guidance.pilot import PilotParameters
     from windshear.guidance.settings import GuidanceSettings
     from windshear.guidance.simulate import simulate
-    from windshear.symbolic.airframe import load_airframe
 
     commanded_altitude_from(args)
     if args.dt is not None:
@@ -94,11 +94,12 @@ def run(args) -> int:
         pilot = sample_pilot(args.pilot_seed)
     else:
         pilot = PilotParameters.mean() if args.pilot == "mean" else None
+    airframe = airframe_from(args)
     want_history = bool(args.plot or args.csv)
     (strategy,) = strategies_with_parameters([args.strategy], args.parameter)
     result = simulate(strategy, h_c=args.hc, microburst=microburst, pilot=pilot,
                       pilot_seed=args.pilot_seed, settings=settings, history=want_history,
-                      airframe=load_airframe(args.airframe) if args.airframe else None)
+                      airframe=airframe)
     if args.csv:
         write_history_csv(args.csv, result.history)
     if args.plot:

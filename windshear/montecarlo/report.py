@@ -94,7 +94,18 @@ def aero_data_limit_deg(airframe=None) -> float:
 
 def study_aero_data_limit_deg(samples_path) -> float:
     """:func:`aero_data_limit_deg` of the airframe a study folder's metadata names (the packaged
-    747 when there is no metadata yet)."""
+    747 when there is no metadata yet).
+
+    Parameters
+    ----------
+    samples_path : str or pathlib.Path
+        The folder's samples.csv (its metadata.json is beside it).
+
+    Returns
+    -------
+    float
+        The angle of attack, deg.
+    """
     from windshear.study.plan import read_json_object
 
     metadata = Path(samples_path).parent / "metadata.json"
