@@ -167,3 +167,7 @@ def test_the_configuration_example_is_the_paper_study_beside_the_power_approach(
     assert pa.airframe == slow.airframe == load_airframe(EXAMPLE)
     assert pa.settings.approach_airspeed_m_s == pytest.approx(278 * 0.3048, abs=0.01)
     assert slow.settings == paper.settings
+    inertia = example.variant("flaps30_report_inertia").airframe
+    assert (inertia.ixx_kg_m2, inertia.izz_kg_m2, inertia.ixz_kg_m2) == \
+        (pa.airframe.ixx_kg_m2, pa.airframe.izz_kg_m2, pa.airframe.ixz_kg_m2)
+    assert inertia.lift_flap == paper.airframe.lift_flap and inertia.iyy_kg_m2 == paper.airframe.iyy_kg_m2
