@@ -137,22 +137,29 @@ def test_a_studys_report_counts_past_its_own_airframes_data(tmp_path):
     assert record["aero_data_limit_deg"] == pytest.approx(aero_data_limit_deg(load_airframe(EXAMPLE)))
 
 
-def test_a_robustness_variant_flies_another_airframe_on_the_same_encounters(tmp_path):
+def test_a_robustness_variant_flies_another_airframe_on_the_same_encounters(tmp_path,
+                                                                          load_example):
     from windshear.cli.main import main
     from windshear.montecarlo.results import read_samples
 
     config = tmp_path / "variants.toml"
-    config.write_text('[study]\nsamples = 2\nstrategies = ["pitch"]\npilot = [false]\n'
-                      f'[robustness.variants.flaps20]\nairframe = {{ file = "{EXAMPLE}" }}\n')
+    config.write_text('[study]\nsamples = 2\nstrategies = ["pitch", "dive", "altitude"]\n'
+                      'commanded_altitudes_m = [10, 40]\n'
+                      f'[robustness.variants.flaps20_pa]\nairframe = {{ file = "{EXAMPLE}" }}\n')
     out = tmp_path / "robustness"
     assert main(["mc", "robustness", str(config), "--out", str(out), "--backend", "vm",
                  "--quiet"]) == 0
-    base, flaps20 = (read_samples(out / name / "samples.csv") for name in ("base", "flaps20"))
+    base, flaps20 = (read_samples(out / name / "samples.csv") for name in ("base", "flaps20_pa"))
     assert base["f_r"].tolist() == flaps20["f_r"].tolist()  # the same encounters
     assert base["h_min_m"].tolist() != flaps20["h_min_m"].tolist()
-    metadata = json.loads((out / "flaps20" / "metadata.json").read_text())
+    metadata = json.loads((out / "flaps20_pa" / "metadata.json").read_text())
     assert metadata["airframe"]["name"].startswith("Boeing 747-100, power approach")
     assert "airframe" not in json.loads((out / "base" / "metadata.json").read_text())
+    # the docs' comparison script pairs the variant with the base, case by case
+    example = load_example("airframe_configurations")
+    assert example.main([str(out), "--out", str(tmp_path / "data")]) == 0
+    pairs = json.loads((tmp_path / "data" / "seed_20070301.json").read_text())
+    assert len(pairs["variant_minus_base"]["flaps20_pa"]) == 10
 
 
 def test_the_configuration_example_is_the_paper_study_beside_the_power_approach(monkeypatch):

@@ -247,3 +247,69 @@ def test_the_design_robustness_and_regret_tables_are_the_stored_runs(load_exampl
     assert len(differences) == 12 * 2 * 2 and all(d["ci"][1] < 0 for d in differences)
     assert min(d["difference"] for d in differences) == pytest.approx(-0.250, abs=5e-4)
     assert max(d["difference"] for d in differences) == pytest.approx(-0.097, abs=5e-4)
+
+
+CONFIGURATION_SEEDS = (20070301, 12345, 987654)
+
+
+def _configurations():
+    return ([_data("configurations", f"seed_{s}.json") for s in CONFIGURATION_SEEDS],
+            [_data("configurations", f"robustness_{s}.json") for s in CONFIGURATION_SEEDS])
+
+
+def test_the_configuration_tables_are_the_stored_studies(load_example):
+    tables, example = load_example("paper_tables"), load_example("airframe_configurations")
+    comparisons, studies = _configurations()
+    page = _page("robustness.md")
+    assert tables.robustness_crash_table(studies[0]) in page
+    assert tables.robustness_verdict_table(studies[0]) in page
+    for variant in example.VARIANTS:
+        assert example.difference_table(comparisons, variant) in page
+    assert [c["seed"] for c in comparisons] == [s["seed"] for s in studies] == \
+        list(CONFIGURATION_SEEDS)
+
+
+def _rows(comparisons, variant, prefix=""):
+    return [row for c in comparisons for name, row in c["variant_minus_base"][variant].items()
+            if name.startswith(prefix)]
+
+
+def _excludes_zero(row):
+    return row["ci"][0] > 0.0 or row["ci"][1] < 0.0
+
+
+def test_the_configuration_statements_hold_on_every_seed():
+    comparisons, studies = _configurations()
+    inertia = _rows(comparisons, "flaps30_report_inertia")
+    assert max(abs(r["difference"]) for r in inertia) <= 0.0025
+    assert all(row["agreement"]["flaps30_report_inertia"] == "holds"
+               for s in studies for row in s["conclusions"] + s["pilot_conclusions"])
+    low_dive = _rows(comparisons, "flaps20_pa", "dive 10 m")
+    assert 0.50 <= min(r["difference"] for r in low_dive) and \
+        max(r["difference"] for r in low_dive) <= 0.57 and all(map(_excludes_zero, low_dive))
+    pitch = _rows(comparisons, "flaps20_pa", "pitch")
+    assert 0.0105 <= min(r["difference"] for r in pitch) <= max(r["difference"] for r in pitch) \
+        <= 0.0285 and sum(map(_excludes_zero, pitch)) == 3
+    dive40 = _rows(comparisons, "flaps20_pa", "dive 40 m")
+    assert 0.0055 <= min(r["difference"] for r in dive40) and \
+        max(r["difference"] for r in dive40) <= 0.0265
+    alt40 = _rows(comparisons, "flaps20_pa", "altitude 40 m, with pilot")
+    assert 0.0215 <= min(r["difference"] for r in alt40) and \
+        max(r["difference"] for r in alt40) <= 0.0305 and not any(map(_excludes_zero, alt40))
+    slow = _rows(comparisons, "flaps20_75")
+    assert min(r["difference"] for r in slow) >= 0.025 and max(r["difference"] for r in slow) \
+        <= 0.68 and sum(map(_excludes_zero, slow)) == len(slow) - 1 == 29
+
+
+def test_the_configurations_keep_the_upper_ranking_and_flip_the_20_m_dive():
+    _, studies = _configurations()
+    for study in studies:
+        for variant in study["variants"]:
+            pitch_dive = {(p["h_c_m"], p["pilot"]): p["verdict"] for p in variant["pairs"]
+                          if (p["strategy_a"], p["strategy_b"]) == ("pitch", "dive")}
+            assert all(v == "dive safer" for (h_c, _), v in pitch_dive.items() if h_c >= 40)
+            expected = "dive safer" if variant["variant"] in ("base", "flaps30_report_inertia") \
+                else "pitch safer"
+            assert pitch_dive[(20.0, True)] == expected, (study["seed"], variant["variant"])
+        assert all(v == "holds" for r in study["pilot_conclusions"]
+                   if r["strategy"] in ("pitch", "altitude") for v in r["agreement"].values())

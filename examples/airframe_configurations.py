@@ -1,0 +1,112 @@
+"""The 747 in two configurations on the same encounters: what the airframe does to the answer.
+
+Reads the folders of ``windshear mc robustness examples/airframe_configurations.toml`` (one per
+seed) and pairs each variant's P(crash) with the base study's (the packaged landing
+configuration), case by case, on the same encounters, pilots and noise (Tango's interval on the
+paired difference, exact McNemar p). Writes one JSON per seed (the paired differences and the
+robustness study's verdicts) and prints the Markdown tables of docs/robustness.md.
+
+    for s in 20070301 12345 987654; do
+        windshear mc robustness examples/airframe_configurations.toml \\
+            --out results/configurations/seed_$s --seed $s
+    done
+    python examples/airframe_configurations.py results/configurations/seed_* \\
+        --out docs/data/configurations
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import shutil
+from pathlib import Path
+
+from windshear.analyses.variants import table_case
+from windshear.montecarlo.pairing import difference_text, paired_crash_difference
+from windshear.montecarlo.results import iter_case_tables
+
+CASES = (("pitch", None), ("dive", 10.0), ("dive", 40.0), ("altitude", 10.0),
+         ("altitude", 40.0))
+"""The cases compared across configurations (strategy, h_c); a folder must hold them all."""
+VARIANTS = ("flaps20_pa", "flaps20_75", "flaps30_report_inertia")
+
+
+def _label(strategy: str, h_c) -> str:
+    return strategy if h_c is None else f"{strategy} {h_c:g} m"
+
+
+def _tables(folder: Path) -> dict:
+    return {table_case(table): table for table in iter_case_tables(folder / "samples.csv")}
+
+
+def compare(folder: Path) -> dict:
+    """Each variant minus the base, per case and pilot setting, for one seed's robustness folder.
+
+    Parameters
+    ----------
+    folder : pathlib.Path
+        The output folder of one ``mc robustness`` run.
+
+    Returns
+    -------
+    dict
+        ``seed``, ``variant_minus_base`` (variant to row to paired difference) and the study's
+        ``robustness`` summary.
+    """
+    summary = json.loads((folder / "robustness.json").read_text())
+    base = _tables(folder / "base")
+    rows = {}
+    for variant in (v for v in VARIANTS if (folder / v).is_dir()):
+        tables = _tables(folder / variant)
+        rows[variant] = {
+            f"{_label(strategy, h_c)}, {'with' if pilot else 'without'} pilot":
+                paired_crash_difference(tables[(strategy, h_c, pilot)],
+                                        base[(strategy, h_c, pilot)])
+            for strategy, h_c in CASES for pilot in (True, False)}
+    return {"seed": summary["seed"], "variant_minus_base": rows, "robustness": summary}
+
+
+def difference_table(results: list, variant: str) -> str:
+    """P(crash) of ``variant`` minus the base's, per case, one column per seed.
+
+    Parameters
+    ----------
+    results : list of dict
+        :func:`compare` per seed.
+    variant : str
+        One of :data:`VARIANTS`.
+
+    Returns
+    -------
+    str
+        A Markdown table.
+    """
+    lines = ["| case | " + " | ".join(f"seed {r['seed']}: {variant} - base [95 %]"
+                                      for r in results) + " |",
+             "|---|" + "---|" * len(results)]
+    for row in results[0]["variant_minus_base"][variant]:
+        cells = [difference_text(r["variant_minus_base"][variant][row]) for r in results]
+        lines.append(f"| {row} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("folders", nargs="+", type=Path, help="mc robustness output folders")
+    parser.add_argument("--out", type=Path, help="write seed_N.json and robustness_N.json here")
+    args = parser.parse_args(argv)
+    results = [compare(folder) for folder in args.folders]
+    if args.out:
+        args.out.mkdir(parents=True, exist_ok=True)
+        for folder, result in zip(args.folders, results):
+            comparison = {k: v for k, v in result.items() if k != "robustness"}
+            (args.out / f"seed_{result['seed']}.json").write_text(
+                json.dumps(comparison, indent=1, default=str))
+            shutil.copy(folder / "robustness.json", args.out / f"robustness_{result['seed']}.json")
+    for variant in results[0]["variant_minus_base"]:
+        print(f"\n{variant}\n\n{difference_table(results, variant)}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
