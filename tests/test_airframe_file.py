@@ -178,3 +178,17 @@ def test_the_configuration_example_is_the_paper_study_beside_the_power_approach(
     assert (inertia.ixx_kg_m2, inertia.izz_kg_m2, inertia.ixz_kg_m2) == \
         (pa.airframe.ixx_kg_m2, pa.airframe.izz_kg_m2, pa.airframe.ixz_kg_m2)
     assert inertia.lift_flap == paper.airframe.lift_flap and inertia.iyy_kg_m2 == paper.airframe.iyy_kg_m2
+
+
+def test_the_figure_and_the_optimal_escape_fly_the_example(tmp_path, capsys):
+    from windshear.cli.main import main
+
+    assert main(["figure", "4", "--out", str(tmp_path), "--airframe", str(EXAMPLE), "--json"]) == 0
+    figure = json.loads(capsys.readouterr().out)
+    assert main(["figure", "4", "--out", str(tmp_path / "747"), "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["runs"] != figure["runs"]
+    assert main(["optimal", "escape", "--airframe", str(EXAMPLE), "--intervals", "20",
+                 "--strategy", "pitch", "--json"]) == 0
+    escape = json.loads(capsys.readouterr().out)
+    assert escape["airframe"] == airframe_record(load_airframe(EXAMPLE)) and escape["success"]
+    assert "windshear_version" in escape

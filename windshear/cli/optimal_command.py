@@ -170,7 +170,11 @@ def run_escape(args) -> int:
 
         escape_figure(args.plot, {**result, "optimal": optimal})
     if args.json:
-        print_json({**result, "success": True})
+        from windshear.base.provenance import provenance
+        from windshear.symbolic.airframe import airframe_record, default_airframe
+
+        print_json({**provenance(), "airframe": airframe_record(airframe or default_airframe()),
+                    **result, "success": True})
     else:
         print(f"escape at {result['t_escape_s']:.2f} s; optimal h_min {result['h_min_opt_m']:.1f} m "
               f"({result['iterations']} IPOPT iterations, {result['solve_time_s']:.1f} s)")
