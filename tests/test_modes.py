@@ -160,3 +160,37 @@ def test_the_command_prints_the_modes_beside_the_sources(capsys):
     assert "short_period" in capsys.readouterr().out
     assert main(["airframe", "modes", "--gamma", "30"]) == 2
     assert "--gamma" in capsys.readouterr().err
+
+
+def test_given_the_reports_lateral_airframe_our_model_flies_its_lateral_modes():
+    """The lateral equations checked against the report: with its rolling and yawing derivatives
+    and inertia (un-primed and normalised, modal_reference.lateral_overrides), our nonlinear
+    model's Dutch roll, roll subsidence and spiral are the report's; the Dutch roll's damping
+    keeps the side-force difference (our CY_beta and the drag's share of it)."""
+    from windshear.symbolic.airframe import airframe_with_overrides, default_airframe
+    from windshear.symbolic.modal_reference import lateral_overrides
+
+    changed = airframe_with_overrides(lateral_overrides("b747-fc1", default_airframe()))
+    result = modal_comparison("b747-fc1", Aircraft(changed))
+    ours, source = result["ours"], result["source"]
+    assert ours.dutch_roll.omega_rad_s == pytest.approx(source.dutch_roll.omega_rad_s, rel=0.02)
+    assert ours.roll_1_s == pytest.approx(source.roll_1_s, rel=0.03)
+    assert ours.spiral_1_s == pytest.approx(source.spiral_1_s, rel=0.05)
+    swapped = {a["swapped"]: a["modes"] for a in modal_attribution(result)}
+    assert ours.dutch_roll.zeta == pytest.approx(swapped["side force Y"].dutch_roll.zeta, rel=0.05)
+
+
+def test_the_lateral_example_flies_the_reports_lateral_airframe():
+    from pathlib import Path
+
+    from windshear.study.config import load_config
+    from windshear.symbolic.airframe import default_airframe
+    from windshear.symbolic.modal_reference import lateral_overrides
+
+    root = Path(__file__).parent.parent
+    example = load_config(root / "examples" / "lateral_derivatives.toml")
+    paper = load_config(root / "examples" / "paper.toml")
+    assert (example.cases(), example.samples, example.seed, example.settings) == \
+        (paper.cases(), paper.samples, paper.seed, paper.settings)
+    written = example.raw["robustness"]["variants"]["cr2144_lateral"]["airframe"]
+    assert written == pytest.approx(lateral_overrides("b747-fc1", default_airframe()), rel=1e-5)

@@ -169,3 +169,54 @@ def source_blocks(data: dict) -> tuple:
         [e["n_beta"] / speed, e["n_p"], e["n_r"], 0.0],
         [0.0, 1.0, math.tan(theta0), 0.0]])
     return longitudinal, lateral
+
+
+LATERAL_FIELDS = {"beta": ("roll_beta", "yaw_beta"), "p": ("roll_roll_rate", "yaw_roll_rate"),
+                  "r": ("roll_yaw_rate", "yaw_yaw_rate")}
+"""The airframe file's rolling and yawing derivatives, by the motion they respond to."""
+
+
+def lateral_overrides(name: str, airframe) -> dict:
+    """The report's rolling- and yawing-moment stability derivatives and its inertia, as fields
+    of an airframe file (body axes, as our model's), so that our model flies the report's
+    lateral-directional airframe.
+
+    The report's primed dimensional derivatives fold the product of inertia in:
+    ``L' = G (L + (Ixz/Ix) N)``, ``N' = G (N + (Ixz/Iz) L)``, ``G = 1 / (1 - Ixz^2 / (Ix Iz))``.
+    Solving for L and N and normalising with the report's dynamic pressure and our airframe's
+    wing area and span gives ``Cl_beta = L_beta Ix / (q S b)`` and, for the rates, per unit of
+    ``p b / (2 V)``: ``Cl_p = L_p Ix 2 V / (q S b^2)`` (likewise Cn with Iz). The control
+    derivatives are left as the airframe has them.
+
+    Parameters
+    ----------
+    name : str
+        A reference condition (:func:`reference_names`).
+    airframe : Airframe
+        Our airframe (its wing area and span normalise the coefficients).
+
+    Returns
+    -------
+    dict
+        Field name (as in the airframe file, SI) to value: the six derivatives and
+        ``ixx_kg_m2``, ``izz_kg_m2``, ``ixz_kg_m2``.
+    """
+    key, _, condition = name.partition("-")
+    reference_condition(name)  # a clear error for an unknown name
+    data = _read(REFERENCE_FILES[key])["conditions"][condition]
+    i_x, i_z, i_xz = data["ixx_slug_ft2"], data["izz_slug_ft2"], data["ixz_slug_ft2"]
+    g = 1.0 / (1.0 - i_xz**2 / (i_x * i_z))
+    coupling = g * np.array([[1.0, i_xz / i_x], [i_xz / i_z, 1.0]])
+    q_s_b = data["dynamic_pressure_psf"] * airframe.wing_area_m2 / FOOT_M**2 \
+        * airframe.span_m / FOOT_M
+    rate_scale = 2.0 * data["airspeed_ft_s"] / (airframe.span_m / FOOT_M)
+    e = data["lateral"]
+    fields = {}
+    for motion, (roll, yaw) in LATERAL_FIELDS.items():
+        rolling, yawing = np.linalg.solve(coupling, [e[f"l_{motion}"], e[f"n_{motion}"]])
+        scale = rate_scale if motion != "beta" else 1.0
+        fields[roll] = float(rolling * i_x / q_s_b * scale)
+        fields[yaw] = float(yawing * i_z / q_s_b * scale)
+    fields.update(ixx_kg_m2=i_x * SLUG_FT2_KG_M2, izz_kg_m2=i_z * SLUG_FT2_KG_M2,
+                  ixz_kg_m2=i_xz * SLUG_FT2_KG_M2)
+    return fields
