@@ -156,7 +156,7 @@ def test_a_robustness_variant_flies_another_airframe_on_the_same_encounters(tmp_
     assert metadata["airframe"]["name"].startswith("Boeing 747-100, power approach")
     assert "airframe" not in json.loads((out / "base" / "metadata.json").read_text())
     # the docs' comparison script pairs the variant with the base, case by case
-    example = load_example("airframe_configurations")
+    example = load_example("variants_against_base")
     assert example.main([str(out), "--out", str(tmp_path / "data")]) == 0
     pairs = json.loads((tmp_path / "data" / "seed_20070301.json").read_text())
     assert len(pairs["variant_minus_base"]["flaps20_pa"]) == 10

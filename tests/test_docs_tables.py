@@ -258,12 +258,12 @@ def _configurations():
 
 
 def test_the_configuration_tables_are_the_stored_studies(load_example):
-    tables, example = load_example("paper_tables"), load_example("airframe_configurations")
+    tables, example = load_example("paper_tables"), load_example("variants_against_base")
     comparisons, studies = _configurations()
     page = _page("robustness.md")
     assert tables.robustness_crash_table(studies[0]) in page
     assert tables.robustness_verdict_table(studies[0]) in page
-    for variant in example.VARIANTS:
+    for variant in ("flaps20_pa", "flaps20_75", "flaps30_report_inertia"):
         assert example.difference_table(comparisons, variant) in page
     assert [c["seed"] for c in comparisons] == [s["seed"] for s in studies] == \
         list(CONFIGURATION_SEEDS)

@@ -194,3 +194,14 @@ def test_the_lateral_example_flies_the_reports_lateral_airframe():
         (paper.cases(), paper.samples, paper.seed, paper.settings)
     written = example.raw["robustness"]["variants"]["cr2144_lateral"]["airframe"]
     assert written == pytest.approx(lateral_overrides("b747-fc1", default_airframe()), rel=1e-5)
+
+
+def test_the_model_page_shows_the_lateral_check():
+    from pathlib import Path
+
+    from windshear.symbolic.airframe import airframe_with_overrides, default_airframe
+    from windshear.symbolic.modal_reference import lateral_overrides
+
+    changed = airframe_with_overrides(lateral_overrides("b747-fc1", default_airframe()))
+    page = (Path(__file__).parent.parent / "docs" / "model.md").read_text()
+    assert modes_table(modal_comparison("b747-fc1", Aircraft(changed))) in page

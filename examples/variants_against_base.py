@@ -1,16 +1,17 @@
-"""The 747 in two configurations on the same encounters: what the airframe does to the answer.
+"""Each robustness variant against the base study, case by case, on the same encounters.
 
-Reads the folders of ``windshear mc robustness examples/airframe_configurations.toml`` (one per
-seed) and pairs each variant's P(crash) with the base study's (the packaged landing
-configuration), case by case, on the same encounters, pilots and noise (Tango's interval on the
-paired difference, exact McNemar p). Writes one JSON per seed (the paired differences and the
-robustness study's verdicts) and prints the Markdown tables of docs/robustness.md.
+Reads the folders of ``windshear mc robustness`` runs (one per seed; e.g. of
+examples/airframe_configurations.toml or examples/lateral_derivatives.toml) and pairs each
+variant's P(crash) with the base study's, case by case, on the same encounters, pilots and noise
+(Tango's interval on the paired difference, exact McNemar p). Writes one JSON per seed (the
+paired differences) and a copy of each seed's robustness.json, and prints the Markdown tables of
+docs/robustness.md and docs/model.md.
 
     for s in 20070301 12345 987654; do
         windshear mc robustness examples/airframe_configurations.toml \\
             --out results/configurations/seed_$s --seed $s
     done
-    python examples/airframe_configurations.py results/configurations/seed_* \\
+    python examples/variants_against_base.py results/configurations/seed_* \\
         --out docs/data/configurations
 """
 
@@ -28,7 +29,6 @@ from windshear.montecarlo.results import iter_case_tables
 CASES = (("pitch", None), ("dive", 10.0), ("dive", 40.0), ("altitude", 10.0),
          ("altitude", 40.0))
 """The cases compared across configurations (strategy, h_c); a folder must hold them all."""
-VARIANTS = ("flaps20_pa", "flaps20_75", "flaps30_report_inertia")
 
 
 def _label(strategy: str, h_c) -> str:
@@ -56,7 +56,8 @@ def compare(folder: Path) -> dict:
     summary = json.loads((folder / "robustness.json").read_text())
     base = _tables(folder / "base")
     rows = {}
-    for variant in (v for v in VARIANTS if (folder / v).is_dir()):
+    variants = [v["variant"] for v in summary["variants"] if v["variant"] != "base"]
+    for variant in variants:
         tables = _tables(folder / variant)
         rows[variant] = {
             f"{_label(strategy, h_c)}, {'with' if pilot else 'without'} pilot":
@@ -74,7 +75,7 @@ def difference_table(results: list, variant: str) -> str:
     results : list of dict
         :func:`compare` per seed.
     variant : str
-        One of :data:`VARIANTS`.
+        A variant of the robustness study.
 
     Returns
     -------
