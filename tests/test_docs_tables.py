@@ -313,3 +313,18 @@ def test_the_configurations_keep_the_upper_ranking_and_flip_the_20_m_dive():
             assert pitch_dive[(20.0, True)] == expected, (study["seed"], variant["variant"])
         assert all(v == "holds" for r in study["pilot_conclusions"]
                    if r["strategy"] in ("pitch", "altitude") for v in r["agreement"].values())
+
+
+def test_the_lateral_counterfactual_is_the_stored_study_and_moves_nothing(load_example):
+    example = load_example("variants_against_base")
+    comparisons = [_data("lateral", f"seed_{s}.json") for s in CONFIGURATION_SEEDS]
+    studies = [_data("lateral", f"robustness_{s}.json") for s in CONFIGURATION_SEEDS]
+    assert example.difference_table(comparisons, "cr2144_lateral") in _page("model.md")
+    rows = _rows(comparisons, "cr2144_lateral")
+    assert -0.0155 <= min(r["difference"] for r in rows) and max(r["difference"] for r in rows) \
+        <= 0.0 and sum(map(_excludes_zero, rows)) == 5
+    assert all(r["difference"] < 0 for r in rows if _excludes_zero(r))
+    for study in studies:
+        verdicts = study["conclusions"] + study["pilot_conclusions"]
+        assert len(verdicts) == 81
+        assert sum(r["agreement"]["cr2144_lateral"] != "holds" for r in verdicts) == 1
