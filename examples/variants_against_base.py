@@ -39,24 +39,27 @@ def _tables(folder: Path) -> dict:
     return {table_case(table): table for table in iter_case_tables(folder / "samples.csv")}
 
 
-def compare(folder: Path) -> dict:
-    """Each variant minus the base, per case and pilot setting, for one seed's robustness folder.
+def compare(folder: Path, reference: str = "base") -> dict:
+    """Each variant minus the reference, per case and pilot setting, for one seed's robustness
+    folder.
 
     Parameters
     ----------
     folder : pathlib.Path
         The output folder of one ``mc robustness`` run.
+    reference : str
+        The study every variant is paired with: ``base`` or one of the variants.
 
     Returns
     -------
     dict
-        ``seed``, ``variant_minus_base`` (variant to row to paired difference) and the study's
-        ``robustness`` summary.
+        ``seed``, ``reference``, ``variant_minus_base`` (variant to row to paired difference with
+        the reference) and the study's ``robustness`` summary.
     """
     summary = json.loads((folder / "robustness.json").read_text())
-    base = _tables(folder / "base")
+    base = _tables(folder / reference)
     rows = {}
-    variants = [v["variant"] for v in summary["variants"] if v["variant"] != "base"]
+    variants = [v["variant"] for v in summary["variants"] if v["variant"] not in ("base", reference)]
     for variant in variants:
         tables = _tables(folder / variant)
         rows[variant] = {
@@ -64,11 +67,12 @@ def compare(folder: Path) -> dict:
                 paired_crash_difference(tables[(strategy, h_c, pilot)],
                                         base[(strategy, h_c, pilot)])
             for strategy, h_c in CASES for pilot in (True, False)}
-    return {"seed": summary["seed"], "variant_minus_base": rows, "robustness": summary}
+    return {"seed": summary["seed"], "reference": reference, "variant_minus_base": rows,
+            "robustness": summary}
 
 
 def difference_table(results: list, variant: str) -> str:
-    """P(crash) of ``variant`` minus the base's, per case, one column per seed.
+    """P(crash) of ``variant`` minus the reference's (the base's), per case, one column per seed.
 
     Parameters
     ----------
@@ -82,7 +86,8 @@ def difference_table(results: list, variant: str) -> str:
     str
         A Markdown table.
     """
-    lines = ["| case | " + " | ".join(f"seed {r['seed']}: {variant} - base [95 %]"
+    reference = results[0].get("reference", "base")
+    lines = ["| case | " + " | ".join(f"seed {r['seed']}: {variant} - {reference} [95 %]"
                                       for r in results) + " |",
              "|---|" + "---|" * len(results)]
     for row in results[0]["variant_minus_base"][variant]:
@@ -95,8 +100,10 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("folders", nargs="+", type=Path, help="mc robustness output folders")
     parser.add_argument("--out", type=Path, help="write seed_N.json and robustness_N.json here")
+    parser.add_argument("--reference", default="base",
+                        help="the study every variant is paired with (default base)")
     args = parser.parse_args(argv)
-    results = [compare(folder) for folder in args.folders]
+    results = [compare(folder, args.reference) for folder in args.folders]
     if args.out:
         args.out.mkdir(parents=True, exist_ok=True)
         for folder, result in zip(args.folders, results):
