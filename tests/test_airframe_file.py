@@ -192,3 +192,26 @@ def test_the_figure_and_the_optimal_escape_fly_the_example(tmp_path, capsys):
     escape = json.loads(capsys.readouterr().out)
     assert escape["airframe"] == airframe_record(load_airframe(EXAMPLE)) and escape["success"]
     assert "windshear_version" in escape
+
+
+def test_the_characteristics_are_the_airframes_by_hand():
+    from windshear.base.units import STANDARD_GRAVITY_M_S2
+    from windshear.symbolic.airframe_characteristics import (
+        airframe_characteristics,
+        characteristics_table,
+    )
+
+    a = default_airframe()
+    c = airframe_characteristics(a, 75.0)
+    assert c["wing_loading_n_m2"] == pytest.approx(a.mass_kg * STANDARD_GRAVITY_M_S2
+                                                   / a.wing_area_m2)
+    # at the stall speed, sea-level dynamic pressure times S times CL_max carries the weight
+    lift = 0.5 * 1.225 * c["stall_speed_m_s"] ** 2 * a.wing_area_m2 * c["lift_max"]
+    assert lift == pytest.approx(a.weight_n)
+    assert c["approach_over_stall"] == pytest.approx(75.0 / c["stall_speed_m_s"])
+    assert c["static_thrust_to_weight"] == pytest.approx(4 * 193497.6 / a.weight_n)
+    example = load_airframe(EXAMPLE)
+    table = characteristics_table({"landing, flaps 30 (base)": (a, 75.0),
+                                   "power approach, flaps 20 (flaps20_pa)": (example, 84.73),
+                                   "flaps 20 at 75 m/s (flaps20_75)": (example, 75.0)})
+    assert table in (ROOT / "docs" / "robustness.md").read_text()
