@@ -99,18 +99,24 @@ def difference_table(results: list, variant: str) -> str:
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("folders", nargs="+", type=Path, help="mc robustness output folders")
-    parser.add_argument("--out", type=Path, help="write seed_N.json and robustness_N.json here")
+    parser.add_argument("--out", type=Path, help="write seed_N.json (seed_N_vs_REFERENCE.json with "
+                        "--reference) and robustness_N.json here")
     parser.add_argument("--reference", default="base",
                         help="the study every variant is paired with (default base)")
+    parser.add_argument("--no-copy", action="store_true",
+                        help="write only the paired differences, not each seed's robustness.json")
     args = parser.parse_args(argv)
     results = [compare(folder, args.reference) for folder in args.folders]
     if args.out:
         args.out.mkdir(parents=True, exist_ok=True)
         for folder, result in zip(args.folders, results):
             comparison = {k: v for k, v in result.items() if k != "robustness"}
-            (args.out / f"seed_{result['seed']}.json").write_text(
+            suffix = "" if args.reference == "base" else f"_vs_{args.reference}"
+            (args.out / f"seed_{result['seed']}{suffix}.json").write_text(
                 json.dumps(comparison, indent=1, default=str))
-            shutil.copy(folder / "robustness.json", args.out / f"robustness_{result['seed']}.json")
+            if not args.no_copy:
+                shutil.copy(folder / "robustness.json",
+                            args.out / f"robustness_{result['seed']}.json")
     for variant in results[0]["variant_minus_base"]:
         print(f"\n{variant}\n\n{difference_table(results, variant)}")
     return 0
