@@ -328,3 +328,35 @@ def test_the_lateral_counterfactual_is_the_stored_study_and_moves_nothing(load_e
         verdicts = study["conclusions"] + study["pilot_conclusions"]
         assert len(verdicts) == 81
         assert sum(r["agreement"]["cr2144_lateral"] != "holds" for r in verdicts) == 1
+
+
+def test_the_flap20_terms_are_the_stored_studies(load_example):
+    vb = load_example("variants_against_base")
+    studies = {}
+    for suffix, variant in (("", "flaps30_84"), ("_vs_flaps30_84", "flap20_lift_84"),
+                            ("_vs_flaps30_84", "flap20_drag_84"),
+                            ("_vs_flaps30_84", "flap20_moment_84")):
+        studies[variant] = [_data("flap20_terms", f"seed_{s}{suffix}.json")
+                            for s in CONFIGURATION_SEEDS]
+    page = _page("robustness.md")
+    for variant in ("flaps30_84", "flap20_lift_84"):
+        assert vb.difference_table(studies[variant], variant) in page
+
+    def span(variant, prefix=""):
+        rows = _rows(studies[variant], variant, prefix)
+        return (min(r["difference"] for r in rows), max(r["difference"] for r in rows),
+                sum(map(_excludes_zero, rows)))
+
+    low, high, significant = span("flaps30_84")
+    assert -0.2595 <= low and high <= 0.0 and significant == 24
+    low, high, significant = span("flap20_lift_84")
+    assert 0.0845 <= low and high <= 0.8635 and significant == 30
+    assert 0.8165 <= span("flap20_lift_84", "dive 10 m")[0]
+    low, high, _ = span("flap20_drag_84")
+    assert -0.1115 <= low and high <= 0.0175
+    low, high, _ = span("flap20_drag_84", "dive 10 m")
+    assert -0.1115 <= low and high <= -0.0765
+    low, high, _ = span("flap20_moment_84")
+    assert -0.0915 <= low and high <= 0.0065
+    low, high, _ = span("flap20_moment_84", "altitude 40 m, with pilot")
+    assert -0.0915 <= low and high <= -0.0685
