@@ -215,3 +215,20 @@ def test_the_characteristics_are_the_airframes_by_hand():
                                    "power approach, flaps 20 (flaps20_pa)": (example, 84.73),
                                    "flaps 20 at 75 m/s (flaps20_75)": (example, 75.0)})
     assert table in (ROOT / "docs" / "robustness.md").read_text()
+
+
+def test_the_flap_term_example_changes_one_term_at_the_power_approach_speed():
+    from windshear.study.config import load_config
+
+    example = load_config(ROOT / "examples" / "flap20_terms.toml")
+    flaps20 = load_airframe(EXAMPLE)
+    reference = example.variant("flaps30_84")
+    assert reference.airframe == default_airframe()
+    for name, field in (("flap20_lift_84", "lift_flap"), ("flap20_drag_84", "drag_flap"),
+                        ("flap20_moment_84", "pitch_flap")):
+        variant = example.variant(name)
+        assert variant.settings == reference.settings
+        assert variant.settings.approach_airspeed_m_s == pytest.approx(84.73)
+        changed = {f.name for f in fields(Airframe)
+                   if getattr(variant.airframe, f.name) != getattr(reference.airframe, f.name)}
+        assert changed == {field} and getattr(variant.airframe, field) == getattr(flaps20, field)

@@ -16,7 +16,7 @@ from windshear.base.units import STANDARD_GRAVITY_M_S2
 from windshear.symbolic.aircraft import Aircraft
 from windshear.symbolic.atmosphere import density_kg_m3
 from windshear.symbolic.modal_reference import (
-    ReferenceError,
+    ReferenceConditionError,
     reference_condition,
     reference_names,
 )
@@ -123,6 +123,14 @@ def test_the_lateral_difference_is_the_moment_derivatives(fc1):
     source, ours = fc1["source"].roll_1_s, fc1["ours"].roll_1_s
     assert rows["rolling moment L'"].roll_1_s == pytest.approx(ours, rel=0.2)
     assert rows["side force Y"].roll_1_s == pytest.approx(source, rel=0.02)
+    # the yawing-moment row takes the Dutch roll's damping nearly to ours; the side force moves
+    # only the damping by more than 2 % (docs/model.md)
+    ours_dr, source_dr = fc1["ours"].dutch_roll, fc1["source"].dutch_roll
+    assert rows["yawing moment N'"].dutch_roll.zeta == pytest.approx(ours_dr.zeta, rel=0.05)
+    side = rows["side force Y"]
+    assert side.dutch_roll.zeta > 1.15 * source_dr.zeta
+    assert side.dutch_roll.omega_rad_s == pytest.approx(source_dr.omega_rad_s, rel=0.02)
+    assert side.spiral_1_s == pytest.approx(fc1["source"].spiral_1_s, rel=0.02)
     every = rows["every row (our linearised model)"]
     assert every.dutch_roll.omega_rad_s == pytest.approx(fc1["ours"].dutch_roll.omega_rad_s)
 
@@ -136,7 +144,7 @@ def test_the_model_page_shows_the_computed_tables(fc1):
 
 
 def test_a_bad_reference_is_refused_with_the_allowed_names():
-    with pytest.raises(ReferenceError, match="b747-fc1"):
+    with pytest.raises(ReferenceConditionError, match="b747-fc1"):
         reference_condition("b747-fc9")
 
 

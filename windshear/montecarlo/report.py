@@ -85,11 +85,11 @@ def aero_data_limit_deg(airframe=None) -> float:
     -------
     float
     """
-    from windshear.symbolic.airframe import default_airframe
-    from windshear.symbolic.envelope import beyond_aerodynamic_data_rad
+    from windshear.symbolic.airframe import airframe_record, default_airframe
 
-    a = airframe if airframe is not None else default_airframe()
-    return float(np.degrees(beyond_aerodynamic_data_rad(a.alpha_star_rad, a.alpha_stall_rad)))
+    # one formula: the record a study keeps of its airframe carries the same limit
+    return airframe_record(airframe if airframe is not None else default_airframe())[
+        "aero_data_limit_deg"]
 
 
 def study_aero_data_limit_deg(samples_path) -> float:

@@ -429,16 +429,8 @@ def _check_physical(a: Airframe, source: str) -> None:
     def fail(field: str, message: str):
         raise AirframeError(f"{source}: field '{file_field_name(field)}' {message}")
 
-    for field in ("wing_area_m2", "span_m", "chord_m", "mass_kg", "ixx_kg_m2", "iyy_kg_m2",
-                  "izz_kg_m2", "static_thrust_per_engine_n", "engine_time_constant_s",
-                  "elevator_rate_rad_s", "aileron_rate_rad_s", "rudder_rate_rad_s",
-                  "aileron_max_rad", "rudder_max_rad", "lift_alpha", "flat_plate_drag",
-                  "post_stall_blend_rad"):
-        value = getattr(a, field)
-        if value <= 0.0:
-            fail(field, f"must be positive, got {value:g}")
-    if a.engine_count < 1:
-        fail("engine_count", f"must be at least 1, got {a.engine_count}")
+    # each field's own range was checked against the schema (airframe_schema.FIELDS); these are
+    # the relations between fields
     if a.ixx_kg_m2 * a.izz_kg_m2 <= a.ixz_kg_m2**2:
         fail("ixz_kg_m2", "makes the inertia tensor singular or indefinite (need Ixx Izz > Ixz^2)")
     i_x, i_y, i_z = a.ixx_kg_m2, a.iyy_kg_m2, a.izz_kg_m2

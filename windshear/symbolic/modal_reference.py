@@ -38,7 +38,7 @@ SOURCE = ("Heffley, R. K. and Jewell, W. F., Aircraft Handling Qualities Data, N
           "(1972)")
 
 
-class ReferenceError(ValueError):
+class ReferenceConditionError(ValueError):
     """An unknown reference condition."""
 
 
@@ -93,7 +93,7 @@ def reference_names() -> tuple:
 
 def _read(file_name: str) -> dict:
     path = Path(str(resources.files("windshear.symbolic").joinpath(f"data/{file_name}")))
-    return read_toml(path, ReferenceError, "reference data")
+    return read_toml(path, ReferenceConditionError, "reference data")
 
 
 def reference_condition(name: str) -> ReferenceCondition:
@@ -106,7 +106,7 @@ def reference_condition(name: str) -> ReferenceCondition:
 
     Raises
     ------
-    ReferenceError
+    ReferenceConditionError
         Naming the allowed names.
 
     Returns
@@ -116,7 +116,7 @@ def reference_condition(name: str) -> ReferenceCondition:
     key, _, condition = name.partition("-")
     raw = _read(REFERENCE_FILES[key]) if key in REFERENCE_FILES else {"conditions": {}}
     if condition not in raw["conditions"]:
-        raise ReferenceError(f"reference {name!r} is unknown; allowed: "
+        raise ReferenceConditionError(f"reference {name!r} is unknown; allowed: "
                              f"{', '.join(reference_names())}")
     data = raw["conditions"][condition]
     inertia = tuple(data[f"{axis}_slug_ft2"] * SLUG_FT2_KG_M2 for axis in ("ixx", "iyy", "izz", "ixz"))
