@@ -43,7 +43,7 @@ def _options(parser) -> dict:
 
 
 def test_the_table_covers_every_subcommand():
-    assert len(COMMANDS) == 20 and LONG | RESUMABLE | CONFIGURED <= set(COMMANDS)
+    assert len(COMMANDS) == 21 and LONG | RESUMABLE | CONFIGURED <= set(COMMANDS)
     assert DISTRIBUTED <= LONG
 
 
@@ -128,9 +128,10 @@ def test_the_demo_table_says_why_n_is_below_the_samples_and_gives_limits():
     assert "[0.030, 0.240]" in line and line.endswith("1 no alarm")
 
 
-NOT_FLYING = {"mc report", "mc conclusions", "optimal abort-landing"}
+NOT_FLYING = {"mc report", "mc conclusions", "optimal abort-landing", "version"}
 """Commands without --airframe: two read a study folder (whose configuration names its airframe),
-and the abort landing is the point-mass benchmark of its own published aircraft."""
+the abort landing is the point-mass benchmark of its own published aircraft, and the version's
+fingerprint is that of the packaged model."""
 
 
 @pytest.mark.parametrize("command", sorted(set(COMMANDS) - NOT_FLYING))

@@ -81,7 +81,9 @@ def test_a_conclusion_that_differs_between_studies_is_not_stable():
                             "seed2": synthetic_study(altitude_best, seed=2),
                             "seed3": synthetic_study(altitude_worst, seed=3)})
     a = next(c for c in result["conclusions"] if c["id"] == "a")
-    assert not a["stable"] and a["verdict"] == "depends on the study"
+    # the seeds disagree far beyond sampling: heterogeneity rejects, whatever the pooled verdict
+    assert not a["stable"] and a["heterogeneity"]["p"] < 1e-6
+    assert not a["per_seed_verdicts_agree"]
     assert [row["verdict"] for row in a["per_study"]] == ["reproduced", "not reproduced",
                                                           "reproduced"]
     assert [row["seed"] for row in a["per_study"]] == [1, 2, 3]
@@ -194,6 +196,16 @@ def test_mc_conclusions_on_two_study_folders(tmp_path, capsys, small_studies):
                                                         "fig11"]
     for conclusion in payload["conclusions"]:
         assert [row["seed"] for row in conclusion["per_study"]] == [3, 4]
-        assert conclusion["stable"] == (len({r["verdict"] for r in conclusion["per_study"]}) == 1)
+        assert conclusion["stable"] == (conclusion["heterogeneity"]["p"] >= 0.05)
+        assert conclusion["pooled"]["verdict"] == conclusion["verdict"]
+        pooled_n = [c["n"] for c in conclusion["pooled"]["cells"] if conclusion["id"] != "fig11"]
+        seed_n = [[c["n"] for part in row["parts"] for c in part["cells"]]
+                  for row in conclusion["per_study"]]
+        assert pooled_n == [sum(ns) for ns in zip(*seed_n)] or conclusion["id"] == "fig11"
+    assert payload["seeds"] == [3, 4] and payload["model_fingerprint"]
+    # one seed twice (here through a symlink) is one folder, not two seeds
+    (tmp_path / "again").symlink_to(folders[0])
+    assert main(["mc", "conclusions", folders[0], str(tmp_path / "again")]) == 2
+    assert "same folder" in capsys.readouterr().err
     assert main(["mc", "conclusions", str(tmp_path / "nothing")]) == 2
     assert "not a finished study folder" in capsys.readouterr().err

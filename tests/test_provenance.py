@@ -36,3 +36,43 @@ def test_a_study_records_it(tmp_path):
                 "platform", "seed", "configuration_sha256"):
         assert key in metadata, key
     assert metadata["configuration_sha256"] == configuration_sha256(config.raw)
+
+
+def test_version_json_gives_the_version_commit_and_fingerprint(capsys):
+    import json
+
+    from windshear import __version__
+    from windshear.cli.main import main
+
+    assert main(["version", "--json", "--parts"]) == 0
+    record = json.loads(capsys.readouterr().out)
+    assert record["version"] == __version__
+    assert record["git_commit"] is None or len(record["git_commit"].split("+")[0]) == 40
+    assert len(record["model_fingerprint"]) == 16
+    assert set(record["fingerprint_parts"]) == {"closed_loop", "settings", "airframe", "sampling",
+                                                "flown_runs"}
+
+
+def test_the_fingerprint_moves_with_the_model_and_not_without(monkeypatch):
+    from windshear.guidance import settings as settings_module
+    from windshear.study import fingerprint
+
+    before = fingerprint.fingerprint_parts()
+    assert fingerprint.fingerprint_parts() == before  # the same model, the same hash
+    # a default that decides every run (the alarm's threshold) moves it
+    defaults = settings_module.GuidanceSettings
+    monkeypatch.setattr(settings_module, "GuidanceSettings",
+                        lambda **kw: defaults(**{"f_factor_threshold": 0.12, **kw}))
+    monkeypatch.setattr("windshear.guidance.settings.GuidanceSettings",
+                        settings_module.GuidanceSettings)
+    after = fingerprint.fingerprint_parts()
+    assert after["settings"] != before["settings"]
+    assert after["closed_loop"] != before["closed_loop"]
+
+
+def test_every_stored_result_records_the_commit_and_fingerprint():
+    from windshear.study.fingerprint import model_fingerprint, provenance
+
+    record = provenance(seed=3, configuration={"study": {"seed": 3}})
+    assert record["model_fingerprint"] == model_fingerprint()
+    assert "git_commit" in record and record["seed"] == 3

@@ -1,66 +1,102 @@
-"""``windshear mc conclusions``: the paper's conclusions checked on several study folders.
+"""``windshear mc conclusions``: the paper's conclusions checked on the pooled runs of several
+independent seeds (:mod:`windshear.analyses.pooling`).
 
-Each folder (an independent seed, or another model) gets every conclusion's verdict; a
-conclusion is *stable* when all folders give it the same verdict, and its overall verdict is
-then that one, else "depends on the study".
+Each conclusion's verdict is the pooled evidence's; it is *stable* when no cell's estimates
+differ between the seeds more than sampling explains (the heterogeneity test, Bonferroni over
+the conclusion's cells). The verdict of each seed alone stays as detail.
 """
 
 from __future__ import annotations
 
-from windshear.analyses.conclusions import CONFIDENCE, EQUIVALENCE_MARGIN, check_study, roll_up
-from windshear.analyses.hypotheses import StudyCases
-from windshear.base.provenance import configuration_sha256, provenance
+from windshear.analyses.conclusions import CONFIDENCE, EQUIVALENCE_MARGIN, roll_up
+from windshear.analyses.pooling import check_poolable, pooled_conclusions
+from windshear.base.provenance import configuration_sha256
+from windshear.study.fingerprint import provenance
+
+
+def _summed_fig11(outcomes: dict) -> dict:
+    """Fig. 11's counts of several seeds added (their noise seeds are distinct draws)."""
+    total = {}
+    for per_seed in outcomes.values():
+        for encounter, counts in per_seed.items():
+            entry = total.setdefault(encounter, {k: 0 for k in counts})
+            for key, value in counts.items():
+                entry[key] += value
+    return total
+
+
+def _fig11_extra(fig11: dict | None, confidence: float):
+    from windshear.analyses.fig11 import fig11_conclusion
+
+    def extra(name):
+        if not fig11:
+            return []
+        outcomes = _summed_fig11(fig11) if name is None else fig11.get(name)
+        return [fig11_conclusion(outcomes, confidence)] if outcomes else []
+    return extra
+
+
+def _conclusion_entry(identifier: str, per_seed: dict, pooled: dict) -> dict:
+    conclusion = pooled[identifier]
+    rows = [{"study": name, "seed": seed, "verdict": results[identifier]["verdict"],
+             "parts": results[identifier]["parts"]}
+            for name, (seed, results) in per_seed.items()]
+    heterogeneity = conclusion["heterogeneity"]
+    return {"id": identifier, "statement": conclusion["statement"],
+            "verdict": conclusion["verdict"], "stable": not heterogeneity["significant"],
+            "pooled": {"verdict": conclusion["verdict"], "parts": conclusion["parts"],
+                       "cells": [cell for part in conclusion["parts"] for cell in part["cells"]]},
+            "heterogeneity": heterogeneity,
+            "per_seed_verdicts_agree": len({row["verdict"] for row in rows}) == 1,
+            "per_study": rows}
 
 
 def check_folders(frames: dict, confidence: float = CONFIDENCE, margin: float = EQUIVALENCE_MARGIN,
                   fig11: dict | None = None) -> dict:
-    """The conclusions over several studies, with their stability across them.
+    """The conclusions on the pooled runs of several seeds, with their heterogeneity.
 
     Parameters
     ----------
     frames : dict
-        Folder name -> per-run table (:func:`windshear.montecarlo.load_study_frame`).
+        Folder name -> per-run table (:func:`windshear.montecarlo.load_study_frame`), one per
+        independent seed of one study (:func:`windshear.analyses.pooling.check_poolable`).
     confidence : float
         Family-wise level of each part.
     margin : float
         Equivalence margin of "insensitive" and "statistically the same".
     fig11 : dict, optional
-        Folder name -> the Fig. 11 conclusion of :func:`windshear.analyses.fig11.fig11_conclusion`
-        for that folder's model, appended to its conclusions.
+        Folder name -> Fig. 11's counts for that folder's noise seeds
+        (:func:`windshear.analyses.fig11.fly_fig11`); pooled by adding them.
 
     Returns
     -------
     dict
-        ``{"conclusions": [{"id", "statement", "verdict", "stable", "per_study": [{"study",
-        "seed", "verdict", "parts"}]}], "confidence", "margin"}``, with the provenance and each
-        study's seed and configuration hash (``studies``).
+        ``{"conclusions": [{"id", "statement", "verdict", "stable", "pooled": {"verdict",
+        "parts", "cells"}, "heterogeneity": {"p", "method", "cells", "significant"},
+        "per_seed_verdicts_agree", "per_study": [{"study", "seed", "verdict", "parts"}]}],
+        "confidence", "margin", "seeds", "studies"}`` with the provenance.
+
+    Raises
+    ------
+    windshear.analyses.pooling.PoolingError
+        When the folders are not independent seeds of one study.
     """
-    per_study = {}
-    for name, frame in frames.items():
-        cases = StudyCases(frame)
-        results = check_study(cases, confidence, margin)
-        if fig11 is not None and name in fig11:
-            results.append(fig11[name])
-        per_study[name] = (cases.metadata.get("seed"), {r["id"]: r for r in results})
-    identifiers = list(next(iter(per_study.values()))[1]) if per_study else []
-    conclusions = []
-    for identifier in identifiers:
-        rows = [{"study": name, "seed": seed, "verdict": results[identifier]["verdict"],
-                 "parts": results[identifier]["parts"]}
-                for name, (seed, results) in per_study.items()]
-        verdicts = {row["verdict"] for row in rows}
-        statement = next(iter(per_study.values()))[1][identifier]["statement"]
-        conclusions.append({"id": identifier, "statement": statement,
-                            "verdict": verdicts.pop() if len(verdicts) == 1 else
-                            "depends on the study",
-                            "stable": len({row["verdict"] for row in rows}) == 1,
-                            "per_study": rows})
     recorded = {name: frame.attrs.get("windshear", {}) for name, frame in frames.items()}
-    studies = {name: {"seed": meta.get("seed"),
-                      "configuration_sha256": configuration_sha256(meta.get("configuration", {}))}
+    check_poolable(recorded)
+    per_seed_results, pooled = pooled_conclusions(frames, confidence, margin,
+                                                  _fig11_extra(fig11, confidence))
+    per_seed = {name: (recorded[name].get("seed"), results)
+                for name, results in per_seed_results.items()}
+    conclusions = [_conclusion_entry(identifier, per_seed, pooled) for identifier in pooled]
+    studies = {name: {"seed": meta.get("seed"), "samples": meta.get("samples"),
+                      "configuration_sha256": configuration_sha256(meta.get("configuration", {})),
+                      "windshear_version": meta.get("windshear_version"),
+                      "git_commit": meta.get("git_commit"),
+                      "model_fingerprint": meta.get("model_fingerprint")}
                for name, meta in recorded.items()}
-    return {**provenance(), "studies": studies, "conclusions": conclusions,
-            "confidence": confidence, "margin": margin}
+    return {**provenance(), "studies": studies, "seeds": [s["seed"] for s in studies.values()],
+            "conclusions": conclusions, "confidence": confidence, "margin": margin,
+            "pooling": "runs of all seeds pooled; heterogeneity by homogeneity_test"}
 
 
 def _cell_line(cell: dict) -> str:
@@ -70,7 +106,8 @@ def _cell_line(cell: dict) -> str:
 
 
 def text_report(result: dict, detail: bool = False) -> str:
-    """The check as text: one line per conclusion and study, and with ``detail`` every cell.
+    """The check as text: each conclusion's pooled verdict and heterogeneity, its per-seed
+    verdicts, and with ``detail`` every pooled cell and each seed's parts.
 
     Parameters
     ----------
@@ -84,18 +121,23 @@ def text_report(result: dict, detail: bool = False) -> str:
     str
         The report.
     """
-    lines = []
+    seeds = len(result.get("seeds", []))
+    lines = [f"pooled over {seeds} seed{'s' if seeds != 1 else ''}: "
+             f"{', '.join(str(s) for s in result.get('seeds', []))}"]
     for conclusion in result["conclusions"]:
-        stable = "stable" if conclusion["stable"] else "NOT stable across the studies"
-        lines.append(f"({conclusion['id']}) {conclusion['verdict']} ({stable}): "
+        heterogeneity = conclusion["heterogeneity"]
+        stable = ("stable" if conclusion["stable"] else "NOT stable: the seeds differ")
+        lines.append(f"({conclusion['id']}) {conclusion['verdict']} ({stable}, heterogeneity "
+                     f"p = {heterogeneity['p']:.3g} over {heterogeneity['cells']} cells): "
                      f"{conclusion['statement']}")
-        for row in conclusion["per_study"]:
-            lines.append(f"    {row['study']} (seed {row['seed']}): {row['verdict']}")
-            for part in row["parts"] if detail else ():
-                lines.append(f"    - {part['verdict']}: {part['description']}")
-                lines.extend(_cell_line(cell) for cell in part["cells"])
+        for part in conclusion["pooled"]["parts"] if detail else ():
+            lines.append(f"    - pooled {part['verdict']}: {part['description']}")
+            lines.extend(_cell_line(cell) for cell in part["cells"])
+        per_seed = ", ".join(f"{row['seed']}: {row['verdict']}" for row in conclusion["per_study"])
+        lines.append(f"    each seed alone: {per_seed}")
     lines.append(f"(parts simultaneous at {100 * result['confidence']:g} % by Bonferroni over their "
-                 f"cells; equivalence margin {result['margin']:g}; paired Tango intervals)")
+                 f"cells; equivalence margin {result['margin']:g}; paired Tango intervals and "
+                 f"exact McNemar tests on the pooled pairs)")
     return "\n".join(lines)
 
 
@@ -132,8 +174,8 @@ def part_text(part: dict) -> str:
 
 
 def markdown_summary(result: dict) -> str:
-    """The check as the Markdown tables of docs/results.md: each conclusion's verdict per study
-    and whether it is stable, then each part's verdict per study.
+    """The check as the Markdown tables of docs/results.md: each conclusion's pooled verdict and
+    heterogeneity, then each part's pooled verdict, then each seed's verdicts.
 
     Parameters
     ----------
@@ -145,19 +187,20 @@ def markdown_summary(result: dict) -> str:
     str
         Markdown tables.
     """
-    studies = [row["study"] for row in result["conclusions"][0]["per_study"]]
     seeds = [f"seed {row['seed']}" for row in result["conclusions"][0]["per_study"]]
-    lines = ["| | the paper's claim | " + " | ".join(seeds) + " | the same in every study |",
-             "|---|---|" + "---|" * len(studies) + "---|"]
+    lines = [f"| | the paper's claim | pooled verdict ({len(seeds)} seeds) | heterogeneity p | "
+             f"stable |", "|---|---|---|---|---|"]
     for c in result["conclusions"]:
-        verdicts = " | ".join(row["verdict"] for row in c["per_study"])
-        lines.append(f"| ({c['id']}) | {c['statement']} | {verdicts} | "
-                     f"{'yes' if c['stable'] else 'no'} |")
-    lines += ["", "| | part | " + " | ".join(seeds) + " |", "|---|---|" + "---|" * len(studies)]
+        lines.append(f"| ({c['id']}) | {c['statement']} | {c['verdict']} | "
+                     f"{c['heterogeneity']['p']:.2f} | {'yes' if c['stable'] else 'no'} |")
+    lines += ["", "| | part | pooled |", "|---|---|---|"]
     for c in result["conclusions"]:
-        for k, part in enumerate(c["per_study"][0]["parts"]):
-            texts = " | ".join(part_text(row["parts"][k]) for row in c["per_study"])
-            lines.append(f"| ({c['id']}) | {part['description']} | {texts} |")
+        for part in c["pooled"]["parts"]:
+            lines.append(f"| ({c['id']}) | {part['description']} | {part_text(part)} |")
+    lines += ["", "| | " + " | ".join(seeds) + " |", "|---|" + "---|" * len(seeds)]
+    for c in result["conclusions"]:
+        lines.append(f"| ({c['id']}) | " + " | ".join(row["verdict"] for row in c["per_study"])
+                     + " |")
     return "\n".join(lines)
 
 

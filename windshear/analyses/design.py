@@ -27,12 +27,12 @@ import numpy as np
 
 from windshear.analyses.variants import table_case
 from windshear.base.encounter import DEFAULT_COMMANDED_ALTITUDE_M
-from windshear.base.provenance import provenance
 from windshear.guidance.outcome import escape_h_min, escapes, lost
 from windshear.montecarlo.pairing import paired_crash_difference
 from windshear.montecarlo.results import iter_case_tables
 from windshear.montecarlo.statistics import clopper_pearson
 from windshear.study.config import StudyConfig
+from windshear.study.fingerprint import provenance
 from windshear.study.owned_files import refuse_foreign, write_owned_json
 from windshear.study.plan import StudyFolderError
 

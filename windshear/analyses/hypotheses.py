@@ -139,6 +139,7 @@ def _paired(cases: StudyCases, a, b, event: str, confidence: float) -> dict:
             "p_a": float(event_a[both].mean()) if result["n"] else math.nan,
             "p_b": float(event_b[both].mean()) if result["n"] else math.nan,
             "difference": result["difference"], "ci": list(result["ci"]),
+            "only_a": result["only_a"], "only_b": result["only_b"],
             "mcnemar_p": result["mcnemar_p"], "confidence": confidence}
 
 
@@ -246,6 +247,7 @@ def larger_effect(cases: StudyCases, first: tuple, second: tuple, event: str,
     return {"a": f"{describe(first[0])} - {describe(first[1])}",
             "b": f"{describe(second[0])} - {describe(second[1])}", "event": event, "n": n,
             "difference": mean, "ci": [low, high], "confidence": confidence,
+            "score_variance": float(score.var()) if n else math.nan,
             "claim": f"the effect on P({event}) larger at {describe(first[0])} than at "
                      f"{describe(second[0])}",
             "verdict": HOLDS if low > 0 else CONTRADICTED if high < 0 else INCONCLUSIVE}
@@ -287,7 +289,8 @@ def matches_published(cases: StudyCases, case, event: str, published: float, run
     result = independent_difference(k, n, round(published * runs), runs, confidence)
     low, high = result["ci"][0] - rounding, result["ci"][1] + rounding
     return {"a": describe(case), "b": f"published {published:g}", "event": event, "n": n,
-            "p_a": k / n if n else math.nan, "p_b": published, "difference": k / n - published,
+            "events": k, "p_a": k / n if n else math.nan, "p_b": published,
+            "difference": k / n - published if n else math.nan,
             "ci": [low, high], "confidence": confidence,
             "claim": f"P({event}) of {describe(case)} = {published:g} (paper, ~{runs} runs)",
             "verdict": HOLDS if low <= 0 <= high else CONTRADICTED}
@@ -313,6 +316,7 @@ def proportion_side(crashes: int, runs: int, above: bool, confidence: float) -> 
     low, high = clopper_pearson(crashes, runs, confidence)
     holds = low > 0.5 if above else high < 0.5
     against = high < 0.5 if above else low > 0.5
-    return {"n": runs, "p_a": crashes / runs if runs else math.nan, "ci": [low, high],
+    return {"n": runs, "events": crashes, "p_a": crashes / runs if runs else math.nan,
+            "ci": [low, high],
             "confidence": confidence,
             "verdict": HOLDS if holds else CONTRADICTED if against else INCONCLUSIVE}

@@ -45,12 +45,12 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import stats
 
-from windshear.base.provenance import provenance
 from windshear.guidance.outcome import lost, lost_without_alarm, without_outcome
 from windshear.guidance.strategies import parse_strategy
 from windshear.montecarlo.chunks import process_runner
 from windshear.montecarlo.statistics import mean_interval
 from windshear.study.config import StudyConfig
+from windshear.study.fingerprint import provenance
 from windshear.study.sampling import draw_pilot, draw_sample
 from windshear.symbolic.microburst import PARAMETER_NAMES
 

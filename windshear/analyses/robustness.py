@@ -24,11 +24,11 @@ from pathlib import Path
 
 from windshear.analyses.robustness_tables import robustness_markdown
 from windshear.analyses.variants import run_variants
-from windshear.base.provenance import provenance
 from windshear.montecarlo.pairing import paired_crash_difference
 from windshear.montecarlo.results import iter_case_tables
 from windshear.study.config import StudyConfig
 from windshear.study.files import csv_text
+from windshear.study.fingerprint import provenance
 from windshear.study.owned_files import refuse_foreign, write_owned_json, write_owned_text
 
 PAIR_COLUMNS = ("variant", "pilot", "h_c_m", "strategy_a", "strategy_b", "n", "p_crash_a",

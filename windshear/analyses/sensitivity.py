@@ -30,9 +30,9 @@ from pathlib import Path
 import numpy as np
 
 from windshear.analyses.sensitivity_design import SensitivityDesign
-from windshear.base.provenance import provenance
 from windshear.montecarlo.results import iter_case_tables
 from windshear.study.files import csv_text
+from windshear.study.fingerprint import provenance
 from windshear.study.owned_files import owned_writer, refuse_foreign, write_owned_json, write_owned_text
 
 INDEX_COLUMNS = ("strategy", "h_c_m", "pilot", "response", "measure", "factor", "value",

@@ -17,9 +17,9 @@ import math
 from pathlib import Path
 
 from windshear.analyses.variants import run_variants
-from windshear.base.provenance import provenance
 from windshear.study.config import StudyConfig
 from windshear.study.files import csv_text
+from windshear.study.fingerprint import provenance
 from windshear.study.owned_files import refuse_foreign, write_owned_json, write_owned_text
 
 SWEEP_COLUMNS = ("variant", "axis_values", "strategy", "h_c_m", "pilot", "n", "p_crash",

@@ -6,10 +6,13 @@ nothing heavy; the platform and Python version from :mod:`platform`.
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import json
 import platform
+import subprocess
 from importlib.metadata import PackageNotFoundError, version
+from pathlib import Path
 
 CORE_PACKAGES = ("windshear", "casadi", "numpy")
 """Packages whose versions every result records."""
@@ -34,6 +37,36 @@ def package_version(name: str) -> str | None:
         return None
 
 
+@functools.lru_cache(maxsize=1)
+def git_commit() -> str | None:
+    """The commit of the checkout windshear runs from, or None outside a git checkout.
+
+    A checkout with uncommitted changes records ``"<commit>+dirty"``: its numbers may come from
+    code no commit holds.
+
+    Returns
+    -------
+    str or None
+        40 hex digits (and ``+dirty``), or None.
+    """
+    package = Path(__file__).resolve().parent.parent
+    try:
+        top = subprocess.run(["git", "rev-parse", "--show-toplevel"], cwd=package,
+                             capture_output=True, text=True, timeout=10)
+        # an installed copy inside some other repository is not a checkout of windshear
+        if top.returncode != 0 or Path(top.stdout.strip()).resolve() / "windshear" != package:
+            return None
+        head = subprocess.run(["git", "rev-parse", "HEAD"], cwd=package, capture_output=True,
+                              text=True, timeout=10)
+        # only the package's own files decide its numbers: a dirty docs page is not a dirty model
+        status = subprocess.run(["git", "status", "--porcelain", "--", str(package)],
+                                cwd=package, capture_output=True, text=True, timeout=10)
+    except (OSError, subprocess.SubprocessError):
+        return None
+    commit = head.stdout.strip()
+    return f"{commit}+dirty" if status.stdout.strip() else commit
+
+
 def configuration_sha256(configuration: dict) -> str:
     """SHA-256 of a configuration's canonical JSON (sorted keys): the same tables, the same hash.
 
@@ -53,7 +86,8 @@ def configuration_sha256(configuration: dict) -> str:
 
 def provenance(*libraries: str, seed: int | None = None, configuration: dict | None = None) -> dict:
     """``{name_version: ...}`` for windshear, CasADi, numpy and each named library (lower-case
-    key), with ``python_version`` and ``platform``; and, when given, the ``seed`` and the
+    key), with the ``git_commit`` (:func:`git_commit`), ``python_version`` and ``platform``;
+    and, when given, the ``seed`` and the
     ``configuration_sha256`` of the study the result comes from.
 
     Parameters
@@ -72,6 +106,7 @@ def provenance(*libraries: str, seed: int | None = None, configuration: dict | N
     """
     record = {f"{name.lower()}_version": package_version(name)
               for name in CORE_PACKAGES + libraries}
+    record["git_commit"] = git_commit()
     record["python_version"] = platform.python_version()
     record["platform"] = platform.platform()
     if seed is not None:

@@ -5,7 +5,6 @@ from __future__ import annotations
 import math
 import sys
 
-from windshear.base.provenance import provenance
 from windshear.cli.common import (
     SEED,
     add_airframe_argument,
@@ -21,6 +20,7 @@ from windshear.cli.common import (
     print_json,
     set_handler,
 )
+from windshear.study.fingerprint import provenance
 
 
 def _scales(text: str) -> list:

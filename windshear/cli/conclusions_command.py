@@ -25,12 +25,17 @@ def register(sub) -> None:
         "conclusions", help="check the paper's conclusions (a)-(f), Fig. 6 and Fig. 11 on "
                             "study folders",
         description="Test each of the paper's conclusions (a)-(f), Fig. 6's four values and "
-                    "Fig. 11's outcomes on every study folder (paired Tango intervals, "
-                    "simultaneous over each part's commanded altitudes by Bonferroni), give a "
-                    "verdict per folder (reproduced / partly / not reproduced) and say whether it "
-                    "is the same in every folder (run the study on several seeds). "
-                    "windshear.analyses.conclusions states every hypothesis.")
-    parser.add_argument("dirs", metavar="DIR", nargs="+", help="finished study folders")
+                    "Fig. 11's outcomes on the runs of every study folder pooled (paired Tango "
+                    "intervals and exact McNemar tests on the pooled pairs, simultaneous over "
+                    "each part's commanded altitudes by Bonferroni): the verdict (reproduced / "
+                    "partly / not reproduced) comes from the pooled evidence, 'stable' means no "
+                    "significant heterogeneity between the seeds (Cochran's Q, "
+                    "windshear.montecarlo.heterogeneity), and each seed's own verdict is given "
+                    "as detail. The folders must be independent seeds of one study: the same "
+                    "configuration and model, each seed once. windshear.analyses.conclusions "
+                    "states every hypothesis.")
+    parser.add_argument("dirs", metavar="DIR", nargs="+",
+                        help="finished study folders, one per independent seed of one study")
     parser.add_argument("--confidence", type=float, default=0.95, metavar="C",
                         help="family-wise level of each part, [0.5, 1) (default 0.95)")
     parser.add_argument("--margin", type=float, default=0.05, metavar="M",
@@ -51,12 +56,17 @@ def register(sub) -> None:
 def _frames(dirs) -> dict:
     from windshear.montecarlo import load_study_frame
 
-    frames = {}
+    frames, resolved = {}, {}
     for text in dirs:
         folder = Path(text)
         if not (folder / "metadata.json").exists():
             raise UserError(f"{folder} is not a finished study folder (no metadata.json); run "
                             f"'windshear mc run CONFIG --out {folder}'")
+        real = folder.resolve()
+        if real in resolved:
+            raise UserError(f"{resolved[real]} and {folder} are the same folder; give each seed's "
+                            f"folder once")
+        resolved[real] = folder
         if folder.name in frames:
             raise UserError(f"two study folders are named {folder.name}; give distinct names")
         frames[folder.name] = load_study_frame(folder)
@@ -64,8 +74,9 @@ def _frames(dirs) -> dict:
 
 
 def _fig11(frames: dict, seeds: int, backend: str, threads: int, progress: bool) -> dict:
+    """Fig. 11's counts per folder, flown with the (common) model on each folder's noise seeds."""
     from windshear.analyses.calibration import fig11_noise_seeds
-    from windshear.analyses.fig11 import fig11_conclusion, fly_fig11
+    from windshear.analyses.fig11 import fly_fig11
     from windshear.montecarlo.chunks import process_runner
     from windshear.study.config import config_from_dict
 
@@ -77,7 +88,7 @@ def _fig11(frames: dict, seeds: int, backend: str, threads: int, progress: bool)
         if progress:
             print(f"Fig. 11 for {name}: 3 encounters x {seeds} noise seeds x 2", file=sys.stderr,
                   flush=True)
-        result[name] = fig11_conclusion(fly_fig11(runner, fig11_noise_seeds(metadata["seed"], seeds)))
+        result[name] = fly_fig11(runner, fig11_noise_seeds(metadata["seed"], seeds))
     return result
 
 
@@ -88,7 +99,14 @@ def conclusions_handler(args) -> int:
         raise UserError(f"--confidence = {args.confidence:g} is out of range; allowed [0.5, 1)")
     if not 0.0 < args.margin < 0.5:
         raise UserError(f"--margin = {args.margin:g} is out of range; allowed (0, 0.5)")
+    from windshear.analyses.pooling import PoolingError, check_poolable
+
     frames = _frames(args.dirs)
+    try:
+        # before Fig. 11 is flown: folders that cannot be pooled are refused at once
+        check_poolable({name: frame.attrs.get("windshear", {}) for name, frame in frames.items()})
+    except PoolingError as error:
+        raise UserError(str(error)) from None
     if args.out:
         from windshear.study.owned_files import refuse_foreign
 

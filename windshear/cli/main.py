@@ -17,12 +17,13 @@ from windshear.cli import (
     optimal_command,
     simulate_command,
     trim_command,
+    version_command,
 )
 from windshear.cli.common import command_prefix, input_errors
 
 COMMANDS = (trim_command, airframe_command, simulate_command, figure_command, mc_command,
             calibrate_command, optimal_command,
-            demo_command, codegen_command)
+            demo_command, codegen_command, version_command)
 
 
 def build_parser() -> argparse.ArgumentParser:

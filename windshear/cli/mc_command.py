@@ -255,6 +255,8 @@ def _emit(cases, metadata, as_json, out_dir) -> None:
                "samples": metadata["samples"], "estimator": _estimator(metadata),
                "backend": metadata["backend"], "runs": metadata["runs"],
                "windshear_version": metadata["windshear_version"],
+               "git_commit": metadata.get("git_commit"),
+               "model_fingerprint": metadata.get("model_fingerprint"),
                "common_random_numbers": True, "out": str(out_dir),
                **({"target": metadata["target"]} if "target" in metadata else {})}
     if as_json:

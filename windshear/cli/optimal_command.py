@@ -170,7 +170,7 @@ def run_escape(args) -> int:
 
         escape_figure(args.plot, {**result, "optimal": optimal})
     if args.json:
-        from windshear.base.provenance import provenance
+        from windshear.study.fingerprint import provenance
         from windshear.symbolic.airframe import airframe_record, default_airframe
 
         print_json({**provenance(), "airframe": airframe_record(airframe or default_airframe()),

@@ -106,6 +106,9 @@ def run(args) -> int:
         history_figure(args.plot, result)
     payload = result.as_dict()
     if args.json:
+        from windshear.study.fingerprint import model_fingerprint
+
+        payload["model_fingerprint"] = model_fingerprint()
         print_json(payload)
     else:
         s = result.summary

@@ -17,7 +17,6 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import windshear
-from windshear.base.provenance import provenance
 from windshear.montecarlo.chunk_files import chunk_problem, read_chunk, write_chunk
 from windshear.montecarlo.chunks import ChunkTask, compute_chunk, process_runner
 from windshear.montecarlo.columnar import PARQUET_FILE, write_parquet
@@ -26,6 +25,7 @@ from windshear.montecarlo.report import streamed_case_summaries
 from windshear.montecarlo.results import read_samples
 from windshear.study.config import StudyConfig
 from windshear.study.executors import LocalExecutor
+from windshear.study.fingerprint import provenance
 from windshear.study.interrupt import deferred_interrupt
 from windshear.study.owned_files import owned_writer, refuse_foreign, write_owned_json
 from windshear.study.plan import PLAN_FILE, StudyFolderError, claim_folder

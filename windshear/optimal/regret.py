@@ -21,7 +21,6 @@ import numpy as np
 
 import windshear
 from windshear.base.encounter import DEFAULT_COMMANDED_ALTITUDE_M
-from windshear.base.provenance import provenance
 from windshear.guidance.settings import GuidanceSettings
 from windshear.guidance.strategies import PAPER_STRATEGIES
 from windshear.optimal.problem import SolverFailure
@@ -34,6 +33,7 @@ from windshear.optimal.strategy_benchmark import (
 from windshear.study.config import StudyConfig
 from windshear.study.executors import LocalExecutor
 from windshear.study.files import atomic_write_text, csv_text
+from windshear.study.fingerprint import provenance
 from windshear.study.interrupt import deferred_interrupt
 from windshear.study.owned_files import refuse_foreign, save_owned_figure, write_owned_json, write_owned_text
 from windshear.study.plan import claim_folder, read_json_object
