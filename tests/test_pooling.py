@@ -8,11 +8,11 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from tests.test_conclusions import HEIGHTS
 from windshear.analyses.conclusion_report import check_folders, markdown_summary, text_report
 from windshear.analyses.hypotheses import StudyCases, equivalent, less_likely
 from windshear.analyses.pooling import PoolingError, check_poolable, pooled_frame
 from windshear.montecarlo.statistics import exact_mcnemar_p, paired_table_interval
-from tests.test_conclusions import HEIGHTS
 
 SEEDS = (11, 12, 13, 14, 15)
 
