@@ -11,8 +11,9 @@ With ``--counterfactual``, each seed is flown again with stall prevention effect
 own run with stall prevention on: does the shared stall-prevention mode cause a strategy's
 crashes?
 
-    python examples/literature_escapes.py --out results/literature --samples 500 \
-        --seeds 20070301 987654 31415 --counterfactual
+    python examples/literature_escapes.py --out results/literature --samples 500 --counterfactual
+
+(the seeds default to the registry's ``literature`` role, docs/data/seeds.toml)
 """
 
 from __future__ import annotations
@@ -22,13 +23,22 @@ import json
 from pathlib import Path
 
 from windshear.analyses.variants import table_case
-from windshear.montecarlo.pairing import difference_text, paired_crash_difference
+from windshear.montecarlo.heterogeneity import binomial_moments, homogeneity_test
+from windshear.montecarlo.pairing import (
+    difference_text,
+    paired_crash_difference,
+    pooled_paired,
+    pooled_text,
+)
 from windshear.montecarlo.report import streamed_case_summaries
 from windshear.montecarlo.results import iter_case_tables
+from windshear.montecarlo.statistics import clopper_pearson
 from windshear.montecarlo.study import run_study
 from windshear.study.config import config_from_dict
 
 LITERATURE = ("flight-path", "training-aid")
+RECORDED = ("windshear_version", "git_commit", "model_fingerprint")
+"""What each seed's JSON copies from its study's metadata."""
 PAPER_CASES = (("pitch", None), ("dive", 20.0), ("dive", 40.0), ("altitude", 20.0),
                ("altitude", 40.0))
 
@@ -61,7 +71,8 @@ def stall_prevention_effect(on_folder: Path, off_folder: Path, seed: int) -> dic
         for pilot in (True, False):
             paired = paired_crash_difference(off[(strategy, h_c, pilot)], on[(strategy, h_c, pilot)])
             rows[f"{_label(strategy, h_c)}, {'with' if pilot else 'without'} pilot"] = paired
-    return {"seed": seed, "off_minus_on": rows,
+    metadata = json.loads((on_folder / "metadata.json").read_text())
+    return {"seed": seed, **{key: metadata.get(key) for key in RECORDED}, "off_minus_on": rows,
             "without_stall_prevention": compare(off_folder, seed)}
 
 
@@ -99,10 +110,11 @@ def compare(folder: Path, seed: int) -> dict:
     tables = _tables(folder)
     summaries = {(c["strategy"], c["h_c_m"], c["pilot"]): c
                  for c in streamed_case_summaries(folder / "samples.csv")}
-    result = {"seed": seed, "pilot": {}}
+    metadata = json.loads((folder / "metadata.json").read_text())
+    result = {"seed": seed, **{key: metadata.get(key) for key in RECORDED}, "pilot": {}}
     for pilot in (True, False):
         cases = {_label(s, h): {k: summaries[(s, h, pilot)][k] for k in
-                                ("n", "p_crash", "p_crash_ci", "p_stall")}
+                                ("n", "crashes", "stalls", "p_crash", "p_crash_ci", "p_stall")}
                  for (s, h, p) in summaries if p == pilot}
         pairs = {f"{mine} - {_label(*theirs)}": paired_crash_difference(
                      tables[(mine, None, pilot)], tables[(*theirs, pilot)])
@@ -143,13 +155,76 @@ def case_table(results: list) -> str:
     return "\n".join(lines)
 
 
+def _pooled_probability(cases: list, events: str) -> str:
+    k, n = sum(c[events] for c in cases), sum(c["n"] for c in cases)
+    low, high = clopper_pearson(k, n)
+    test = homogeneity_test(*zip(*[binomial_moments(c[events], c["n"]) for c in cases]))
+    return f"{k / n:.3f} [{low:.3f}, {high:.3f}] (het. p {test['p']:.2f})"
+
+
+def pooled_case_table(results: list) -> str:
+    """P(crash) and P(stall prevention) of every case with the pilot, pooled over the seeds
+    (Clopper-Pearson limits; the heterogeneity p of the seeds' estimates)."""
+    lines = [f"| case (pilot) | P(crash), {len(results)} seeds pooled [95 %] | P(stall) [95 %] |",
+             "|---|---|---|"]
+    for case in results[0]["pilot"]["with"]["cases"]:
+        rows = [r["pilot"]["with"]["cases"][case] for r in results]
+        lines.append(f"| {case} | {_pooled_probability(rows, 'crashes')} | "
+                     f"{_pooled_probability(rows, 'stalls')} |")
+    return "\n".join(lines)
+
+
+def pooled_pairs(results: list) -> dict:
+    """Every literature-minus-paper difference pooled over the seeds, per pilot setting."""
+    return {pilot: {pair: pooled_paired([r["pilot"][pilot]["pairs"][pair] for r in results])
+                    for pair in results[0]["pilot"][pilot]["pairs"]}
+            for pilot in ("with", "without")}
+
+
+def pooled_pairs_table(results: list) -> str:
+    """The pooled paired differences, literature escape minus the paper's case."""
+    pooled = pooled_pairs(results)
+    lines = [f"| pilot | literature escape - paper's case | {len(results)} seeds pooled: "
+             "difference [95 %] (heterogeneity p) |", "|---|---|---|"]
+    for pilot, pairs in pooled.items():
+        lines.extend(f"| {pilot} | {pair} | {pooled_text(value)} |" for pair, value in pairs.items())
+    return "\n".join(lines)
+
+
+def pooled_counterfactual(effects: list) -> dict:
+    """Stall prevention off minus on, per escape, pooled; and each literature escape minus
+    pitch guidance with stall prevention off, pooled."""
+    rows = {row: pooled_paired([e["off_minus_on"][row] for e in effects])
+            for row in effects[0]["off_minus_on"]}
+    off = {pilot: {pair: pooled_paired([e["without_stall_prevention"]["pilot"][pilot]["pairs"][pair]
+                                        for e in effects])
+                   for pair in (f"{name} - pitch" for name in LITERATURE)}
+           for pilot in ("with", "without")}
+    return {"off_minus_on": rows, "without_stall_prevention": off}
+
+
+def pooled_counterfactual_table(effects: list) -> str:
+    """The counterfactual's two tables pooled over the seeds, as one."""
+    pooled = pooled_counterfactual(effects)
+    lines = [f"| comparison | {len(effects)} seeds pooled: difference [95 %] (heterogeneity p) |",
+             "|---|---|"]
+    lines.extend(f"| stall prevention off - on: {row} | {pooled_text(value)} |"
+                 for row, value in pooled["off_minus_on"].items())
+    for pilot, pairs in pooled["without_stall_prevention"].items():
+        lines.extend(f"| both off, {pilot} pilot: {pair} | {pooled_text(value)} |"
+                     for pair, value in pairs.items())
+    return "\n".join(lines)
+
+
 def main(argv=None) -> list:
     """Run (or resume) one study per seed, write ``literature_seed<S>.json`` and print both
     tables."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", required=True, help="folder for the studies and the JSON")
     parser.add_argument("--samples", type=int, default=500)
-    parser.add_argument("--seeds", type=int, nargs="+", default=[20070301, 987654, 31415])
+    parser.add_argument("--seeds", type=int, nargs="+",
+                        default=[31415, 8191, 131071, 524287, 6700417],
+                        help="the registry's literature seeds (docs/data/seeds.toml) by default")
     parser.add_argument("--threads", type=int, default=2)
     parser.add_argument("--backend", default="auto")
     parser.add_argument("--counterfactual", action="store_true",
@@ -170,14 +245,11 @@ def main(argv=None) -> list:
             effects.append(stall_prevention_effect(folder, off, seed))
             (out / f"stall_prevention_seed{seed}.json").write_text(json.dumps(effects[-1],
                                                                               indent=1))
-    print(case_table(results))
-    print()
-    print(markdown_table(results))
+    print(pooled_case_table(results), pooled_pairs_table(results), case_table(results),
+          markdown_table(results), sep="\n\n")
     if effects:
-        print()
-        print(counterfactual_table(effects))
-        print()
-        print(without_stall_prevention_table(effects))
+        print(pooled_counterfactual_table(effects), counterfactual_table(effects),
+              without_stall_prevention_table(effects), sep="\n\n")
     return results
 
 

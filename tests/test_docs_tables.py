@@ -24,21 +24,31 @@ def _data(*parts):
 
 
 def test_the_results_tables_are_the_stored_studies_and_conclusions(load_example):
-    from windshear.analyses.conclusion_report import markdown_summary
+    from windshear.analyses.conclusion_report import conclusion_statements, markdown_summary
 
     tables = load_example("paper_tables")
     page = _page("results.md")
-    assert tables.study_table(_data("paper", "studies.json")) in page
-    assert markdown_summary(_data("conclusions", "conclusions.json")) in page
+    studies = _data("paper", "studies.json")
+    assert tables.pooled_study_table(studies) in page
+    assert tables.per_seed_table(studies) in page
+    conclusions = _data("conclusions", "conclusions.json")
+    assert markdown_summary(conclusions) in page
+    assert conclusion_statements(conclusions) in page
     assert tables.gain_table(_data("conclusions", "gain_uncertainty.json")) in page
 
 
-def test_the_conclusions_were_checked_on_three_independent_seeds():
+def test_the_conclusions_are_pooled_over_five_independent_seeds_of_todays_model():
+    from windshear.study.fingerprint import model_fingerprint
+
     result = _data("conclusions", "conclusions.json")
-    seeds = {row["seed"] for row in result["conclusions"][0]["per_study"]}
-    assert len(seeds) >= 3
     studies = _data("paper", "studies.json")
-    assert sorted(s["seed"] for s in studies) == sorted(seeds)
+    assert len(result["seeds"]) >= 5 and len(set(result["seeds"])) == len(result["seeds"])
+    assert [s["seed"] for s in studies] == result["seeds"]
+    assert {s["model_fingerprint"] for s in studies} == {model_fingerprint()}
+    assert result["model_fingerprint"] == model_fingerprint()
+    for conclusion in result["conclusions"]:
+        assert conclusion["verdict"] == conclusion["pooled"]["verdict"]
+        assert conclusion["stable"] == (not conclusion["heterogeneity"]["significant"])
 
 
 def test_the_calibration_table_is_the_stored_identification(load_example):
@@ -134,7 +144,8 @@ def test_the_localizer_loop_statement_is_the_stored_comparison(load_example):
     largest = max(r["difference"] for r in rows)
     significant = sum(map(tables.significant, rows))
     second = _data("sensitivity", "localizer_loop_seed12345.json")
-    study = next(s for s in _data("paper", "studies.json") if s["seed"] == second["seed"])
+    study = next(s for s in _data("historical", "paper_studies_0.7.json")
+                 if s["seed"] == second["seed"])
     differences = [b["crashes"] - a["crashes"] for a, b in zip(study["cases"], second["cases"])]
     assert all((a["strategy"], a["h_c_m"], a["pilot"]) == (b["strategy"], b["h_c_m"], b["pilot"])
                for a, b in zip(study["cases"], second["cases"]))
@@ -148,7 +159,7 @@ def test_the_localizer_loop_statement_is_the_stored_comparison(load_example):
 
 
 def test_the_runs_without_alarm_statement_is_the_stored_studies():
-    studies = {s["seed"]: s["cases"] for s in _data("paper", "studies.json")}
+    studies = {s["seed"]: s["cases"] for s in _data("historical", "paper_studies_0.7.json")}
     counts = {seed: sorted({c["n_no_alarm"] for c in cases}) for seed, cases in studies.items()}
     assert counts == {20070301: [33], 12345: [35], 987654: [29, 30]}
     assert all(c["crashes_without_alarm"] == 0 for cases in studies.values() for c in cases)

@@ -127,3 +127,20 @@ def test_the_pooled_interval_covers_the_true_difference():
         covered += low <= 0.05 <= high
     # 95 % nominal; 3.5 standard errors of 1000 repetitions below it at most
     assert covered / repetitions >= 0.95 - 3.5 * np.sqrt(0.05 * 0.95 / repetitions)
+
+
+def test_pooled_paired_differences_are_the_paired_test_on_every_seeds_pairs():
+    from windshear.montecarlo.pairing import pooled_paired, pooled_text
+    from windshear.montecarlo.statistics import paired_difference
+
+    rng = np.random.default_rng(9)
+    seeds = [(rng.random(300) < 0.3, rng.random(300) < 0.25) for _ in range(5)]
+    per_seed = [paired_difference(a, b) for a, b in seeds]
+    pooled = pooled_paired(per_seed)
+    together = paired_difference(np.concatenate([a for a, _ in seeds]),
+                                 np.concatenate([b for _, b in seeds]))
+    assert pooled["difference"] == pytest.approx(together["difference"])
+    assert pooled["ci"] == pytest.approx(list(together["ci"]))
+    assert pooled["mcnemar_p"] == pytest.approx(together["mcnemar_p"])
+    assert pooled["heterogeneity"]["df"] == 4 and 0 <= pooled["heterogeneity"]["p"] <= 1
+    assert pooled_text(pooled).endswith(f"(het. p {pooled['heterogeneity']['p']:.2f})")

@@ -204,4 +204,67 @@ def markdown_summary(result: dict) -> str:
     return "\n".join(lines)
 
 
-__all__ = ["check_folders", "markdown_summary", "part_text", "text_report", "roll_up"]
+def _cell_value(cell: dict) -> str:
+    low, high = cell["ci"]
+    return f"{cell['difference']:+.3f} [{low:+.3f}, {high:+.3f}]"
+
+
+def _place(cell: dict) -> str:
+    return f"{cell['a']} minus {cell['b']}"
+
+
+def part_statement(part: dict) -> str:
+    """One part of a pooled conclusion in words, with its statistics: the verdict, where it holds
+    or not, and the range of its pooled differences with their simultaneous intervals.
+
+    Parameters
+    ----------
+    part : dict
+        A pooled part (:func:`check_folders`' ``pooled["parts"]``).
+
+    Returns
+    -------
+    str
+        The sentence.
+    """
+    cells = part["cells"]
+    if not cells:
+        return f"{part['description']}: not tested"
+    text = f"{part['description']}: {part_text(part)}"
+    low = min(cells, key=lambda c: c["difference"])
+    high = max(cells, key=lambda c: c["difference"])
+    if len(cells) == 1 or low["difference"] == high["difference"]:
+        every = "" if len(cells) == 1 else f" in each of its {len(cells)} cells"
+        return f"{text}; pooled {_cell_value(low)} ({_place(low)}){every}"
+    return (f"{text}; pooled differences from {_cell_value(low)} ({_place(low)}) to "
+            f"{_cell_value(high)} ({_place(high)})")
+
+
+def conclusion_statements(result: dict) -> str:
+    """What the pooled evidence says of each conclusion, as the Markdown list of docs/results.md
+    (every number from ``result``; the intervals at each part's simultaneous level).
+
+    Parameters
+    ----------
+    result : dict
+        :func:`check_folders`' result.
+
+    Returns
+    -------
+    str
+        One item per conclusion, one sub-item per part.
+    """
+    lines = []
+    for c in result["conclusions"]:
+        heterogeneity = c["heterogeneity"]
+        stable = ("stable: no cell differs between the seeds beyond sampling" if c["stable"]
+                  else "NOT stable: the seeds differ beyond sampling")
+        lines.append(f"- **({c['id']})** *{c['verdict']}* on the pooled runs; {stable} "
+                     f"(heterogeneity p = {heterogeneity['p']:.2f}, Bonferroni over "
+                     f"{heterogeneity['cells']} cells).")
+        lines.extend(f"  - {part_statement(part)}." for part in c["pooled"]["parts"])
+    return "\n".join(lines)
+
+
+__all__ = ["check_folders", "conclusion_statements", "markdown_summary", "part_statement",
+           "part_text", "roll_up", "text_report"]

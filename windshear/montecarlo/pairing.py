@@ -5,7 +5,12 @@ from __future__ import annotations
 import numpy as np
 
 from windshear.guidance.outcome import lost
-from windshear.montecarlo.statistics import paired_difference
+from windshear.montecarlo.heterogeneity import homogeneity_test, paired_moments
+from windshear.montecarlo.statistics import (
+    exact_mcnemar_p,
+    paired_difference,
+    paired_table_interval,
+)
 
 
 def paired_crash_difference(table_a: dict, table_b: dict, confidence: float = 0.95) -> dict:
@@ -62,3 +67,54 @@ def difference_text(paired: dict, digits: int = 3) -> str:
     low, high = paired["ci"]
     star = "*" if low > 0 or high < 0 else ""
     return f"{value:+.{digits}f} [{low:+.{digits}f}, {high:+.{digits}f}]{star}"
+
+
+def pooled_paired(per_seed: list, confidence: float = 0.95) -> dict:
+    """One paired difference pooled over independent seeds: the discordant counts and pairs add,
+    Tango's interval and the exact McNemar test on the sums, and the heterogeneity of the seeds'
+    differences (:func:`windshear.montecarlo.heterogeneity.homogeneity_test`).
+
+    Parameters
+    ----------
+    per_seed : list of dict
+        Each seed's :func:`paired_crash_difference` (``only_a``, ``only_b``, ``n``).
+    confidence : float
+        Two-sided level of the interval.
+
+    Returns
+    -------
+    dict
+        ``difference``, ``ci``, ``n``, ``only_a``, ``only_b``, ``mcnemar_p``, ``seeds`` and
+        ``heterogeneity`` (``q``, ``df``, ``p``, ``method``).
+    """
+    only_a = sum(int(d["only_a"]) for d in per_seed)
+    only_b = sum(int(d["only_b"]) for d in per_seed)
+    n = sum(int(d["n"]) for d in per_seed)
+    moments = [paired_moments(d["only_a"], d["only_b"], d["n"]) for d in per_seed]
+    return {"difference": (only_a - only_b) / n if n else float("nan"),
+            "ci": list(paired_table_interval(only_a, only_b, n, confidence)), "n": n,
+            "only_a": only_a, "only_b": only_b, "mcnemar_p": exact_mcnemar_p(only_a, only_b),
+            "seeds": len(per_seed), "confidence": confidence,
+            "heterogeneity": homogeneity_test(*zip(*moments))}
+
+
+def pooled_text(pooled: dict, digits: int = 3) -> str:
+    """A pooled paired difference as a table cell: the difference, its interval (``*`` when it
+    excludes 0 and the exact McNemar test rejects at the same level) and the heterogeneity p.
+
+    Parameters
+    ----------
+    pooled : dict
+        :func:`pooled_paired`'s result.
+    digits : int
+        Decimals.
+
+    Returns
+    -------
+    str
+        ``+0.012 [-0.010, +0.034]* (het. p 0.41)``.
+    """
+    low, high = pooled["ci"]
+    decided = (low > 0 or high < 0) and pooled["mcnemar_p"] < 1 - pooled["confidence"]
+    return (f"{pooled['difference']:+.{digits}f} [{low:+.{digits}f}, {high:+.{digits}f}]"
+            f"{'*' if decided else ''} (het. p {pooled['heterogeneity']['p']:.2f})")
