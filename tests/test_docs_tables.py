@@ -158,18 +158,15 @@ def test_the_localizer_loop_statement_is_the_stored_comparison(load_example):
             ) in page
 
 
-def test_the_runs_without_alarm_statement_is_the_stored_studies():
-    studies = {s["seed"]: s["cases"] for s in _data("historical", "paper_studies_0.7.json")}
-    counts = {seed: sorted({c["n_no_alarm"] for c in cases}) for seed, cases in studies.items()}
-    assert counts == {20070301: [33], 12345: [35], 987654: [29, 30]}
-    assert all(c["crashes_without_alarm"] == 0 for cases in studies.values() for c in cases)
-    hard = {seed: [c for c in cases if c["hard_landings"]] for seed, cases in studies.items()}
-    assert [len(v) for v in hard.values()] == [0, 21, 0]
-    assert all(c["pilot"] and c["hard_landings"] == 1 for c in hard[12345])
+def test_the_paper_statements_are_rendered_from_the_stored_studies(load_example):
+    tables = load_example("paper_tables")
+    studies = _data("paper", "studies.json")
     page = " ".join(_page("results.md").split())
-    assert ("On the three seeds there are 33, 35 and 29 to 30 of them per case. None was lost. On "
-            "seed 12345 one sample's approach reached the runway faster than 1000 ft/min in every "
-            "one of the 21 cases with the pilot") in page
+    for sentence in (tables.runs_accounting(studies), tables.heterogeneity_note(studies),
+                     tables.altitude_minimum_text(_data("paper", "altitude_minimum.json"))):
+        assert " ".join(sentence.split()) in page
+    # the page says no run without alarm was lost: the data say so too
+    assert all(c["crashes_without_alarm"] == 0 for s in studies for c in s["cases"])
 
 
 def test_the_benchmark_table_is_the_stored_measurement():
