@@ -216,6 +216,61 @@ def pooled_counterfactual_table(effects: list) -> str:
     return "\n".join(lines)
 
 
+def _interval(value: dict) -> str:
+    return f"{value['difference']:+.3f} [{value['ci'][0]:+.3f}, {value['ci'][1]:+.3f}]"
+
+
+def _range(values: dict) -> str:
+    low = min(values.values(), key=lambda v: v["difference"])
+    high = max(values.values(), key=lambda v: v["difference"])
+    return f"from {_interval(low)} to {_interval(high)}"
+
+
+def _decided(value: dict, side: int) -> bool:
+    low, high = value["ci"]
+    return (low > 0 if side > 0 else high < 0) and value["mcnemar_p"] < 1 - value["confidence"]
+
+
+def _equivalence(value: dict, margin: float) -> str:
+    low, high = value["ci"]
+    if -margin < low and high < margin:
+        return f"equivalent within +-{margin:g} (the 95 % interval lies inside the margin)"
+    if low >= margin or high <= -margin:
+        return f"different by more than {margin:g}"
+    return f"neither shown equivalent within +-{margin:g} nor shown different"
+
+
+def literature_statements(results: list, effects: list, margin: float = 0.05) -> str:
+    """What the pooled comparisons say, as the Markdown list of docs/results.md (every number
+    from the pooled pairs; ``margin`` is the equivalence margin of the conclusions)."""
+    pairs = pooled_pairs(results)
+    lines = []
+    for pilot in ("with", "without"):
+        flight = {k: v for k, v in pairs[pilot].items() if k.startswith("flight-path")}
+        worse = sum(_decided(v, +1) for v in flight.values())
+        lines.append(f"- **Flight-path guidance, {pilot} the pilot**, crashes more often than "
+                     f"{worse} of the paper's {len(flight)} cases (decided by the interval and the "
+                     f"exact test); the pooled differences run {_range(flight)}.")
+        aid = pairs[pilot]["training-aid - pitch"]
+        lines.append(f"- **The Training Aid against pitch guidance, {pilot} the pilot**: "
+                     f"{_interval(aid)}, {_equivalence(aid, margin)}.")
+    if effects:
+        counter = pooled_counterfactual(effects)
+        for pilot in ("with", "without"):
+            on = pairs[pilot]["flight-path - pitch"]
+            off = counter["without_stall_prevention"][pilot]["flight-path - pitch"]
+            lines.append(f"- **Stall prevention's share of flight-path's excess, {pilot} the "
+                         f"pilot**: its excess over pitch guidance is {_interval(on)} with stall "
+                         f"prevention and {_interval(off)} with both flown without it, so "
+                         f"{1 - off['difference'] / on['difference']:.0%} of the pooled excess "
+                         f"comes with the shared mode (a ratio of the two pooled differences; no "
+                         f"interval is computed for it).")
+            aid_off = counter["without_stall_prevention"][pilot]["training-aid - pitch"]
+            lines.append(f"- **The Training Aid without stall prevention, {pilot} the pilot**: "
+                         f"{_interval(aid_off)} against pitch guidance without it.")
+    return "\n".join(lines)
+
+
 def main(argv=None) -> list:
     """Run (or resume) one study per seed, write ``literature_seed<S>.json`` and print both
     tables."""

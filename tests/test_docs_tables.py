@@ -204,7 +204,9 @@ def test_the_design_table_is_the_stored_designs():
 
 
 def _literature():
-    seeds = (20070301, 987654, 31415)
+    from windshear.base.toml_file import read_toml
+
+    seeds = read_toml(DATA / "seeds.toml", ValueError, "seeds")["roles"]["literature"]["seeds"]
     return ([_data("literature", f"literature_seed{s}.json") for s in seeds],
             [_data("literature", f"stall_prevention_seed{s}.json") for s in seeds])
 
@@ -213,27 +215,34 @@ def test_the_literature_tables_are_the_stored_studies(load_example):
     example = load_example("literature_escapes")
     results, effects = _literature()
     page = _page("results.md")
-    for table in (example.case_table(results), example.markdown_table(results),
+    for table in (example.pooled_case_table(results), example.pooled_pairs_table(results),
+                  example.pooled_counterfactual_table(effects),
+                  example.literature_statements(results, effects),
+                  example.case_table(results), example.markdown_table(results),
                   example.counterfactual_table(effects),
                   example.without_stall_prevention_table(effects)):
         assert table in page
 
 
-def test_the_literature_statements_hold_on_every_seed():
+def test_the_literature_statements_hold_on_the_pooled_seeds(load_example):
+    from windshear.study.fingerprint import model_fingerprint
+
+    example = load_example("literature_escapes")
     results, effects = _literature()
-    for result, effect in zip(results, effects):
-        for pilot in ("with", "without"):
-            pairs = result["pilot"][pilot]["pairs"]
-            # flight-path crashes more than every paper case
-            assert all(p["ci"][0] > 0 for k, p in pairs.items() if k.startswith("flight-path"))
-            # the Training Aid: no difference from pitch guidance, within +-0.04
-            aid = pairs["training-aid - pitch"]
-            assert -0.04 < aid["ci"][0] < 0 < aid["ci"][1] < 0.04
-            off = effect["without_stall_prevention"]["pilot"][pilot]["pairs"]
-            excess_on = pairs["flight-path - pitch"]["difference"]
-            share = 1 - off["flight-path - pitch"]["difference"] / excess_on
-            assert 0.64 <= round(share, 2) <= 0.83
-            assert off["training-aid - pitch"]["ci"][1] < 0
+    assert len(results) >= 5
+    assert {r["model_fingerprint"] for r in results + effects} == {model_fingerprint()}
+    pairs = example.pooled_pairs(results)
+    counter = example.pooled_counterfactual(effects)
+    for pilot in ("with", "without"):
+        # flight-path crashes more than every paper case, decided on the pooled pairs
+        assert all(p["ci"][0] > 0 and p["mcnemar_p"] < 0.05
+                   for k, p in pairs[pilot].items() if k.startswith("flight-path"))
+        # the Training Aid: equivalent to pitch guidance within the 0.05 margin (two one-sided
+        # tests on the pooled pairs), and not merely "not significant"
+        aid = pairs[pilot]["training-aid - pitch"]
+        assert -0.05 < aid["ci"][0] and aid["ci"][1] < 0.05
+        # without stall prevention the Training Aid is the safer of the two
+        assert counter["without_stall_prevention"][pilot]["training-aid - pitch"]["ci"][1] < 0
 
 
 def test_the_design_robustness_and_regret_tables_are_the_stored_runs(load_example):

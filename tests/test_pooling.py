@@ -144,3 +144,11 @@ def test_pooled_paired_differences_are_the_paired_test_on_every_seeds_pairs():
     assert pooled["mcnemar_p"] == pytest.approx(together["mcnemar_p"])
     assert pooled["heterogeneity"]["df"] == 4 and 0 <= pooled["heterogeneity"]["p"] <= 1
     assert pooled_text(pooled).endswith(f"(het. p {pooled['heterogeneity']['p']:.2f})")
+
+
+def test_one_seed_gives_its_verdicts_and_says_stability_is_not_tested():
+    result = check_folders({"seed11": independent_study(lambda case: 0.2, seed=11)})
+    assert all(c["stable"] is None and c["heterogeneity"]["p"] is None
+               for c in result["conclusions"])
+    assert "stability not tested" in text_report(result)
+    assert "| not tested |" in markdown_summary(result)

@@ -76,3 +76,21 @@ def test_every_stored_result_records_the_commit_and_fingerprint():
     record = provenance(seed=3, configuration={"study": {"seed": 3}})
     assert record["model_fingerprint"] == model_fingerprint()
     assert "git_commit" in record and record["seed"] == 3
+
+
+def test_the_fingerprint_is_cached_by_the_source_it_comes_from(tmp_path, monkeypatch):
+    import json
+
+    from windshear.study import fingerprint
+
+    monkeypatch.setenv("WINDSHEAR_CACHE", str(tmp_path))
+    fingerprint.model_fingerprint.cache_clear()
+    try:
+        value = fingerprint.model_fingerprint()
+        (cached,) = tmp_path.glob("fingerprint-*.json")
+        assert cached.name == f"fingerprint-{fingerprint.source_digest()}.json"
+        assert json.loads(cached.read_text()) == {"model_fingerprint": value}
+        fingerprint.model_fingerprint.cache_clear()
+        assert fingerprint.model_fingerprint() == value  # read back from the cache
+    finally:
+        fingerprint.model_fingerprint.cache_clear()

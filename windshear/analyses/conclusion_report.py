@@ -42,8 +42,9 @@ def _conclusion_entry(identifier: str, per_seed: dict, pooled: dict) -> dict:
              "parts": results[identifier]["parts"]}
             for name, (seed, results) in per_seed.items()]
     heterogeneity = conclusion["heterogeneity"]
+    stable = None if heterogeneity["p"] is None else not heterogeneity["significant"]
     return {"id": identifier, "statement": conclusion["statement"],
-            "verdict": conclusion["verdict"], "stable": not heterogeneity["significant"],
+            "verdict": conclusion["verdict"], "stable": stable,
             "pooled": {"verdict": conclusion["verdict"], "parts": conclusion["parts"],
                        "cells": [cell for part in conclusion["parts"] for cell in part["cells"]]},
             "heterogeneity": heterogeneity,
@@ -105,6 +106,14 @@ def _cell_line(cell: dict) -> str:
             f"[{low:+.3f}, {high:+.3f}] (n = {cell['n']}, {100 * cell['confidence']:.2f} %)")
 
 
+def _stability(conclusion: dict) -> str:
+    heterogeneity = conclusion["heterogeneity"]
+    if heterogeneity["p"] is None:
+        return "one seed: stability not tested; give the folders of several seeds"
+    stable = "stable" if conclusion["stable"] else "NOT stable: the seeds differ"
+    return f"{stable}, heterogeneity p = {heterogeneity['p']:.3g} over {heterogeneity['cells']} cells"
+
+
 def text_report(result: dict, detail: bool = False) -> str:
     """The check as text: each conclusion's pooled verdict and heterogeneity, its per-seed
     verdicts, and with ``detail`` every pooled cell and each seed's parts.
@@ -125,11 +134,8 @@ def text_report(result: dict, detail: bool = False) -> str:
     lines = [f"pooled over {seeds} seed{'s' if seeds != 1 else ''}: "
              f"{', '.join(str(s) for s in result.get('seeds', []))}"]
     for conclusion in result["conclusions"]:
-        heterogeneity = conclusion["heterogeneity"]
-        stable = ("stable" if conclusion["stable"] else "NOT stable: the seeds differ")
-        lines.append(f"({conclusion['id']}) {conclusion['verdict']} ({stable}, heterogeneity "
-                     f"p = {heterogeneity['p']:.3g} over {heterogeneity['cells']} cells): "
-                     f"{conclusion['statement']}")
+        lines.append(f"({conclusion['id']}) {conclusion['verdict']} "
+                     f"({_stability(conclusion)}): {conclusion['statement']}")
         for part in conclusion["pooled"]["parts"] if detail else ():
             lines.append(f"    - pooled {part['verdict']}: {part['description']}")
             lines.extend(_cell_line(cell) for cell in part["cells"])
@@ -191,8 +197,10 @@ def markdown_summary(result: dict) -> str:
     lines = [f"| | the paper's claim | pooled verdict ({len(seeds)} seeds) | heterogeneity p | "
              f"stable |", "|---|---|---|---|---|"]
     for c in result["conclusions"]:
+        p = c["heterogeneity"]["p"]
+        stable = "not tested" if p is None else "yes" if c["stable"] else "no"
         lines.append(f"| ({c['id']}) | {c['statement']} | {c['verdict']} | "
-                     f"{c['heterogeneity']['p']:.2f} | {'yes' if c['stable'] else 'no'} |")
+                     f"{'-' if p is None else f'{p:.2f}'} | {stable} |")
     lines += ["", "| | part | pooled |", "|---|---|---|"]
     for c in result["conclusions"]:
         for part in c["pooled"]["parts"]:
@@ -257,11 +265,14 @@ def conclusion_statements(result: dict) -> str:
     lines = []
     for c in result["conclusions"]:
         heterogeneity = c["heterogeneity"]
-        stable = ("stable: no cell differs between the seeds beyond sampling" if c["stable"]
-                  else "NOT stable: the seeds differ beyond sampling")
-        lines.append(f"- **({c['id']})** *{c['verdict']}* on the pooled runs; {stable} "
-                     f"(heterogeneity p = {heterogeneity['p']:.2f}, Bonferroni over "
-                     f"{heterogeneity['cells']} cells).")
+        if heterogeneity["p"] is None:
+            stable = "stability not tested (one seed)"
+        else:
+            stable = (("stable: no cell differs between the seeds beyond sampling" if c["stable"]
+                       else "NOT stable: the seeds differ beyond sampling")
+                      + f" (heterogeneity p = {heterogeneity['p']:.2f}, Bonferroni over "
+                        f"{heterogeneity['cells']} cells)")
+        lines.append(f"- **({c['id']})** *{c['verdict']}* on the pooled runs; {stable}.")
         lines.extend(f"  - {part_statement(part)}." for part in c["pooled"]["parts"])
     return "\n".join(lines)
 

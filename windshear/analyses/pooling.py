@@ -197,9 +197,12 @@ def conclusion_heterogeneity(pooled_parts: list, per_seed_parts: list, confidenc
     Returns
     -------
     dict
-        ``p`` (Bonferroni over the cells: m times the smallest p, at most 1), ``method``,
-        ``cells`` (m), ``significant`` (p below 1 - confidence).
+        ``p`` (Bonferroni over the cells: m times the smallest p, at most 1; None for a single
+        seed), ``method``, ``cells`` (m), ``significant`` (p below 1 - confidence).
     """
+    if len(per_seed_parts) < 2:
+        return {"p": None, "method": "one seed: heterogeneity cannot be tested", "cells": 0,
+                "significant": False}
     p_values = []
     for k, part in enumerate(pooled_parts):
         for j, cell in enumerate(part["cells"]):

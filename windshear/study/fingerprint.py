@@ -25,6 +25,8 @@ import functools
 import hashlib
 import json
 import math
+import os
+from pathlib import Path
 
 import numpy as np
 
@@ -106,19 +108,59 @@ def _digest(value) -> str:
     return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
-@functools.lru_cache(maxsize=1)
-def model_fingerprint() -> str:
-    """The fingerprint of this windshear's model (module docstring): 16 hex digits.
-
-    Computed once per process (about a second: the default closed loop is built and three runs
-    are flown on CasADi's virtual machine).
+def source_digest() -> str:
+    """A hash of windshear's own source files and data and of the versions of the libraries
+    that compute with them: the same digest, the same fingerprint (the key of its cache).
 
     Returns
     -------
     str
         16 hex digits.
     """
-    return _digest(fingerprint_parts())
+    import casadi
+    import scipy
+
+    package = Path(__file__).resolve().parent.parent
+    digest = hashlib.sha256()
+    for path in sorted([*package.rglob("*.py"), *package.rglob("*.toml")]):
+        digest.update(str(path.relative_to(package)).encode())
+        digest.update(path.read_bytes())
+    digest.update(f"{casadi.__version__} {np.__version__} {scipy.__version__}".encode())
+    return digest.hexdigest()[:16]
+
+
+def _cache_file() -> Path:
+    folder = Path(os.environ.get("WINDSHEAR_CACHE", Path.home() / ".cache" / "windshear"))
+    return folder / f"fingerprint-{source_digest()}.json"
+
+
+@functools.lru_cache(maxsize=1)
+def model_fingerprint() -> str:
+    """The fingerprint of this windshear's model (module docstring): 16 hex digits.
+
+    Computed once per source (about two seconds: the default closed loop is built and three
+    runs are flown on CasADi's virtual machine), then read from the cache folder
+    (``$WINDSHEAR_CACHE`` or ``~/.cache/windshear``), keyed by :func:`source_digest`.
+
+    Returns
+    -------
+    str
+        16 hex digits.
+    """
+    cache = _cache_file()
+    try:
+        return json.loads(cache.read_text())["model_fingerprint"]
+    except (OSError, ValueError, KeyError):
+        pass
+    fingerprint = _digest(fingerprint_parts())
+    try:
+        cache.parent.mkdir(parents=True, exist_ok=True)
+        temporary = cache.with_suffix(f".{os.getpid()}.tmp")
+        temporary.write_text(json.dumps({"model_fingerprint": fingerprint}))
+        temporary.replace(cache)
+    except OSError:
+        pass  # a read-only home: compute it each time
+    return fingerprint
 
 
 def provenance(*libraries: str, seed: int | None = None, configuration: dict | None = None) -> dict:
