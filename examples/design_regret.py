@@ -2,8 +2,8 @@
 strategies, on the encounters of a regret study (windshear.analyses.design_regret).
 
     windshear optimal regret --samples 30 --seed 0 --out results/regret
-    python examples/design_regret.py results/regret docs/data/design/design_seed20070301.json \
-        docs/data/design/design_seed987654.json --out results/design_regret.json
+    python examples/design_regret.py results/regret docs/data/historical/design_seed20070301_0.8.json \
+        docs/data/historical/design_seed987654_0.8.json --out results/design_regret.json
 """
 
 from __future__ import annotations

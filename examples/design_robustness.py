@@ -9,7 +9,7 @@ difference design minus pitch guidance (Tango's interval). Writes design_robustn
 prints the Markdown table of docs/design.md.
 
     python examples/design_robustness.py --out results/design_robustness \
-        docs/data/design/design_seed20070301.json docs/data/design/design_seed987654.json
+        docs/data/historical/design_seed20070301_0.8.json docs/data/historical/design_seed987654_0.8.json
 """
 
 from __future__ import annotations

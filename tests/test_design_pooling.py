@@ -3,8 +3,13 @@ pooled: paired differences add their discordant counts, the objective its escape
 optimism and chosen values get a t interval over the replicates."""
 
 import pytest
+from scipy import stats
 
-from windshear.analyses.design_pooling import pooled_design, pooled_design_markdown
+from windshear.analyses.design_pooling import (
+    pooled_design,
+    pooled_design_markdown,
+    pooled_trade_markdown,
+)
 from windshear.montecarlo.statistics import exact_mcnemar_p, mean_interval
 
 
@@ -12,7 +17,7 @@ def _replicate(seed, only_a, only_b, p_out, pitch_deg):
     paired = {"difference": (only_a - only_b) / 460, "ci": [-0.1, 0.1], "n": 460,
               "only_a": only_a, "only_b": only_b, "mcnemar_p": exact_mcnemar_p(only_a, only_b)}
     return {"seed": seed, "design": {"escape_pitch_deg": pitch_deg, "stall_alpha_deg": 15.0},
-            "out_of_sample": {"seed": seed + 1, "design": {"p": p_out, "ci": [0, 1], "n": 460},
+            "out_of_sample": {"seed": seed + 100, "design": {"p": p_out, "ci": [0, 1], "n": 460},
                               "vs": {"pitch": paired}},
             "optimism": 0.01 * (seed % 3 - 1)}
 
@@ -36,3 +41,26 @@ def test_replicates_whose_designs_differ_in_effect_are_heterogeneous():
     assert same["vs"]["pitch"]["heterogeneity"]["p"] == pytest.approx(1.0)
     apart = pooled_design([_replicate(s, 10, 70 if s < 4 else 10, 0.15, 11.0) for s in range(5)])
     assert apart["vs"]["pitch"]["heterogeneity"]["p"] < 1e-4
+
+
+def test_the_trade_pools_crashes_and_stalls_and_lists_the_medians():
+    results = []
+    for s, median in enumerate((50.0, 52.0, 54.0, 56.0, 58.0)):
+        r = _replicate(s, 10, 70, 0.15, 11.0)
+        r["out_of_sample"]["trade"] = {
+            name: {"p_crash": 0.2, "p_stall": 0.5, "h_min_median_m": median, "n": 100}
+            for name in ("design", "pitch", "dive 40 m", "altitude 100 m")}
+        results.append(r)
+    table = pooled_trade_markdown(results)
+    # scipy's exact (Clopper-Pearson) limits of 100 and 250 events in the 500 pooled escapes
+    crash = stats.binomtest(100, 500).proportion_ci(method="exact")
+    stall = stats.binomtest(250, 500).proportion_ci(method="exact")
+    assert (f"| design | 0.200 [{crash.low:.3f}, {crash.high:.3f}] | 0.500 [{stall.low:.3f}, "
+            f"{stall.high:.3f}] | 50.0, 52.0, 54.0, 56.0, 58.0 |") in table
+
+
+def test_replicates_that_share_a_seed_are_refused():
+    results = [_replicate(s, 10, 70, 0.15, 11.0) for s in (0, 2)]
+    results[1]["out_of_sample"]["seed"] = 100  # the first replicate's validation seed
+    with pytest.raises(ValueError, match="distinct design and validation seeds"):
+        pooled_design(results)

@@ -55,7 +55,7 @@ def test_a_lower_pitch_target_is_flown_and_paired(tmp_path):
 
 def test_the_design_examples_run_on_small_studies(tmp_path, load_example):
     robustness = load_example("design_robustness")
-    designs = ["docs/data/design/design_seed20070301.json"]
+    designs = ["docs/data/historical/design_seed20070301_0.8.json"]
     result = robustness.main([*designs, "--out", str(tmp_path / "r"), "--samples", "2",
                               "--backend", "vm", "--threads", "1", "--variants", "base", "vicroy"])
     assert [row["variant"] for row in result["variants"]] == ["base", "vicroy"]

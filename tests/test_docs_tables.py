@@ -255,7 +255,7 @@ def test_the_design_robustness_and_regret_tables_are_the_stored_runs(load_exampl
     base = robustness["variants"][0]
     assert base["variant"] == "base"
     for design in base["designs"]:
-        stored = _data("design", f"design_seed{design['design_seed']}.json")
+        stored = _data("historical", f"design_seed{design['design_seed']}_0.8.json")
         assert design["pilot"]["with"]["difference"] == pytest.approx(
             stored["out_of_sample"]["vs"]["pitch"]["difference"])
     # the page's statement: every design beats pitch guidance under every model and pilot

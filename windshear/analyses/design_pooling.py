@@ -37,6 +37,11 @@ def pooled_design(results: list[dict], confidence: float = 0.95) -> dict:
         ``n``, ``heterogeneity``), ``vs`` (case -> pooled paired difference), ``optimism`` and
         ``parameters`` (each a :func:`~windshear.montecarlo.statistics.mean_interval`).
     """
+    seeds = [r["seed"] for r in results] + [r["out_of_sample"]["seed"] for r in results]
+    if len(set(seeds)) != len(seeds):
+        raise ValueError(f"replicates must have distinct design and validation seeds (got design "
+                         f"seeds {seeds[:len(results)]}, validation seeds {seeds[len(results):]}): "
+                         f"a seed used twice shares its encounters")
     outside = [r["out_of_sample"]["design"] for r in results]
     events = [round(o["p"] * o["n"]) for o in outside]
     n = sum(o["n"] for o in outside)
@@ -90,4 +95,89 @@ def pooled_design_markdown(results: list[dict]) -> str:
     return "\n".join(lines)
 
 
-__all__ = ["pooled_design", "pooled_design_markdown"]
+def _pooled_rate(rows: list, key: str) -> str:
+    events = sum(round(row[key] * row["n"]) for row in rows)
+    n = sum(row["n"] for row in rows)
+    low, high = clopper_pearson(events, n)
+    return f"{events / n:.3f} [{low:.3f}, {high:.3f}]"
+
+
+def pooled_trade_markdown(results: list[dict], cases=("pitch", "dive 40 m", "altitude 100 m")) -> str:
+    """What the design trades, out of sample: P(crash) and P(stall prevention) of the design and
+    of some of the strategies pooled over the replicates (Clopper-Pearson limits), and each
+    replicate's median h_min (medians do not pool; they are listed).
+
+    Parameters
+    ----------
+    results : list of dict
+        design.json of each replicate.
+    cases : tuple of str
+        The strategies shown beside the design.
+
+    Returns
+    -------
+    str
+        A Markdown table.
+    """
+    lines = [f"| escape (out of sample, with the pilot) | P(crash), {len(results)} replicates "
+             "pooled [95 %] | P(stall prevention) [95 %] | median h_min per replicate, m |",
+             "|---|---|---|---|"]
+    for name in ("design", *cases):
+        rows = [r["out_of_sample"]["trade"][name] for r in results]
+        medians = ", ".join(f"{row['h_min_median_m']:.1f}" for row in rows)
+        lines.append(f"| {name} | {_pooled_rate(rows, 'p_crash')} | "
+                     f"{_pooled_rate(rows, 'p_stall')} | {medians} |")
+    return "\n".join(lines)
+
+
+def _decided(value: dict) -> int:
+    """+1 (the design crashes more), -1 (less) or 0 (not decided) for a pooled difference."""
+    low, high = value["ci"]
+    if value["mcnemar_p"] >= 1 - value["confidence"]:
+        return 0
+    return 1 if low > 0 else -1 if high < 0 else 0
+
+
+def _cell(value: dict) -> str:
+    return f"{value['difference']:+.3f} [{value['ci'][0]:+.3f}, {value['ci'][1]:+.3f}]"
+
+
+def pooled_design_statements(results: list[dict]) -> str:
+    """What the pooled replicates say, as the Markdown list of docs/design.md (every number from
+    :func:`pooled_design`).
+
+    Parameters
+    ----------
+    results : list of dict
+        design.json of each replicate.
+
+    Returns
+    -------
+    str
+        The list.
+    """
+    pooled = pooled_design(results)
+    vs = pooled["vs"]
+    safer = [name for name, value in vs.items() if _decided(value) < 0]
+    worse = [name for name, value in vs.items() if _decided(value) > 0]
+    open_ = [name for name, value in vs.items() if _decided(value) == 0]
+    choices = "; ".join(
+        f"{name} {value['mean']:.1f} [{value['ci'][0]:.1f}, {value['ci'][1]:.1f}] (chosen: "
+        + ", ".join(f"{r['design'][name]:.1f}" for r in results) + ")"
+        for name, value in pooled["parameters"].items())
+    optimism = pooled["optimism"]
+    lines = [f"- **Against the paper's pitch guidance**, out of sample and pooled over the "
+             f"{pooled['replicates']} replicates: design minus pitch {_cell(vs['pitch'])} "
+             f"(heterogeneity p {vs['pitch']['heterogeneity']['p']:.2f}).",
+             f"- **Safer than** {', '.join(safer) or 'no strategy'}; **less safe than** "
+             f"{', '.join(worse) or 'no strategy'}; **not decided against** "
+             f"{', '.join(open_) or 'none'} (pooled pairs, interval and exact test).",
+             f"- **The chosen values** (mean and t interval over the replicates): {choices}.",
+             f"- **The optimism of selection**, in-sample minus out-of-sample P(crash), is "
+             f"{optimism['mean']:+.3f} [{optimism['ci'][0]:+.3f}, {optimism['ci'][1]:+.3f}] "
+             f"(t interval over the replicates)."]
+    return "\n".join(lines)
+
+
+__all__ = ["pooled_design", "pooled_design_markdown", "pooled_design_statements",
+           "pooled_trade_markdown"]
