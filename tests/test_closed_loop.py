@@ -209,3 +209,11 @@ def test_the_microburst_model_reaches_the_loop_and_must_match_its_aircraft():
         ClosedLoop(Aircraft(), GuidanceSettings(microburst_model="vicroy"))
     with pytest.raises(ValueError, match="microburst_model.*allowed: paper"):
         GuidanceSettings(microburst_model="jaws")
+
+
+def test_the_readmes_escape_start_is_todays_model(no_pilot_runs):
+    from pathlib import Path
+
+    readme = " ".join((Path(__file__).parent.parent / "README.md").read_text().split())
+    start = no_pilot_runs["pitch"].summary["t_escape_s"]
+    assert f"The escape starts at {start:.1f} s (the paper: about 10 s)" in readme
