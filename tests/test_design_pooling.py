@@ -17,6 +17,8 @@ def _replicate(seed, only_a, only_b, p_out, pitch_deg):
     paired = {"difference": (only_a - only_b) / 460, "ci": [-0.1, 0.1], "n": 460,
               "only_a": only_a, "only_b": only_b, "mcnemar_p": exact_mcnemar_p(only_a, only_b)}
     return {"seed": seed, "design": {"escape_pitch_deg": pitch_deg, "stall_alpha_deg": 15.0},
+            "problem": {"parameters": {"escape_pitch_deg": [8.0, 22.0],
+                                       "stall_alpha_deg": [12.0, 17.0]}},
             "out_of_sample": {"seed": seed + 100, "design": {"p": p_out, "ci": [0, 1], "n": 460},
                               "vs": {"pitch": paired}},
             "optimism": 0.01 * (seed % 3 - 1)}
@@ -64,3 +66,12 @@ def test_replicates_that_share_a_seed_are_refused():
     results[1]["out_of_sample"]["seed"] = 100  # the first replicate's validation seed
     with pytest.raises(ValueError, match="distinct design and validation seeds"):
         pooled_design(results)
+
+
+def test_the_statements_say_when_every_choice_sits_at_a_bound():
+    from windshear.analyses.design_pooling import pooled_design_statements
+
+    inside = pooled_design_statements([_replicate(s, 10, 70, 0.15, 11.0 + s) for s in range(5)])
+    assert "edge of the search" not in inside and "design minus pitch" in inside
+    edge = pooled_design_statements([_replicate(s, 10, 70, 0.15, 8.1 + 0.1 * s) for s in range(5)])
+    assert "every chosen escape_pitch_deg lies within 1.4 of its lower bound 8" in edge

@@ -194,13 +194,30 @@ def test_the_coarser_steps_are_further_from_converged_as_the_page_says():
         _page("validation.md").split())
 
 
-def test_the_design_table_is_the_stored_designs():
-    from windshear.analyses.design import design_markdown
+def _designs():
+    from windshear.base.toml_file import read_toml
 
-    results = [_data("design", f"design_seed{seed}.json") for seed in (20070301, 987654)]
-    assert {r["seed"] for r in results} == {20070301, 987654}
-    assert all(r["out_of_sample"]["seed"] not in (r["seed"],) for r in results)
-    assert design_markdown(results) in _page("design.md")
+    roles = read_toml(DATA / "seeds.toml", ValueError, "seeds")["roles"]
+    results = [_data("design", f"design_seed{seed}.json") for seed in roles["design"]["seeds"]]
+    return results, roles
+
+
+def test_the_design_tables_are_the_stored_designs():
+    from windshear.analyses.design import design_markdown
+    from windshear.analyses.design_pooling import (
+        pooled_design_markdown,
+        pooled_design_statements,
+        pooled_trade_markdown,
+    )
+    from windshear.study.fingerprint import model_fingerprint
+
+    results, roles = _designs()
+    assert [r["out_of_sample"]["seed"] for r in results] == roles["design_validation"]["seeds"]
+    assert {r["model_fingerprint"] for r in results} == {model_fingerprint()}
+    page = _page("design.md")
+    for table in (pooled_design_markdown(results), pooled_design_statements(results),
+                  pooled_trade_markdown(results), design_markdown(results)):
+        assert table in page
 
 
 def _literature():

@@ -166,6 +166,7 @@ def pooled_design_statements(results: list[dict]) -> str:
         + ", ".join(f"{r['design'][name]:.1f}" for r in results) + ")"
         for name, value in pooled["parameters"].items())
     optimism = pooled["optimism"]
+    edges = _edges(results)
     lines = [f"- **Against the paper's pitch guidance**, out of sample and pooled over the "
              f"{pooled['replicates']} replicates: design minus pitch {_cell(vs['pitch'])} "
              f"(heterogeneity p {vs['pitch']['heterogeneity']['p']:.2f}).",
@@ -176,7 +177,23 @@ def pooled_design_statements(results: list[dict]) -> str:
              f"- **The optimism of selection**, in-sample minus out-of-sample P(crash), is "
              f"{optimism['mean']:+.3f} [{optimism['ci'][0]:+.3f}, {optimism['ci'][1]:+.3f}] "
              f"(t interval over the replicates)."]
+    if edges:
+        lines.append(f"- **At the edge of the search**: {edges}; the best design may lie outside "
+                     f"the range searched.")
     return "\n".join(lines)
+
+
+def _edges(results: list[dict]) -> str:
+    """Parameters whose every chosen value lies within a tenth of the range of one bound."""
+    found = []
+    for name, (low, high) in results[0]["problem"]["parameters"].items():
+        chosen = [r["design"][name] for r in results]
+        tenth = 0.1 * (high - low)
+        if max(chosen) - low < tenth:
+            found.append(f"every chosen {name} lies within {tenth:g} of its lower bound {low:g}")
+        elif high - min(chosen) < tenth:
+            found.append(f"every chosen {name} lies within {tenth:g} of its upper bound {high:g}")
+    return "; ".join(found)
 
 
 __all__ = ["pooled_design", "pooled_design_markdown", "pooled_design_statements",
