@@ -46,9 +46,11 @@ def result_files(data: Path = DATA) -> list:
 def recorded(path: Path) -> dict | None:
     """The version, commit and fingerprint a JSON result records itself (top level, or in every
     entry of a list: one version and fingerprint, the entries' commits listed when they differ),
-    or None."""
+    or None. A table of another kind is entered as its same-named JSON records itself
+    (``regret_seed0_30.csv`` beside ``regret_seed0_30.json``)."""
     if path.suffix != ".json":
-        return None
+        companion = path.with_suffix(".json")
+        return recorded(companion) if companion.exists() else None
     content = json.loads(path.read_text())
     entries = [e for e in (content if isinstance(content, list) else [content])
                if isinstance(e, dict)]

@@ -394,3 +394,19 @@ def test_the_flap20_terms_are_the_stored_studies(load_example):
     assert -0.0915 <= low and high <= 0.0065
     low, high, _ = span("flap20_moment_84", "altitude 40 m, with pilot")
     assert -0.0915 <= low and high <= -0.0685
+
+
+def test_the_regret_table_and_statements_are_the_stored_study():
+    import csv
+
+    from windshear.optimal.regret_table import ground_text, pilot_cost_text, regret_markdown
+    from windshear.study.fingerprint import model_fingerprint
+
+    result = _data("regret_seed0_30.json")
+    with (DATA / "regret_seed0_30.csv").open() as handle:
+        rows = list(csv.DictReader(handle))
+    assert result["model_fingerprint"] == model_fingerprint()
+    page = " ".join(_page("optimal.md").split())
+    assert regret_markdown(result["summary"]) in _page("optimal.md")
+    for sentence in (ground_text(rows), pilot_cost_text(result["summary"])):
+        assert sentence in page

@@ -64,4 +64,35 @@ def pilot_cost_text(summary: dict, names=STRATEGY_NAMES) -> str:
             f"the regret by {', '.join(costs)} (mean regret with the pilot minus without).")
 
 
-__all__ = ["pilot_cost_text", "regret_markdown"]
+def ground_text(rows: list[dict], names=STRATEGY_NAMES, floor_m: float = 1.0) -> str:
+    """In how many solved encounters each strategy (without the pilot) ends below ``floor_m``,
+    and what the optimum keeps there, as one sentence.
+
+    Parameters
+    ----------
+    rows : list of dict
+        ``regret.csv``'s rows (strings, as :class:`csv.DictReader` gives them).
+    names : tuple of str
+        The strategies.
+    floor_m : float
+        The minimum altitude counted as reaching the ground, m.
+
+    Returns
+    -------
+    str
+        The sentence.
+    """
+    solved = [r for r in rows if r["status"] == "ok"]
+    parts = []
+    for name in names:
+        low = [r for r in solved if float(r[f"{name}_h_min_m"]) < floor_m]
+        kept = [float(r["h_min_opt_m"]) for r in low]
+        span = (f"{min(kept):.0f}" if kept and round(min(kept)) == round(max(kept))
+                else f"{min(kept):.0f}-{max(kept):.0f}" if kept else "")
+        where = f" (where the optimum keeps {span} m)" if kept else ""
+        parts.append(f"{name} guidance in {len(low)}{where}")
+    return (f"Without the pilot, of the {len(solved)} solved encounters, h_min ends below "
+            f"{floor_m:g} m for {'; '.join(parts)}.")
+
+
+__all__ = ["ground_text", "pilot_cost_text", "regret_markdown"]
