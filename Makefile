@@ -18,7 +18,7 @@ test: $(STAMP)
 	$(BIN)/ruff check windshear tests benchmarks examples notebooks docs/api
 	$(BIN)/python -m pytest -q
 
-# the fast lane while developing: every test but those marked slow (under a minute)
+# the fast lane while developing: every test but those marked slow
 test-fast: $(STAMP)
 	$(BIN)/python -m pytest -q -m "not slow"
 
