@@ -23,7 +23,7 @@ import json
 from pathlib import Path
 
 from windshear.analyses.variants import table_case
-from windshear.montecarlo.heterogeneity import binomial_moments, homogeneity_test
+from windshear.montecarlo.heterogeneity import pooled_proportion
 from windshear.montecarlo.pairing import (
     difference_text,
     paired_crash_difference,
@@ -32,7 +32,6 @@ from windshear.montecarlo.pairing import (
 )
 from windshear.montecarlo.report import streamed_case_summaries
 from windshear.montecarlo.results import iter_case_tables
-from windshear.montecarlo.statistics import clopper_pearson
 from windshear.montecarlo.study import run_study
 from windshear.study.config import config_from_dict
 
@@ -156,10 +155,9 @@ def case_table(results: list) -> str:
 
 
 def _pooled_probability(cases: list, events: str) -> str:
-    k, n = sum(c[events] for c in cases), sum(c["n"] for c in cases)
-    low, high = clopper_pearson(k, n)
-    test = homogeneity_test(*zip(*[binomial_moments(c[events], c["n"]) for c in cases]))
-    return f"{k / n:.3f} [{low:.3f}, {high:.3f}] (het. p {test['p']:.2f})"
+    pooled = pooled_proportion([c[events] for c in cases], [c["n"] for c in cases])
+    low, high = pooled["ci"]
+    return f"{pooled['p']:.3f} [{low:.3f}, {high:.3f}] (het. p {pooled['heterogeneity']['p']:.2f})"
 
 
 def pooled_case_table(results: list) -> str:

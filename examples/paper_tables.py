@@ -52,13 +52,11 @@ def study_table(studies: list) -> str:
 def _pooled(cases: list, events: str) -> str:
     """Pooled probability of ``events`` over the seeds' escapes, its Clopper-Pearson limits and
     the heterogeneity p of the seeds' estimates."""
-    from windshear.montecarlo.heterogeneity import binomial_moments, homogeneity_test
-    from windshear.montecarlo.statistics import clopper_pearson
+    from windshear.montecarlo.heterogeneity import pooled_proportion
 
-    k, n = sum(c[events] for c in cases), sum(c["n"] for c in cases)
-    low, high = clopper_pearson(k, n)
-    test = homogeneity_test(*zip(*[binomial_moments(c[events], c["n"]) for c in cases]))
-    return f"{k / n:.3f} [{low:.3f}, {high:.3f}] | {test['p']:.2f}"
+    pooled = pooled_proportion([c[events] for c in cases], [c["n"] for c in cases])
+    low, high = pooled["ci"]
+    return f"{pooled['p']:.3f} [{low:.3f}, {high:.3f}] | {pooled['heterogeneity']['p']:.2f}"
 
 
 def pooled_study_table(studies: list) -> str:

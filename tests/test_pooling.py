@@ -113,8 +113,13 @@ def test_folders_that_are_not_seeds_of_one_study_are_refused_naming_the_field():
         check_poolable({"a": _metadata(1), "b": _metadata(2, design={"rows": 64})})
     with pytest.raises(PoolingError, match="rqmc"):
         check_poolable({"a": _metadata(1, sampling={"method": "rqmc"}), "b": _metadata(2)})
-    # the number of samples may differ between seeds
+    # the number of samples may differ between seeds, and so may a release's version when the
+    # fingerprint says the model is the same; without fingerprints the version decides
     check_poolable({"a": _metadata(1), "b": _metadata(2, samples=1000)})
+    check_poolable({"a": _metadata(1), "b": _metadata(2, windshear_version="0.11.1")})
+    with pytest.raises(PoolingError, match="windshear_version"):
+        check_poolable({"a": _metadata(1, model_fingerprint=None),
+                        "b": _metadata(2, model_fingerprint=None, windshear_version="0.10.0")})
 
 
 def test_the_pooled_interval_covers_the_true_difference():

@@ -15,9 +15,9 @@ draws of what the procedure delivers. Pooled over them:
 
 from __future__ import annotations
 
-from windshear.montecarlo.heterogeneity import binomial_moments, homogeneity_test
+from windshear.montecarlo.heterogeneity import pooled_proportion
 from windshear.montecarlo.pairing import pooled_paired, pooled_text
-from windshear.montecarlo.statistics import clopper_pearson, mean_interval
+from windshear.montecarlo.statistics import mean_interval
 
 
 def pooled_design(results: list[dict], confidence: float = 0.95) -> dict:
@@ -43,17 +43,12 @@ def pooled_design(results: list[dict], confidence: float = 0.95) -> dict:
                          f"seeds {seeds[:len(results)]}, validation seeds {seeds[len(results):]}): "
                          f"a seed used twice shares its encounters")
     outside = [r["out_of_sample"]["design"] for r in results]
-    events = [round(o["p"] * o["n"]) for o in outside]
-    n = sum(o["n"] for o in outside)
     names = list(results[0]["out_of_sample"]["vs"])
     return {
         "replicates": len(results),
         "design_seeds": [r["seed"] for r in results],
         "validation_seeds": [r["out_of_sample"]["seed"] for r in results],
-        "out_of_sample": {"p": sum(events) / n, "ci": list(clopper_pearson(sum(events), n,
-                                                                          confidence)),
-                          "n": n, "heterogeneity": homogeneity_test(*zip(*[
-                              binomial_moments(k, o["n"]) for k, o in zip(events, outside)]))},
+        "out_of_sample": pooled_proportion(*_counts(outside, "p"), confidence),
         "vs": {name: pooled_paired([r["out_of_sample"]["vs"][name] for r in results], confidence)
                for name in names},
         "optimism": mean_interval([r["optimism"] for r in results], confidence),
@@ -95,11 +90,15 @@ def pooled_design_markdown(results: list[dict]) -> str:
     return "\n".join(lines)
 
 
+def _counts(rows: list, key: str) -> tuple:
+    """(events, runs) per replicate from a probability and its runs (design.json records the
+    probability, so the count is recovered exactly by rounding p n)."""
+    return [round(row[key] * row["n"]) for row in rows], [row["n"] for row in rows]
+
+
 def _pooled_rate(rows: list, key: str) -> str:
-    events = sum(round(row[key] * row["n"]) for row in rows)
-    n = sum(row["n"] for row in rows)
-    low, high = clopper_pearson(events, n)
-    return f"{events / n:.3f} [{low:.3f}, {high:.3f}]"
+    pooled = pooled_proportion(*_counts(rows, key))
+    return f"{pooled['p']:.3f} [{pooled['ci'][0]:.3f}, {pooled['ci'][1]:.3f}]"
 
 
 def pooled_trade_markdown(results: list[dict], cases=("pitch", "dive 40 m", "altitude 100 m")) -> str:

@@ -107,7 +107,11 @@ def check_poolable(metadatas: dict) -> None:
         if field is not None:
             raise PoolingError(f"{names[0]} and {name} differ in the configuration field "
                                f"{field!r}; only seeds of one study are pooled")
-        for key in ("model_fingerprint", "windshear_version", "airframe", "plugin_strategies"):
+        # the fingerprint decides where both record one (a release that moves no number keeps
+        # it); before 0.11 only the version can tell the models apart
+        both = first.get("model_fingerprint") and other.get("model_fingerprint")
+        model = "model_fingerprint" if both else "windshear_version"
+        for key in ("model_fingerprint", model, "airframe", "plugin_strategies"):
             if first.get(key) != other.get(key):
                 raise PoolingError(f"{names[0]} and {name} differ in {key!r} ({first.get(key)!r} "
                                    f"against {other.get(key)!r}): they come from other models")

@@ -107,4 +107,31 @@ def binomial_moments(events: int, n: int) -> tuple:
     return n, p, p * (1.0 - p)
 
 
-__all__ = ["METHOD", "binomial_moments", "homogeneity_test", "paired_moments"]
+def pooled_proportion(events, runs, confidence: float = 0.95) -> dict:
+    """One probability pooled over independent seeds: the events and runs add, with the
+    Clopper-Pearson interval of the sums and the heterogeneity of the seeds' estimates.
+
+    Parameters
+    ----------
+    events, runs : sequence of int
+        Each seed's events and runs.
+    confidence : float
+        Two-sided level of the interval.
+
+    Returns
+    -------
+    dict
+        ``p``, ``ci`` (list), ``events``, ``n`` and ``heterogeneity``
+        (:func:`homogeneity_test`).
+    """
+    from windshear.montecarlo.statistics import clopper_pearson
+
+    k, n = int(sum(events)), int(sum(runs))
+    return {"p": k / n if n else math.nan, "ci": list(clopper_pearson(k, n, confidence)),
+            "events": k, "n": n,
+            "heterogeneity": homogeneity_test(*zip(*[binomial_moments(e, r)
+                                                     for e, r in zip(events, runs)]))}
+
+
+__all__ = ["METHOD", "binomial_moments", "homogeneity_test", "paired_moments",
+           "pooled_proportion"]
