@@ -105,8 +105,12 @@ def test_folders_that_are_not_seeds_of_one_study_are_refused_naming_the_field():
     other = _metadata(2)
     other["configuration"] = copy.deepcopy(other["configuration"])
     other["configuration"]["microburst"]["f_r"]["mean"] = 2.5
-    with pytest.raises(PoolingError, match="'microburst.f_r.mean'"):
+    with pytest.raises(PoolingError, match="'microburst' .configuration field 'microburst.f_r.mean'"):
         check_poolable({"a": _metadata(1), "b": other})
+    # the same distributions, written out in one folder and left to the defaults in the other
+    defaults = _metadata(2)
+    defaults["configuration"] = {"study": {"seed": 2, "samples": 500}}
+    check_poolable({"a": _metadata(1), "b": defaults})
     with pytest.raises(PoolingError, match="model_fingerprint"):
         check_poolable({"a": _metadata(1), "b": _metadata(2, model_fingerprint="b" * 16)})
     with pytest.raises(PoolingError, match="sensitivity-design"):

@@ -65,6 +65,22 @@ def _first_difference(a: dict, b: dict) -> str | None:
     return None
 
 
+def _resolved_difference(a: dict, b: dict) -> str | None:
+    """The first field of the resolved study (defaults filled in, seed and samples aside) in
+    which two folders differ: a table written out in one and left to its defaults in the other
+    is the same study."""
+    from dataclasses import fields
+
+    from windshear.study.config import config_from_dict
+
+    studies = [config_from_dict(m.get("configuration", {})).replace(seed=0, samples=1)
+               for m in (a, b)]
+    for item in fields(studies[0]):
+        if item.compare and getattr(studies[0], item.name) != getattr(studies[1], item.name):
+            return item.name
+    return None
+
+
 def _refuse_kind(name: str, metadata: dict) -> None:
     if "design" in metadata:
         raise PoolingError(f"{name} is a sensitivity-design study (metadata field 'design'): its "
@@ -102,11 +118,15 @@ def check_poolable(metadatas: dict) -> None:
     first = metadatas[names[0]]
     for name in names[1:]:
         other = metadatas[name]
-        field = _first_difference(_comparable_configuration(first),
-                                  _comparable_configuration(other))
+        field = _resolved_difference(first, other)
         if field is not None:
-            raise PoolingError(f"{names[0]} and {name} differ in the configuration field "
-                               f"{field!r}; only seeds of one study are pooled")
+            raw = _first_difference(_comparable_configuration(first),
+                                    _comparable_configuration(other))
+            # the raw field is named only where it is the resolved field's own table
+            where = (f" (configuration field {raw!r})" if raw and raw.split(".")[0] == field
+                     else "")
+            raise PoolingError(f"{names[0]} and {name} differ in the study's {field!r}{where}; "
+                               f"only seeds of one study are pooled")
         # the fingerprint decides where both record one (a release that moves no number keeps
         # it); before 0.11 only the version can tell the models apart
         both = first.get("model_fingerprint") and other.get("model_fingerprint")
