@@ -168,7 +168,10 @@ MODEL_VARIANTS = {"Oseguera-Bowles microburst": {"microburst": {"model": "osegue
 """Model variants of issue 14 whose cost per step the benchmark reports beside the paper's."""
 
 
-def markdown(table: list[dict]) -> str:
+def markdown(table: list[dict] | dict) -> str:
+    """The rows as the Markdown table of docs/validation.md (``table``: the rows, or the stored
+    JSON with its provenance and ``rows``)."""
+    table = table["rows"] if isinstance(table, dict) else table
     lines = ["| what | measured | target | met |", "|---|---|---|---|"]
     for row in table:
         value = "-" if row["value"] is None else f"{row['value']:.4g} {row['unit']}".strip()
@@ -185,7 +188,9 @@ def main() -> None:
     table = rows(args.full)
     print(markdown(table))
     if args.json:
-        Path(args.json).write_text(json.dumps(table, indent=1))
+        from windshear.study.fingerprint import provenance
+
+        Path(args.json).write_text(json.dumps({**provenance(), "rows": table}, indent=1))
 
 
 if __name__ == "__main__":

@@ -17,12 +17,12 @@ from pathlib import Path
 
 from windshear.analyses.early_decision import DEFAULT_RULES, case_tally, merge_tallies, period_trajectories
 from windshear.base.backends import BACKENDS
-from windshear.base.provenance import provenance
 from windshear.guidance.compiled_run import compiled_loop, period_unless_decided
 from windshear.montecarlo.chunks import process_runner
 from windshear.montecarlo.codegen import compiled_or_vm
 from windshear.study.config import load_config
 from windshear.study.files import write_json
+from windshear.study.fingerprint import provenance
 from windshear.study.sampling import draw_sample
 
 PAPER = Path(__file__).parent / "paper.toml"

@@ -22,6 +22,7 @@ from windshear.analyses.qmc_gain import QUANTITIES, compare_studies
 from windshear.montecarlo.study import run_study
 from windshear.study.config import load_config
 from windshear.study.files import write_json
+from windshear.study.fingerprint import provenance
 
 PAPER = Path(__file__).parent / "paper.toml"
 
@@ -50,7 +51,8 @@ def main(argv=None) -> dict:
         run_study(config, args.out / name, threads=args.threads, resume=True)
     rows = compare_studies(args.out / "mc" / "samples.csv", args.out / "rqmc" / "samples.csv",
                            args.points)
-    summary = {"seed": plain.seed, "samples": plain.samples, "points": args.points,
+    summary = {**provenance(seed=plain.seed, configuration=plain.raw),
+               "seed": plain.seed, "samples": plain.samples, "points": args.points,
                "scramblings": args.scramblings, "cases": rows,
                "median_ratio": {q: float(np.nanmedian([r["ratio"] for r in rows
                                                        if r["quantity"] == q and

@@ -20,6 +20,7 @@ from windshear.montecarlo.statistics import clopper_pearson
 from windshear.montecarlo.study import run_study
 from windshear.study.config import load_config
 from windshear.study.files import write_json
+from windshear.study.fingerprint import provenance
 
 CONFIG = Path(__file__).parent / "rare_event_validation.toml"
 
@@ -48,7 +49,8 @@ def main(argv=None) -> dict:
         for name in ("ci", "ci_lognormal"):
             estimate[f"{name}_contains_plain"] = estimate[name][0] <= plain["p"] <= estimate[name][1]
         repetitions.append(estimate)
-    summary = {"plain_monte_carlo": plain, "subset_simulation": repetitions,
+    summary = {**provenance("openturns", seed=config.seed, configuration=config.raw),
+               "plain_monte_carlo": plain, "subset_simulation": repetitions,
                "covered": sum(r["ci_contains_plain"] for r in repetitions),
                "covered_lognormal": sum(r["ci_lognormal_contains_plain"] for r in repetitions),
                "repetitions": args.repeat,

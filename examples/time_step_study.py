@@ -21,6 +21,7 @@ from windshear.montecarlo import load_study_frame
 from windshear.montecarlo.study import run_study
 from windshear.study.config import config_from_dict, load_config
 from windshear.study.files import write_json
+from windshear.study.fingerprint import provenance
 
 PAPER = Path(__file__).parent / "paper.toml"
 
@@ -76,7 +77,8 @@ def main(argv=None) -> dict:
                   resume=(args.out / name).exists(), progress=False)
         frames[name] = load_study_frame(args.out / name)
     reference = next(iter(frames))
-    result = {"reference": reference, "samples": args.samples, "seed": raw["study"]["seed"],
+    result = {**provenance(seed=raw["study"]["seed"], configuration=raw),
+              "reference": reference, "samples": args.samples, "seed": raw["study"]["seed"],
               "comparisons": {name: compare_runs(frames[reference], frame)
                               for name, frame in frames.items() if name != reference}}
     write_json(args.out / "time_step_study.json", result)
