@@ -33,7 +33,7 @@ from windshear.montecarlo.results import iter_case_tables
 from windshear.montecarlo.statistics import clopper_pearson
 from windshear.study.config import StudyConfig
 from windshear.study.fingerprint import provenance
-from windshear.study.owned_files import refuse_foreign, write_owned_json
+from windshear.study.owned_files import claim_role, refuse_foreign, write_owned_json
 from windshear.study.plan import StudyFolderError
 
 LOW_PASS_M = 15.0
@@ -297,6 +297,7 @@ def run_design(config: StudyConfig, out_dir, resume: bool = False, regret_folder
         raise ValueError("the configuration has no [design] section: nothing to design")
     out_dir = Path(out_dir)
     refuse_foreign([out_dir / "design.json", out_dir / "design.png"])
+    claim_role(out_dir, "design")
     if not resume and (out_dir / "candidates").exists() and any((out_dir / "candidates").iterdir()):
         raise StudyFolderError(f"{out_dir} already holds a design: add --resume to continue it, "
                                f"or choose another output folder")

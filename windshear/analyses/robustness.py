@@ -29,7 +29,7 @@ from windshear.montecarlo.results import iter_case_tables
 from windshear.study.config import StudyConfig
 from windshear.study.files import csv_text
 from windshear.study.fingerprint import provenance
-from windshear.study.owned_files import refuse_foreign, write_owned_json, write_owned_text
+from windshear.study.owned_files import claim_role, refuse_foreign, write_owned_json, write_owned_text
 
 PAIR_COLUMNS = ("variant", "pilot", "h_c_m", "strategy_a", "strategy_b", "n", "p_crash_a",
                 "p_crash_b", "difference", "ci_low", "ci_high", "verdict", "vs_base")
@@ -299,6 +299,7 @@ def run_robustness(config: StudyConfig, out_dir, names=None, confidence: float =
     out_dir = Path(out_dir)
     refuse_foreign(out_dir / name for name in ("robustness.json", "pairs.csv", "robustness.md",
                                                "robustness_pilot.png", "robustness_no_pilot.png"))
+    claim_role(out_dir, "robustness")
     results = []
     for run in run_variants(robustness_variants(config, names), out_dir, confidence,
                             **study_options):

@@ -33,7 +33,13 @@ from windshear.analyses.sensitivity_design import SensitivityDesign
 from windshear.montecarlo.results import iter_case_tables
 from windshear.study.files import csv_text
 from windshear.study.fingerprint import provenance
-from windshear.study.owned_files import owned_writer, refuse_foreign, write_owned_json, write_owned_text
+from windshear.study.owned_files import (
+    claim_role,
+    owned_writer,
+    refuse_foreign,
+    write_owned_json,
+    write_owned_text,
+)
 
 INDEX_COLUMNS = ("strategy", "h_c_m", "pilot", "response", "measure", "factor", "value",
                  "ci_low", "ci_high", "imprecise", "critical", "n")
@@ -359,6 +365,7 @@ def run_sensitivity(config, out_dir, design: SensitivityDesign, confidence: floa
     out_dir = Path(out_dir)
     refuse_foreign(out_dir / name for name in ("design.csv", "indices.csv", "sensitivity.json",
                                                "sensitivity.png"))
+    claim_role(out_dir, "sensitivity")
     metadata = run_design_study(config, design, out_dir, **study_options)
     write_design_csv(design, out_dir / "design.csv")
     cases = study_indices(design, out_dir / "samples.csv", confidence, resamples)

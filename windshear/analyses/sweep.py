@@ -20,7 +20,7 @@ from windshear.analyses.variants import run_variants
 from windshear.study.config import StudyConfig
 from windshear.study.files import csv_text
 from windshear.study.fingerprint import provenance
-from windshear.study.owned_files import refuse_foreign, write_owned_json, write_owned_text
+from windshear.study.owned_files import claim_role, refuse_foreign, write_owned_json, write_owned_text
 
 SWEEP_COLUMNS = ("variant", "axis_values", "strategy", "h_c_m", "pilot", "n", "p_crash",
                  "p_crash_ci_low", "p_crash_ci_high", "vs_base", "vs_base_ci_low",
@@ -81,6 +81,7 @@ def run_sweep(config: StudyConfig, out_dir, confidence: float = 0.95, **study_op
     """
     out_dir = Path(out_dir)
     refuse_foreign(out_dir / name for name in ("sweep.json", "sweep.csv", "sweep.png"))
+    claim_role(out_dir, "sweep")
     variants = sweep_variants(config)
     runs = run_variants([(f"variant_{k:02d}", variant["config"])
                          for k, variant in enumerate(variants)], out_dir, confidence,

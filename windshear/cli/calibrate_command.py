@@ -105,10 +105,11 @@ def run_hold_gains(args) -> int:
         print(f"[{len(done)}/{total}] seed {task.seed}: {what}", file=sys.stderr, flush=True)
 
     if args.out:
-        from windshear.study.owned_files import refuse_foreign, write_owned_json
+        from windshear.study.owned_files import claim_role, refuse_foreign, write_owned_json
 
         refuse_foreign(Path(args.out) / name for name in ("calibration.json",
                                                           "hold_gain_posterior.png"))
+        claim_role(args.out, "calibration")
     executor = executor_from(args)
     threads = args.threads or (1 if args.workers or args.scheduler else 2)
     try:

@@ -108,9 +108,10 @@ def conclusions_handler(args) -> int:
     except PoolingError as error:
         raise UserError(str(error)) from None
     if args.out:
-        from windshear.study.owned_files import refuse_foreign
+        from windshear.study.owned_files import claim_role, refuse_foreign
 
         refuse_foreign([Path(args.out) / RESULT_FILE])
+        claim_role(args.out, "conclusions")
     fig11 = _fig11(frames, args.fig11_seeds, args.backend, args.threads, not args.quiet) \
         if args.fig11_seeds else None
     result = check_folders(frames, args.confidence, args.margin, fig11)

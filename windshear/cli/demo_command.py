@@ -36,16 +36,21 @@ def register(subparsers) -> None:
 
 def run(args) -> int:
     from windshear.guidance.figures import figure_4, figure_11
-    from windshear.montecarlo.figures import write_figures
+    from windshear.montecarlo.figures import FIGURE_NAMES, write_figures
     from windshear.montecarlo.report import aero_data_limit_deg, case_summaries
     from windshear.montecarlo.study import load_study, run_study
     from windshear.study.config import paper_study
+    from windshear.study.owned_files import claim_role, record_written, refuse_foreign
 
     out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
     figures = [out / "fig04_altitude_histories.png", out / "fig11_altitude_guidance_pilot.png"]
-    figure_4(figures[0])
-    figure_11(figures[1])
+    # every name the demo writes is checked before the first is drawn: a user's file is never
+    # replaced, not even one that comes before the file that is refused
+    refuse_foreign([*figures, *(out / "figures" / name for name in FIGURE_NAMES)])
+    claim_role(out, "demo")
+    for draw, path in zip((figure_4, figure_11), figures):
+        draw(path)
+        record_written(path)
     # rerunning the demo reuses its finished study (the plan check refuses other settings)
     config = config_with_airframe(paper_study(), args.airframe).replace(samples=args.samples)
     run_study(config, out / "study", threads=args.threads,

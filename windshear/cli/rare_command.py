@@ -72,9 +72,10 @@ def rare_handler(args) -> int:
     config = _checked_config(args)
     out = Path(args.out) / RESULT_FILE if args.out else None
     if out is not None:
-        from windshear.study.owned_files import refuse_foreign
+        from windshear.study.owned_files import claim_role, refuse_foreign
 
         refuse_foreign([out])
+        claim_role(out.parent, "rare")
     result = _estimate(config, args, out)
     for failure in result["failed_repetitions"]:
         print(f"seed {failure['seed']}: OpenTURNS failed ({failure['error']}) after "

@@ -27,7 +27,7 @@ from windshear.study.config import StudyConfig
 from windshear.study.executors import LocalExecutor
 from windshear.study.fingerprint import provenance
 from windshear.study.interrupt import deferred_interrupt
-from windshear.study.owned_files import owned_writer, refuse_foreign, write_owned_json
+from windshear.study.owned_files import claim_role, owned_writer, refuse_foreign, write_owned_json
 from windshear.study.plan import PLAN_FILE, StudyFolderError, claim_folder
 from windshear.study.progress import Progress
 from windshear.study.table_records import TABLE_FILES, file_record, verified_study
@@ -304,6 +304,7 @@ def _claim(out_dir: Path, plan: dict, resume: bool) -> None:
         raise StudyFolderError(
             f"{out_dir} already holds {' and '.join(finished)} of a study this one did not write "
             f"(no {chunks_dir / PLAN_FILE}); choose another output folder")
+    claim_role(out_dir, "sensitivity" if "design" in plan else "study")
     claim_folder(chunks_dir, plan, resume)
 
 

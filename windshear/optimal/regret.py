@@ -35,7 +35,13 @@ from windshear.study.executors import LocalExecutor
 from windshear.study.files import atomic_write_text, csv_text
 from windshear.study.fingerprint import provenance
 from windshear.study.interrupt import deferred_interrupt
-from windshear.study.owned_files import refuse_foreign, save_owned_figure, write_owned_json, write_owned_text
+from windshear.study.owned_files import (
+    claim_role,
+    refuse_foreign,
+    save_owned_figure,
+    write_owned_json,
+    write_owned_text,
+)
 from windshear.study.plan import claim_folder, read_json_object
 from windshear.study.progress import Progress
 from windshear.study.sampling import draw_sample
@@ -254,6 +260,7 @@ def run_regret_study(config: StudyConfig, samples: int, out_dir,
     """
     out = Path(out_dir)
     refuse_foreign(out / name for name in ("regret.csv", "metadata.json", "regret.png"))
+    claim_role(out, "regret")
     folder = out / "encounters"
     # resuming continues only the same study: same seed, h_c, mesh, version
     claim_folder(folder, {"windshear_version": windshear.__version__, "seed": config.seed,

@@ -10,6 +10,12 @@ write (:func:`owned_writer`). A file windshear wrote and that was damaged since 
 own: ``--resume`` rebuilds it (:mod:`windshear.study.table_records` detects the damage). Files
 a user names on the command line (``--out FILE``, ``--csv FILE``, ``--plot FILE``) are the
 user's choice and are written as asked.
+
+The manifest also records the folder's *role*, what wrote it (a study, a sensitivity design, a
+sweep, a regret study, the demo, ...), under the key ``"/role"``, which no file name can take.
+No command writes into a folder of another role (:func:`claim_role`), and a reader refuses a
+folder of another role in one line (:func:`require_role`). A folder written before roles were
+recorded has none, and is judged by its files as before.
 """
 
 from __future__ import annotations
@@ -23,6 +29,15 @@ from windshear.study.plan import StudyFolderError, read_json_object
 
 MANIFEST = "owned_files.json"
 """The manifest of the files windshear wrote in a folder: name to SHA-256."""
+ROLE_KEY = "/role"
+"""The manifest's key of the folder's role: a slash cannot be part of a file's name."""
+ROLES = {"study": "Monte Carlo study (mc run)", "sensitivity": "sensitivity design (mc sensitivity)",
+         "sweep": "sweep (mc sweep)", "robustness": "robustness study (mc robustness)",
+         "design": "strategy design (mc design)", "regret": "regret study (optimal regret)",
+         "calibration": "calibration (calibrate hold-gains)", "rare": "rare-event estimate (mc rare)",
+         "conclusions": "conclusions (mc conclusions)", "demo": "demo (windshear demo)",
+         "figures": "figures folder"}
+"""Every role a folder can have, with the words an error uses for it."""
 
 
 def _manifest(folder: Path) -> dict:
@@ -64,11 +79,71 @@ def refuse_foreign(paths) -> None:
                 f"away or choose another output folder")
 
 
-def _record(path: Path) -> None:
-    folder = path.parent
-    manifest = _manifest(folder)
-    manifest[path.name] = sha256_of(path)
+def _write_manifest(folder: Path, manifest: dict) -> None:
     atomic_write_text(folder / MANIFEST, json.dumps(manifest, indent=1, sort_keys=True) + "\n")
+
+
+def _record(path: Path) -> None:
+    manifest = _manifest(path.parent)
+    manifest[path.name] = sha256_of(path)
+    _write_manifest(path.parent, manifest)
+
+
+def record_written(path) -> None:
+    """Enter a file windshear has just written by other means (a figure a lower layer saved
+    itself) in its folder's manifest; check it with :func:`refuse_foreign` before writing.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        The file written.
+    """
+    _record(Path(path))
+
+
+def folder_role(folder) -> str | None:
+    """The role recorded for ``folder`` (a key of :data:`ROLES`), or None: no manifest, or one
+    written before roles were recorded."""
+    return _manifest(Path(folder)).get(ROLE_KEY)
+
+
+def require_role(folder, *roles: str) -> None:
+    """Raise StudyFolderError if ``folder`` records a role other than ``roles`` (a reader's
+    check; a folder without a role passes).
+
+    Parameters
+    ----------
+    folder : str or pathlib.Path
+        The folder to read.
+    *roles : str
+        The roles the reader accepts (keys of :data:`ROLES`).
+    """
+    recorded = folder_role(folder)
+    if recorded is not None and recorded not in roles:
+        wanted = " or a ".join(ROLES[r] for r in roles)
+        raise StudyFolderError(f"{folder} holds a {ROLES.get(recorded, recorded)}, not a "
+                               f"{wanted}")
+
+
+def claim_role(folder, role: str) -> None:
+    """Record ``role`` for ``folder`` (created if missing), or raise StudyFolderError if it
+    already holds another role's results: a writer's check, before it writes anything.
+
+    Parameters
+    ----------
+    folder : str or pathlib.Path
+        The output folder.
+    role : str
+        The writer's role (a key of :data:`ROLES`).
+    """
+    folder = Path(folder)
+    recorded = folder_role(folder) if folder.is_dir() else None
+    if recorded is not None and recorded != role:
+        raise StudyFolderError(f"{folder} holds a {ROLES.get(recorded, recorded)}; this command "
+                               f"writes a {ROLES[role]}: choose another output folder")
+    if recorded is None:
+        folder.mkdir(parents=True, exist_ok=True)
+        _write_manifest(folder, {**_manifest(folder), ROLE_KEY: role})
 
 
 @contextlib.contextmanager

@@ -17,6 +17,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from windshear.study.files import sha256_of
+from windshear.study.owned_files import ROLES, require_role
 from windshear.study.plan import StudyFolderError, read_json_object
 
 TABLE_FILES = ("samples.csv", "samples.parquet")
@@ -51,8 +52,9 @@ def _csv_rows(path: Path) -> int:
         return sum(block.count(b"\n") for block in iter(lambda: stream.read(_BLOCK_BYTES), b"")) - 1
 
 
-def verified_study(folder, tables=TABLE_FILES) -> dict:
-    """The metadata of a finished study folder, after checking its tables against their records.
+def verified_study(folder, tables=TABLE_FILES, roles=("study",)) -> dict:
+    """The metadata of a finished study folder, after checking its role and its tables against
+    their records.
 
     Parameters
     ----------
@@ -60,6 +62,9 @@ def verified_study(folder, tables=TABLE_FILES) -> dict:
         The study folder.
     tables : sequence of str
         The tables the caller is about to read.
+    roles : sequence of str
+        The folder roles the caller reads (:data:`windshear.study.owned_files.ROLES`): a
+        sensitivity design's rows are no Monte Carlo sample, so a study reader refuses them.
 
     Returns
     -------
@@ -72,7 +77,11 @@ def verified_study(folder, tables=TABLE_FILES) -> dict:
         Naming the first table (or metadata.json) that does not match.
     """
     folder = Path(folder)
+    require_role(folder, *roles)
     metadata = read_json_object(folder / "metadata.json", "study metadata.json")
+    if "design" in metadata and "sensitivity" not in roles:  # written before roles were kept
+        raise StudyFolderError(f"{folder} holds a {ROLES['sensitivity']}, not a "
+                               f"{ROLES['study']}")
     records = metadata.get("tables")
     if records is None:  # before windshear 0.7: the run count is the only record
         path = folder / "samples.csv"

@@ -1,0 +1,122 @@
+"""docs/precision.md's result tables, rendered from the stored results.
+
+The QMC variance ratios (``examples/qmc_variance_ratio.py``), subset simulation against plain
+Monte Carlo (``examples/rare_event_validation.py``) and the rare-event estimate of ``mc rare``.
+tests/test_docs_tables.py checks that the page holds what these render from docs/data.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy import stats
+
+from windshear.analyses.qmc_gain import QUANTITIES
+
+QUANTITY_LABELS = {"p_crash": "P(crash)", "p_h_min_below_40m": "P(h_min < 40 m)",
+                   "h_min_median_m": "median h_min"}
+
+
+def ratio_summary(result: dict, quantity: str) -> dict:
+    """Median and quartiles of one quantity's variance ratio var(MC) / var(RQMC) over the cases,
+    and how many cases' F intervals lie wholly above 1 or wholly below it."""
+    rows = [r for r in result["cases"] if r["quantity"] == quantity and np.isfinite(r["ratio"])]
+    ratios = np.array([r["ratio"] for r in rows])
+    return {"median": float(np.median(ratios)), "quartiles": np.quantile(ratios, [0.25, 0.75]),
+            "above": sum(r["ci"][0] > 1 for r in rows), "below": sum(r["ci"][1] < 1 for r in rows),
+            "cases": len(rows)}
+
+
+def qmc_markdown(*results: dict) -> str:
+    """One column pair per stored comparison (its sample count): the median ratio with its
+    quartiles, and the cases whose ratio is significantly above 1."""
+    header = "| estimate |"
+    rule = "|---|"
+    for result in results:
+        header += (f" {result['samples']:,} samples: median ratio (quartiles) |"
+                   " cases above 1 (95 %) |")
+        rule += "---|---|"
+    lines = [header, rule]
+    for quantity in QUANTITIES:
+        cells = []
+        for result in results:
+            s = ratio_summary(result, quantity)
+            low, high = s["quartiles"]
+            cells += [f"{s['median']:.2f} ({low:.2f}-{high:.2f})", f"{s['above']} of {s['cases']}"]
+        lines.append(f"| {QUANTITY_LABELS[quantity]} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def qmc_below_text(*results: dict) -> str:
+    """How many cases have a ratio significantly below 1, at each stored size."""
+    counts = [sum(ratio_summary(r, q)["below"] for q in QUANTITIES) for r in results]
+    sizes = ", ".join(f"{c} at {r['samples']:,} samples" for c, r in zip(counts, results))
+    return f"Case-quantities with a ratio significantly below 1: {sizes}."
+
+
+def rare_validation_markdown(result: dict) -> str:
+    """Plain Monte Carlo against the mean of the subset-simulation repetitions, same case."""
+    plain = result["plain_monte_carlo"]
+    subset = result["subset_simulation"]
+    p = np.array([r["p"] for r in subset])
+    half = stats.t.ppf(0.975, len(p) - 1) * p.std(ddof=1) / np.sqrt(len(p))
+    levels = sorted({r["levels"] for r in subset})
+    spread = f"{levels[0]}" if len(levels) == 1 else f"{levels[0]}-{levels[-1]}"
+    return "\n".join([
+        "| estimator | P(alarm and crash) | 95 % | runs |", "|---|---|---|---|",
+        f"| plain Monte Carlo | {plain['p']:.5f} | [{plain['ci'][0]:.4f}, {plain['ci'][1]:.4f}] "
+        f"(Clopper-Pearson) | {plain['runs']:,} |",
+        f"| subset simulation, mean of {len(p)} seeds | {p.mean():.4f} | +-{half:.4f} (t over "
+        f"the seeds) | {np.mean([r['runs'] for r in subset]):,.0f} each "
+        f"({subset[0]['samples_per_level']} per level, {spread} levels) |"])
+
+
+def group_coverage(p, truth: float, size: int = 4, confidence: float = 0.95) -> tuple:
+    """How many consecutive groups of ``size`` estimates have a t interval (as ``--repeat
+    size`` reports) that contains ``truth``, and how many groups there are."""
+    groups = np.asarray(p)[: len(p) // size * size].reshape(-1, size)
+    quantile = stats.t.ppf(0.5 + confidence / 2, size - 1)
+    half = quantile * groups.std(axis=1, ddof=1) / np.sqrt(size)
+    mean = groups.mean(axis=1)
+    return int(np.sum(np.abs(mean - truth) <= half)), len(groups)
+
+
+def rare_validation_text(result: dict) -> str:
+    """The repetitions' coverage of the plain estimate, and their spread against OpenTURNS'."""
+    subset = result["subset_simulation"]
+    p = np.array([r["p"] for r in subset])
+    reported = np.mean([r["cov"] for r in subset])
+    covered, groups = group_coverage(p, result["plain_monte_carlo"]["p"])
+    return (f"Each seed's own interval contains the plain estimate in {result['covered']} of "
+            f"{len(subset)} seeds (normal) and {result['covered_lognormal']} (lognormal). The "
+            f"seeds spread by a CoV of {p.std(ddof=1) / p.mean():.2f}, where OpenTURNS reports "
+            f"{reported:.2f} on average. Taken four seeds at a time, as `--repeat 4` does, the t "
+            f"interval over each group contains it in {covered} of {groups} groups.")
+
+
+def rare_markdown(result: dict) -> str:
+    """``mc rare``'s repetitions, a row each (a failed one says why), and their mean."""
+    lines = ["| repetition | P(aircraft lost) | OpenTURNS' CoV | levels | runs |",
+             "|---|---|---|---|---|"]
+    rows = [(r["seed"], f"{r['p']:.2e}", f"{r['cov']:.2f}", str(r["levels"]), r["runs"])
+            for r in result["repetitions"]]
+    rows += [(f["seed"], f"failed inside OpenTURNS ({f['error']})", "", "", f["runs"])
+             for f in result.get("failed_repetitions", [])]
+    for seed, p, cov, levels, runs in sorted(rows, key=lambda row: row[0]):
+        lines.append(f"| {seed} | {p} | {cov} | {levels} | {runs:,} |")
+    mean = result["mean"]
+    usable = len(result["repetitions"])
+    lines.append(f"| **mean of {usable}** | **{mean['p']:.2e}, 95 % [{mean['ci'][0]:.2e}, "
+                 f"{mean['ci'][1]:.2e}]** (t over the {usable}), CoV {mean['cov']:.2f} | | | "
+                 f"{result['runs']:,} |")
+    return "\n".join(lines)
+
+
+def rare_efficiency_text(result: dict) -> str:
+    """The repetitions' own spread against OpenTURNS' CoV, and plain Monte Carlo's runs for the
+    mean's CoV."""
+    p = np.array([r["p"] for r in result["repetitions"]])
+    reported = np.mean([r["cov"] for r in result["repetitions"]])
+    return (f"The {len(p)} estimates spread by a CoV of {p.std(ddof=1) / p.mean():.2f} each, "
+            f"where OpenTURNS reports {reported:.2f}. Plain Monte Carlo would need about "
+            f"{result['plain_mc_runs_same_cov']:,.0f} runs for the mean's CoV of "
+            f"{result['mean']['cov']:.2f}; the repetitions took {result['runs']:,}.")
