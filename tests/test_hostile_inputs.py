@@ -113,3 +113,40 @@ def test_a_non_utf8_configuration_or_airframe_is_one_line(tmp_path, capsys):
 def test_a_polar_too_fine_for_memory_is_refused_at_once(capsys):
     assert main(["airframe", "polar", "--step", "1e-9"]) == 2
     assert "allowed at most 100000" in capsys.readouterr().err
+
+
+# Issue 33: the second pass of hostile inputs.
+
+@pytest.mark.parametrize("argv, message", [
+    (["mc", "run", "examples/paper.toml", "--out", ""], "argument --out: an empty folder name"),
+    (["mc", "run", "examples/paper.toml", "--out", "  "], "argument --out: an empty folder name"),
+    (["mc", "run", "examples/paper.toml", "--out", "o", "--scheduler", "not an address"],
+     "'not an address' is not a scheduler address"),
+    (["mc", "run", "examples/paper.toml", "--out", "o", "--scheduler", "tcp://host:0"],
+     "is not a scheduler address"),
+    (["mc", "run", "examples/paper.toml", "--samples", "x"], "expected an integer, got 'x'"),
+])
+def test_a_bad_argument_is_one_line_without_the_usage_block(argv, message, capsys, tmp_path,
+                                                             monkeypatch):
+    monkeypatch.chdir(ROOT)
+    with pytest.raises(SystemExit) as status:
+        main(argv)
+    err = capsys.readouterr().err
+    assert status.value.code == 2 and message in err
+    assert len(err.strip().splitlines()) == 1 and "usage:" not in err
+    assert "'windshear mc run --help' lists the options" in err
+    assert not Path("o").exists()
+
+
+def test_a_scheduler_address_as_dask_prints_it_is_accepted():
+    from windshear.cli.common import scheduler_address
+
+    for text in ("tcp://127.0.0.1:8786", "localhost:8786", "tls://[::1]:8786"):
+        assert scheduler_address(text) == text
+
+
+def test_calibration_refuses_a_seed_given_twice_before_any_run(capsys, tmp_path):
+    assert main(["calibrate", "hold-gains", "--seeds", "1", "1", "--samples", "2", "--out",
+                 str(tmp_path / "c")]) == 2
+    assert "--seeds: 1 given more than once" in capsys.readouterr().err
+    assert not (tmp_path / "c").exists()

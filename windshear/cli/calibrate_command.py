@@ -7,6 +7,7 @@ import sys
 
 from windshear.cli.common import (
     SEED,
+    UserError,
     add_airframe_argument,
     add_backend_argument,
     add_executor_arguments,
@@ -91,6 +92,10 @@ def run_hold_gains(args) -> int:
     from windshear.guidance.settings import GuidanceSettings
 
     airframe_from(args)  # read and checked here, before any task runs
+    repeated = sorted({s for s in args.seeds if args.seeds.count(s) > 1})
+    if repeated:
+        raise UserError(f"--seeds: {', '.join(map(str, repeated))} given more than once; the "
+                        f"seeds are pooled as independent evidence, so each must differ")
     settings = reference_settings(GuidanceSettings())
     candidates = grid(args.grid_pi, args.grid_d)
     total = (len(candidates) + 1) * len(args.seeds)

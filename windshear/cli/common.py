@@ -113,7 +113,10 @@ def plot_file(text: str) -> str:
 
 
 def output_dir(text: str) -> str:
-    """argparse type: a folder that exists and is writable, or can be created."""
+    """argparse type: a folder that exists and is writable, or can be created; never the empty
+    name, which would put the results in the current folder."""
+    if not text.strip():
+        raise argparse.ArgumentTypeError("an empty folder name; give the folder to write into")
     path = Path(text)
     if path.exists() and not path.is_dir():
         raise argparse.ArgumentTypeError(f"{text!r} exists and is not a folder")
@@ -356,12 +359,24 @@ def set_handler(parser, handler) -> None:
     parser.set_defaults(handler=handler, command_name=parser.prog.removeprefix("windshear "))
 
 
+def scheduler_address(text: str) -> str:
+    """argparse type of --scheduler: ``[tcp://]host:port`` with a port of 1 to 65535."""
+    import re
+
+    match = re.fullmatch(r"(?:(tcp|tls|inproc|ucx)://)?([^\s:/]+|\[[0-9a-fA-F:]+\]):(\d+)", text)
+    if match is None or not 1 <= int(match.group(3)) <= 65535:
+        raise argparse.ArgumentTypeError(
+            f"{text!r} is not a scheduler address; give tcp://host:port (port 1 to 65535), "
+            f"as the scheduler prints it")
+    return text
+
+
 def add_executor_arguments(parser, pieces: str) -> None:
     """--workers N | --scheduler ADDRESS, and --retries: where the study's ``pieces`` run."""
     where = parser.add_mutually_exclusive_group()
     where.add_argument("--workers", type=integer_in(1, 1024), metavar="N",
                        help="start a local Dask cluster of N worker processes, 1 to 1024")
-    where.add_argument("--scheduler", metavar="ADDRESS",
+    where.add_argument("--scheduler", metavar="ADDRESS", type=scheduler_address,
                        help=f"send the {pieces} to a running Dask scheduler (tcp://host:8786)")
     parser.add_argument("--retries", type=integer_in(0, 100), default=2, metavar="R",
                         help="retries of a failed task or of a dead worker's task, 0 to 100 "

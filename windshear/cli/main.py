@@ -26,8 +26,18 @@ COMMANDS = (trim_command, airframe_command, simulate_command, figure_command, mc
             demo_command, codegen_command, version_command)
 
 
+class OneLineParser(argparse.ArgumentParser):
+    """An argument parser whose errors are one line that names the command and points to its
+    --help, instead of argparse's usage block before the message (subcommands inherit it)."""
+
+    def error(self, message: str):
+        """Print ``PROG: error: MESSAGE (PROG --help lists the options)`` and exit with 2."""
+        self.exit(2, f"{self.prog}: error: {message} ('{self.prog} --help' lists the "
+                     f"options)\n")
+
+
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+    parser = OneLineParser(
         prog="windshear",
         description="Microburst escape manoeuvres flown by a population of human pilots: "
                     "a symbolic 6-DOF airliner, pilot models, Monte Carlo and optimal escapes.",
