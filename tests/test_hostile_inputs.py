@@ -150,3 +150,101 @@ def test_calibration_refuses_a_seed_given_twice_before_any_run(capsys, tmp_path)
                  str(tmp_path / "c")]) == 2
     assert "--seeds: 1 given more than once" in capsys.readouterr().err
     assert not (tmp_path / "c").exists()
+
+
+NAN_PLUGIN = '''
+import casadi as ca
+from windshear.guidance.escape_api import EscapeStrategy
+
+class NanPitch(EscapeStrategy):
+    """Commands a pitch of NaN: every escape's numbers become non-finite."""
+    name = "nan-pitch"
+    modes = ("nan",)
+    def next_mode(self, mode, view):
+        return mode
+    def pitch_command_rad(self, mode, view):
+        return ca.SX(float("nan")) + 0 * view.time_since_alarm_s
+'''
+
+
+def test_a_study_whose_case_has_no_outcome_is_no_result(tmp_path, capsys):
+    (tmp_path / "nan_plugin.py").write_text(NAN_PLUGIN)
+    config = tmp_path / "nan.toml"
+    config.write_text(f'[study]\nsamples = 2\nstrategies = ["{tmp_path}/nan_plugin.py:NanPitch", '
+                      f'"pitch"]\npilot = [false]\n')
+    assert main(["mc", "run", str(config), "--out", str(tmp_path / "s"), "--backend", "vm",
+                 "--quiet"]) == 1
+    out, err = capsys.readouterr()
+    assert "nan-pitch" in out and "no escape with an outcome" in out and " nan " not in out
+    assert "1 of 2 case(s) have no run with an outcome, so no P(crash): nan-pitch without the " \
+           "pilot: 2 failed, 0 untrimmed" in err
+    assert main(["mc", "report", str(tmp_path / "s")]) == 1
+
+
+def test_simulate_says_a_failed_run_has_no_outcome(tmp_path, capsys):
+    import json
+
+    (tmp_path / "nan_plugin.py").write_text(NAN_PLUGIN)
+    assert main(["simulate", "--strategy", f"{tmp_path}/nan_plugin.py:NanPitch", "--json"]) == 1
+    out, err = capsys.readouterr()
+    payload = json.loads(out)
+    assert payload["status"] == "nan" and payload["outcome"] == "no_outcome"
+    assert payload["h_min_m"] is None and payload["crashed"] is None
+    assert "the run has no outcome" in err and len(err.strip().splitlines()) == 1
+
+
+def _airframe(tmp_path, field, value):
+    import re
+
+    text = (ROOT / "windshear" / "symbolic" / "data" / "b747_100.toml").read_text()
+    path = tmp_path / f"{field}.toml"
+    path.write_text(re.sub(rf"^{field} = [0-9.]+", f"{field} = {value}", text, flags=re.M))
+    return str(path)
+
+
+def test_an_airframe_that_cannot_trim_the_approach_is_refused_before_any_run(tmp_path, capsys):
+    weak = _airframe(tmp_path, "static_thrust_per_engine_n", "1000.0")
+    assert main(["mc", "run", "examples/paper.toml", "--samples", "2", "--airframe", weak,
+                 "--out", str(tmp_path / "s")]) == 2
+    err = capsys.readouterr().err
+    assert "cannot trim the approach even in still air" in err and "throttle" in err
+    assert len(err.strip().splitlines()) == 1 and not (tmp_path / "s" / "chunks").exists()
+
+
+def test_an_airframe_too_light_for_its_engines_is_one_line(tmp_path, capsys):
+    light = _airframe(tmp_path, "mass_kg", "1")
+    assert main(["simulate", "--strategy", "pitch", "--airframe", light]) == 2
+    err = capsys.readouterr().err
+    assert "no 1-g stall speed" in err and "mass_kg = 1" in err
+    assert len(err.strip().splitlines()) == 1
+
+
+@pytest.mark.parametrize("body, message", [
+    ("import sys\nsys.exit(0)\n", "it called sys.exit(0) while being imported"),
+    ("import sys\nsys.exit(3)\n", "it called sys.exit(3) while being imported"),
+    ("from windshear.guidance.escape_api import EscapeStrategy, StrategyParameter\n"
+     "class X(EscapeStrategy):\n    name = 'twice'\n    modes = ('a',)\n"
+     "    parameters = (StrategyParameter('t_deg', 15.0, 0.0, 25.0, 'a'),\n"
+     "                  StrategyParameter('t_deg', 5.0, 0.0, 10.0, 'b'))\n",
+     "parameter(s) t_deg declared more than once"),
+])
+def test_a_plugin_cannot_end_the_command_or_declare_a_parameter_twice(body, message, tmp_path,
+                                                                       capsys):
+    plugin = tmp_path / "plugin.py"
+    plugin.write_text(body)
+    with pytest.raises(SystemExit) as status:
+        main(["simulate", "--strategy", f"{plugin}:X", "--json"])
+    out, err = capsys.readouterr()
+    assert status.value.code == 2 and message in err and f"{plugin}:X" in err and out == ""
+
+
+def test_a_plugins_output_stays_off_the_json(tmp_path, capsys):
+    import json
+
+    plugin = tmp_path / "loud.py"
+    source = (ROOT / "examples" / "strategies" / "pitch_ramp.py").read_text()
+    plugin.write_text('print("hello from the plug-in")\n' + source)
+    assert main(["simulate", "--strategy", f"{plugin}:PitchRamp", "--json"]) == 0
+    out, err = capsys.readouterr()
+    assert json.loads(out)["strategy"] == "pitch-ramp"
+    assert "hello from the plug-in" in err

@@ -247,7 +247,7 @@ def _execute(config, args, figures_dir=None, target=None) -> int:
         if not args.json:
             print(f"figures: {', '.join(str(p) for p in written)}")
     _emit(cases, metadata, args.json, Path(args.out))
-    return 0
+    return _no_outcome_status(args, cases)
 
 
 def _emit(cases, metadata, as_json, out_dir) -> None:
@@ -270,10 +270,11 @@ def _emit(cases, metadata, as_json, out_dir) -> None:
     for c in cases:
         h_c = "-" if c["h_c_m"] is None else f"{c['h_c_m']:g}"
         lo, hi = c["p_crash_ci"]
+        numbers = (f"{c['p_crash']:8.3f} [{lo:.3f}, {hi:.3f}] {c['p_crash_half_width']:6.3f} "
+                   f"{c['p_loss_of_control']:7.3f} {c['p_stall']:9.3f}") if c["n"] else \
+            f"{'no escape with an outcome':>48s}"
         print(f"{c['strategy']:>{width}s} {h_c:>5s} {'yes' if c['pilot'] else 'no':>6s} {c['n']:5d} "
-              f"{c['p_crash']:8.3f} [{lo:.3f}, {hi:.3f}] {c['p_crash_half_width']:6.3f} "
-              f"{c['p_loss_of_control']:7.3f} {c['p_stall']:9.3f} "
-              f"{c['n_no_alarm']:8d} {c['crashes_without_alarm']:5d} {excluded(c):8d}")
+              f"{numbers} {c['n_no_alarm']:8d} {c['crashes_without_alarm']:5d} {excluded(c):8d}")
     print(f"({summary['estimator']}, {metadata['samples']} samples per case, {metadata['runs']} "
           f"runs; same microbursts and pilots for every case: differences are paired; P(crash) "
           f"counts ground contact and loss of control (LOC, the state left the model's "
@@ -302,6 +303,26 @@ def _emit(cases, metadata, as_json, out_dir) -> None:
     if undecided:
         print(f"{undecided} escape(s) still below the start height and descending after every "
               f"extension: outcome 'undecided', in n but not in P(crash)")
+
+
+def _no_outcome_status(args, cases) -> int:
+    """1, with one line on stderr naming them, if any case has no run with an outcome (every
+    run failed or could not be trimmed): its P(crash) is no result, not a nan to read on."""
+    empty = [c for c in cases if c["n"] == 0 and c["n_no_alarm"] == 0
+             and c["n_failed"] + c["n_no_trim"] > 0]
+    if not empty:
+        return 0
+    named = "; ".join(f"{_case_words(c)}: {c['n_failed']} failed, {c['n_no_trim']} untrimmed"
+                      for c in empty[:4])
+    more = f"; and {len(empty) - 4} more" if len(empty) > 4 else ""
+    print(f"{command_prefix(args)}: error: {len(empty)} of {len(cases)} case(s) have no run "
+          f"with an outcome, so no P(crash): {named}{more}", file=sys.stderr)
+    return 1
+
+
+def _case_words(case) -> str:
+    h_c = "" if case["h_c_m"] is None else f" {case['h_c_m']:g} m"
+    return f"{case['strategy']}{h_c} {'with' if case['pilot'] else 'without'} the pilot"
 
 
 def _report_lost_without_alarm(cases) -> None:
@@ -533,7 +554,7 @@ def report_handler(args) -> int:
     if args.figures:
         write_study_figures(folder / "samples.csv", args.figures, cases)
     _emit(cases, metadata, args.json, folder)
-    return 0
+    return _no_outcome_status(args, cases)
 
 
 def design_handler(args) -> int:

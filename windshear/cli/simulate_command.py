@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import sys
+
 from windshear.cli.common import (
     SEED,
     UserError,
@@ -12,6 +14,7 @@ from windshear.cli.common import (
     add_strategy_argument,
     airframe_from,
     bounded,
+    command_prefix,
     commanded_altitude_from,
     finite_float,
     microburst_from,
@@ -102,31 +105,55 @@ def run(args) -> int:
                       airframe=airframe)
     if args.csv:
         write_history_csv(args.csv, result.history)
+        print(f"{command_prefix(args)}: wrote {args.csv}", file=sys.stderr)
     if args.plot:
         history_figure(args.plot, result)
+        print(f"{command_prefix(args)}: wrote {args.plot}", file=sys.stderr)
     payload = result.as_dict()
+    failed = result.summary["status"] != "ok"
+    if failed:
+        payload = _without_outcome(payload)
     if args.json:
         from windshear.study.fingerprint import model_fingerprint
 
         payload["model_fingerprint"] = model_fingerprint()
         print_json(payload)
     else:
-        s = result.summary
-        if args.pilot != "none":
-            print(f"pilot: {'sampled from Table 1' if args.pilot == 'sample' else 'Table 1 means'}, "
-                  f"noise seed {args.pilot_seed} (--pilot-seed N for another)")
-        if s["status"] != "ok":
-            print(f"{args.strategy}: the run produced non-finite numbers (status {s['status']})")
-        elif s["escaped"]:
-            outcome = {"crashed": "CRASHED", "loss_of_control": "LOSS OF CONTROL (left the "
-                       "model's envelope)", "undecided": "undecided (still descending below "
-                       "the start height at the end)"}.get(s["outcome"], s["outcome"])
-            print(f"{args.strategy}: escape at {s['t_escape_s']:.2f} s, h_min {s['h_min_m']:.1f} m, "
-                  f"v_min {s['v_min_m_s']:.1f} m/s, alpha_max {s['alpha_max_deg']:.1f} deg, "
-                  f"stall prevention {'yes' if s['stall_triggered'] else 'no'}, {outcome}")
-        else:
-            print(f"{args.strategy}: {_without_alarm_text(s)}")
+        _print_summary(args, result.summary, failed)
+    if failed:
+        print(f"{command_prefix(args)}: error: {args.strategy}: the run has no outcome: its "
+              f"numbers became non-finite (status {result.summary['status']}) by "
+              f"t = {result.summary['t_end_s']:.2f} s", file=sys.stderr)
+        return 1
     return 0
+
+
+def _print_summary(args, s: dict, failed: bool) -> None:
+    """The run in words (a failed run is told on stderr by the caller)."""
+    if args.pilot != "none":
+        print(f"pilot: {'sampled from Table 1' if args.pilot == 'sample' else 'Table 1 means'}, "
+              f"noise seed {args.pilot_seed} (--pilot-seed N for another)")
+    if s["escaped"] and not failed:
+        outcome = {"crashed": "CRASHED", "loss_of_control": "LOSS OF CONTROL (left the "
+                   "model's envelope)", "undecided": "undecided (still descending below "
+                   "the start height at the end)"}.get(s["outcome"], s["outcome"])
+        print(f"{args.strategy}: escape at {s['t_escape_s']:.2f} s, h_min {s['h_min_m']:.1f} m, "
+              f"v_min {s['v_min_m_s']:.1f} m/s, alpha_max {s['alpha_max_deg']:.1f} deg, "
+              f"stall prevention {'yes' if s['stall_triggered'] else 'no'}, {outcome}")
+    elif not failed:
+        print(f"{args.strategy}: {_without_alarm_text(s)}")
+
+
+OUTCOME_FIELDS = ("h_min_m", "t_h_min_s", "v_min_m_s", "alpha_max_deg", "crashed",
+                  "loss_of_control", "landed", "stall_triggered")
+"""What a run without an outcome cannot say: its numbers after the failure are not flown."""
+
+
+def _without_outcome(payload: dict) -> dict:
+    """A failed run's JSON: ``outcome`` "no_outcome" and no value where it has none (null),
+    never a crash flag of false or a minimum altitude taken from a broken trajectory."""
+    return {**payload, "outcome": "no_outcome", **{name: None for name in OUTCOME_FIELDS
+                                                   if name in payload}}
 
 
 def _without_alarm_text(summary) -> str:

@@ -228,6 +228,11 @@ class EscapeStrategy:
     reference: str = ""
 
     def __init__(self, **values):
+        names = [parameter.name for parameter in self.parameters]
+        twice = sorted({name for name in names if names.count(name) > 1})
+        if twice:
+            raise ValueError(f"strategy {self.name}: parameter(s) {', '.join(twice)} declared "
+                             "more than once; each parameter needs a name of its own")
         declared = {parameter.name: parameter for parameter in self.parameters}
         unknown = sorted(set(values) - set(declared))
         if unknown:

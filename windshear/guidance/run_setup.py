@@ -246,3 +246,29 @@ def run_parameters(strategy: EscapeStrategy, h_c: float, microburst, pilot: Pilo
         "engine_time_scale": float(engine_time_scale),
     })
     return p, clipped
+
+
+def check_still_air_approach(airframe, settings: GuidanceSettings) -> None:
+    """Trim the approach in still air at the start, or raise TrimError saying that no run of a
+    study could start: a study checks this before its first run, so that an airframe that
+    cannot fly the approach is one error, not a table of untrimmed runs.
+
+    Parameters
+    ----------
+    airframe : windshear.symbolic.airframe.Airframe or None
+        The study's airframe (None: the packaged 747-100).
+    settings : GuidanceSettings
+        Approach airspeed, glide slope and start height.
+    """
+    from windshear.symbolic.aircraft import Aircraft
+    from windshear.symbolic.trim import TrimError
+
+    try:
+        trim_glide_path(Aircraft(airframe), settings.approach_airspeed_m_s,
+                        -settings.glide_slope_rad, settings.start_altitude_m)
+    except TrimError as error:
+        raise TrimError(f"the airframe cannot trim the approach even in still air "
+                        f"({settings.approach_airspeed_m_s:g} m/s on the glide slope at "
+                        f"{settings.start_altitude_m:g} m), so no run of the study could start: "
+                        f"{error}") from None
+

@@ -21,10 +21,12 @@ built-ins compiles the same loop whatever else exists.
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import hashlib
 import importlib.util
 import inspect
+import sys
 from importlib.metadata import entry_points
 from pathlib import Path
 
@@ -104,14 +106,16 @@ def load_strategy(spec: str, values: dict | None = None) -> EscapeStrategy:
     EscapeStrategy
         The strategy, whose ``spec`` finds it again (an absolute path for a file).
     """
-    cls, resolved = _strategy_class(spec.strip())
-    try:
-        strategy = cls(**(values or {}))
-    except ValueError as error:
-        raise StrategyError(f"strategy {spec}: {error}") from None
-    strategy.spec = resolved
-    strategy.source_sha256 = getattr(cls, "_windshear_source_sha256", None)
-    check_strategy(strategy)
+    # a plug-in's own output goes to stderr, so that --json's stdout stays one JSON document
+    with contextlib.redirect_stdout(sys.stderr):
+        cls, resolved = _strategy_class(spec.strip())
+        try:
+            strategy = cls(**(values or {}))
+        except ValueError as error:
+            raise StrategyError(f"strategy {spec}: {error}") from None
+        strategy.spec = resolved
+        strategy.source_sha256 = getattr(cls, "_windshear_source_sha256", None)
+        check_strategy(strategy)
     return strategy
 
 
@@ -129,9 +133,17 @@ def _strategy_class(spec: str) -> tuple:
         raise StrategyError(f"unknown strategy {spec!r}; allowed: {strategy_names()}")
     try:
         cls = found[0].load()
-    except Exception as error:  # noqa: BLE001 - any import failure is the plug-in's
-        raise StrategyError(f"strategy {spec}: its entry point failed to load: {error}") from None
+    except (Exception, SystemExit) as error:  # noqa: BLE001 - any import failure is the plug-in's
+        raise StrategyError(f"strategy {spec}: its entry point failed to load: "
+                            f"{_failure(error)}") from None
     return _checked_class(cls, spec), spec
+
+
+def _failure(error: BaseException) -> str:
+    """An import failure in words: a plug-in that calls ``sys.exit`` must not end windshear."""
+    if isinstance(error, SystemExit):
+        return f"it called sys.exit({error.code!r}) while being imported"
+    return f"{type(error).__name__}: {error}"
 
 
 def _file_sha256(path: Path, spec: str) -> str:
@@ -148,9 +160,9 @@ def _class_from_file(path: Path, class_name: str, sha256: str):
     module = importlib.util.module_from_spec(module_spec)
     try:
         module_spec.loader.exec_module(module)
-    except Exception as error:  # noqa: BLE001 - any failure of the user's file is reported
+    except (Exception, SystemExit) as error:  # noqa: BLE001 - the user's file's failure is reported
         raise StrategyError(f"strategy {path}:{class_name}: importing the file failed: "
-                            f"{type(error).__name__}: {error}") from None
+                            f"{_failure(error)}") from None
     if not hasattr(module, class_name):
         raise StrategyError(f"strategy {path}:{class_name}: the file has no {class_name}")
     cls = _checked_class(getattr(module, class_name), f"{path}:{class_name}")
@@ -203,7 +215,7 @@ def check_strategy(strategy: EscapeStrategy) -> None:
                          "pitch_command_rad", where, allowed)
     except StrategyError:
         raise
-    except Exception as error:  # noqa: BLE001 - whatever the plug-in raises is reported
+    except (Exception, SystemExit) as error:  # noqa: BLE001 - whatever the plug-in raises
         raise StrategyError(f"{where}: building its expressions failed: "
                             f"{type(error).__name__}: {error}") from None
 

@@ -17,6 +17,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import windshear
+from windshear.guidance.run_setup import check_still_air_approach
 from windshear.montecarlo.chunk_files import chunk_problem, read_chunk, write_chunk
 from windshear.montecarlo.chunks import ChunkTask, compute_chunk, process_runner
 from windshear.montecarlo.columnar import PARQUET_FILE, write_parquet
@@ -233,6 +234,7 @@ def _run(config: StudyConfig, out_dir, threads: int = 1, chunk_size: int = 100,
          design=None, target: PrecisionTarget | None = None) -> dict:
     """The three kinds of study, run alike (:func:`run_study`)."""
     config = _checked(config, design, target)
+    check_still_air_approach(config.airframe, config.settings)
     out_dir = Path(out_dir)
     started = time.perf_counter()
     executor = executor if executor is not None else LocalExecutor()

@@ -16,7 +16,7 @@ import math
 import casadi as ca
 
 from windshear.symbolic.aerodynamics import wing_lift_drag
-from windshear.symbolic.airframe import Airframe
+from windshear.symbolic.airframe import Airframe, AirframeError
 from windshear.symbolic.atmosphere import SEA_LEVEL_DENSITY_KG_M3, speed_of_sound_m_s
 from windshear.symbolic.propulsion import thrust_limits_n
 
@@ -54,8 +54,14 @@ def trimmed_stall_speed_m_s(airframe: Airframe, density_kg_m3: float = SEA_LEVEL
         elevator = min(max(-moment_without_elevator / a.pitch_elevator, a.elevator_min_rad),
                        a.elevator_max_rad)
         lift = wing_lift + a.lift_elevator * elevator + a.lift_stabilizer * a.stabilizer_rad
-        new_speed = math.sqrt(2.0 * (a.weight_n - idle * math.sin(alpha))
-                              / (density_kg_m3 * a.wing_area_m2 * lift))
+        carried = a.weight_n - idle * math.sin(alpha)
+        if carried <= 0.0 or lift <= 0.0:
+            raise AirframeError(
+                f"no 1-g stall speed: at alpha_stall the idle thrust carries {idle * math.sin(alpha):.4g} N "
+                f"of the weight {a.weight_n:.4g} N (mass_kg = {a.mass_kg:g}) and the wing's lift "
+                f"coefficient is {lift:.4g}; the mass is too small for the engines, or the lift "
+                f"data are wrong")
+        new_speed = math.sqrt(2.0 * carried / (density_kg_m3 * a.wing_area_m2 * lift))
         if abs(new_speed - speed) < 1e-10:
             break
         speed = new_speed
