@@ -34,10 +34,11 @@ def test_a_weak_burst_lands_and_the_runways_width_counts_only_with_the_localizer
     assert summary["outcome"] == "no_alarm" and summary["landed"] and not summary["crashed"]
     assert summary["ground_contact"]["limits_broken"] == []
     # wings level on the approach (the default): the outflow's cross component blows it 30 m
-    # sideways, which nothing in the model corrects, so it is not held against the aircraft
+    # sideways, which nothing in the model corrects: not a crash, but not a landing either
     crosswind = (0.3, 1.5, 3000.0, -2500.0, 500.0)
     drift = simulate("pitch", microburst=crosswind).summary
-    assert drift["landed"] and abs(drift["ground_contact"]["y_m"]) > 22.5
+    assert abs(drift["ground_contact"]["y_m"]) > 22.5 and drift["ground_contact"]["limits_broken"] == []
+    assert drift["outcome"] == "off_runway" and not drift["landed"] and not drift["crashed"]
     held = simulate("pitch", microburst=crosswind,
                     settings=GuidanceSettings(localizer_frequency_rad_s=0.15)).summary
     assert held["landed"] and abs(held["ground_contact"]["y_m"]) < 2.0
@@ -129,12 +130,14 @@ def test_every_run_reaching_the_ground_off_the_runway_is_a_crash(microburst):
     s = GuidanceSettings()
     on_runway = 0.0 <= end["x_m"] <= s.runway_length_m  # the width counts with the localizer
     hard = summary["outcome"] == "hard_landing"
-    assert summary["crashed"] != (summary["landed"] or hard)
+    beside = summary["outcome"] == "off_runway"
+    assert summary["crashed"] != (summary["landed"] or hard or beside)
     if not on_runway or summary["escaped"]:
         assert summary["crashed"]
-    if summary["landed"] or hard:
+    if summary["landed"] or hard or beside:
         contact = summary["ground_contact"]
         assert not summary["escaped"] and contact["limits_broken"] == [] and contact["hard"] == hard
+        assert beside == (abs(end["y_m"]) > s.runway_half_width_m)
 
 
 def test_the_report_counts_aircraft_lost_without_alarm_over_every_flown_run():
@@ -186,8 +189,8 @@ def test_a_pilot_who_reaches_the_runway_too_fast_lands_hard_and_is_counted(tmp_p
 
 def test_the_paper_studys_wings_level_approaches_that_drift_off_the_runways_width():
     """docs/model.md: on seed 987654 two samples' approaches with the pilot touch down 24 and 35 m
-    off the centreline (the runway is 45 m wide); without the localizer loop that is not held
-    against them, so they land."""
+    off the centreline (the runway is 45 m wide); without the localizer loop no touchdown limit
+    is broken, and the one 35 m off is a touchdown off the runway, its own outcome."""
     from windshear.guidance.compiled_run import compiled_loop
     from windshear.guidance.run_setup import initial_conditions, run_parameters
     from windshear.guidance.strategies import PITCH
@@ -207,3 +210,32 @@ def test_the_paper_studys_wings_level_approaches_that_drift_off_the_runways_widt
         assert z["landed"] == 1.0 and z["escaped"] == 0.0 and contact["limits_broken"] == []
         offsets.append(abs(contact["y_m"]))
     assert [round(y) for y in offsets] == [24, 35], offsets
+
+
+def test_a_touchdown_beside_the_runway_is_its_own_outcome_counted_by_the_report():
+    """Sample 467 of the paper study on seed 987654 comes down 35 m off the centreline: its own
+    outcome, neither landed nor lost, counted per case; with a wider runway it lands."""
+    from windshear.guidance.compiled_run import compiled_loop
+    from windshear.guidance.strategies import PITCH
+    from windshear.montecarlo.batch import BatchRunner
+    from windshear.study.config import load_config
+    from windshear.study.sampling import draw_sample
+
+    config = load_config("examples/paper.toml").replace(seed=987654)
+    loop, _, run = compiled_loop(config.airframe, config.settings)
+    runner = BatchRunner(loop, run, threads=1)
+    samples = [draw_sample(config, 74), draw_sample(config, 467)]
+    columns = runner.evaluate(PITCH, math.nan, True, samples, runner.prepare(samples))
+    assert list(columns["outcome"]) == ["off_runway", "off_runway"]
+    assert not columns["landed"].any() and not columns["crashed"].any()
+    table = {**columns, "strategy": np.array(["pitch"] * 2), "h_c_m": np.full(2, np.nan),
+             "pilot": np.array([True, True]), "sample": np.array([74, 467])}
+    case = case_summaries(table)[0]
+    assert case["off_runway_touchdowns"] == 2 and case["crashes_without_alarm"] == 0
+    assert case["n_no_alarm"] == 2
+    from windshear.guidance.outcome import summaries_from_states
+    from windshear.guidance.touchdown import off_runway_mask
+
+    assert list(off_runway_mask([True, True, False], [24.0, -35.0, 40.0], 30.0)) == \
+        [False, True, False]
+    assert summaries_from_states.__defaults__[-1] == math.inf  # no width given: no such outcome

@@ -295,6 +295,11 @@ def _emit(cases, metadata, as_json, out_dir) -> None:
         print(f"{hard} approach(es) without alarm reached the runway descending faster than "
               f"1000 ft/min (no flare in the model): outcome 'hard_landing', neither landed nor "
               f"counted as crashes")
+    off = sum(c["off_runway_touchdowns"] for c in cases)
+    if off:
+        print(f"{off} approach(es) without alarm touched down beyond the runway's half-width "
+              f"from the centreline (the outflow's drift, no localizer loop): outcome "
+              f"'off_runway', neither landed nor counted as crashes")
     aloft = sum(c["n_undecided_without_alarm"] for c in cases)
     if aloft:
         print(f"{aloft} approach(es) without alarm still in the air after every extension: "

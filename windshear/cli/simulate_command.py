@@ -169,6 +169,10 @@ def _without_alarm_text(summary) -> str:
              f"{contact['sink_rate_m_s']:.1f} m/s, bank {contact['bank_deg']:.1f} deg")
     if summary["landed"]:
         return f"the F-factor alarm never fired; landed on the runway {where}"
+    if summary["outcome"] == "off_runway":
+        return (f"the F-factor alarm never fired; TOUCHDOWN OFF THE RUNWAY {where}, "
+                f"{abs(summary['end_state']['y_m']):.1f} m from the centreline, beyond the "
+                f"runway's half-width (neither a landing nor a crash)")
     if summary["outcome"] == "hard_landing":
         return (f"the F-factor alarm never fired; HARD LANDING on the runway {where}: faster than "
                 f"a stabilised approach's 1000 ft/min, and the model has no flare (neither a "

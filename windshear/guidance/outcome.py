@@ -13,6 +13,9 @@ Outcome of an ``"ok"`` run:
   a crash, counted, never a landing;
 - ``"no_alarm"``: the F-factor alarm never fired and the aircraft landed on the runway within
   the limits (not an escape);
+- ``"off_runway"``: the alarm never fired and the aircraft touched down beyond the runway's
+  half-width from the centreline (without the localizer loop; with it, that is a crash):
+  neither landed nor lost, counted on its own;
 - ``"hard_landing"``: the alarm never fired and the aircraft reached the runway upright but
   descending faster than the touchdown limit (the model has no flare): neither landed nor lost,
   counted on its own;
@@ -38,7 +41,7 @@ import math
 import numpy as np
 
 from windshear.guidance.layout import Layout
-from windshear.guidance.touchdown import hard_landing_mask
+from windshear.guidance.touchdown import hard_landing_mask, off_runway_mask
 
 SUMMARY_COLUMNS = ("h_min_m", "t_escape_s", "escaped", "stall_triggered", "crashed",
                    "loss_of_control", "landed", "outcome", "v_min_m_s", "alpha_max_deg", "t_h_min_s",
@@ -51,7 +54,7 @@ TEXT_COLUMNS = ("outcome", "status")
 INTEGER_COLUMNS = ("extensions",)
 
 OUTCOMES = ("survived", "crashed", "loss_of_control", "undecided", "no_alarm",
-            "crashed_without_alarm", "hard_landing")
+            "crashed_without_alarm", "hard_landing", "off_runway")
 
 
 def climb_rate_m_s(aircraft_states) -> np.ndarray:
@@ -103,7 +106,8 @@ def undecided_mask(layout: Layout, z_end, start_altitude_m: float) -> np.ndarray
 
 
 def summaries_from_states(layout: Layout, z_end, start_altitude_m: float, clipped,
-                          extensions, sink_rate_max_m_s: float = math.inf) -> dict:
+                          extensions, sink_rate_max_m_s: float = math.inf,
+                          runway_half_width_m: float = math.inf) -> dict:
     """Summary columns (numpy arrays over runs) from final closed-loop states (nz x n).
 
     Parameters
@@ -122,6 +126,10 @@ def summaries_from_states(layout: Layout, z_end, start_altitude_m: float, clippe
         Descent rate above which a landing is a hard landing, m/s
         (:func:`windshear.guidance.touchdown.hard_landing_mask`; the settings'
         ``touchdown_sink_rate_max_m_s``).
+    runway_half_width_m : float
+        Distance from the centreline beyond which a landing is a touchdown off the runway, m
+        (:func:`windshear.guidance.touchdown.off_runway_mask`; the settings'
+        ``runway_half_width_m``).
 
     Returns
     -------
@@ -135,12 +143,13 @@ def summaries_from_states(layout: Layout, z_end, start_altitude_m: float, clippe
     crashed = (z["crashed"] > 0.5) & finite
     lost = (z["left_envelope"] > 0.5) & finite & ~crashed
     undecided = undecided_mask(layout, z_end, start_altitude_m)
-    hard = hard_landing_mask((z["landed"] > 0.5) & finite, -climb_rate_m_s(z["aircraft"]),
-                             sink_rate_max_m_s)
+    landed = (z["landed"] > 0.5) & finite
+    off = off_runway_mask(landed, z["aircraft"][10], runway_half_width_m)
+    hard = hard_landing_mask(landed, -climb_rate_m_s(z["aircraft"]), sink_rate_max_m_s) & ~off
     outcome = np.select(
-        [~finite, lost, ~escaped & crashed, undecided, hard, ~escaped, crashed],
-        ["", "loss_of_control", "crashed_without_alarm", "undecided", "hard_landing",
-         "no_alarm", "crashed"], "survived").astype(object)
+        [~finite, lost, ~escaped & crashed, undecided, off, hard, ~escaped, crashed],
+        ["", "loss_of_control", "crashed_without_alarm", "undecided", "off_runway",
+         "hard_landing", "no_alarm", "crashed"], "survived").astype(object)
 
     def over_escape(values):
         return np.where(escaped, values, np.nan)
@@ -152,7 +161,7 @@ def summaries_from_states(layout: Layout, z_end, start_altitude_m: float, clippe
         "stall_triggered": z["stall_triggered"] > 0.5,
         "crashed": crashed,
         "loss_of_control": lost,
-        "landed": (z["landed"] > 0.5) & ~hard,
+        "landed": landed & ~hard & ~off,
         "outcome": outcome,
         "v_min_m_s": over_escape(z["v_min_m_s"]),
         "alpha_max_deg": over_escape(np.degrees(z["alpha_max_rad"])),

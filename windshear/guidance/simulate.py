@@ -138,7 +138,8 @@ def summarize(loop: ClosedLoop, z_end: np.ndarray, delay_clipped: bool = False,
     """
     columns = summaries_from_states(loop.layout, np.asarray(z_end, dtype=float).reshape(-1, 1),
                                     loop.settings.start_altitude_m, [delay_clipped], [extensions],
-                                    loop.settings.touchdown_sink_rate_max_m_s)
+                                    loop.settings.touchdown_sink_rate_max_m_s,
+                                    loop.settings.runway_half_width_m)
     summary = {}
     for name, values in columns.items():
         value = values[0]

@@ -21,6 +21,12 @@ stabilised-approach limit of the Flight Safety Foundation's ALAR Briefing Note 7
 landing*: on the runway and upright, but outside the limits, so not "landed", and not a crash
 either. The model has no flare, and whether a flare would have saved it is beyond it; it is
 counted and reported on its own (:func:`hard_landing_mask`).
+
+Without the localizer loop, a landing farther than ``runway_half_width_m`` (22.5 m, a 45 m
+runway) from the centreline is a touchdown *off the runway*: the wheels are on the grass beside
+the pavement. The drift is the model's (nothing flies the centreline), so it is not called a
+crash, but neither is it a landing: it is an outcome of its own, counted and reported beside the
+landings and the crashes (:func:`off_runway_mask`), so that no denominator hides it.
 """
 
 from __future__ import annotations
@@ -145,6 +151,27 @@ def ground_contact(aircraft_states, settings) -> dict:
             "bank_deg": float(np.degrees(state[6])),
             "limits_broken": [name for name, ok in zip(checks, held) if ok < 0.5],
             "hard": bool(float(sink) > settings.touchdown_sink_rate_max_m_s)}
+
+
+def off_runway_mask(landed, y_m, runway_half_width_m: float) -> np.ndarray:
+    """Landings whose touchdown lies beside the runway: ``|y| > runway_half_width_m``.
+
+    Parameters
+    ----------
+    landed : array_like of bool (n,)
+        Runs frozen by a landing (past the threshold, before the end, upright).
+    y_m : array_like (n,)
+        Their distance from the centreline at contact, m (NED y).
+    runway_half_width_m : float
+        Half the runway's width, m.
+
+    Returns
+    -------
+    numpy.ndarray of bool
+        True for a touchdown off the runway.
+    """
+    with np.errstate(invalid="ignore"):
+        return np.asarray(landed, dtype=bool) & (np.abs(np.asarray(y_m)) > runway_half_width_m)
 
 
 def hard_landing_mask(landed, sink_rate_m_s, sink_rate_max_m_s: float) -> np.ndarray:

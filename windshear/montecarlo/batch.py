@@ -231,7 +231,8 @@ class BatchRunner:
                                           for j in columns]),
             self.loop.layout, settings.start_altitude_m, settings.max_extensions)
         return summaries_from_states(self.loop.layout, z_end, settings.start_altitude_m,
-                                     clipped, extensions, settings.touchdown_sink_rate_max_m_s)
+                                     clipped, extensions, settings.touchdown_sink_rate_max_m_s,
+                                     settings.runway_half_width_m)
 
     def mapped_call(self, function: ca.Function, z0: np.ndarray, noise: np.ndarray,
                     parameters: np.ndarray, *rows) -> list:

@@ -11,7 +11,8 @@ runway or outside the touchdown limits, :mod:`windshear.guidance.touchdown`, or 
 envelope) is counted over every flown run (``n_flown``): ``p_crash_without_alarm`` beside
 ``p_crash``, and ``p_lost_per_encounter`` (lost with or without the alarm, over ``n_flown``).
 Counted apart, never silently: runs whose alarm never fired (``n_no_alarm``, the lost ones
-among them included; ``hard_landings``, those that reached the runway faster than the touchdown
+among them included; ``off_runway_touchdowns``, those that touched down beyond the runway's
+half-width from the centreline; ``hard_landings``, those that reached the runway faster than the touchdown
 limit, neither landed nor lost), runs that went non-finite (``n_failed``, status "nan"),
 samples whose approach could not be trimmed (``n_no_trim``), escapes still undecided after every extension
 (``n_undecided``, in ``n`` but not crashes), and runs in deep stall beyond the stall model
@@ -219,6 +220,7 @@ def _without_alarm(table, mask, ok, crashes: int, confidence: float) -> dict:
             "p_crash_without_alarm": without["p"], "p_crash_without_alarm_ci": without["ci"],
             "p_lost_per_encounter": any_lost["p"], "p_lost_per_encounter_ci": any_lost["ci"],
             "hard_landings": int(np.sum((outcome == "hard_landing") & ok)),
+            "off_runway_touchdowns": int(np.sum((outcome == "off_runway") & ok)),
             "n_undecided_without_alarm": int(np.sum((outcome == "undecided") & ~escaped & ok))}
 
 
