@@ -147,10 +147,28 @@ def test_an_order_claim_needs_the_exact_test_too():
 def test_published_value_compared_with_both_sampling_errors():
     cases = StudyCases(synthetic_study(altitude_worst, below_40=lambda case: 0.0))
     # pitch: P(h_min < 40) = P(crash) = 0.2 here
-    same = matches_published(cases, ("pitch", None, True), "below_40", 0.2, 500, 0.005, 0.95)
-    other = matches_published(cases, ("pitch", None, True), "below_40", 0.33, 500, 0.005, 0.95)
+    same = matches_published(cases, ("pitch", None, True), "below_40", 0.2, 500, 0.005, 0.95,
+                             0.1)
+    other = matches_published(cases, ("pitch", None, True), "below_40", 0.33, 500, 0.005, 0.95,
+                              0.1)
     assert same["verdict"] == "holds" and other["verdict"] == "contradicted"
     assert same["ci"][0] < 0 < same["ci"][1]
+    # an interval that contains 0 but not inside the margin is no agreement
+    loose = matches_published(cases, ("pitch", None, True), "below_40", 0.2, 500, 0.005, 0.95,
+                              0.02)
+    assert loose["verdict"] == "inconclusive"
+
+
+def test_a_study_too_small_to_test_anything_is_not_decided_rather_than_not_reproduced():
+    """Issue 33: three samples gave "not reproduced" for (a)-(f) and "reproduced" for Fig. 6."""
+    cases = StudyCases(synthetic_study(altitude_worst, n=3, below_40=lambda case: 0.33))
+    results = _by_id(check_study(cases))
+    verdicts = {identifier: r["verdict"] for identifier, r in results.items()}
+    assert all(verdicts[c] == "not decided" for c in "abcdef"), verdicts
+    assert verdicts["fig6"] != "reproduced"
+    fig6_at_20 = _by_id(check_study(StudyCases(synthetic_study(
+        altitude_worst, n=20, below_40=lambda case: 0.33))))["fig6"]
+    assert fig6_at_20["verdict"] != "reproduced"
 
 
 def test_fig6_leaves_calibration_targets_out_of_the_verdict():

@@ -21,8 +21,11 @@ Multiplicity: the cells of one part are simultaneous by Bonferroni, each at leve
 ``1 - (1 - confidence) / m`` for the part's m cells. "Insensitive" and "statistically the same"
 are equivalence claims with the margin ``EQUIVALENCE_MARGIN`` on the difference of probabilities.
 
-Roll-up: a part *holds* when all its cells hold, *fails* when none does, else *partly*; a
-conclusion is *reproduced* when all its parts hold, *not reproduced* when all fail, else *partly*.
+Roll-up: a part *holds* when all its cells hold, is *undecided* when every cell is inconclusive
+(too few runs to tell either way), *fails* when none holds and one is contradicted, else
+*partly*; a conclusion is *reproduced* when all its parts hold, *not reproduced* when all fail,
+*not decided* when all are undecided, else *partly*. A study too small for any test thus says
+so, instead of "not reproduced".
 Across folders (independent seeds) a conclusion is *stable* when its verdict is the same in all.
 """
 
@@ -30,6 +33,7 @@ from __future__ import annotations
 
 from windshear.analyses.hypotheses import (
     HOLDS,
+    INCONCLUSIVE,
     StudyCases,
     equivalent,
     larger_effect,
@@ -50,8 +54,9 @@ FIG6 = ((("pitch", None, True), 0.33), (("altitude", 100.0, True), 0.45),
 
 
 def make_part(description: str, cells: list) -> dict:
-    """A part of a conclusion: its cells and its verdict ("holds" when every cell holds, "fails"
-    when none does, else "partly").
+    """A part of a conclusion: its cells and its verdict ("holds" when every cell holds,
+    "undecided" when every cell is inconclusive, "fails" when none holds and one is contradicted,
+    else "partly").
 
     Parameters
     ----------
@@ -67,7 +72,10 @@ def make_part(description: str, cells: list) -> dict:
     """
     verdicts = [c["verdict"] for c in cells]
     held = sum(v == HOLDS for v in verdicts)
-    verdict = "holds" if cells and held == len(cells) else "fails" if held == 0 else "partly"
+    open_ = sum(v == INCONCLUSIVE for v in verdicts)
+    verdict = ("holds" if cells and held == len(cells) else
+               "undecided" if cells and open_ == len(cells) else
+               "fails" if held == 0 else "partly")
     return {"description": description, "verdict": verdict, "cells": cells}
 
 
@@ -270,7 +278,7 @@ def fig6_values(cases, confidence, margin, calibration_targets=(("altitude", 100
     confidence : float
         Family-wise level.
     margin : float
-        Unused (the comparison is of equality with both sampling errors).
+        Equivalence margin of "equals the paper's" (both sampling errors in the interval).
     calibration_targets : tuple
         Cases whose value was used to identify a parameter (reported, not tested).
 
@@ -283,7 +291,8 @@ def fig6_values(cases, confidence, margin, calibration_targets=(("altitude", 100
     level = _level(confidence, len(flown))
     cells = []
     for case, value in flown:
-        cell = matches_published(cases, case, "below_40", value, PAPER_RUNS, PAPER_ROUNDING, level)
+        cell = matches_published(cases, case, "below_40", value, PAPER_RUNS, PAPER_ROUNDING, level,
+                                 margin)
         cell["calibration_target"] = case in calibration_targets
         cells.append(cell)
     tests = [c for c in cells if not c["calibration_target"]]
@@ -318,16 +327,19 @@ def roll_up(parts: list) -> str:
     Parameters
     ----------
     parts : list of dict
-        Parts with a ``verdict`` of "holds", "partly" or "fails".
+        Parts with a ``verdict`` of "holds", "partly", "undecided" or "fails".
 
     Returns
     -------
     str
-        "reproduced", "not reproduced", "partly" or "not tested".
+        "reproduced", "not reproduced", "partly", "not decided" (every part undecided: too few
+        runs to tell) or "not tested".
     """
     verdicts = [p["verdict"] for p in parts if p["cells"]]
     if not verdicts:
         return "not tested"
+    if all(v == "undecided" for v in verdicts):
+        return "not decided"
     if all(v == "holds" for v in verdicts):
         return "reproduced"
     if all(v == "fails" for v in verdicts):

@@ -254,12 +254,15 @@ def larger_effect(cases: StudyCases, first: tuple, second: tuple, event: str,
 
 
 def matches_published(cases: StudyCases, case, event: str, published: float, runs: int,
-                      rounding: float, confidence: float) -> dict:
+                      rounding: float, confidence: float, margin: float) -> dict:
     """Claim: our P(event | case) equals a published estimate from ``runs`` runs of its own.
 
     Both estimates are binomial; the interval of their difference is Newcombe's for independent
     samples (:func:`windshear.montecarlo.statistics.independent_difference`), widened on each
-    side by the published value's rounding. Holds if it contains 0.
+    side by the published value's rounding. "Equals" is an equivalence claim: it holds when the
+    interval lies inside ``(-margin, margin)`` (two one-sided tests), is contradicted when it
+    excludes 0 and leaves the margin, and is inconclusive otherwise. An interval that merely
+    contains 0 (a handful of runs) says nothing either way.
 
     Parameters
     ----------
@@ -277,6 +280,8 @@ def matches_published(cases: StudyCases, case, event: str, published: float, run
         Half its last digit (0.005 for two decimals).
     confidence : float
         Level of the interval.
+    margin : float
+        The largest difference "equals" allows.
 
     Returns
     -------
@@ -293,7 +298,9 @@ def matches_published(cases: StudyCases, case, event: str, published: float, run
             "difference": k / n - published if n else math.nan,
             "ci": [low, high], "confidence": confidence,
             "claim": f"P({event}) of {describe(case)} = {published:g} (paper, ~{runs} runs)",
-            "verdict": HOLDS if low <= 0 <= high else CONTRADICTED}
+            "margin": margin,
+            "verdict": HOLDS if -margin < low and high < margin
+            else CONTRADICTED if low > 0 or high < 0 else INCONCLUSIVE}
 
 
 def proportion_side(crashes: int, runs: int, above: bool, confidence: float) -> dict:
