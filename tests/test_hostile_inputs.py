@@ -248,3 +248,18 @@ def test_a_plugins_output_stays_off_the_json(tmp_path, capsys):
     out, err = capsys.readouterr()
     assert json.loads(out)["strategy"] == "pitch-ramp"
     assert "hello from the plug-in" in err
+
+
+def test_a_microburst_centre_beyond_reach_is_named_not_blamed_on_the_trim(capsys):
+    assert main(["simulate", "--strategy", "pitch", "--xc", "1e300"]) == 2
+    err = capsys.readouterr().err
+    assert "microburst x_c_m = 1e+300 is out of range; allowed [-100000, 100000]" in err
+    assert "trim" not in err
+
+
+def test_a_plan_difference_is_named_without_dumping_the_configuration():
+    from windshear.study.plan import _short
+
+    configuration = {"study": {"seed": 1, "samples": 500}, "microburst": {"f_r": list(range(400))}}
+    assert len(_short(configuration)) <= 80 and _short(configuration).endswith("...}")
+    assert _short(3) == "3"

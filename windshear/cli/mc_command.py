@@ -435,7 +435,8 @@ def robustness_handler(args) -> int:
         print_json({**summary, "out": str(args.out), "figures": [str(f) for f in figures]})
         return 0
     names = [v["variant"] for v in summary["variants"]]
-    print(f"{'pilot':>6s} {'h_c':>5s} {'pair':>18s} " + " ".join(f"{n[:16]:>16s}" for n in names))
+    width = max([16, *map(len, names)])  # a variant's name in full, never cut
+    print(f"{'pilot':>6s} {'h_c':>5s} {'pair':>18s} " + " ".join(f"{n:>{width}s}" for n in names))
     for k, row in enumerate(summary["conclusions"]):
         pair = f"{row['strategy_a']}-{row['strategy_b']}"
         cells = []
@@ -443,10 +444,10 @@ def robustness_handler(args) -> int:
             d = variant["pairs"][k]
             cells.append(f"{d['difference']:+.3f}{'*' if d['verdict'] != 'no difference' else ' '}")
         print(f"{'yes' if row['pilot'] else 'no':>6s} {row['h_c_m']:5g} {pair:>18s} "
-              + " ".join(f"{c:>16s}" for c in cells))
+              + " ".join(f"{c:>{width}s}" for c in cells))
     if summary["pilot_conclusions"]:
         print(f"\n{'pilot effect':>12s} {'h_c':>5s} {'':>12s} "
-              + " ".join(f"{n[:16]:>16s}" for n in names))
+              + " ".join(f"{n:>{width}s}" for n in names))
         for k, row in enumerate(summary["pilot_conclusions"]):
             h_c = "-" if row["h_c_m"] is None else f"{row['h_c_m']:g}"
             cells = []
@@ -455,7 +456,7 @@ def robustness_handler(args) -> int:
                 cells.append(f"{d['difference']:+.3f}"
                              f"{'*' if d['verdict'] != 'no difference' else ' '}")
             print(f"{row['strategy']:>12s} {h_c:>5s} {'':>12s} "
-                  + " ".join(f"{c:>16s}" for c in cells))
+                  + " ".join(f"{c:>{width}s}" for c in cells))
     print(f"(paired P(crash) differences a - b over the samples both escaped, and with minus "
           f"without the pilot; * the 95 % interval "
           f"excludes 0; verdicts across variants in robustness.json; folders, pairs.csv and "
@@ -557,7 +558,9 @@ def report_handler(args) -> int:
     metadata = verified_study(folder, ("samples.csv",))
     cases = streamed_case_summaries(folder / "samples.csv", points_per_scrambling=_points(metadata))
     if args.figures:
-        write_study_figures(folder / "samples.csv", args.figures, cases)
+        written = write_study_figures(folder / "samples.csv", args.figures, cases)
+        print(f"{command_prefix(args)}: wrote {len(written)} figures in {args.figures}: "
+              f"{', '.join(Path(f).name for f in written)}", file=sys.stderr)
     _emit(cases, metadata, args.json, folder)
     return _no_outcome_status(args, cases)
 

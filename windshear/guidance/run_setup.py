@@ -22,9 +22,11 @@ from windshear.symbolic.microburst import PARAMETER_NAMES
 from windshear.symbolic.states import OUTPUT_INDEX
 from windshear.symbolic.trim import trim_glide_path
 
-MICROBURST_RANGES = {"f_r": (0.0, 10.0), "f_h": (0.0, 10.0), "D_m": (100.0, 10000.0)}
-"""Range the simulator accepts for the intensities (dimensionless) and the diameter (m); the
-centre x_c_m, y_c_m may be anywhere."""
+MICROBURST_RANGES = {"f_r": (0.0, 10.0), "f_h": (0.0, 10.0), "D_m": (100.0, 10000.0),
+                     "x_c_m": (-100_000.0, 100_000.0), "y_c_m": (-100_000.0, 100_000.0)}
+"""Range the simulator accepts for the intensities (dimensionless), the diameter (m) and the
+centre (m): within 100 km of the threshold, where the approach (which starts 3.4 km out) can
+still meet its winds; farther, its wind is nil, and a centre of 1e300 m overflows the model."""
 
 UNUSED_COMMANDED_ALTITUDE_M = 1.0
 """Placeholder h_c of pitch guidance, which has none (see :func:`run_parameters`)."""
