@@ -258,8 +258,8 @@ def test_a_microburst_centre_beyond_reach_is_named_not_blamed_on_the_trim(capsys
 
 
 def test_a_plan_difference_is_named_without_dumping_the_configuration():
-    from windshear.study.plan import _short
+    from windshear.study.plan import short_value
 
     configuration = {"study": {"seed": 1, "samples": 500}, "microburst": {"f_r": list(range(400))}}
-    assert len(_short(configuration)) <= 80 and _short(configuration).endswith("...}")
-    assert _short(3) == "3"
+    assert len(short_value(configuration)) <= 80 and short_value(configuration).endswith("...}")
+    assert short_value(3) == "3"

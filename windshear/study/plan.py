@@ -81,7 +81,7 @@ def plan_differences(saved, wanted, prefix: str = "") -> list:
     return [] if saved == wanted else [(prefix, saved, wanted)]
 
 
-def _short(value, limit: int = 80) -> str:
+def short_value(value, limit: int = 80) -> str:
     """A value's repr, cut to ``limit`` characters: an error names a difference in one line, it
     does not print a whole configuration."""
     text = repr(value)
@@ -114,7 +114,8 @@ def claim_folder(folder, plan: dict, resume: bool, pieces: str = "chunk*.csv") -
                 f"another output folder")
         differing = plan_differences(saved, wanted)
         if differing:
-            shown = "; ".join(f"{k}: saved {_short(a)}, now {_short(b)}" for k, a, b in differing[:6])
+        shown = "; ".join(f"{k}: saved {short_value(a)}, now {short_value(b)}"
+                          for k, a, b in differing[:6])
             more = f" and {len(differing) - 6} more" if len(differing) > 6 else ""
             raise StudyFolderError(f"cannot resume {folder}: its pieces were computed with a "
                                    f"different plan ({shown}{more}); choose another output "
