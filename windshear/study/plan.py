@@ -114,8 +114,8 @@ def claim_folder(folder, plan: dict, resume: bool, pieces: str = "chunk*.csv") -
                 f"another output folder")
         differing = plan_differences(saved, wanted)
         if differing:
-        shown = "; ".join(f"{k}: saved {short_value(a)}, now {short_value(b)}"
-                          for k, a, b in differing[:6])
+            shown = "; ".join(f"{k}: saved {short_value(a)}, now {short_value(b)}"
+                              for k, a, b in differing[:6])
             more = f" and {len(differing) - 6} more" if len(differing) > 6 else ""
             raise StudyFolderError(f"cannot resume {folder}: its pieces were computed with a "
                                    f"different plan ({shown}{more}); choose another output "
