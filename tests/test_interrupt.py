@@ -5,8 +5,11 @@ import signal
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
 
 CONFIG = ('[study]\nsamples = 40\nseed = 9\nstrategies = ["pitch", "dive"]\n'
           'commanded_altitudes_m = [40]\npilot = [true]\n')
@@ -118,3 +121,29 @@ def test_the_first_ctrl_c_says_at_once_what_it_will_do(capsys):
         assert "stopping once the work in hand is finished" in err and "--resume" in err
         with pytest.raises(KeyboardInterrupt, match="twice"):
             signal.raise_signal(signal.SIGINT)
+
+
+@pytest.mark.slow
+def test_ctrl_c_in_mc_rare_stops_and_keeps_the_finished_repetitions(tmp_path):
+    """Issue 33: OpenTURNS swallowed Ctrl-C, printed a CasADi dump and went on."""
+    import json
+
+    out = tmp_path / "rare"
+    argv = [sys.executable, "-m", "windshear.cli.main", "mc", "rare",
+            "examples/rare_event_validation.toml", "--strategy", "pitch", "--samples-per-level",
+            "100", "--repeat", "50", "--threads", "1", "--backend", "vm", "--out", str(out)]
+    process = subprocess.Popen(argv, stderr=subprocess.PIPE, text=True, cwd=ROOT,
+                               preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    deadline = time.monotonic() + 240
+    while time.monotonic() < deadline and not (out / "rare.json").exists():
+        if process.poll() is not None:
+            pytest.fail("mc rare ended before it could be interrupted")
+        time.sleep(0.2)
+    os.kill(process.pid, signal.SIGINT)
+    _, stderr = process.communicate(timeout=240)
+    assert process.returncode == 130, stderr
+    assert "Ctrl-C: stopping after the batch of runs in hand" in stderr
+    assert "finished repetition(s) kept" in stderr and "--first-repetition" in stderr
+    assert "Traceback" not in stderr and "Function(" not in stderr
+    kept = json.loads((out / "rare.json").read_text())
+    assert kept["partial"] and len(kept["repetitions"]) >= 1 and kept["failed"] == []

@@ -51,6 +51,7 @@ from windshear.montecarlo.chunks import process_runner
 from windshear.montecarlo.statistics import mean_interval
 from windshear.study.config import StudyConfig
 from windshear.study.fingerprint import provenance
+from windshear.study.interrupt import deferred_interrupt
 from windshear.study.sampling import draw_pilot, draw_sample
 from windshear.symbolic.microburst import PARAMETER_NAMES
 
@@ -104,6 +105,8 @@ class CrashLimitState:
         self.executor = executor
         self.batch_slice = int(batch_slice)
         self.runs = 0
+        self.stop_requested = lambda: False
+        """Whether Ctrl-C asked to stop (set by the repetitions' loop)."""
         self.counts = {"n_failed": 0, "n_no_trim": 0, "n_no_alarm": 0,
                        "n_lost_without_alarm": 0}
 
@@ -137,6 +140,10 @@ class CrashLimitState:
         z : array_like (n, 10)
             Points in standard space.
         """
+        if self.stop_requested():
+            # OpenTURNS turns any exception of ours into its own error: _repetitions tells
+            # this one from a failure of the estimator by asking stop_requested again
+            raise RuntimeError("interrupted (Ctrl-C)")
         samples = self.samples(z)
         if self.executor is None:
             columns = self.runner.evaluate(self.strategy, self.h_c, self.pilot_on, samples,
@@ -357,28 +364,45 @@ def rare_crash_probability(config: StudyConfig, strategy, h_c: float, pilot_on: 
             "plain_mc_runs_same_cov": plain}
 
 
+RARE_STOP_MESSAGE = ("Ctrl-C: stopping after the batch of runs in hand; the finished "
+                     "repetitions are kept (--first-repetition continues after them). "
+                     "Ctrl-C again to stop at once.")
+"""What the first Ctrl-C of ``mc rare`` says it will do."""
+
+
 def _repetitions(make_limit_state, samples_per_level, seed, repeat, progress, on_repetition):
     """Run the repetitions; (finished, failed, runs). A repetition OpenTURNS fails on is
-    recorded with its error and runs, the others go on."""
+    recorded with its error and runs, the others go on. Ctrl-C stops after the batch in hand
+    (KeyboardInterrupt, the finished repetitions already handed to ``on_repetition``)."""
     repetitions, runs, failures = [], 0, []
-    for k in range(repeat):
-        limit_state = make_limit_state(k)
-        report = None if progress is None else (lambda runs, k=k: progress(k, runs))
-        try:
-            estimate = subset_simulation(limit_state, samples_per_level, seed=seed + k,
-                                         progress=report)
-        except (TypeError, RuntimeError) as error:
-            # OpenTURNS raises from inside its estimator (e.g. a negative variance estimate of
-            # the chains' correlation); the repetition is reported, the others are kept
-            failures.append({"seed": seed + k, "error": str(error).strip().splitlines()[-1],
-                             "runs": limit_state.runs})
+    with deferred_interrupt(RARE_STOP_MESSAGE) as requested:
+        for k in range(repeat):
+            limit_state = make_limit_state(k)
+            limit_state.stop_requested = requested
+            report = None if progress is None else (lambda runs, k=k: progress(k, runs))
+            try:
+                estimate = subset_simulation(limit_state, samples_per_level, seed=seed + k,
+                                             progress=report)
+            except (TypeError, RuntimeError) as error:
+                if requested():
+                    raise KeyboardInterrupt(
+                        f"stopped in repetition {seed + k}: {len(repetitions)} finished "
+                        f"repetition(s) kept; --first-repetition {seed + k} continues") from None
+                # OpenTURNS raises from inside its estimator (e.g. a negative variance estimate
+                # of the chains' correlation); the repetition is reported, the others are kept
+                failures.append({"seed": seed + k, "error": str(error).strip().splitlines()[-1],
+                                 "runs": limit_state.runs})
+                runs += limit_state.runs
+                continue
+            estimate.update(limit_state.counts, noise_sample=seed + k)
+            repetitions.append(estimate)
             runs += limit_state.runs
-            continue
-        estimate.update(limit_state.counts, noise_sample=seed + k)
-        repetitions.append(estimate)
-        runs += limit_state.runs
-        if on_repetition is not None:
-            on_repetition(repetitions, failures)
+            if on_repetition is not None:
+                on_repetition(repetitions, failures)
+            if requested() and k + 1 < repeat:
+                raise KeyboardInterrupt(f"stopped after repetition {seed + k}: "
+                                        f"{len(repetitions)} finished repetition(s) kept; "
+                                        f"--first-repetition {seed + k + 1} continues")
     return repetitions, failures, runs
 
 

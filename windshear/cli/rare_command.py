@@ -76,6 +76,13 @@ def rare_handler(args) -> int:
 
         refuse_foreign([out])
         claim_role(out.parent, "rare")
+    if not args.quiet:
+        # the number of levels is the estimator's own: about log10(1 / p) at p0 = 0.1
+        low, high = 2 * args.samples_per_level, 6 * args.samples_per_level
+        print(f"{command_prefix(args)}: {args.repeat} repetition(s) of {args.samples_per_level:,} "
+              f"runs per level: {low:,} to {high:,} runs each for a probability of 1e-2 to "
+              f"1e-6 (a paper study's 21,000 runs take about 2.5 min on 2 cores); Ctrl-C keeps "
+              f"the finished repetitions", file=sys.stderr)
     result = _estimate(config, args, out)
     for failure in result["failed_repetitions"]:
         print(f"seed {failure['seed']}: OpenTURNS failed ({failure['error']}) after "
