@@ -157,3 +157,41 @@ def test_runs_without_an_outcome_make_the_estimate_unusable_under_the_reports_ru
     assert unusable_because([{**clean, "n_no_trim": 2}], []) == []
     problems = unusable_because([clean, {**clean, "n_failed": 2}], [])
     assert len(problems) == 1 and "seed 3 met 2 runs whose numerics failed" in problems[0]
+
+
+def _rounded_linear(z):
+    """A linear limit state on a 0.1 grid: P(g <= 0) = P(N(0, 1) > 3.45), with ties that let a
+    level's chains all sit in the failure region (issue 33's OpenTURNS variance failure)."""
+    z = np.asarray(z)
+    return np.round(3.5 - (z[:, 1] + z[:, 2]) / np.sqrt(2), 1)
+
+
+def test_a_last_level_that_fails_in_every_sample_is_an_estimate_not_a_failure():
+    estimates = [subset_simulation(_rounded_linear, 200, seed=seed) for seed in range(60)]
+    degenerate = [e for e in estimates if e["degenerate_last_level"]]
+    assert degenerate, "no seed reached the case OpenTURNS refuses"
+    for estimate in degenerate:
+        assert estimate["thresholds"][-1] == 0.0 and 0 < estimate["p"] < 1e-2
+        assert math.isfinite(estimate["cov"]) and estimate["cov"] > 0
+    p = np.array([e["p"] for e in estimates])
+    half = stats.t.ppf(0.975, len(p) - 1) * p.std(ddof=1) / np.sqrt(len(p))
+    assert abs(p.mean() - stats.norm.sf(3.45)) < half  # the estimator stays unbiased
+
+
+def test_another_openturns_failure_is_raised_as_before():
+    from windshear.analyses.rare_events import last_level_all_failures
+
+    class Algorithm:
+        def getProbabilityEstimatePerStep(self):
+            return [0.1, 0.01]
+
+        def getCoefficientOfVariationPerStep(self):
+            return [0.0, 0.3]
+
+        def getThresholdPerStep(self):
+            return [1.0, 0.0]
+
+    with pytest.raises(TypeError, match="something else"):
+        last_level_all_failures(Algorithm(), TypeError("something else"))
+    with pytest.raises(TypeError, match="variance"):  # the last level was no certain failure
+        last_level_all_failures(Algorithm(), TypeError("The variance estimate must be >= 0"))

@@ -275,15 +275,47 @@ def subset_simulation(limit_state, samples_per_level: int = 1000,
     chains = max(1, int(round(samples_per_level * conditional_probability)))
     algorithm.setBlockSize(chains)
     algorithm.setMaximumOuterSampling(max(1, int(samples_per_level) // chains))
-    algorithm.run()
+    details = {"method": "subset simulation", "runs": runs,
+               "samples_per_level": chains * max(1, int(samples_per_level) // chains),
+               "conditional_probability": conditional_probability, "seed": int(seed)}
+    try:
+        algorithm.run()
+    except (TypeError, RuntimeError) as error:
+        return _estimate(*last_level_all_failures(algorithm, error), confidence,
+                         _finished(algorithm, details, degenerate_last_level=True))
     result = algorithm.getResult()
     return _estimate(float(result.getProbabilityEstimate()),
                      float(result.getCoefficientOfVariation()), confidence,
-                     {"method": "subset simulation", "levels": int(algorithm.getStepsNumber()),
-                      "runs": runs[0],
-                      "thresholds": [float(t) for t in algorithm.getThresholdPerStep()],
-                      "samples_per_level": chains * max(1, int(samples_per_level) // chains),
-                      "conditional_probability": conditional_probability, "seed": int(seed)})
+                     _finished(algorithm, details, degenerate_last_level=False))
+
+
+def _finished(algorithm, details: dict, degenerate_last_level: bool) -> dict:
+    return {**details, "runs": details["runs"][0], "levels": int(algorithm.getStepsNumber()),
+            "thresholds": [float(t) for t in algorithm.getThresholdPerStep()],
+            "degenerate_last_level": degenerate_last_level}
+
+
+def last_level_all_failures(algorithm, error) -> tuple:
+    """(p, CoV) of a run OpenTURNS refused at its end because its last level failed in every
+    sample; any other failure is raised again.
+
+    The aircraft is lost at ``g <= -1`` and escapes at ``g > 0`` (h_min), so the limit state
+    has a gap: once a level's threshold lies just above 0, the next level's chains can all sit
+    in the loss region. Its conditional probability is then 1, with no spread, and OpenTURNS'
+    correlation estimate of that level is 0 / 0, "the variance estimate must be >= 0" (seed 2
+    of examples/rare_microbursts.toml, and a rounded linear limit state, tests/test_rare_events.py).
+    The estimate is then the product of the earlier levels' probabilities times 1, as the
+    algorithm defines it, and its CoV the earlier levels' (the last adds none).
+    """
+    if "variance estimate must be >= 0" not in str(error):
+        raise error
+    probabilities = [float(p) for p in algorithm.getProbabilityEstimatePerStep()]
+    covs = [float(c) for c in algorithm.getCoefficientOfVariationPerStep()]
+    thresholds = [float(t) for t in algorithm.getThresholdPerStep()]
+    if len(probabilities) < 2 or thresholds[-1] > 0.0 or probabilities[-1] != probabilities[-2] \
+            or not math.isfinite(covs[-2]):
+        raise error
+    return probabilities[-1], covs[-2]
 
 
 def _estimate(p: float, cov: float, confidence: float, details: dict) -> dict:
