@@ -77,6 +77,9 @@ def test_mc_report_refuses_a_sensitivity_design(tmp_path, capsys):
     assert main(["mc", "sensitivity", str(config), "--samples", "2", "--out", str(folder),
                  "--backend", "vm", "--quiet"]) == 0
     capsys.readouterr()
+    metadata = json.loads((folder / "metadata.json").read_text())
+    assert "sensitivity design" in metadata["estimator"] and "Monte Carlo" not in \
+        metadata["estimator"].replace("not a Monte Carlo sample", "")
     assert main(["mc", "report", str(folder)]) == 2
     err = capsys.readouterr().err
     assert "holds a sensitivity design (mc sensitivity), not a Monte Carlo study" in err

@@ -268,7 +268,9 @@ def _run(config: StudyConfig, out_dir, threads: int = 1, chunk_size: int = 100,
         "common_random_numbers": True,
         "sampling": {"method": config.sampling, "scramblings": config.scramblings,
                      "points_per_scrambling": config.points_per_scrambling},
-        "estimator": ("plain Monte Carlo" if config.sampling == "mc" else
+        "estimator": (f"{design.plan()['method']} sensitivity design ({design.rows} rows, "
+                      f"not a Monte Carlo sample)" if design is not None else
+                      "plain Monte Carlo" if config.sampling == "mc" else
                       f"randomised QMC, {config.scramblings} scramblings of "
                       f"{config.points_per_scrambling} Sobol' points"),
         **({"design": design.plan()} if design is not None else {}),
