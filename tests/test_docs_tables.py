@@ -410,3 +410,38 @@ def test_the_regret_table_and_statements_are_the_stored_study():
     assert regret_markdown(result["summary"]) in _page("optimal.md")
     for sentence in (ground_text(rows), pilot_cost_text(result["summary"])):
         assert sentence in page
+
+
+def test_the_global_sensitivity_tables_are_the_stored_studies_of_todays_model():
+    from windshear.analyses.sensitivity_tables import (
+        left_out_text,
+        pawn_text,
+        pilot_share_text,
+        precision_text,
+        st_markdown,
+    )
+    from windshear.study.fingerprint import model_fingerprint
+
+    precise = _data("global_sensitivity_n4096", "sensitivity.json")
+    small = _data("global_sensitivity", "sensitivity.json")
+    assert {precise["model_fingerprint"], small["model_fingerprint"]} == {model_fingerprint()}
+    page = _page("sensitivity.md")
+    flat = " ".join(page.split())
+    assert st_markdown(precise, small) in page
+    for sentence in (precision_text(precise), left_out_text(precise), pilot_share_text(precise)):
+        assert sentence in flat
+    # the claims the page makes of them
+    widest = max((c["h_min"][f]["ST"][2] - c["h_min"][f]["ST"][1]) / 2 for c in precise["cases"]
+                 for f in c["h_min"] if isinstance(c["h_min"][f], dict))
+    assert widest < 0.05
+    pilot = [f for f, group in precise["factor_groups"].items() if group == "pilot"]
+    for case in precise["cases"][:2]:  # pitch and dive: every pilot factor under the threshold
+        assert not any(f in pawn_text(case) for f in ("tau", "n_oa", "n_ot", "n_m"))
+        assert max(case["h_min"][f]["ST"][0] for f in pilot) < 0.01
+    altitude = precise["cases"][2]
+    ranked = sorted(altitude["h_min"], key=lambda f: -altitude["h_min"][f]["ST"][0]
+                    if isinstance(altitude["h_min"][f], dict) else 0)
+    assert ranked[:2] == ["f_h", "hold_gain_scale_d"]
+    crash = altitude["crash"]
+    assert crash["hold_gain_scale_d"]["pawn"][0] > max(
+        crash[f]["pawn"][0] for f in ("f_r", "f_h", "D_m", "x_c_m", "y_c_m"))
