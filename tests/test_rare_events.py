@@ -10,7 +10,11 @@ from scipy import stats
 
 pytest.importorskip("openturns")
 
-from windshear.analyses.rare_events import CrashLimitState, subset_simulation  # noqa: E402
+from windshear.analyses.rare_events import (  # noqa: E402
+    PLATEAU_TIE_BREAK_M_PER_S,
+    CrashLimitState,
+    subset_simulation,
+)
 from windshear.cli.main import main  # noqa: E402
 from windshear.guidance.simulate import simulate  # noqa: E402
 from windshear.montecarlo.statistics import mean_interval  # noqa: E402
@@ -53,8 +57,10 @@ def test_the_limit_state_is_the_simulators_h_min():
         s = run.summary
         if s["outcome"] in ("crashed", "loss_of_control", "crashed_without_alarm"):
             assert value <= 0.0  # lost, alarm or not
-        elif not s["escaped"]:
-            assert value == config.settings.start_altitude_m
+        elif not s["escaped"]:  # safe: the start height, its plateau's ties broken
+            assert value == pytest.approx(config.settings.start_altitude_m
+                                          + PLATEAU_TIE_BREAK_M_PER_S * s["t_end_s"], abs=1e-9)
+            assert 0 < value - config.settings.start_altitude_m < 0.2
         else:
             assert value == pytest.approx(s["h_min_m"], abs=1e-9) and value > 0.0
     assert g.runs == 6

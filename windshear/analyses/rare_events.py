@@ -13,7 +13,7 @@ distributions map to the 5 microburst and 5 pilot parameters, as in
 of control (``g = min(h_min, 0) - 1``), alarm or not: an aircraft that reaches the ground off the
 runway without the alarm (:mod:`windshear.guidance.touchdown`) is lost too (``g = -1``). An
 encounter whose alarm never fires and whose aircraft is not lost is safe (``g = start
-altitude``). The probability is *per encounter*, P(aircraft lost), not per escape as in
+altitude``, plus a tie-breaker under 0.1 m, :data:`PLATEAU_TIE_BREAK_M_PER_S`). The probability is *per encounter*, P(aircraft lost), not per escape as in
 ``mc report``: a rare event is rare among encounters; ``n_lost_without_alarm`` says how many
 of the runs were lost before any alarm.
 
@@ -63,6 +63,16 @@ runs and its CoV an estimate over its chains; on fewer than 10 both are noise (`
 per-level 10`` gave 7e-7, 1e-2 and 6e-6 with a CoV of 0)."""
 _U_MAX = 1.0 - 2.0**-53
 """Largest uniform number passed to a quantile function (Phi(z) rounds to 1 beyond z = 8.3)."""
+
+
+PLATEAU_TIE_BREAK_M_PER_S = 1e-3
+"""g of an approach whose alarm never fires and that is not lost: the start height plus this
+times its end time (m per s of flight, so less than 0.1 m). Safe either way; the term only breaks
+the ties of a flat plateau. With most of a level's runs on one value (a population of weak
+microbursts: seed 2 of examples/rare_microbursts.toml put more than 90 % of its first level
+there), the level's p0-quantile is that value, its conditional probability exactly 1, and
+OpenTURNS' correlation estimate of it 0 / 0 ("the variance estimate must be >= 0"). Broken
+ties keep every level's probability at p0, and the event {g <= 0} is unchanged."""
 
 
 class CrashLimitState:
@@ -158,7 +168,9 @@ class CrashLimitState:
         self.counts["n_no_alarm"] += int(np.sum(ok & ~columns["escaped"]))
         self.counts["n_lost_without_alarm"] += int(np.sum(lost_without_alarm(columns)))
         h_min = np.asarray(columns["h_min_m"], dtype=float)
-        g = np.where(escaped, h_min, self.config.settings.start_altitude_m)
+        g = np.where(escaped, h_min, self.config.settings.start_altitude_m
+                     + PLATEAU_TIE_BREAK_M_PER_S * np.nan_to_num(columns["t_end_s"], nan=0.0)
+                     * ok)
         # a lost aircraft fails, alarm or not (its h_min is NaN without an escape)
         return np.where(lost(columns) & ok,
                         np.minimum(np.nan_to_num(h_min, nan=0.0), 0.0) - 1.0, g)
