@@ -13,7 +13,8 @@ distributions map to the 5 microburst and 5 pilot parameters, as in
 of control (``g = min(h_min, 0) - 1``), alarm or not: an aircraft that reaches the ground off the
 runway without the alarm (:mod:`windshear.guidance.touchdown`) is lost too (``g = -1``). An
 encounter whose alarm never fires and whose aircraft is not lost is safe (``g = start
-altitude``, plus a tie-breaker under 0.1 m, :data:`PLATEAU_TIE_BREAK_M_PER_S`). The probability is *per encounter*, P(aircraft lost), not per escape as in
+altitude``, plus a tie-breaker under 0.1 m, :data:`PLATEAU_TIE_BREAK_M_PER_S`). The probability
+is *per encounter*, P(aircraft lost), not per escape as in
 ``mc report``: a rare event is rare among encounters; ``n_lost_without_alarm`` says how many
 of the runs were lost before any alarm.
 
