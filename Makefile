@@ -16,7 +16,7 @@ install: $(STAMP)
 
 test: $(STAMP)
 	$(BIN)/ruff check windshear tests benchmarks examples notebooks docs/api
-	$(BIN)/python -m pytest -q
+	$(BIN)/python -m pytest -q -n 2 --dist loadfile
 
 # the fast lane while developing: every test but those marked slow
 test-fast: $(STAMP)
