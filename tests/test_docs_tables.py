@@ -445,3 +445,19 @@ def test_the_global_sensitivity_tables_are_the_stored_studies_of_todays_model():
     crash = altitude["crash"]
     assert crash["hold_gain_scale_d"]["pawn"][0] > max(
         crash[f]["pawn"][0] for f in ("f_r", "f_h", "D_m", "x_c_m", "y_c_m"))
+
+
+def test_the_qmc_tables_are_the_stored_comparisons():
+    from windshear.analyses.precision_tables import qmc_below_text, qmc_markdown, ratio_summary
+    from windshear.study.fingerprint import model_fingerprint
+
+    today = _data("qmc", "qmc_gain.json")
+    assert today["model_fingerprint"] == model_fingerprint()
+    page = _page("precision.md")
+    flat = " ".join(page.split())
+    assert qmc_markdown(today) in page and qmc_below_text(today) in flat
+    assert qmc_markdown(_data("historical", "qmc_gain_128_0.5.json")) in page
+    s = ratio_summary(today, "p_crash")
+    assert f"a median factor of {s['median']:.2f}" in flat
+    assert f"significantly in {s['above']} of {s['cases']} cases and in none the other way" in flat
+    assert s["below"] == 0
