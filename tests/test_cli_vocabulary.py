@@ -63,9 +63,9 @@ RANGE = re.compile(r"\d\s*to\s*[-\d]|[\[(]\s*-?[\d.]+(\s*deg)?,\s*[-\d]|at least
                    r"0 < |2\^63|any finite")
 """How a help text states a range: "1 to 256", "[0.05, 20]", "(0, 1000]", "any finite value"."""
 PATHS = ("airframe_file", "output_dir", "output_file", "plot_file", "name_list", "strategy_spec",
-         "_parameter_value")
+         "_parameter_value", "scheduler_address")
 """Option types that are not numbers (paths, lists, a strategy's name, a strategy's NAME=VALUE,
-whose range the strategy declares and checks)."""
+whose range the strategy declares and checks, a scheduler's address)."""
 
 
 @pytest.mark.parametrize("command", sorted(COMMANDS))

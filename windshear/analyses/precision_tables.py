@@ -18,7 +18,20 @@ QUANTITY_LABELS = {"p_crash": "P(crash)", "p_h_min_below_40m": "P(h_min < 40 m)"
 
 def ratio_summary(result: dict, quantity: str) -> dict:
     """Median and quartiles of one quantity's variance ratio var(MC) / var(RQMC) over the cases,
-    and how many cases' F intervals lie wholly above 1 or wholly below it."""
+    and how many cases' F intervals lie wholly above 1 or wholly below it.
+
+    Parameters
+    ----------
+    result : dict
+        A stored ``qmc_gain.json``.
+    quantity : str
+        One of :data:`windshear.analyses.qmc_gain.QUANTITIES`.
+
+    Returns
+    -------
+    dict
+        ``median``, ``quartiles``, ``above``, ``below``, ``cases``.
+    """
     rows = [r for r in result["cases"] if r["quantity"] == quantity and np.isfinite(r["ratio"])]
     ratios = np.array([r["ratio"] for r in rows])
     return {"median": float(np.median(ratios)), "quartiles": np.quantile(ratios, [0.25, 0.75]),
@@ -27,8 +40,19 @@ def ratio_summary(result: dict, quantity: str) -> dict:
 
 
 def qmc_markdown(*results: dict) -> str:
-    """One column pair per stored comparison (its sample count): the median ratio with its
-    quartiles, and the cases whose ratio is significantly above 1."""
+    """The median ratio with its quartiles, and the cases whose ratio is significantly above 1,
+    per stored comparison (its sample count).
+
+    Parameters
+    ----------
+    *results : dict
+        Stored ``qmc_gain.json`` comparisons, one column pair each.
+
+    Returns
+    -------
+    str
+        The Markdown table.
+    """
     header = "| estimate |"
     rule = "|---|"
     for result in results:
@@ -47,14 +71,36 @@ def qmc_markdown(*results: dict) -> str:
 
 
 def qmc_below_text(*results: dict) -> str:
-    """How many cases have a ratio significantly below 1, at each stored size."""
+    """How many cases have a ratio significantly below 1, at each stored size.
+
+    Parameters
+    ----------
+    *results : dict
+        Stored ``qmc_gain.json`` comparisons, one column pair each.
+
+    Returns
+    -------
+    str
+        One sentence.
+    """
     counts = [sum(ratio_summary(r, q)["below"] for q in QUANTITIES) for r in results]
     sizes = ", ".join(f"{c} at {r['samples']:,} samples" for c, r in zip(counts, results))
     return f"Case-quantities with a ratio significantly below 1: {sizes}."
 
 
 def rare_validation_markdown(result: dict) -> str:
-    """Plain Monte Carlo against the mean of the subset-simulation repetitions, same case."""
+    """Plain Monte Carlo against the mean of the subset-simulation repetitions, same case.
+
+    Parameters
+    ----------
+    result : dict
+        The stored ``rare_validation.json``.
+
+    Returns
+    -------
+    str
+        The Markdown table.
+    """
     plain = result["plain_monte_carlo"]
     subset = result["subset_simulation"]
     p = np.array([r["p"] for r in subset])
@@ -71,8 +117,25 @@ def rare_validation_markdown(result: dict) -> str:
 
 
 def group_coverage(p, truth: float, size: int = 4, confidence: float = 0.95) -> tuple:
-    """How many consecutive groups of ``size`` estimates have a t interval (as ``--repeat
-    size`` reports) that contains ``truth``, and how many groups there are."""
+    """How many consecutive groups of ``size`` estimates have a t interval (as ``--repeat size``
+    reports) that contains ``truth``.
+
+    Parameters
+    ----------
+    p : array_like
+        The estimates, in order.
+    truth : float
+        The value to cover.
+    size : int
+        Estimates per group.
+    confidence : float
+        Level of each interval.
+
+    Returns
+    -------
+    tuple of int
+        (groups covering, groups).
+    """
     groups = np.asarray(p)[: len(p) // size * size].reshape(-1, size)
     quantile = stats.t.ppf(0.5 + confidence / 2, size - 1)
     half = quantile * groups.std(axis=1, ddof=1) / np.sqrt(size)
@@ -81,7 +144,18 @@ def group_coverage(p, truth: float, size: int = 4, confidence: float = 0.95) -> 
 
 
 def rare_validation_text(result: dict) -> str:
-    """The repetitions' coverage of the plain estimate, and their spread against OpenTURNS'."""
+    """The repetitions' coverage of the plain estimate, and their spread against OpenTURNS'.
+
+    Parameters
+    ----------
+    result : dict
+        The stored ``rare_validation.json``.
+
+    Returns
+    -------
+    str
+        Three sentences.
+    """
     subset = result["subset_simulation"]
     p = np.array([r["p"] for r in subset])
     reported = np.mean([r["cov"] for r in subset])
@@ -94,7 +168,18 @@ def rare_validation_text(result: dict) -> str:
 
 
 def rare_markdown(result: dict) -> str:
-    """``mc rare``'s repetitions, a row each (a failed one says why), and their mean."""
+    """``mc rare``'s repetitions, a row each (a failed one says why), and their mean.
+
+    Parameters
+    ----------
+    result : dict
+        A stored ``mc rare`` result (``rare.json``).
+
+    Returns
+    -------
+    str
+        The Markdown table.
+    """
     lines = ["| repetition | P(aircraft lost) | OpenTURNS' CoV | levels | runs |",
              "|---|---|---|---|---|"]
     rows = [(r["seed"], f"{r['p']:.2e}", f"{r['cov']:.2f}", str(r["levels"]), r["runs"])
@@ -113,7 +198,18 @@ def rare_markdown(result: dict) -> str:
 
 def rare_efficiency_text(result: dict) -> str:
     """The repetitions' own spread against OpenTURNS' CoV, and plain Monte Carlo's runs for the
-    mean's CoV."""
+    mean's CoV.
+
+    Parameters
+    ----------
+    result : dict
+        A stored ``mc rare`` result (``rare.json``).
+
+    Returns
+    -------
+    str
+        Two sentences.
+    """
     p = np.array([r["p"] for r in result["repetitions"]])
     reported = np.mean([r["cov"] for r in result["repetitions"]])
     return (f"The {len(p)} estimates spread by a CoV of {p.std(ddof=1) / p.mean():.2f} each, "

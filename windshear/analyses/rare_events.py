@@ -319,6 +319,23 @@ def last_level_all_failures(algorithm, error) -> tuple:
     of examples/rare_microbursts.toml, and a rounded linear limit state, tests/test_rare_events.py).
     The estimate is then the product of the earlier levels' probabilities times 1, as the
     algorithm defines it, and its CoV the earlier levels' (the last adds none).
+
+    Parameters
+    ----------
+    algorithm : openturns.SubsetSampling
+        The algorithm whose ``run`` raised.
+    error : Exception
+        What it raised.
+
+    Returns
+    -------
+    tuple of float
+        (p, CoV).
+
+    Raises
+    ------
+    Exception
+        ``error`` itself, for any other failure.
     """
     if "variance estimate must be >= 0" not in str(error):
         raise error
@@ -419,7 +436,8 @@ def _repetitions(make_limit_state, samples_per_level, seed, repeat, progress, on
     """Run the repetitions; (finished, failed, runs). A repetition OpenTURNS fails on is
     recorded with its error and runs, the others go on. Ctrl-C stops after the batch in hand
     (KeyboardInterrupt, the finished repetitions already handed to ``on_repetition``)."""
-    repetitions, runs, failures = [], 0, []
+    repetitions, runs, failures, stopped = [], 0, [], None
+    # the stop is raised after the handler is restored, never from inside the context
     with deferred_interrupt(RARE_STOP_MESSAGE) as requested:
         for k in range(repeat):
             limit_state = make_limit_state(k)
@@ -430,9 +448,9 @@ def _repetitions(make_limit_state, samples_per_level, seed, repeat, progress, on
                                              progress=report)
             except (TypeError, RuntimeError) as error:
                 if requested():
-                    raise KeyboardInterrupt(
-                        f"stopped in repetition {seed + k}: {len(repetitions)} finished "
-                        f"repetition(s) kept; --first-repetition {seed + k} continues") from None
+                    stopped = (f"stopped in repetition {seed + k}: {len(repetitions)} finished "
+                               f"repetition(s) kept; --first-repetition {seed + k} continues")
+                    break
                 # OpenTURNS raises from inside its estimator (e.g. a negative variance estimate
                 # of the chains' correlation); the repetition is reported, the others are kept
                 failures.append({"seed": seed + k, "error": str(error).strip().splitlines()[-1],
@@ -445,9 +463,11 @@ def _repetitions(make_limit_state, samples_per_level, seed, repeat, progress, on
             if on_repetition is not None:
                 on_repetition(repetitions, failures)
             if requested() and k + 1 < repeat:
-                raise KeyboardInterrupt(f"stopped after repetition {seed + k}: "
-                                        f"{len(repetitions)} finished repetition(s) kept; "
-                                        f"--first-repetition {seed + k + 1} continues")
+                stopped = (f"stopped after repetition {seed + k}: {len(repetitions)} finished "
+                           f"repetition(s) kept; --first-repetition {seed + k + 1} continues")
+                break
+    if stopped is not None:
+        raise KeyboardInterrupt(stopped)
     return repetitions, failures, runs
 
 

@@ -20,19 +20,54 @@ SHORT_LABELS = {"reaction_delay_s": "tau", "neuromuscular_lag_s": "tau_N",
 
 
 def case_label(case: dict) -> str:
-    """``pitch``, ``dive 40 m`` or ``altitude 40 m``, with ``, no pilot`` without the pilot."""
+    """``pitch``, ``dive 40 m`` or ``altitude 40 m``, with ``, no pilot`` without the pilot.
+
+    Parameters
+    ----------
+    case : dict
+        One case of ``sensitivity.json`` (strategy, h_c_m, pilot, h_min, crash).
+
+    Returns
+    -------
+    str
+        The case's label.
+    """
     name = case["strategy"] if case["h_c_m"] is None else f"{case['strategy']} {case['h_c_m']:g} m"
     return name if case["pilot"] else f"{name}, no pilot"
 
 
 def half_width(entry: list) -> float:
-    """Half the width of an index's bootstrap interval, ``[value, low, high]``."""
+    """Half the width of an index's bootstrap interval.
+
+    Parameters
+    ----------
+    entry : list
+        ``[value, low, high]``.
+
+    Returns
+    -------
+    float
+        ``(high - low) / 2``.
+    """
     return (entry[2] - entry[1]) / 2
 
 
 def index_cell(entry: list, digits: int = 3) -> str:
     """An index ``± half-width``; a bare ``0`` where it is exactly zero (the loop never reads the
-    factor), no interval where the half-width rounds to zero."""
+    factor), no interval where the half-width rounds to zero.
+
+    Parameters
+    ----------
+    entry : list
+        ``[value, low, high]``.
+    digits : int
+        Decimals shown.
+
+    Returns
+    -------
+    str
+        The table cell.
+    """
     value = entry[0]
     if value == 0 and entry[1] == 0 and entry[2] == 0:
         return "0"
@@ -42,7 +77,18 @@ def index_cell(entry: list, digits: int = 3) -> str:
 
 
 def pawn_text(case: dict) -> str:
-    """The factors whose PAWN index of the crash exceeds the KS threshold, largest first."""
+    """The factors whose PAWN index of the crash exceeds the KS threshold, largest first.
+
+    Parameters
+    ----------
+    case : dict
+        One case of ``sensitivity.json`` (strategy, h_c_m, pilot, h_min, crash).
+
+    Returns
+    -------
+    str
+        ``"f_r 0.23, f_h 0.07"``, or ``"none"``.
+    """
     crash = case["crash"]
     over = [(crash[f]["pawn"][0], f) for f in FACTOR_LABELS
             if f in crash and crash[f]["pawn"][0] > crash["critical"]]
@@ -51,9 +97,21 @@ def pawn_text(case: dict) -> str:
 
 
 def st_markdown(precise: dict, extra: dict | None = None) -> str:
-    """ST of h_min per factor (rows) and case (columns) of the precise study, with P(crash) and
-    the crash's PAWN over its threshold; ``extra`` adds the no-pilot altitude case of a smaller
-    study as a last column (two decimals)."""
+    """ST of h_min per factor (rows) and case (columns), with P(crash) and the crash's PAWN
+    over its threshold.
+
+    Parameters
+    ----------
+    precise : dict
+        The precise study's ``sensitivity.json`` (three decimals).
+    extra : dict, optional
+        A smaller study whose no-pilot altitude case is the last column (two decimals).
+
+    Returns
+    -------
+    str
+        The Markdown table.
+    """
     cases = list(precise["cases"])
     columns = [(case, 3) for case in cases]
     if extra is not None:
@@ -73,7 +131,18 @@ def st_markdown(precise: dict, extra: dict | None = None) -> str:
 
 
 def precision_text(result: dict) -> str:
-    """The largest bootstrap half-width of any ST in the study, and which index it is."""
+    """The largest bootstrap half-width of any ST in the study, and which index it is.
+
+    Parameters
+    ----------
+    result : dict
+        A stored ``sensitivity.json``.
+
+    Returns
+    -------
+    str
+        One sentence.
+    """
     widest = max((half_width(case["h_min"][f]["ST"]), f, case_label(case))
                  for case in result["cases"] for f in FACTOR_LABELS)
     return (f"The widest ST interval, {FACTOR_LABELS[widest[1]]}'s in {widest[2]}, has a "
@@ -81,7 +150,18 @@ def precision_text(result: dict) -> str:
 
 
 def left_out_text(result: dict) -> str:
-    """How many base samples had a row without an alarm and left h_min's indices."""
+    """How many base samples had a row without an alarm and left h_min's indices.
+
+    Parameters
+    ----------
+    result : dict
+        A stored ``sensitivity.json``.
+
+    Returns
+    -------
+    str
+        One sentence.
+    """
     case = result["cases"][0]
     total = result["design"]["base_samples"]
     left = case["base_samples_left_out"]
@@ -91,7 +171,18 @@ def left_out_text(result: dict) -> str:
 
 def pilot_share_text(result: dict) -> str:
     """The pilot's five factors' largest ST in each case: how much of h_min's spread the pilot
-    can carry at most, case by case."""
+    can carry at most, case by case.
+
+    Parameters
+    ----------
+    result : dict
+        A stored ``sensitivity.json``.
+
+    Returns
+    -------
+    str
+        One sentence.
+    """
     pilot = [f for f, group in result["factor_groups"].items() if group == "pilot"]
     parts = []
     for case in result["cases"]:

@@ -102,8 +102,18 @@ def record_written(path) -> None:
 
 
 def folder_role(folder) -> str | None:
-    """The role recorded for ``folder`` (a key of :data:`ROLES`), or None: no manifest, or one
-    written before roles were recorded."""
+    """The role recorded for ``folder``.
+
+    Parameters
+    ----------
+    folder : str or pathlib.Path
+        An output folder.
+
+    Returns
+    -------
+    str or None
+        A key of :data:`ROLES`, or None: no manifest, or one written before roles were kept.
+    """
     return _manifest(Path(folder)).get(ROLE_KEY)
 
 

@@ -78,12 +78,28 @@ def plan_differences(saved, wanted, prefix: str = "") -> list:
             else:
                 differences.extend(plan_differences(saved[key], wanted[key], name))
         return differences
+    if isinstance(saved, list) and isinstance(wanted, list) and len(saved) == len(wanted):
+        return [d for k, (a, b) in enumerate(zip(saved, wanted))
+                for d in plan_differences(a, b, f"{prefix}[{k}]")]
     return [] if saved == wanted else [(prefix, saved, wanted)]
 
 
 def short_value(value, limit: int = 80) -> str:
     """A value's repr, cut to ``limit`` characters: an error names a difference in one line, it
-    does not print a whole configuration."""
+    does not print a whole configuration.
+
+    Parameters
+    ----------
+    value : object
+        Any value of a plan.
+    limit : int
+        The longest text returned.
+
+    Returns
+    -------
+    str
+        The repr, cut with `` ...`` before its last character.
+    """
     text = repr(value)
     return text if len(text) <= limit else f"{text[:limit - 5]} ...{text[-1]}"
 
