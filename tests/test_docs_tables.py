@@ -178,7 +178,8 @@ def test_the_benchmark_table_is_the_stored_measurement():
     spec.loader.exec_module(targets)
     table = _data("benchmark", "targets.json")
     assert targets.markdown(table) in _page("validation.md")
-    per_step = next(r for r in table["rows"] if "stand-in steps" in r["what"])
+    rows = table["rows"] if isinstance(table, dict) else table  # before 0.11: the rows alone
+    per_step = next(r for r in rows if "stand-in steps" in r["what"])
     assert f"{per_step['value']:.1f} stand-in steps per simulated 0.02 s" in " ".join(
         _page("validation.md").split())
 
