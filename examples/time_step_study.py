@@ -55,6 +55,43 @@ def markdown_table(result: dict) -> str:
     return "\n".join(lines)
 
 
+def _height(h_c) -> str:
+    return "" if h_c is None else f" {h_c:g} m"
+
+
+def _mcnemar(discordant: dict) -> float:
+    from scipy import stats
+
+    n = discordant["only_reference"] + discordant["only_other"]
+    return stats.binomtest(discordant["only_reference"], n).pvalue if n else 1.0
+
+
+def default_summary(result: dict, name: str = "dt0.01_step_mean", coarser: str = "dt0.02_step_mean",
+                    tolerance: float = 0.005) -> str:
+    """docs/validation.md's verdict on the default step, from the stored study: its discordance
+    against the reference, the cases within the tolerance, and the next coarser step's."""
+    comparison, other = result["comparisons"][name], result["comparisons"][coarser]
+    pilot = comparison["discordant"]["pilot"]
+    cases = comparison["cases"]
+    excluded = sum(not (c["ci"][0] <= 0.0 <= c["ci"][1]) for c in cases)
+    beyond = [c for c in cases if abs(c["difference"]) > tolerance]
+    named = ", ".join(f"{c['strategy']}{_height(c['h_c_m'])} "
+                      f"{'with' if c['pilot'] else 'without'} the pilot {c['difference']:+.3f}"
+                      for c in beyond)
+    worst = max((abs(c["difference"]) * c["n"] for c in beyond), default=0.0)
+    coarse_excluded = sum(not (c["ci"][0] <= 0.0 <= c["ci"][1]) for c in other["cases"])
+    return (f"Against {result['reference'][2:].split('_')[0]} s its discordance with the pilot is "
+            f"{pilot['only_reference']} / {pilot['only_other']} (exact McNemar p = "
+            f"{_mcnemar(pilot):.2g}), {excluded} of {len(cases)} cases' intervals exclude 0, and "
+            f"the median |dh_min| is {comparison['abs_dh_min_m']['median']:.3f} m. The tolerance "
+            f"we aimed at, {tolerance:g} in P(crash) in every case, holds in "
+            f"{len(cases) - len(beyond)} of the {len(cases)} cases"
+            + (f"; the others ({named}) differ by at most {worst:.0f} runs of their escapes."
+               if beyond else ".")
+            + f" {coarser[2:].split('_')[0]} s with averaging: McNemar p = "
+              f"{_mcnemar(other['discordant']['pilot']):.2g}, {coarse_excluded} cases exclude 0.")
+
+
 def main(argv=None) -> dict:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", required=True, type=Path)
