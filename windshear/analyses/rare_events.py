@@ -116,8 +116,6 @@ class CrashLimitState:
         self.executor = executor
         self.batch_slice = int(batch_slice)
         self.runs = 0
-        self.stop_requested = lambda: False
-        """Whether Ctrl-C asked to stop (set by the repetitions' loop)."""
         self.counts = {"n_failed": 0, "n_no_trim": 0, "n_no_alarm": 0,
                        "n_lost_without_alarm": 0}
 
@@ -151,16 +149,14 @@ class CrashLimitState:
         z : array_like (n, 10)
             Points in standard space.
         """
-        if self.stop_requested():
-            # OpenTURNS turns any exception of ours into its own error: _repetitions tells
-            # this one from a failure of the estimator by asking stop_requested again
-            raise RuntimeError("interrupted (Ctrl-C)")
         samples = self.samples(z)
-        if self.executor is None:
-            columns = self.runner.evaluate(self.strategy, self.h_c, self.pilot_on, samples,
-                                           self.runner.prepare(samples))
-        else:
-            columns = self._fly_elsewhere(samples)
+        try:
+            columns = self._fly(samples)
+        except KeyboardInterrupt:
+            # CasADi reads a Ctrl-C inside its evaluation and raises here, within OpenTURNS'
+            # callback, which would abort the process: the batch is flown again so that the
+            # repetition ends, and the loop over repetitions stops at the flag Ctrl-C has set
+            columns = self._fly(samples)
         self.runs += len(samples)
         ok = ~without_outcome(columns)
         escaped = columns["escaped"] & ok
@@ -176,6 +172,12 @@ class CrashLimitState:
         return np.where(lost(columns) & ok,
                         np.minimum(np.nan_to_num(h_min, nan=0.0), 0.0) - 1.0, g)
 
+
+    def _fly(self, samples: list) -> dict:
+        if self.executor is None:
+            return self.runner.evaluate(self.strategy, self.h_c, self.pilot_on, samples,
+                                        self.runner.prepare(samples))
+        return self._fly_elsewhere(samples)
 
     def _fly_elsewhere(self, samples: list) -> dict:
         """The batch's columns, its slices flown by the executor and put back in order."""
@@ -426,31 +428,32 @@ def rare_crash_probability(config: StudyConfig, strategy, h_c: float, pilot_on: 
             "plain_mc_runs_same_cov": plain}
 
 
-RARE_STOP_MESSAGE = ("Ctrl-C: stopping after the batch of runs in hand; the finished "
-                     "repetitions are kept (--first-repetition continues after them). "
-                     "Ctrl-C again to stop at once.")
+RARE_STOP_MESSAGE = ("Ctrl-C: stopping after the repetition in hand (its Markov chains cannot "
+                     "be cut short inside OpenTURNS); the finished repetitions are kept "
+                     "(--first-repetition continues after them). Ctrl-C again stops at once and "
+                     "loses the repetition in hand.")
 """What the first Ctrl-C of ``mc rare`` says it will do."""
 
 
 def _repetitions(make_limit_state, samples_per_level, seed, repeat, progress, on_repetition):
     """Run the repetitions; (finished, failed, runs). A repetition OpenTURNS fails on is
-    recorded with its error and runs, the others go on. Ctrl-C stops after the batch in hand
-    (KeyboardInterrupt, the finished repetitions already handed to ``on_repetition``)."""
+    recorded with its error and runs, the others go on. Ctrl-C stops after the repetition in
+    hand (KeyboardInterrupt, the finished repetitions already handed to ``on_repetition``)."""
     repetitions, runs, failures, stopped = [], 0, [], None
-    # the stop is raised after the handler is restored, never from inside the context
+    # nothing is raised inside OpenTURNS' callback (that broke the interpreter): the flag is
+    # read between repetitions, and the stop raised once the handler is restored
     with deferred_interrupt(RARE_STOP_MESSAGE) as requested:
         for k in range(repeat):
+            if requested():
+                stopped = (f"stopped before repetition {seed + k}: {len(repetitions)} finished "
+                           f"repetition(s) kept; --first-repetition {seed + k} continues")
+                break
             limit_state = make_limit_state(k)
-            limit_state.stop_requested = requested
             report = None if progress is None else (lambda runs, k=k: progress(k, runs))
             try:
                 estimate = subset_simulation(limit_state, samples_per_level, seed=seed + k,
                                              progress=report)
             except (TypeError, RuntimeError) as error:
-                if requested():
-                    stopped = (f"stopped in repetition {seed + k}: {len(repetitions)} finished "
-                               f"repetition(s) kept; --first-repetition {seed + k} continues")
-                    break
                 # OpenTURNS raises from inside its estimator (e.g. a negative variance estimate
                 # of the chains' correlation); the repetition is reported, the others are kept
                 failures.append({"seed": seed + k, "error": str(error).strip().splitlines()[-1],
@@ -462,10 +465,6 @@ def _repetitions(make_limit_state, samples_per_level, seed, repeat, progress, on
             runs += limit_state.runs
             if on_repetition is not None:
                 on_repetition(repetitions, failures)
-            if requested() and k + 1 < repeat:
-                stopped = (f"stopped after repetition {seed + k}: {len(repetitions)} finished "
-                           f"repetition(s) kept; --first-repetition {seed + k + 1} continues")
-                break
     if stopped is not None:
         raise KeyboardInterrupt(stopped)
     return repetitions, failures, runs
