@@ -10,9 +10,14 @@ DATA = ROOT / "docs" / "data"
 
 
 def test_the_time_step_table_is_the_stored_study(load_example):
+    from windshear.study.fingerprint import model_fingerprint
+
     study = load_example("time_step_study")
-    table = study.markdown_table(json.loads((DATA / "time_step" / "time_step_study.json").read_text()))
-    assert table in (ROOT / "docs" / "validation.md").read_text()
+    result = json.loads((DATA / "time_step" / "time_step_study.json").read_text())
+    page = (ROOT / "docs" / "validation.md").read_text()
+    assert result["model_fingerprint"] == model_fingerprint()
+    assert study.markdown_table(result) in page
+    assert study.default_summary(result) in " ".join(page.split())
 
 
 def _page(name):
@@ -462,3 +467,23 @@ def test_the_qmc_tables_are_the_stored_comparisons():
     assert f"a median factor of {s['median']:.2f}" in flat
     assert f"significantly in {s['above']} of {s['cases']} cases and in none the other way" in flat
     assert s["below"] == 0
+
+
+def test_the_rare_event_tables_are_the_stored_estimates_of_todays_model():
+    from windshear.analyses.precision_tables import (
+        rare_efficiency_text,
+        rare_markdown,
+        rare_validation_markdown,
+        rare_validation_text,
+    )
+    from windshear.study.fingerprint import model_fingerprint
+
+    validation = _data("rare", "rare_validation.json")
+    dive = _data("rare", "rare_dive.json")
+    assert {validation["model_fingerprint"], dive["model_fingerprint"]} == {model_fingerprint()}
+    page = _page("precision.md")
+    flat = " ".join(page.split())
+    assert rare_validation_markdown(validation) in page and rare_markdown(dive) in page
+    for sentence in (rare_validation_text(validation), rare_efficiency_text(dive)):
+        assert sentence in flat
+    assert dive["usable"] and dive["failed_repetitions"] == []  # every repetition an estimate
