@@ -49,8 +49,13 @@ def recorded(path: Path) -> dict | None:
     or None. A table of another kind is entered as its same-named JSON records itself
     (``regret_seed0_30.csv`` beside ``regret_seed0_30.json``)."""
     if path.suffix != ".json":
-        companion = path.with_suffix(".json")
-        return recorded(companion) if companion.exists() else None
+        # its same-named JSON, else the JSON beside it that records the run (indices.csv beside
+        # sensitivity.json)
+        for companion in [path.with_suffix(".json"), *sorted(path.parent.glob("*.json"))]:
+            record = recorded(companion) if companion.exists() else None
+            if record is not None:
+                return record
+        return None
     content = json.loads(path.read_text())
     entries = [e for e in (content if isinstance(content, list) else [content])
                if isinstance(e, dict)]
@@ -72,7 +77,8 @@ def _git(*args) -> str:
 
 def _historical(relative: str) -> dict:
     path = DATA / relative
-    commit = _git("log", "-1", "--follow", "--format=%H", "--", str(path))
+    # the commit that wrote the content, not one that only moved the file
+    commit = _git("log", "-1", "--follow", "--diff-filter=AM", "--format=%H", "--", str(path))
     version = None
     if path.suffix == ".json":
         content = json.loads(path.read_text())
