@@ -81,8 +81,9 @@ def rare_handler(args) -> int:
         low, high = 2 * args.samples_per_level, 6 * args.samples_per_level
         print(f"{command_prefix(args)}: {args.repeat} repetition(s) of {args.samples_per_level:,} "
               f"runs per level: {low:,} to {high:,} runs each for a probability of 1e-2 to "
-              f"1e-6 (a paper study's 21,000 runs take about 2.5 min on 2 cores); Ctrl-C keeps "
-              f"the finished repetitions", file=sys.stderr)
+              f"1e-6 (a paper study's 21,000 runs take about 2.5 min on 2 cores)"
+              + ("; --out keeps each finished repetition" if out is not None else
+                 "; without --out nothing is kept if the run is stopped"), file=sys.stderr)
     result = _estimate(config, args, out)
     for failure in result["failed_repetitions"]:
         print(f"seed {failure['seed']}: OpenTURNS failed ({failure['error']}) after "
