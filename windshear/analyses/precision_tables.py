@@ -143,6 +143,12 @@ def group_coverage(p, truth: float, size: int = 4, confidence: float = 0.95) -> 
     return int(np.sum(np.abs(mean - truth) <= half)), len(groups)
 
 
+def _spread(repetitions: list) -> tuple:
+    """(CoV of the estimates across repetitions, mean of OpenTURNS' reported CoV)."""
+    p = np.array([r["p"] for r in repetitions])
+    return p.std(ddof=1) / p.mean(), float(np.mean([r["cov"] for r in repetitions]))
+
+
 def rare_validation_text(result: dict) -> str:
     """The repetitions' coverage of the plain estimate, and their spread against OpenTURNS'.
 
@@ -157,12 +163,11 @@ def rare_validation_text(result: dict) -> str:
         Three sentences.
     """
     subset = result["subset_simulation"]
-    p = np.array([r["p"] for r in subset])
-    reported = np.mean([r["cov"] for r in subset])
-    covered, groups = group_coverage(p, result["plain_monte_carlo"]["p"])
+    spread, reported = _spread(subset)
+    covered, groups = group_coverage([r["p"] for r in subset], result["plain_monte_carlo"]["p"])
     return (f"Each seed's own interval contains the plain estimate in {result['covered']} of "
             f"{len(subset)} seeds (normal) and {result['covered_lognormal']} (lognormal). The "
-            f"seeds spread by a CoV of {p.std(ddof=1) / p.mean():.2f}, where OpenTURNS reports "
+            f"seeds spread by a CoV of {spread:.2f}, where OpenTURNS reports "
             f"{reported:.2f} on average. Taken four seeds at a time, as `--repeat 4` does, the t "
             f"interval over each group contains it in {covered} of {groups} groups.")
 
@@ -210,9 +215,8 @@ def rare_efficiency_text(result: dict) -> str:
     str
         Two sentences.
     """
-    p = np.array([r["p"] for r in result["repetitions"]])
-    reported = np.mean([r["cov"] for r in result["repetitions"]])
-    return (f"The {len(p)} estimates spread by a CoV of {p.std(ddof=1) / p.mean():.2f} each, "
+    spread, reported = _spread(result["repetitions"])
+    return (f"The {len(result['repetitions'])} estimates spread by a CoV of {spread:.2f} each, "
             f"where OpenTURNS reports {reported:.2f}. Plain Monte Carlo would need about "
             f"{result['plain_mc_runs_same_cov']:,.0f} runs for the mean's CoV of "
             f"{result['mean']['cov']:.2f}; the repetitions took {result['runs']:,}.")

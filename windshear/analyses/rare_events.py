@@ -150,13 +150,7 @@ class CrashLimitState:
             Points in standard space.
         """
         samples = self.samples(z)
-        try:
-            columns = self._fly(samples)
-        except KeyboardInterrupt:
-            # CasADi reads a Ctrl-C inside its evaluation and raises here, within OpenTURNS'
-            # callback, which would abort the process: the batch is flown again so that the
-            # repetition ends, and the loop over repetitions stops at the flag Ctrl-C has set
-            columns = self._fly(samples)
+        columns = self._fly(samples)
         self.runs += len(samples)
         ok = ~without_outcome(columns)
         escaped = columns["escaped"] & ok

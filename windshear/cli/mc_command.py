@@ -313,8 +313,9 @@ def _emit(cases, metadata, as_json, out_dir) -> None:
 def _no_outcome_status(args, cases) -> int:
     """1, with one line on stderr naming them, if any case has no run with an outcome (every
     run failed or could not be trimmed): its P(crash) is no result, not a nan to read on."""
-    empty = [c for c in cases if c["n"] == 0 and c["n_no_alarm"] == 0
-             and c["n_failed"] + c["n_no_trim"] > 0]
+    from windshear.montecarlo.report import cases_without_outcome
+
+    empty = cases_without_outcome(cases)
     if not empty:
         return 0
     named = "; ".join(f"{_case_words(c)}: {c['n_failed']} failed, {c['n_no_trim']} untrimmed"

@@ -207,6 +207,24 @@ def case_summaries(table: dict, confidence: float = 0.95,
     return cases
 
 
+def cases_without_outcome(cases: list) -> list:
+    """The cases with no run that has an outcome: every run failed or could not be trimmed, so
+    they have no P(crash) at all (a case whose runs all had no alarm is not one of them).
+
+    Parameters
+    ----------
+    cases : list of dict
+        :func:`case_summaries` (or the streamed equivalent).
+
+    Returns
+    -------
+    list of dict
+        Those cases.
+    """
+    return [c for c in cases if c["n"] == 0 and c["n_no_alarm"] == 0
+            and c["n_failed"] + c["n_no_trim"] > 0]
+
+
 def _without_alarm(table, mask, ok, crashes: int, confidence: float) -> dict:
     """The runs whose alarm never fired, over every flown run of the case: the aircraft lost
     before any alarm (never out of a count), the hard landings, the approaches still in the air
