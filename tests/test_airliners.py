@@ -321,3 +321,21 @@ def test_the_thrust_lapse_section_is_the_stored_variant():
     thrust = [np.interp(mach, a.max_thrust_mach, a.max_thrust_fraction) for a in (base, variant)]
     assert round(100 * (1 - thrust[1] / thrust[0])) == 15 and round(mach, 2) == 0.22
     assert "removes 15 % of the escape thrust at the approach's Mach 0.22" in " ".join(page.split())
+
+
+@pytest.mark.parametrize("name", ["cv880m", "c5a"])
+def test_the_airliners_design_problem_is_the_747s(name):
+    from pathlib import Path
+
+    from windshear.base.toml_file import read_toml
+    from windshear.study.config import load_config
+
+    examples = Path(__file__).parent.parent / "examples"
+    design, base = (read_toml(path, ValueError, "configuration") for path in
+                    (examples / "airliners" / f"design_{name}.toml", examples / "design.toml"))
+    airliner = read_toml(examples / "airliners" / f"{name}.toml", ValueError, "configuration")
+    assert {k: v for k, v in design.items() if k not in ("airframe", "simulation")} == base
+    assert design["airframe"] == airliner["airframe"]
+    assert design["simulation"] == airliner["simulation"]
+    config = load_config(examples / "airliners" / f"design_{name}.toml")
+    assert config.design["strategy"] == "pitch" and config.airframe == load_airframe(name)

@@ -79,8 +79,11 @@ def test_mc_design_records_the_designs_regret(tmp_path, capsys):
                       'validation_samples = 3\n[design.parameters]\n'
                       'escape_pitch_deg = [8.0, 20.0]\nstall_alpha_deg = [12.0, 17.0]\n')
     assert main(["mc", "design", str(config), "--out", str(tmp_path / "out"), "--backend", "vm",
-                 "--regret", str(tmp_path / "regret"), "--quiet", "--json"]) == 0
+                 "--regret", str(tmp_path / "regret"), "--validation-seed", "6", "--quiet",
+                 "--json"]) == 0
     result = json.loads(capsys.readouterr().out)
+    validation = tmp_path / "out" / "out_of_sample" / "design" / "metadata.json"
+    assert json.loads(validation.read_text())["seed"] == 6  # --validation-seed, not the file's 5
     assert result["regret"]["values"] == result["design"]
     assert result["regret"]["summary"]["regret_m"]["n"] == 2
     assert set(result["regret"]["vs"]) == {"pitch_regret_m", "pitch_regret_mean_pilot_m"}

@@ -7,17 +7,17 @@ import numpy as np
 import pytest
 
 from windshear.cli.main import main
-from windshear.symbolic.aerodynamics import data_lift_drag, wing_lift_drag
-from windshear.symbolic.airframe import load_airframe
+from windshear.symbolic.aerodynamics import data_lift_drag, viterna_lift_drag, wing_lift_drag
+from windshear.symbolic.airframe import airframe_record, airframe_with_overrides, load_airframe
 from windshear.symbolic.polar import polar_table
 
 AIRFRAME = load_airframe()
 
 
-def _wing(alpha_deg):
+def _wing(alpha_deg, airframe=AIRFRAME):
     alpha = ca.SX.sym("a")
-    lift, drag = wing_lift_drag(AIRFRAME, alpha)
-    data_lift, data_drag = data_lift_drag(AIRFRAME, alpha)
+    lift, drag = wing_lift_drag(airframe, alpha)
+    data_lift, data_drag = data_lift_drag(airframe, alpha)
     f = ca.Function("f", [alpha], [lift, drag, data_lift, data_drag,
                                    ca.jacobian(lift, alpha), ca.jacobian(drag, alpha)])
     return [np.array(v).ravel() for v in f.map(len(alpha_deg))(np.radians(alpha_deg)[None, :])]
@@ -44,6 +44,35 @@ def test_bounded_past_the_stall_and_flat_plate_at_90_deg():
     # Viterna-Corrigan's CD_max = 1.11 + 0.018 AR for the 747's aspect ratio b^2 / S
     aspect = AIRFRAME.span_m**2 / AIRFRAME.wing_area_m2
     assert AIRFRAME.flat_plate_drag == pytest.approx(1.11 + 0.018 * aspect, abs=5e-4)
+
+
+def test_a_lift_drop_lowers_only_the_post_stall_lift():
+    dropped = airframe_with_overrides({"post_stall_lift_drop": 0.25, "post_stall_blend_deg": 2.0})
+    alpha = np.array([5.0, 15.0, 18.0, 20.0, 30.0, 60.0, -20.0])
+    lift, drag, data_lift, data_drag, *_ = _wing(alpha, dropped)
+    np.testing.assert_allclose(lift[:3], data_lift[:3], atol=1e-12)  # the data up to the stall
+    np.testing.assert_allclose(drag[:3], data_drag[:3], atol=1e-12)
+    # past the blend: Viterna-Corrigan through (alpha_stall, 0.75 CL_max), the drag unchanged
+    stall = dropped.alpha_stall_rad
+    stall_lift, stall_drag = (float(v) for v in data_lift_drag(dropped, stall))
+    for k, a in enumerate(np.radians(alpha[3:6]), start=3):
+        v_lift, v_drag = (float(v) for v in viterna_lift_drag(
+            a, stall, 0.75 * stall_lift, stall_drag, dropped.flat_plate_drag))
+        assert lift[k] == pytest.approx(v_lift, rel=1e-12)
+        assert drag[k] == pytest.approx(v_drag, rel=1e-12)
+    assert lift[3] < 0.8 * dropped.lift_max  # a quarter of the lift lost within 2 deg
+    neg_lift, neg_drag = (float(v) for v in data_lift_drag(dropped, -stall))
+    v_lift, _ = viterna_lift_drag(math.radians(-20.0), -stall, 0.75 * neg_lift, neg_drag,
+                                  dropped.flat_plate_drag)
+    assert lift[6] == pytest.approx(float(v_lift), rel=1e-12)  # the negative stall alike
+
+
+def test_the_airframe_record_holds_the_lift_drop_only_when_set():
+    # at its default of 0 the field leaves the model and the record as before it existed
+    assert airframe_record(airframe_with_overrides({"post_stall_lift_drop": 0.0})) == \
+        airframe_record(AIRFRAME)
+    assert airframe_record(airframe_with_overrides({"post_stall_lift_drop": 0.1})) != \
+        airframe_record(AIRFRAME)
 
 
 def test_lift_and_drag_are_c1_through_every_junction():

@@ -8,6 +8,7 @@ import sys
 from pathlib import Path
 
 from windshear.cli.common import (
+    SEED,
     UserError,
     add_airframe_argument,
     add_backend_argument,
@@ -69,6 +70,9 @@ def _register_design(sub) -> None:
     _common(design, samples_help="encounters per candidate design")
     design.add_argument("--budget", type=integer_in(4, 10_000), metavar="K",
                         help="candidate designs, 4 to 10000 (default: the configuration's)")
+    design.add_argument("--validation-seed", type=SEED, metavar="S",
+                        help="seed of the out-of-sample encounters, pilots and noise, 0 to 2^63 "
+                             "- 1 (default: the configuration's [design] validation_seed)")
     design.add_argument("--regret", metavar="FOLDER",
                         help="a folder of windshear optimal regret: also fly the design on its "
                              "encounters, against their optimal escapes (design.json's regret)")
@@ -591,6 +595,8 @@ def design_handler(args) -> int:
     config = _override(config, args, designing=True)
     if args.budget is not None:
         config = config.replace(design={**config.design, "budget": args.budget})
+    if args.validation_seed is not None:
+        config = config.replace(design={**config.design, "validation_seed": args.validation_seed})
     if args.regret is not None and not (Path(args.regret) / "regret.csv").is_file():
         raise UserError(f"--regret {args.regret}: no regret.csv there; run windshear optimal "
                         "regret --out FOLDER first")

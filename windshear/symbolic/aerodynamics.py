@@ -171,6 +171,8 @@ def viterna_lift_drag(alpha_rad, match_alpha_rad, match_lift, match_drag, flat_p
 def wing_lift_drag(airframe, alpha_rad, height_m=None):
     """Wing CL and CD at any alpha in (-90, 90] deg: the data to +-alpha_stall, the Viterna-Corrigan
     model beyond alpha_stall + blend (and below -alpha_stall - blend), a quintic blend between.
+    The model is matched to the data's drag and to ``1 - post_stall_lift_drop`` of its lift at
+    the stall (a stall with a lift drop when that is above 0).
 
     Bounded (abs(CL) <= CL_max, 0 < CD <~ CD_max) and C2 in alpha, as the optimiser needs.
 
@@ -196,6 +198,8 @@ def wing_lift_drag(airframe, alpha_rad, height_m=None):
         lift_s, drag_s = data_lift_drag(a, stall, factors=factors)
         # clamped so the branch that is not used is still finite (both branches are evaluated)
         clamped = ca.fmax(alpha_rad, stall) if side > 0 else ca.fmin(alpha_rad, stall)
+        if a.post_stall_lift_drop:  # at 0 the expression stays as it was (the fingerprint)
+            lift_s = lift_s * (1.0 - a.post_stall_lift_drop)
         models.append(viterna_lift_drag(clamped, stall, lift_s, drag_s, a.flat_plate_drag))
         weights.append(smoothstep(side * (alpha_rad - stall) / a.post_stall_blend_rad))
     for weight, (lift_v, drag_v) in zip(weights, models):

@@ -63,6 +63,10 @@ class Airframe:
         CD_max of the post-stall (Viterna-Corrigan) model.
     post_stall_blend_rad : float
         Width of the blend from the data into the post-stall model, rad.
+    post_stall_lift_drop : float
+        Share of the stall's lift the post-stall model gives up, dimensionless: 0 matches the
+        Viterna-Corrigan model to the data at alpha_stall; 0.25 matches it to three quarters of
+        that lift, a stall whose lift drops within the blend.
     ground_effect_height_ft, ground_effect_lift : tuple of float
         Lift ground-effect table: height above ground (ft, as the data sheet) and lift factor.
     ground_effect_drag_height_ft, ground_effect_drag : tuple of float
@@ -119,6 +123,7 @@ class Airframe:
     alpha_stall_rad: float
     flat_plate_drag: float
     post_stall_blend_rad: float
+    post_stall_lift_drop: float
     ground_effect_height_ft: tuple
     ground_effect_lift: tuple
     ground_effect_drag_height_ft: tuple
@@ -282,10 +287,24 @@ def airframe_record(airframe: Airframe) -> dict:
     """
     from windshear.symbolic.envelope import beyond_aerodynamic_data_rad
 
-    values = json.dumps(asdict(airframe), sort_keys=True, default=list)
+    values = json.dumps(_recorded_values(airframe), sort_keys=True, default=list)
     limit = beyond_aerodynamic_data_rad(airframe.alpha_star_rad, airframe.alpha_stall_rad)
     return {"name": airframe.name, "values_sha256": hashlib.sha256(values.encode()).hexdigest(),
             "aero_data_limit_deg": math.degrees(float(limit))}
+
+
+NEUTRAL_WHEN_DEFAULT = {"post_stall_lift_drop": 0.0}
+"""Fields added after windshear 0.11 whose default leaves the model as it was. They enter an
+airframe's record only when set, so that an airframe's record (and the model fingerprint) made
+before they existed still matches today's."""
+
+
+def _recorded_values(airframe: Airframe) -> dict:
+    values = asdict(airframe)
+    for name, neutral in NEUTRAL_WHEN_DEFAULT.items():
+        if values[name] == neutral:
+            del values[name]
+    return values
 
 
 def load_airframe(path: str | Path | None = None) -> Airframe:

@@ -59,6 +59,8 @@ FIELDS = (
      "1.11 + 0.018 b^2 / S", (0.0, 3.0)),
     ("aerodynamics", "post_stall_blend_deg", "deg", "width of the blend into the post-stall model",
      6.0, (0.0, 30.0)),
+    ("aerodynamics", "post_stall_lift_drop", "-", "share of the stall's lift the post-stall model "
+     "gives up (0: matched to the data)", 0.0, (0.0, 0.9)),
     ("aerodynamics", "ground_effect_height_ft", "ft", "heights of the lift ground-effect table",
      "no ground effect", None),
     ("aerodynamics", "ground_effect_lift", "-", "factors on the alpha lift term at those heights",

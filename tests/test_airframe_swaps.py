@@ -1,0 +1,104 @@
+"""The one-property swaps (windshear.analyses.airframe_swaps) and the counterfactual study of
+examples/airliners/counterfactuals_747.toml: each variant has the donor's property, keeps the
+base's others and, where the rule says so, the base's trim."""
+
+import math
+from pathlib import Path
+
+import pytest
+
+from windshear.analyses.airframe_swaps import (
+    SWAPPED_PROPERTIES,
+    property_swaps,
+    static_margin,
+    trim_angle_of_attack_rad,
+)
+from windshear.analyses.robustness import robustness_variants
+from windshear.study.config import load_config
+from windshear.symbolic.aircraft import Aircraft
+from windshear.symbolic.airframe import airframe_with_overrides, load_airframe
+from windshear.symbolic.trim import trim_glide_path
+
+EXAMPLE = Path(__file__).parent.parent / "examples" / "airliners" / "counterfactuals_747.toml"
+BASE_SPEED, DONOR_SPEED = 75.0, 68.88
+
+
+@pytest.fixture(scope="module")
+def swaps():
+    return property_swaps(load_airframe("b747"), load_airframe("cv880m"), BASE_SPEED, DONOR_SPEED)
+
+
+@pytest.fixture(scope="module")
+def variants():
+    config = load_config(EXAMPLE)
+    return {name: (variant.airframe, variant.settings.approach_airspeed_m_s)
+            for name, variant in robustness_variants(config)}
+
+
+def _properties(airframe, speed):
+    return {"wing_loading": airframe.weight_n / airframe.wing_area_m2,
+            "thrust_to_weight": airframe.static_thrust_n / airframe.weight_n,
+            "pitch_stiffness": static_margin(airframe), "lift_slope": airframe.lift_alpha,
+            "inertia": math.sqrt(airframe.iyy_kg_m2 / airframe.mass_kg) / airframe.chord_m,
+            "approach_speed": speed / airframe.stall_speed_m_s()}
+
+
+def test_the_example_holds_the_rules_numbers(swaps):
+    config = load_config(EXAMPLE)
+    assert list(config.robustness) == list(SWAPPED_PROPERTIES)
+    for name, tables in swaps.items():
+        declared = config.robustness[name]
+        assert set(declared) == set(tables), name
+        for table, fields in tables.items():
+            assert set(declared[table]) == set(fields), (name, table)
+            for key, value in fields.items():
+                assert declared[table][key] == pytest.approx(value, rel=1e-6, abs=1e-8), (name, key)
+
+
+def test_each_variant_has_the_donors_property_and_the_bases_others(variants):
+    base = _properties(*variants["base"])
+    donor = _properties(load_airframe("cv880m"), DONOR_SPEED)
+    for name in SWAPPED_PROPERTIES:
+        swapped = _properties(*variants[name])
+        assert swapped[name] == pytest.approx(donor[name], rel=1e-5), name
+        assert swapped[name] != pytest.approx(base[name], rel=1e-3), name
+        for other in SWAPPED_PROPERTIES:
+            if other != name:
+                assert swapped[other] == pytest.approx(base[other], rel=1e-5), (name, other)
+
+
+@pytest.mark.parametrize("name", ["thrust_to_weight", "pitch_stiffness", "lift_slope", "inertia"])
+def test_the_swap_keeps_the_trim_angle_of_attack_and_elevator(variants, name):
+    def trim(airframe, speed):
+        return trim_glide_path(Aircraft(airframe), speed, math.radians(-3.0), 180.0)
+
+    base, swapped = trim(*variants["base"]), trim(*variants[name])
+    assert math.degrees(swapped.alpha_rad) == pytest.approx(math.degrees(base.alpha_rad), abs=1e-4)
+    assert math.degrees(swapped.elevator_rad) == pytest.approx(math.degrees(base.elevator_rad),
+                                                               abs=1e-4)
+
+
+def test_the_lift_slope_swap_keeps_the_stall(variants):
+    base, swapped = variants["base"][0], variants["lift_slope"][0]
+    assert swapped.lift_max == pytest.approx(base.lift_max, rel=1e-6)
+    assert (swapped.alpha_stall_rad - swapped.alpha_star_rad) == pytest.approx(
+        base.alpha_stall_rad - base.alpha_star_rad, rel=1e-9)
+    assert swapped.alpha_stall_rad > base.alpha_stall_rad  # a shallower slope stalls later
+
+
+def test_a_donor_equal_to_the_base_changes_nothing():
+    base = load_airframe("b747")
+    for name, tables in property_swaps(base, base, BASE_SPEED, BASE_SPEED).items():
+        changed = airframe_with_overrides(tables.get("airframe", {}), "b747")
+        speed = tables.get("simulation", {}).get("approach_airspeed_m_s", BASE_SPEED)
+        assert speed == pytest.approx(BASE_SPEED, rel=1e-12), name
+        for field in ("mass_kg", "iyy_kg_m2", "static_thrust_per_engine_n", "pitch_alpha",
+                      "pitch_0", "lift_alpha", "lift_0", "alpha_star_rad", "alpha_stall_rad"):
+            assert getattr(changed, field) == pytest.approx(getattr(base, field), rel=1e-9,
+                                                            abs=1e-12), (name, field)
+
+
+def test_the_trim_angle_of_attack_is_the_trims():
+    base = load_airframe("b747")
+    trim = trim_glide_path(Aircraft(base), BASE_SPEED, math.radians(-3.0), 180.0)
+    assert trim_angle_of_attack_rad(base, BASE_SPEED) == trim.alpha_rad
