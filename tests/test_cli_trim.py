@@ -36,7 +36,19 @@ def test_trim_below_stall_fails_with_one_line():
 @pytest.mark.parametrize("argv, text", [(["trim", "--speed", "-5"], "--speed"),
                                         (["trim", "--speed", "75", "--gamma", "45"], "--gamma"),
                                         (["trim", "--speed", "75", "--airframe", "/nope.toml"],
-                                         "cannot read")])
+                                         "nor an airframe file")])
 def test_bad_input_is_named(argv, text, capsys):
-    assert main(argv) == 2
+    if "--airframe" in argv:  # refused by the option's type, as argparse refuses
+        with pytest.raises(SystemExit) as info:
+            main(argv)
+        assert info.value.code == 2
+    else:
+        assert main(argv) == 2
     assert text in capsys.readouterr().err
+
+
+def test_a_misspelt_airframe_lists_the_packaged_ones(capsys):
+    with pytest.raises(SystemExit) as info:
+        main(["trim", "--speed", "75", "--airframe", "cv880"])
+    assert info.value.code == 2
+    assert "'cv880' is neither a packaged airframe (b747, cv880m, c5a)" in capsys.readouterr().err

@@ -225,7 +225,14 @@ def airframe_file(text: str) -> str:
     field)."""
     from windshear.symbolic.airframe import PACKAGED_AIRFRAMES
 
-    return text if text in PACKAGED_AIRFRAMES else str(Path(text).expanduser().resolve())
+    if text in PACKAGED_AIRFRAMES:
+        return text
+    path = Path(text).expanduser().resolve()
+    if not path.is_file():
+        raise argparse.ArgumentTypeError(
+            f"{text!r} is neither a packaged airframe ({', '.join(PACKAGED_AIRFRAMES)}) nor an "
+            f"airframe file")
+    return str(path)
 
 
 def airframe_from(args):

@@ -1,0 +1,70 @@
+"""Robustness studies of several seeds digested and pooled (windshear.analyses.variant_digest)."""
+
+import pytest
+
+from windshear.analyses.airliner_tables import pooled_crash_table
+from windshear.analyses.variant_digest import (
+    against_base_table,
+    pooled_against_base,
+    robustness_digest,
+    variant_studies,
+)
+from windshear.montecarlo.statistics import exact_mcnemar_p
+
+
+def _case(strategy, h_c, crashes, n, vs_base=None):
+    case = {"strategy": strategy, "h_c_m": h_c, "pilot": True, "n": n, "n_total": n + 2,
+            "crashes": crashes, "p_crash": crashes / n, "p_crash_ci": [0.0, 1.0],
+            "n_beyond_aero_data": 1, "stalls": 3, "a_field_nobody_needs": [1, 2, 3]}
+    if vs_base is not None:
+        only_a, only_b = vs_base
+        case["vs_base"] = {"difference": (only_a - only_b) / n, "ci": [-1.0, 1.0], "n": n,
+                           "only_a": only_a, "only_b": only_b, "mcnemar_p": 0.5, "both": 9}
+    return case
+
+
+def _robustness(seed, counts):
+    base = [_case("pitch", None, 40, 100), _case("altitude", 50.0, 30, 100)]
+    variant = [_case("pitch", None, 40 + counts[0] - counts[1], 100, counts),
+               _case("altitude", 50.0, 30, 100, (0, 0))]
+    return {"seed": seed, "windshear_version": "0.11.0", "git_commit": "abc",
+            "model_fingerprint": "f" * 16, "configuration_sha256": "c", "samples": 100,
+            "confidence": 0.95, "platform": "not kept",
+            "variants": [{"variant": "base", "changes": {}, "cases": base},
+                         {"variant": "stiff", "changes": {"airframe": {"pitch_alpha": -0.4}},
+                          "cases": variant}]}
+
+
+def test_the_digest_keeps_the_provenance_and_the_paired_counts():
+    digest = robustness_digest(_robustness(5, (12, 2)))
+    assert digest["seed"] == 5 and digest["model_fingerprint"] == "f" * 16
+    assert "platform" not in digest
+    case = digest["variants"]["stiff"]["cases"][0]
+    assert "a_field_nobody_needs" not in case and "both" not in case["vs_base"]
+    assert case["vs_base"]["only_a"] == 12 and "vs_base" not in digest["variants"]["base"]["cases"][0]
+
+
+def test_the_seeds_discordant_counts_add():
+    digests = [robustness_digest(_robustness(seed, counts))
+               for seed, counts in ((1, (12, 2)), (2, (8, 5)), (3, (10, 1)))]
+    pooled = pooled_against_base(digests, "stiff", "pitch", None)
+    assert (pooled["only_a"], pooled["only_b"], pooled["n"]) == (30, 8, 300)
+    assert pooled["difference"] == pytest.approx(22 / 300)
+    assert pooled["mcnemar_p"] == pytest.approx(exact_mcnemar_p(30, 8))
+    assert pooled["ci"][0] > 0 and pooled["seeds"] == 3
+    same = pooled_against_base(digests, "stiff", "altitude", 50.0)
+    assert same["difference"] == 0.0
+    table = against_base_table(digests, [("stiff", "the CV-880M's static margin")],
+                               (("pitch", None), ("altitude", 50.0)))
+    assert table.splitlines()[0] == "| variant - base | pitch | altitude 50 m |"
+    assert "| the CV-880M's static margin | +0.073 [" in table and "]* (het. p" in table
+    with pytest.raises(KeyError, match="no case dive"):
+        pooled_against_base(digests, "stiff", "dive", 10.0)
+
+
+def test_a_variants_seeds_read_as_studies():
+    digests = [robustness_digest(_robustness(seed, (12, 2))) for seed in (1, 2)]
+    studies = variant_studies(digests, "stiff")
+    assert [s["seed"] for s in studies] == [1, 2]
+    table = pooled_crash_table({"stiff": studies}, (("pitch", None),))
+    assert "| pitch | 0.500 [" in table  # (50 + 50) / 200

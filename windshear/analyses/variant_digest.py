@@ -1,0 +1,134 @@
+"""Robustness studies on several seeds, kept small and pooled: each variant against the base.
+
+A ``robustness.json`` (:func:`windshear.analyses.robustness.run_robustness`) holds per variant
+every case's summary and its paired difference from the base on the same encounters
+(``vs_base``: the discordant counts). :func:`robustness_digest` keeps what a pooled table needs
+and what made it (version, commit, model fingerprint, seed, configuration); the tables pool the
+seeds: P(crash) over every seed's runs (:func:`windshear.analyses.airliner_tables.pooled_crash_table`
+reads :func:`variant_studies`) and the paired difference from the base with its discordant counts
+added (:func:`windshear.montecarlo.pairing.pooled_paired`: Tango's interval, the exact McNemar test,
+the seeds' heterogeneity).
+"""
+
+from __future__ import annotations
+
+from windshear.montecarlo.pairing import pooled_paired, pooled_text
+
+__all__ = ["KEPT_CASE_FIELDS", "against_base_table", "pooled_against_base",
+           "robustness_digest", "variant_studies"]
+
+KEPT_CASE_FIELDS = ("strategy", "h_c_m", "pilot", "n", "n_total", "n_failed", "n_no_trim",
+                    "n_undecided", "n_beyond_aero_data", "crashes", "p_crash", "p_crash_ci",
+                    "stalls", "p_stall", "h_min_median_m")
+"""The fields of a case summary a digest keeps (with its ``vs_base`` counts)."""
+PROVENANCE = ("windshear_version", "git_commit", "model_fingerprint", "seed",
+              "configuration_sha256", "samples", "confidence")
+_PAIRED = ("difference", "ci", "n", "only_a", "only_b", "mcnemar_p")
+
+
+def _kept_case(case: dict) -> dict:
+    kept = {key: case[key] for key in KEPT_CASE_FIELDS if key in case}
+    if case.get("vs_base") is not None:
+        kept["vs_base"] = {key: case["vs_base"][key] for key in _PAIRED}
+    return kept
+
+
+def robustness_digest(robustness: dict) -> dict:
+    """What a pooled table needs of one seed's ``robustness.json``.
+
+    Parameters
+    ----------
+    robustness : dict
+        The content of ``robustness.json``.
+
+    Returns
+    -------
+    dict
+        The provenance fields and ``variants``: name to ``{"changes", "cases"}``, each case
+        with :data:`KEPT_CASE_FIELDS` and ``vs_base`` (the variant minus the base).
+    """
+    digest = {key: robustness.get(key) for key in PROVENANCE}
+    digest["variants"] = {v["variant"]: {"changes": v["changes"],
+                                         "cases": [_kept_case(c) for c in v["cases"]]}
+                          for v in robustness["variants"]}
+    return digest
+
+
+def variant_studies(digests: list, variant: str) -> list:
+    """One variant's seeds in the form of ``studies.json`` (a list of ``{"seed", "cases"}``).
+
+    Parameters
+    ----------
+    digests : list of dict
+        :func:`robustness_digest` of each seed.
+    variant : str
+        ``base`` or a variant's name.
+
+    Returns
+    -------
+    list of dict
+    """
+    return [{"seed": d["seed"], "cases": d["variants"][variant]["cases"]} for d in digests]
+
+
+def _case(cases: list, strategy: str, h_c, pilot: bool) -> dict:
+    for case in cases:
+        if case["strategy"] == strategy and case["pilot"] == pilot and case["h_c_m"] == h_c:
+            return case
+    raise KeyError(f"no case {strategy} {h_c} pilot={pilot}")
+
+
+def pooled_against_base(digests: list, variant: str, strategy: str, h_c,
+                        pilot: bool = True) -> dict:
+    """A variant's P(crash) minus the base's in one case, pooled over the seeds.
+
+    Parameters
+    ----------
+    digests : list of dict
+        :func:`robustness_digest` of each seed.
+    variant : str
+        The variant.
+    strategy : str
+        The case's strategy.
+    h_c : float or None
+        Its commanded altitude, m (None for pitch guidance).
+    pilot : bool
+        With the pilot model.
+
+    Returns
+    -------
+    dict
+        :func:`windshear.montecarlo.pairing.pooled_paired`'s result.
+    """
+    per_seed = [_case(d["variants"][variant]["cases"], strategy, h_c, pilot)["vs_base"]
+                for d in digests]
+    return pooled_paired(per_seed, confidence=digests[0].get("confidence") or 0.95)
+
+
+def against_base_table(digests: list, variants: list, cases: tuple, pilot: bool = True) -> str:
+    """Each variant minus the base, per case, the seeds pooled: the difference in P(crash), its
+    interval (``*`` where it excludes 0 and the exact McNemar test agrees) and the seeds'
+    heterogeneity p.
+
+    Parameters
+    ----------
+    digests : list of dict
+        :func:`robustness_digest` of each seed.
+    variants : list of (str, str)
+        (name, row label) of each variant, in row order.
+    cases : tuple of (str, float or None)
+        (strategy, commanded altitude in m), in column order.
+    pilot : bool
+        With the pilot model.
+
+    Returns
+    -------
+    str
+        A Markdown table.
+    """
+    labels = [s if h is None else f"{s} {h:g} m" for s, h in cases]
+    lines = ["| variant - base | " + " | ".join(labels) + " |", "|---" * (len(cases) + 1) + "|"]
+    for name, label in variants:
+        cells = [pooled_text(pooled_against_base(digests, name, s, h, pilot)) for s, h in cases]
+        lines.append(f"| {label} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
