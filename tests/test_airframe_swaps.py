@@ -10,7 +10,8 @@ import pytest
 from windshear.analyses.airframe_swaps import (
     SWAPPED_PROPERTIES,
     property_swaps,
-    static_margin,
+    property_table,
+    property_values,
     trim_angle_of_attack_rad,
 )
 from windshear.analyses.robustness import robustness_variants
@@ -36,11 +37,21 @@ def variants():
 
 
 def _properties(airframe, speed):
-    return {"wing_loading": airframe.weight_n / airframe.wing_area_m2,
-            "thrust_to_weight": airframe.static_thrust_n / airframe.weight_n,
-            "pitch_stiffness": static_margin(airframe), "lift_slope": airframe.lift_alpha,
+    # by hand, not by property_values: the test of both
+    return {"wing_loading": airframe.mass_kg * 9.80665 / airframe.wing_area_m2,
+            "thrust_to_weight": airframe.engine_count * airframe.static_thrust_per_engine_n
+            / (airframe.mass_kg * 9.80665),
+            "pitch_stiffness": -airframe.pitch_alpha / airframe.lift_alpha,
+            "lift_slope": airframe.lift_alpha,
             "inertia": math.sqrt(airframe.iyy_kg_m2 / airframe.mass_kg) / airframe.chord_m,
             "approach_speed": speed / airframe.stall_speed_m_s()}
+
+
+def test_the_property_values_are_the_hand_computed_ones(variants):
+    for name, pair in variants.items():
+        assert property_values(*pair) == pytest.approx(_properties(*pair), rel=1e-12), name
+    table = property_table({"747": variants["base"]})
+    assert "| static margin -Cm_alpha / CL_alpha | chords | 0.252 |" in table
 
 
 def test_the_example_holds_the_rules_numbers(swaps):

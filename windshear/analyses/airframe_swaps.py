@@ -33,11 +33,19 @@ from windshear.symbolic.aircraft import Aircraft
 from windshear.symbolic.airframe import Airframe
 from windshear.symbolic.trim import trim_glide_path
 
-__all__ = ["SWAPPED_PROPERTIES", "property_swaps", "static_margin", "trim_angle_of_attack_rad"]
+__all__ = ["SWAPPED_PROPERTIES", "property_swaps", "property_table", "property_values",
+           "static_margin", "trim_angle_of_attack_rad"]
 
 SWAPPED_PROPERTIES = ("wing_loading", "thrust_to_weight", "pitch_stiffness", "lift_slope",
                       "inertia", "approach_speed")
 """The properties :func:`property_swaps` swaps, in its order."""
+PROPERTY_LABELS = {"wing_loading": ("wing loading W/S", "N/m^2", "{:.0f}"),
+                   "thrust_to_weight": ("static T/W", "-", "{:.3f}"),
+                   "pitch_stiffness": ("static margin -Cm_alpha / CL_alpha", "chords", "{:.3f}"),
+                   "lift_slope": ("lift slope CL_alpha", "1/rad", "{:.2f}"),
+                   "inertia": ("pitch radius of gyration over the chord", "-", "{:.3f}"),
+                   "approach_speed": ("approach speed over 1-g stall speed", "-", "{:.3f}")}
+"""Each property's name in a table, its unit and format."""
 
 TRIM_ALTITUDE_M = 180.0
 """Height of the trim the swaps keep, m: the study's start on the glide path (out of ground
@@ -57,6 +65,52 @@ def static_margin(airframe: Airframe) -> float:
     float
     """
     return -airframe.pitch_alpha / airframe.lift_alpha
+
+
+def property_values(airframe: Airframe, approach_airspeed_m_s: float) -> dict:
+    """The value of each of :data:`SWAPPED_PROPERTIES` (units in :data:`PROPERTY_LABELS`).
+
+    Parameters
+    ----------
+    airframe : Airframe
+        The airframe.
+    approach_airspeed_m_s : float
+        Its approach airspeed, m/s.
+
+    Returns
+    -------
+    dict
+        Property name to value.
+    """
+    a = airframe
+    return {"wing_loading": a.weight_n / a.wing_area_m2,
+            "thrust_to_weight": a.static_thrust_n / a.weight_n,
+            "pitch_stiffness": static_margin(a), "lift_slope": a.lift_alpha,
+            "inertia": math.sqrt(a.iyy_kg_m2 / a.mass_kg) / a.chord_m,
+            "approach_speed": approach_airspeed_m_s / a.stall_speed_m_s()}
+
+
+def property_table(columns: dict) -> str:
+    """A Markdown table of :func:`property_values`, one row per property, one column per
+    labelled airframe.
+
+    Parameters
+    ----------
+    columns : dict
+        Label to (Airframe, approach airspeed in m/s).
+
+    Returns
+    -------
+    str
+    """
+    values = {label: property_values(*pair) for label, pair in columns.items()}
+    lines = ["| property | unit | " + " | ".join(columns) + " |",
+             "|---|---" + "|---" * len(columns) + "|"]
+    for name in SWAPPED_PROPERTIES:
+        label, unit, form = PROPERTY_LABELS[name]
+        cells = [form.format(values[column][name]) for column in columns]
+        lines.append(f"| {label} | {unit} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
 
 
 def trim_angle_of_attack_rad(airframe: Airframe, airspeed_m_s: float,

@@ -1,0 +1,84 @@
+"""Does a design carry over? Another airframe's design flown on a design's own out-of-sample
+encounters, paired with the design chosen there (docs/airliners.md, "Does the designed pitch
+target carry over?").
+
+``mc design`` chooses an escape's parameters for one airframe and checks them on fresh encounters,
+pilots and noise (:func:`windshear.analyses.design.run_design`). Whether the choice is the
+airframe's own or would serve another is a paired question: fly the other airframe's chosen
+values on the same out-of-sample encounters and compare run by run (Tango's interval and the
+exact McNemar test on the discordant pairs, as every paired difference here).
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from windshear.analyses.design import candidate_config, risk
+from windshear.analyses.variants import table_case
+from windshear.montecarlo.pairing import paired_crash_difference
+from windshear.montecarlo.results import iter_case_tables
+from windshear.study.config import StudyConfig
+
+__all__ = ["carried_design"]
+
+
+def _validation_config(config: StudyConfig, design_result: dict) -> StudyConfig:
+    """The configuration of the design's out-of-sample study (its seed and samples)."""
+    block = design_result["out_of_sample"]
+    return config.replace(seed=block["seed"], samples=block["samples"])
+
+
+def carried_design(config: StudyConfig, design_dir, values: dict, out_dir,
+                   **study_options) -> dict:
+    """Fly ``values`` on the out-of-sample encounters of the design in ``design_dir`` and pair
+    it with the design chosen there.
+
+    Parameters
+    ----------
+    config : StudyConfig
+        The configuration the design was made with (its airframe, [design] and cases).
+    design_dir : str or pathlib.Path
+        A finished ``mc design`` folder (``design.json`` and ``out_of_sample/``).
+    values : dict
+        The other design, parameter name to value (the configuration's units, degrees).
+    out_dir : str or pathlib.Path
+        Folder for the carried design's study (resumable).
+    **study_options
+        Passed to :func:`windshear.montecarlo.study.run_study` (threads, backend, progress).
+
+    Returns
+    -------
+    dict
+        ``values`` (carried), ``own_values`` (chosen there), ``seed`` and ``samples`` of the
+        encounters, ``carried`` (the carried design's objective with its limits), ``vs`` (the
+        carried design minus each of the study's cases flown there, paired) and
+        ``carried_minus_own``, the paired P(crash) difference from the design chosen there.
+
+    Raises
+    ------
+    ValueError
+        When ``values`` does not name the design's parameters.
+    """
+    design_dir, out_dir = Path(design_dir), Path(out_dir)
+    result = json.loads((design_dir / "design.json").read_text())
+    if set(values) != set(result["design"]):
+        raise ValueError(f"the carried design names {sorted(values)}; the design in "
+                         f"{design_dir} has {sorted(result['design'])}")
+    from windshear.montecarlo.study import run_study
+
+    validation = _validation_config(config, result)
+    run_study(candidate_config(validation, values), out_dir / "design", resume=True,
+              **study_options)
+    (carried,) = list(iter_case_tables(out_dir / "design" / "samples.csv"))
+    outside = design_dir / "out_of_sample"
+    (own,) = list(iter_case_tables(outside / "design" / "samples.csv"))
+    vs = {}
+    for table in iter_case_tables(outside / "strategies" / "samples.csv"):
+        strategy, h_c, _ = table_case(table)
+        vs[strategy if h_c is None else f"{strategy} {h_c:g} m"] = paired_crash_difference(
+            carried, table)
+    return {"values": dict(values), "own_values": result["design"], "seed": validation.seed,
+            "samples": validation.samples,
+            "carried": risk(carried, validation.design["objective"]), "vs": vs,
+            "carried_minus_own": paired_crash_difference(carried, own)}
