@@ -54,16 +54,27 @@ def test_the_property_values_are_the_hand_computed_ones(variants):
     assert "| static margin -Cm_alpha / CL_alpha | chords | 0.252 |" in table
 
 
-def test_the_example_holds_the_rules_numbers(swaps):
-    config = load_config(EXAMPLE)
-    assert list(config.robustness) == list(SWAPPED_PROPERTIES)
-    for name, tables in swaps.items():
+def _check_declared(config, swaps):
+    for name in config.robustness:
+        tables = swaps[name]
         declared = config.robustness[name]
         assert set(declared) == set(tables), name
         for table, fields in tables.items():
             assert set(declared[table]) == set(fields), (name, table)
             for key, value in fields.items():
                 assert declared[table][key] == pytest.approx(value, rel=1e-6, abs=1e-8), (name, key)
+
+
+def test_the_examples_hold_the_rules_numbers(swaps):
+    config = load_config(EXAMPLE)
+    assert list(config.robustness) == list(SWAPPED_PROPERTIES)
+    _check_declared(config, swaps)
+    # the way back: the CV-880M with the 747's property, for the swaps that turned the verdict
+    back = load_config(EXAMPLE.with_name("counterfactuals_cv880m.toml"))
+    assert back.airframe == load_airframe("cv880m")
+    assert back.settings.approach_airspeed_m_s == DONOR_SPEED
+    _check_declared(back, property_swaps(load_airframe("cv880m"), load_airframe("b747"),
+                                         DONOR_SPEED, BASE_SPEED))
 
 
 def test_each_variant_has_the_donors_property_and_the_bases_others(variants):
