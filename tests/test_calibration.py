@@ -113,15 +113,16 @@ def test_identify_chooses_the_most_probable_candidate_and_its_credible_set():
 
 
 @pytest.mark.slow
-def test_the_command_reproduces_its_identification(tmp_path, capsys):
+def test_the_command_reproduces_its_identification_in_process_and_on_a_cluster(tmp_path, capsys):
     arguments = ["calibrate", "hold-gains", "--samples", "3", "--seeds", "5", "6",
-                 "--grid-pi", "1,1.5", "--grid-d", "1", "--noise-seeds", "2", "--threads", "1",
-                 "--backend", "vm"]
-    assert main([*arguments, "--out", str(tmp_path / "a"), "--json"]) == 0
+                 "--grid-pi", "1,1.5", "--grid-d", "1", "--noise-seeds", "2", "--backend", "vm"]
+    assert main([*arguments, "--threads", "1", "--out", str(tmp_path / "a"), "--json"]) == 0
     first = json.loads(capsys.readouterr().out)
-    assert main([*arguments, "--out", str(tmp_path / "b"), "--json"]) == 0
+    # the same command again, its chunks on a local Dask cluster: the same numbers
+    assert main([*arguments, "--workers", "2", "--out", str(tmp_path / "b"), "--json"]) == 0
     second = json.loads(capsys.readouterr().out)
     assert first["pooled"] == second["pooled"] and first["per_seed"] == second["per_seed"]
+    assert second["executor"] != first["executor"]
     assert [entry["seed"] for entry in first["per_seed"]] == [5, 6] and first["margins"]
     saved = json.loads((tmp_path / "a" / "calibration.json").read_text())
     assert saved["pooled"] == first["pooled"]
@@ -134,18 +135,6 @@ def test_the_command_reproduces_its_identification(tmp_path, capsys):
     assert per_seed[0]["pilot_cases"]["30"]["n"] > 0
     assert pooled["fig11_pilot_crashes"] == [a + b for a, b in zip(
         per_seed[0]["fig11_pilot_crashes"], per_seed[1]["fig11_pilot_crashes"])]
-
-
-@pytest.mark.slow
-def test_the_identification_on_a_local_cluster_is_the_in_process_one(tmp_path, capsys):
-    arguments = ["calibrate", "hold-gains", "--samples", "3", "--seeds", "5", "--grid-pi",
-                 "1,1.5", "--grid-d", "1", "--noise-seeds", "1", "--backend", "vm", "--json"]
-    assert main([*arguments, "--threads", "1"]) == 0
-    alone = json.loads(capsys.readouterr().out)
-    assert main([*arguments, "--workers", "2"]) == 0
-    cluster = json.loads(capsys.readouterr().out)
-    assert cluster["pooled"] == alone["pooled"] and cluster["per_seed"] == alone["per_seed"]
-    assert cluster["executor"] != alone["executor"]
 
 
 def test_bad_grids_are_refused_before_any_work(capsys):
