@@ -37,25 +37,25 @@ def _rows(folder):
 
 @pytest.mark.slow
 def test_stops_at_the_first_stage_that_meets_the_target_and_is_the_plain_study(tmp_path):
-    target = PrecisionTarget(0.12, step=20)
-    metadata = run_precision_study(CONFIG, target, tmp_path / "t", chunk_size=10, backend="vm",
+    target = PrecisionTarget(0.17, step=10)
+    metadata = run_precision_study(CONFIG, target, tmp_path / "t", chunk_size=5, backend="vm",
                                    progress=False)
     n = metadata["samples"]
-    assert metadata["target"]["met"] and 20 < n < 160 and n % 20 == 0
+    assert metadata["target"]["met"] and 10 < n < 160 and n % 10 == 0
     rows = _rows(tmp_path / "t")
-    assert _widest_half_width(rows, n) <= 0.12 < _widest_half_width(rows, n - 20)
-    assert [s["samples"] for s in metadata["target"]["stages"]] == list(range(20, n + 1, 20))
+    assert _widest_half_width(rows, n) <= 0.17 < _widest_half_width(rows, n - 10)
+    assert [s["samples"] for s in metadata["target"]["stages"]] == list(range(10, n + 1, 10))
     # the folder at its stop is the plain study of n samples, and another chunking stops at the
     # same n with the same table
-    run_study(CONFIG.replace(samples=n), tmp_path / "plain", chunk_size=20, backend="vm",
+    run_study(CONFIG.replace(samples=n), tmp_path / "plain", chunk_size=10, backend="vm",
               progress=False)
-    other = run_precision_study(CONFIG, target, tmp_path / "t20", chunk_size=20, backend="vm",
+    other = run_precision_study(CONFIG, target, tmp_path / "t10", chunk_size=10, backend="vm",
                                 progress=False)
     text = (tmp_path / "t" / "samples.csv").read_text()
     assert text == (tmp_path / "plain" / "samples.csv").read_text()
-    assert other["samples"] == n and text == (tmp_path / "t20" / "samples.csv").read_text()
+    assert other["samples"] == n and text == (tmp_path / "t10" / "samples.csv").read_text()
     # resume recomputes nothing and gives the same table
-    again = run_precision_study(CONFIG, target, tmp_path / "t", chunk_size=10, backend="vm",
+    again = run_precision_study(CONFIG, target, tmp_path / "t", chunk_size=5, backend="vm",
                                 progress=False, resume=True)
     assert again["samples"] == n and (tmp_path / "t" / "samples.csv").read_text() == text
 
