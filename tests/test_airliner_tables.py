@@ -64,3 +64,19 @@ def test_pooled_crash_is_the_proportion_with_its_exact_interval_and_homogeneity(
     assert same == f"| pitch | 0.200 [{low:.3f}, {high:.3f}], p = 1.00 |"
     split = pooled_crash_table({"m": [seed(5), seed(40)]}, (("pitch", None),)).splitlines()[2]
     assert split.endswith("p = 0.00 |")
+
+
+def test_one_parts_verdict_in_words_per_model():
+    from windshear.analyses.airliner_tables import part_table
+
+    def conclusion(verdicts):
+        cells = [{"h_c_m": h, "a": "pitch", "verdict": v} for h, v in zip((10.0, 40.0), verdicts)]
+        verdict = "holds" if set(verdicts) == {"holds"} else "partly"
+        part = {"description": "altitude worse", "verdict": verdict, "cells": cells}
+        return {"conclusions": [{"id": "a", "pooled": {"parts": [part]}}]}
+
+    table = part_table({"747": conclusion(["holds", "contradicted"]),
+                        "stiff": conclusion(["holds", "holds"])}, "a", "altitude worse")
+    assert table.splitlines() == ["| model | (a) altitude worse |", "|---|---|",
+                                  "| 747 | partly; holds at 10; contradicted at 40 |",
+                                  "| stiff | holds (2 of 2) |"]

@@ -161,3 +161,32 @@ def pooled_crash_table(studies: dict, cases: tuple, pilot: bool = True) -> str:
         name = strategy if h_c is None else f"{strategy} {h_c:g} m"
         lines.append(f"| {name} | " + " | ".join(cells) + " |")
     return "\n".join(lines)
+
+
+def part_table(conclusions: dict, conclusion_id: str, description: str) -> str:
+    """One part's pooled verdict under each model, in words: where it holds and where it is
+    contradicted (:func:`windshear.analyses.conclusion_report.part_text`).
+
+    Parameters
+    ----------
+    conclusions : dict
+        Model label to its ``conclusions.json``, in row order.
+    conclusion_id : str
+        The conclusion, e.g. ``"a"``.
+    description : str
+        The part's description, e.g. ``"altitude guidance crashes more often than pitch
+        guidance"``.
+
+    Returns
+    -------
+    str
+        The table, one row per model.
+    """
+    from windshear.analyses.conclusion_report import part_text
+
+    lines = [f"| model | ({conclusion_id}) {description} |", "|---|---|"]
+    for label, data in conclusions.items():
+        (conclusion,) = [c for c in data["conclusions"] if c["id"] == conclusion_id]
+        (part,) = [p for p in conclusion["pooled"]["parts"] if p["description"] == description]
+        lines.append(f"| {label} | {part_text(part)} |")
+    return "\n".join(lines)
