@@ -124,3 +124,74 @@ def test_the_trim_angle_of_attack_is_the_trims():
     base = load_airframe("b747")
     trim = trim_glide_path(Aircraft(base), BASE_SPEED, math.radians(-3.0), 180.0)
     assert trim_angle_of_attack_rad(base, BASE_SPEED) == trim.alpha_rad
+
+
+DATA = Path(__file__).parent.parent / "docs" / "data" / "airliners"
+VARIANT_LABELS = {"base": "747-100 (base)", "wing_loading": "CV-880M's wing loading",
+                  "thrust_to_weight": "CV-880M's T/W", "pitch_stiffness": "CV-880M's static margin",
+                  "lift_slope": "CV-880M's lift slope", "inertia": "CV-880M's radii of gyration",
+                  "approach_speed": "CV-880M's approach over stall speed"}
+PART = "altitude guidance crashes more often than pitch guidance"
+
+
+def _json(*parts):
+    import json
+
+    return json.loads(DATA.joinpath(*parts).read_text())
+
+
+def _cells(conclusions):
+    (part,) = [p for c in conclusions["conclusions"] if c["id"] == "a"
+               for p in c["pooled"]["parts"] if p["description"] == PART]
+    return {cell["h_c_m"]: cell["verdict"] for cell in part["cells"]}
+
+
+def test_the_counterfactual_section_is_the_stored_data_of_todays_model():
+    from windshear.analyses.airliner_tables import part_table
+    from windshear.analyses.variant_digest import against_base_table, pooled_against_base
+    from windshear.study.fingerprint import model_fingerprint
+
+    digests = _json("counterfactuals", "robustness.json")["seeds"]
+    conclusions = {label: _json("counterfactuals", name, "conclusions.json")
+                   for name, label in VARIANT_LABELS.items()}
+    page = (DATA.parents[1] / "airliners.md").read_text()
+    assert property_table({"747-100": (load_airframe("b747"), 75.0),
+                           "CV-880M": (load_airframe("cv880m"), 68.88),
+                           "C-5A": (load_airframe("c5a"), 74.98)}) in page
+    assert part_table(conclusions, "a", PART) in page
+    cases = (("pitch", None), ("altitude", 40.0), ("altitude", 60.0), ("altitude", 80.0))
+    assert against_base_table(digests, list(VARIANT_LABELS.items())[1:], cases) in page
+    assert all(d["model_fingerprint"] == model_fingerprint() for d in digests)
+    assert [d["seed"] for d in digests] == [555, 1618033, 2718281, 1414213, 4669201]
+    assert all(c["model_fingerprint"] == model_fingerprint() for c in conclusions.values())
+    # the sentences: the static margin turns every cell, T/W removes every contradiction
+    verdicts = {name: _cells(c) for name, c in zip(VARIANT_LABELS, conclusions.values())}
+    assert set(verdicts["pitch_stiffness"].values()) == {"holds"}
+    assert "contradicted" not in verdicts["thrust_to_weight"].values()
+    assert verdicts["approach_speed"] == verdicts["base"]
+    text = " ".join(page.split())
+
+    def difference(name, strategy, h_c):
+        return pooled_against_base(digests, name, strategy, h_c)["difference"]
+
+    stiff = [difference("pitch_stiffness", "altitude", h) for h in (40.0, 50.0, 60.0, 70.0, 80.0)]
+    assert (f"it crashes {min(stiff):.3f}-{max(stiff):.3f} more often at 40-80 m, the pitch "
+            f"guidance {-difference('pitch_stiffness', 'pitch', None):.3f} less") in text
+    thrust = [-difference("thrust_to_weight", "altitude", h) for h in (40.0, 50.0, 60.0, 70.0, 80.0)]
+    assert (f"({-difference('thrust_to_weight', 'pitch', None):.3f} fewer crashes, against "
+            f"{min(thrust):.3f}-{max(thrust):.3f} for altitude guidance at 40-80 m)") in text
+    smallest = min(pooled_against_base(digests, name, s, h)["heterogeneity"]["p"]
+                   for name in list(VARIANT_LABELS)[1:] for s, h in cases)
+    assert smallest > 0.05 / 24 and f"the smallest, {smallest:.2g} at 60 m" in text
+
+
+def test_the_counterfactual_base_is_the_paper_study_case_for_case():
+    paper = {s["seed"]: s for s in _json("..", "paper", "studies.json")}
+    for digest in _json("counterfactuals", "robustness.json")["seeds"]:
+        flown = {(c["strategy"], c["h_c_m"], c["pilot"]): (c["crashes"], c["n"])
+                 for c in paper[digest["seed"]]["cases"]}
+        base = digest["variants"]["base"]["cases"]
+        assert len(base) == 11
+        for case in base:
+            assert (case["crashes"], case["n"]) == flown[(case["strategy"], case["h_c_m"],
+                                                          case["pilot"])]
