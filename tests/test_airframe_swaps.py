@@ -12,6 +12,7 @@ from windshear.analyses.airframe_swaps import (
     property_swaps,
     property_table,
     property_values,
+    static_margin,
     trim_angle_of_attack_rad,
 )
 from windshear.analyses.robustness import robustness_variants
@@ -180,6 +181,11 @@ def test_the_counterfactual_section_is_the_stored_data_of_todays_model():
     thrust = [-difference("thrust_to_weight", "altitude", h) for h in (40.0, 50.0, 60.0, 70.0, 80.0)]
     assert (f"({-difference('thrust_to_weight', 'pitch', None):.3f} fewer crashes, against "
             f"{min(thrust):.3f}-{max(thrust):.3f} for altitude guidance at 40-80 m)") in text
+    margins = [static_margin(load_airframe(name)) for name in ("cv880m", "b747")]
+    results = " ".join((DATA.parents[1] / "results.md").read_text().split())
+    assert (f"the 747 given the CV-880M's static margin ({margins[0]:.3f} chords instead of "
+            f"{margins[1]:.3f}), and nothing else, reproduces (a)'s order at every commanded "
+            f"altitude") in results
     smallest = min(pooled_against_base(digests, name, s, h)["heterogeneity"]["p"]
                    for name in list(VARIANT_LABELS)[1:] for s, h in cases)
     assert smallest > 0.05 / 24 and f"the smallest, {smallest:.2g} at 60 m" in text

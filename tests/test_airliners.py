@@ -63,7 +63,8 @@ def test_the_packaged_airframes_load_by_name_as_by_path():
     for name in AIRLINERS:
         assert load_airframe(name) == load_airframe(airframe_path(name))
         assert airframe_file(name) == name
-    assert airframe_file("cv880m.toml").endswith("cv880m.toml")  # a path is a path
+    packaged = str(airframe_path("cv880m"))
+    assert airframe_file(packaged) == packaged  # a path is a path
 
 
 @pytest.mark.parametrize("name", AIRLINERS)
