@@ -46,3 +46,20 @@ def test_the_own_values_carried_give_the_same_runs_and_others_pair(tmp_path, loa
     assert stored["seed"] == 5  # the design's out-of-sample encounters
     with pytest.raises(ValueError, match="names"):
         carried_design(config, tmp_path / "design", {"escape_pitch_deg": 10.0}, tmp_path / "x")
+
+
+def test_the_transfer_table_sets_the_designs_side_by_side():
+    from windshear.analyses.design_transfer import transfer_table
+
+    def design(pitch):
+        paired = {"difference": -0.1, "ci": [-0.15, -0.05]}
+        return {"design": {"escape_pitch_deg": pitch, "stall_alpha_deg": 15.5},
+                "out_of_sample": {"design": {"p": 0.15, "ci": [0.12, 0.19]},
+                                  "vs": {"pitch": paired}}}
+
+    transfer = {"carried_minus_own": {"difference": 0.02, "ci": [-0.01, 0.05]}}
+    lines = transfer_table({"747": (design(8.09), None),
+                            "CV-880M": (design(12.0), transfer)}).splitlines()
+    assert lines[2] == ("| 747 | 8.1 | 15.5 | 0.150 [0.120, 0.190] | -0.100 [-0.150, -0.050]* "
+                        "| - |")
+    assert lines[3].endswith("| +0.020 [-0.010, +0.050] |")

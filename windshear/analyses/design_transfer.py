@@ -16,11 +16,11 @@ from pathlib import Path
 
 from windshear.analyses.design import candidate_config, risk
 from windshear.analyses.variants import table_case
-from windshear.montecarlo.pairing import paired_crash_difference
+from windshear.montecarlo.pairing import difference_text, paired_crash_difference
 from windshear.montecarlo.results import iter_case_tables
 from windshear.study.config import StudyConfig
 
-__all__ = ["carried_design"]
+__all__ = ["carried_design", "transfer_table"]
 
 
 def _validation_config(config: StudyConfig, design_result: dict) -> StudyConfig:
@@ -82,3 +82,33 @@ def carried_design(config: StudyConfig, design_dir, values: dict, out_dir,
             "samples": validation.samples,
             "carried": risk(carried, validation.design["objective"]), "vs": vs,
             "carried_minus_own": paired_crash_difference(carried, own)}
+
+
+def transfer_table(rows: dict) -> str:
+    """Each airliner's own design beside the carried one, out of sample: the chosen values, the
+    design's P(crash) with its exact interval, its paired difference from the paper's pitch
+    guidance, and the carried design's difference from it.
+
+    Parameters
+    ----------
+    rows : dict
+        Airliner label to ``(design, transfer)``: its ``design.json`` and
+        :func:`carried_design`'s result (None for the airliner the design is carried from).
+
+    Returns
+    -------
+    str
+        A Markdown table.
+    """
+    lines = ["| airliner | escape_pitch_deg | stall_alpha_deg | P(crash), own design [95 %] | "
+             "own design - pitch guidance | carried design - own design |",
+             "|---|---|---|---|---|---|"]
+    for label, (design, transfer) in rows.items():
+        values, outside = design["design"], design["out_of_sample"]
+        low, high = outside["design"]["ci"]
+        carried = "-" if transfer is None else difference_text(transfer["carried_minus_own"])
+        lines.append(f"| {label} | {values['escape_pitch_deg']:.1f} | "
+                     f"{values['stall_alpha_deg']:.1f} | {outside['design']['p']:.3f} "
+                     f"[{low:.3f}, {high:.3f}] | {difference_text(outside['vs']['pitch'])} | "
+                     f"{carried} |")
+    return "\n".join(lines)
