@@ -64,14 +64,8 @@ class SegmentedRun:
         numpy.ndarray (nz, 1)
             The end state, as the whole horizon's fold gives it.
         """
-        noise = np.asarray(noise, dtype=float)
-        p = np.asarray(p, dtype=float).reshape(-1, 1)
-        z = np.asarray(z0, dtype=float).reshape(-1, 1)
-        for start, length in _blocks(noise.shape[1]):
-            fold = self._function("fold", length)
-            z = np.array(fold(z, noise[:, start:start + length], np.tile(p, (1, length))))
-            self.progress(length * self.loop.settings.substeps)
-        return z
+        blocks = self._fly("fold", z0, noise, p, self.loop.settings.substeps)
+        return blocks[-1]
 
     def trajectory(self, z0, noise, p) -> np.ndarray:
         """Every step's state of a run, without the start state.
@@ -90,18 +84,22 @@ class SegmentedRun:
         numpy.ndarray (nz, N)
             The states after each step, as one ``mapaccum`` gives them.
         """
+        return np.hstack(self._fly("mapaccum", z0, noise, p, 1))
+
+    def _fly(self, kind: str, z0, noise, p, steps_per_column: int) -> list:
+        """Each block's output (a fold's end state or a mapaccum's states), the next block
+        starting from the last column of the one before."""
         noise = np.asarray(noise, dtype=float)
         p = np.asarray(p, dtype=float).reshape(-1, 1)
         z = np.asarray(z0, dtype=float).reshape(-1, 1)
-        parts = []
+        outputs = []
         for start, length in _blocks(noise.shape[1]):
-            accumulated = self._function("mapaccum", length)
-            block = np.array(accumulated(z, noise[:, start:start + length],
-                                         np.tile(p, (1, length))))
-            parts.append(block)
+            function = self._function(kind, length)
+            block = np.array(function(z, noise[:, start:start + length], np.tile(p, (1, length))))
+            outputs.append(block)
             z = block[:, -1:]
-            self.progress(length)
-        return np.hstack(parts)
+            self.progress(length * steps_per_column)
+        return outputs
 
 
 def _blocks(columns: int) -> list:
