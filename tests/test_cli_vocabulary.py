@@ -60,6 +60,13 @@ def test_every_option_says_what_it_is(command):
     assert silent == [], f"{command}: no help for {silent}"
 
 
+@pytest.mark.parametrize("command", sorted(COMMANDS))
+def test_no_option_gives_two_defaults(command):
+    twice = [name for name, a in _options(COMMANDS[command]).items()
+             if len(re.findall(r"\bdefault\b", a.help or "")) > 1]
+    assert twice == [], f"{command}: two defaults in the help of {twice}"
+
+
 RANGE = re.compile(r"\d\s*to\s*[-\d]|[\[(]\s*-?[\d.]+(\s*deg)?,\s*[-\d]|at least|at most|"
                    r"0 < |2\^63|any finite")
 """How a help text states a range: "1 to 256", "[0.05, 20]", "(0, 1000]", "any finite value"."""

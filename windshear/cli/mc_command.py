@@ -32,6 +32,10 @@ from windshear.cli.common import (
 )
 
 
+SENSITIVITY_SAMPLES = 64
+"""Base samples N of ``mc sensitivity`` without --samples (Sobol': N (D + 2) runs per case)."""
+
+
 class StudyInterrupted(KeyboardInterrupt):
     """Ctrl-C during a study: finished chunks are on disk; says how to resume."""
 
@@ -127,7 +131,8 @@ def _register_sensitivity(sub) -> None:
     sensitivity.add_argument("--method", choices=("sobol", "delta", "pawn"), default="sobol",
                              help="measure of h_min (default sobol: S1 and ST)")
     _common(sensitivity, samples_help="base samples N (Sobol': N (D + 2) runs per case, a power "
-                                      "of 2 is best; delta, pawn: N runs per case; default 64)")
+                                      "of 2 is best; delta, pawn: N runs per case)",
+            samples_default=f"{SENSITIVITY_SAMPLES}, not the configuration's samples")
     set_handler(sensitivity, sensitivity_handler)
 
 
@@ -163,10 +168,11 @@ def _register_robustness(sub) -> None:
 
 
 
-def _common(parser, samples_help: str = "samples per case") -> None:
+def _common(parser, samples_help: str = "samples per case",
+            samples_default: str = "the configuration's") -> None:
     add_out_folder(parser, "the study", required=True)
     parser.add_argument("--samples", type=integer_in(1, 10_000_000), metavar="N",
-                        help=f"{samples_help}; 1 to 10^7 (default: the configuration's)")
+                        help=f"{samples_help}; 1 to 10^7 (default: {samples_default})")
     add_seed_argument(parser)
     add_strategy_argument(parser, "fly this strategy instead of the configuration's; repeat it "
                           "for several", repeat=True)
@@ -513,7 +519,8 @@ def sensitivity_handler(args) -> int:
     if args.seed is not None:
         config = config.replace(seed=args.seed)
     try:
-        design = SensitivityDesign(args.method, args.samples if args.samples is not None else 64,
+        design = SensitivityDesign(args.method, args.samples if args.samples is not None
+                                   else SENSITIVITY_SAMPLES,
                                    study_factors(config), config.seed)
     except ValueError as error:
         raise UserError(f"--samples/--method: {error}") from None
