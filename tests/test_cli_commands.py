@@ -188,3 +188,26 @@ def test_microburst_options_default_to_the_library_encounter():
     parser = argparse.ArgumentParser()
     add_microburst_arguments(parser)
     assert microburst_from(parser.parse_args([])) == DEFAULT_MICROBURST
+
+
+def test_demo_draws_its_figures_with_the_airframe_it_flies(tmp_path, monkeypatch):
+    from windshear.guidance import figures
+    from windshear.montecarlo import study
+    from windshear.symbolic.airframe import load_airframe
+
+    drawn = []
+
+    def record(path, airframe=None, **kwargs):
+        drawn.append((path.name, airframe))
+        path.write_bytes(b"")  # the demo records the file it wrote
+
+    def no_study(config, *args, **kwargs):
+        drawn.append(("study", config.airframe))
+        raise KeyboardInterrupt  # the study itself is not the point here
+
+    monkeypatch.setattr(figures, "figure_4", record)
+    monkeypatch.setattr(figures, "figure_11", record)
+    monkeypatch.setattr(study, "run_study", no_study)
+    main(["demo", "--out", str(tmp_path), "--samples", "1", "--airframe", "c5a", "--quiet"])
+    c5a = load_airframe("c5a")
+    assert drawn == [("fig4.png", c5a), ("fig11.png", c5a), ("study", c5a)]

@@ -94,7 +94,7 @@ def test_mc_report_refuses_a_sensitivity_design(tmp_path, capsys):
 def test_the_demo_replaces_no_figure_of_the_users_not_even_before_it_refuses(tmp_path, capsys):
     out = tmp_path / "demo"
     out.mkdir()
-    mine = out / "fig04_altitude_histories.png"
+    mine = out / "fig4.png"
     later = out / "figures" / "fig05_p_crash_pilot.png"
     later.parent.mkdir()
     mine.write_bytes(b"my figure")
@@ -104,5 +104,5 @@ def test_the_demo_replaces_no_figure_of_the_users_not_even_before_it_refuses(tmp
     mine.unlink()
     assert main(["demo", "--out", str(out), "--samples", "1"]) == 2
     assert f"{later} exists and windshear did not write it" in capsys.readouterr().err
-    assert not (out / "fig04_altitude_histories.png").exists()
+    assert not (out / "fig4.png").exists()
     assert later.read_bytes() == b"my other figure"

@@ -43,16 +43,17 @@ def run(args) -> int:
     from windshear.study.owned_files import claim_role, record_written, refuse_foreign
 
     out = Path(args.out)
-    figures = [out / "fig04_altitude_histories.png", out / "fig11_altitude_guidance_pilot.png"]
+    # the names `windshear figure 4|11` writes
+    figures = [out / "fig4.png", out / "fig11.png"]
     # every name the demo writes is checked before the first is drawn: a user's file is never
     # replaced, not even one that comes before the file that is refused
     refuse_foreign([*figures, *(out / "figures" / name for name in FIGURE_NAMES)])
     claim_role(out, "demo")
+    config = config_with_airframe(paper_study(), args.airframe).replace(samples=args.samples)
     for draw, path in zip((figure_4, figure_11), figures):
-        draw(path)
+        draw(path, airframe=config.airframe)  # the airframe the study flies
         record_written(path)
     # rerunning the demo reuses its finished study (the plan check refuses other settings)
-    config = config_with_airframe(paper_study(), args.airframe).replace(samples=args.samples)
     run_study(config, out / "study", threads=args.threads,
               chunk_size=min(args.samples, 100), resume=True, progress=not args.quiet)
     table, _ = load_study(out / "study")

@@ -31,7 +31,6 @@ from windshear.cli.common import (
     set_handler,
 )
 
-
 SENSITIVITY_SAMPLES = 64
 """Base samples N of ``mc sensitivity`` without --samples (Sobol': N (D + 2) runs per case)."""
 
