@@ -70,6 +70,9 @@ def test_the_examples_hold_the_rules_numbers(swaps):
     config = load_config(EXAMPLE)
     assert list(config.robustness) == list(SWAPPED_PROPERTIES)
     _check_declared(config, swaps)
+    alone = load_config(EXAMPLE.with_name("counterfactuals_747_no_pilot.toml"))
+    assert list(alone.robustness) == ["pitch_stiffness"] and alone.pilot_cases == (False,)
+    _check_declared(alone, swaps)
     # the way back: the CV-880M with the 747's property, for the swaps that turned the verdict
     back = load_config(EXAMPLE.with_name("counterfactuals_cv880m.toml"))
     assert back.airframe == load_airframe("cv880m")
