@@ -204,3 +204,43 @@ def test_the_counterfactual_base_is_the_paper_study_case_for_case():
         for case in base:
             assert (case["crashes"], case["n"]) == flown[(case["strategy"], case["h_c_m"],
                                                           case["pilot"])]
+
+
+def test_the_way_back_is_the_stored_data():
+    from windshear.analyses.airliner_tables import part_table, pooled_crash_table
+    from windshear.analyses.variant_digest import variant_studies
+    from windshear.study.fingerprint import model_fingerprint
+
+    labels = {"base": "CV-880M (base)", "thrust_to_weight": "747's T/W",
+              "pitch_stiffness": "747's static margin"}
+    digests = _json("counterfactuals_cv880m", "robustness.json")["seeds"]
+    conclusions = {label: _json("counterfactuals_cv880m", name, "conclusions.json")
+                   for name, label in labels.items()}
+    studies = {label: variant_studies(digests, name) for name, label in labels.items()}
+    page = (DATA.parents[1] / "airliners.md").read_text()
+    assert part_table(conclusions, "a", PART) in page
+    assert pooled_crash_table(studies, (("pitch", None), ("altitude", 40.0), ("altitude", 60.0),
+                                        ("altitude", 80.0))) in page
+    assert all(d["model_fingerprint"] == model_fingerprint() for d in digests)
+    verdicts = {name: _cells(c) for name, c in zip(labels, conclusions.values())}
+    assert set(verdicts["base"].values()) == set(verdicts["thrust_to_weight"].values()) == {"holds"}
+    contradicted = [h for h, v in verdicts["pitch_stiffness"].items() if v == "contradicted"]
+    assert contradicted == [30.0, 40.0, 50.0, 60.0, 70.0, 80.0, 90.0]
+
+    def crash(name, strategy, h_c):
+        cases = [c for s in studies[labels[name]] for c in s["cases"]
+                 if c["strategy"] == strategy and c["h_c_m"] == h_c]
+        return sum(c["crashes"] for c in cases) / sum(c["n"] for c in cases)
+
+    soft = [crash("pitch_stiffness", "altitude", h) for h in (40.0, 50.0, 60.0, 70.0, 80.0)]
+    text = " ".join(page.split())
+    assert (f"(P(crash) {min(soft):.3f}-{max(soft):.3f} at 40-80 m against "
+            f"{crash('pitch_stiffness', 'pitch', None):.3f} for its pitch guidance) and (a)'s part "
+            f"is contradicted at 30-90 m") in text
+    # the base is the CV-880M's paper study, case for case
+    flown = {s["seed"]: {(c["strategy"], c["h_c_m"], c["pilot"]): (c["crashes"], c["n"])
+                         for c in s["cases"]} for s in _json("cv880m", "studies.json")}
+    for digest in digests:
+        for case in digest["variants"]["base"]["cases"]:
+            key = (case["strategy"], case["h_c_m"], case["pilot"])
+            assert (case["crashes"], case["n"]) == flown[digest["seed"]][key]
