@@ -113,7 +113,8 @@ def test_identify_chooses_the_most_probable_candidate_and_its_credible_set():
 
 
 @pytest.mark.slow
-def test_the_command_reproduces_its_identification_in_process_and_on_a_cluster(tmp_path, capsys):
+def test_the_command_reproduces_its_identification_in_process_and_on_a_cluster(tmp_path, capsys,
+                                                                                monkeypatch):
     arguments = ["calibrate", "hold-gains", "--samples", "3", "--seeds", "5", "6",
                  "--grid-pi", "1,1.5", "--grid-d", "1", "--noise-seeds", "2", "--backend", "vm"]
     assert main([*arguments, "--threads", "1", "--out", str(tmp_path / "a"), "--json"]) == 0
@@ -135,6 +136,25 @@ def test_the_command_reproduces_its_identification_in_process_and_on_a_cluster(t
     assert per_seed[0]["pilot_cases"]["30"]["n"] > 0
     assert pooled["fig11_pilot_crashes"] == [a + b for a, b in zip(
         per_seed[0]["fig11_pilot_crashes"], per_seed[1]["fig11_pilot_crashes"])]
+    # every finished task was kept: --resume flies none and gives the same identification, and
+    # without --resume the folder is refused
+    assert len(list((tmp_path / "a" / "tasks").glob("*.json"))) == 2 * 3
+    assert main([*arguments, "--out", str(tmp_path / "a")]) == 2
+    assert "add --resume" in capsys.readouterr().err
+    from windshear.analyses import calibration
+
+    def must_not_fly(task):
+        raise AssertionError(f"a kept task was flown again: {task}")
+
+    monkeypatch.setattr(calibration, "run_task", must_not_fly)
+    assert main([*arguments, "--threads", "1", "--out", str(tmp_path / "a"), "--resume",
+                 "--json"]) == 0
+    resumed = json.loads(capsys.readouterr().out)
+    assert resumed["pooled"] == first["pooled"] and resumed["per_seed"] == first["per_seed"]
+    # a kept task of another plan is refused, naming the field
+    assert main([*arguments[:3], "4", *arguments[4:], "--out", str(tmp_path / "a"),
+                 "--resume"]) == 2
+    assert "samples was 3, now 4" in capsys.readouterr().err
 
 
 def test_bad_grids_are_refused_before_any_work(capsys):

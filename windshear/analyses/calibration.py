@@ -405,12 +405,24 @@ def run_task(task: CalibrationTask) -> dict:
     return candidate_statistics(runner, scale, samples, trims, fig11, runner.prepare(fig11))
 
 
-def _run_tasks(tasks: list, executor, progress) -> dict:
-    results, failed = {}, []
-    for task, result, error in executor.run(run_task, tasks):
+def _run_tasks(tasks: list, executor, progress, kept=None) -> dict:
+    """Each task's statistics: read back from ``kept`` (a :class:`TaskFolder`) where finished
+    before, flown otherwise and written there as each finishes."""
+    results, failed, missing = {}, [], []
+    for task in tasks:
+        stored = kept.load(task) if kept is not None else None
+        if stored is None:
+            missing.append(task)
+            continue
+        results[(task.seed, task.candidate)] = stored
+        if progress is not None:
+            progress(task)
+    for task, result, error in executor.run(run_task, missing) if missing else ():
         if error is not None:
             failed.append(f"seed {task.seed}, {task.candidate}: {error.strip().splitlines()[-1]}")
             continue
+        if kept is not None:
+            kept.save(task, result)
         results[(task.seed, task.candidate)] = result
         if progress is not None:
             progress(task)
@@ -421,7 +433,8 @@ def _run_tasks(tasks: list, executor, progress) -> dict:
 
 def run_identification(samples: int, candidates: list, seeds, noise_seeds: int = 20,
                        executor=None, backend: str = "auto", threads: int = 1,
-                       progress=None, airframe_file: str | None = None) -> dict:
+                       progress=None, airframe_file: str | None = None, out_dir=None,
+                       resume: bool = False) -> dict:
     """The identification on each seed and on all seeds' samples pooled.
 
     Parameters
@@ -444,6 +457,10 @@ def run_identification(samples: int, candidates: list, seeds, noise_seeds: int =
         Called with each finished :class:`CalibrationTask`.
     airframe_file : str, optional
         An airframe TOML file to fly instead of the packaged 747-100.
+    out_dir : str or pathlib.Path, optional
+        Keep each finished task in ``out_dir/tasks/`` (:mod:`windshear.analyses.calibration_tasks`).
+    resume : bool
+        Read back the tasks kept there and fly only the rest.
 
     Returns
     -------
@@ -457,7 +474,10 @@ def run_identification(samples: int, candidates: list, seeds, noise_seeds: int =
     tasks = [CalibrationTask(int(seed), samples, candidate, noise_seeds, backend, threads,
                              airframe_file)
              for seed in seeds for candidate in [*candidates, None]]
-    results = _run_tasks(tasks, executor, progress)
+    from windshear.analyses.calibration_tasks import TaskFolder
+
+    kept = TaskFolder(out_dir, resume) if out_dir is not None else None
+    results = _run_tasks(tasks, executor, progress, kept)
     per_seed, pooled = [], None
     for seed in seeds:
         statistics = [results[(int(seed), c)] for c in candidates]

@@ -13,6 +13,7 @@ from windshear.cli.common import (
     add_executor_arguments,
     add_out_folder,
     add_quiet_argument,
+    add_resume_argument,
     add_threads_argument,
     airframe_from,
     command_group,
@@ -66,7 +67,9 @@ def register(subparsers) -> None:
                            "(default 20)")
     add_threads_argument(hold, default=None, where="default 2 in-process, 1 per Dask worker")
     add_backend_argument(hold)
-    add_out_folder(hold, "calibration.json and hold_gain_posterior.png")
+    add_out_folder(hold, "calibration.json, hold_gain_posterior.png and tasks/ (each finished "
+                         "task)")
+    add_resume_argument(hold, "tasks")
     add_quiet_argument(hold)
     add_airframe_argument(hold)
     hold.add_argument("--json", action="store_true", help="print one JSON object")
@@ -92,6 +95,8 @@ def run_hold_gains(args) -> int:
     from windshear.guidance.settings import GuidanceSettings
 
     airframe_from(args)  # read and checked here, before any task runs
+    if args.resume and not args.out:
+        raise UserError("--resume continues the tasks kept in --out DIR: give --out")
     repeated = sorted({s for s in args.seeds if args.seeds.count(s) > 1})
     if repeated:
         raise UserError(f"--seeds: {', '.join(map(str, repeated))} given more than once; the "
@@ -119,7 +124,8 @@ def run_hold_gains(args) -> int:
     threads = args.threads or (1 if args.workers or args.scheduler else 2)
     try:
         result = run_identification(args.samples, candidates, args.seeds, args.noise_seeds,
-                                    executor, args.backend, threads, progress, args.airframe)
+                                    executor, args.backend, threads, progress, args.airframe,
+                                    out_dir=args.out, resume=args.resume)
     finally:
         executor.close()
     result.update(**provenance(), backend=args.backend,

@@ -1,0 +1,116 @@
+"""The calibration's finished tasks kept on disk, so that an interrupted ``calibrate hold-gains``
+resumes (``--resume``) without flying them again.
+
+Each (seed, candidate) task (:class:`windshear.analyses.calibration.CalibrationTask`) is written to
+``DIR/tasks/`` as one JSON file the moment it finishes: its plan (what decides its numbers: seed,
+samples, gain scales, noise seeds, backend, airframe, model fingerprint) and its statistics. A
+resumed run reads back every file whose plan is its own and flies only the rest; a file of another
+plan is refused, naming the field. The statistics are lists and numbers (the sufficient statistics
+of :mod:`windshear.analyses.hold_gain_likelihood`), so the JSON round trip returns them exactly
+(NaN included) and the identification is the uninterrupted one.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from windshear.study.files import atomic_write_text
+from windshear.study.plan import StudyFolderError
+
+__all__ = ["TaskFolder", "task_plan"]
+
+
+def task_plan(task) -> dict:
+    """What decides a task's statistics.
+
+    Parameters
+    ----------
+    task : CalibrationTask
+        The task.
+
+    Returns
+    -------
+    dict
+        ``seed``, ``samples``, ``candidate`` ([s_pi, s_d] or None), ``noise_seeds``, ``backend``,
+        ``airframe_file`` and the ``model_fingerprint``.
+    """
+    from windshear.study.fingerprint import model_fingerprint
+
+    candidate = task.candidate
+    return {"seed": task.seed, "samples": task.samples,
+            "candidate": None if candidate is None else [candidate.scale_pi, candidate.scale_d],
+            "noise_seeds": task.noise_seeds, "backend": task.backend,
+            "airframe_file": task.airframe_file, "model_fingerprint": model_fingerprint()}
+
+
+def _name(task) -> str:
+    what = ("gain_free" if task.candidate is None
+            else f"pi{task.candidate.scale_pi:g}_d{task.candidate.scale_d:g}")
+    return f"seed{task.seed}_{what}.json"
+
+
+class TaskFolder:
+    """``DIR/tasks/``: one JSON file per finished task.
+
+    Parameters
+    ----------
+    folder : str or pathlib.Path
+        The command's ``--out`` folder.
+    resume : bool
+        Read back the finished tasks; without it a folder that holds any is refused.
+
+    Raises
+    ------
+    StudyFolderError
+        Finished tasks in the folder without ``resume``.
+    """
+
+    def __init__(self, folder, resume: bool):
+        self.path = Path(folder) / "tasks"
+        if not resume and self.path.is_dir() and any(self.path.glob("*.json")):
+            raise StudyFolderError(f"{folder} already holds calibration tasks: add --resume to "
+                                   f"continue them, or choose another --out")
+
+    def load(self, task):
+        """The statistics of a finished task, or None.
+
+        Parameters
+        ----------
+        task : CalibrationTask
+            The task.
+
+        Returns
+        -------
+        dict or None
+
+        Raises
+        ------
+        StudyFolderError
+            The file's plan is not this task's (the message names the field).
+        """
+        path = self.path / _name(task)
+        if not path.exists():
+            return None
+        saved = json.loads(path.read_text())
+        plan = task_plan(task)
+        for key, value in plan.items():
+            if saved["plan"].get(key) != value:
+                raise StudyFolderError(
+                    f"cannot resume {path}: {key} was {saved['plan'].get(key)!r}, now {value!r}; "
+                    f"choose another --out")
+        return saved["statistics"]
+
+    def save(self, task, statistics: dict) -> None:
+        """Write a finished task (atomically: a killed run leaves no half file).
+
+        Parameters
+        ----------
+        task : CalibrationTask
+            The task.
+        statistics : dict
+            Its statistics.
+        """
+        self.path.mkdir(parents=True, exist_ok=True)
+        text = json.dumps({"plan": task_plan(task), "statistics": statistics})
+        atomic_write_text(self.path / _name(task), text)
