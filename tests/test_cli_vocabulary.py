@@ -145,3 +145,11 @@ fingerprint is that of the packaged model."""
 @pytest.mark.parametrize("command", sorted(set(COMMANDS) - NOT_FLYING))
 def test_every_command_that_flies_takes_an_airframe_file(command):
     assert "--airframe" in _options(COMMANDS[command]), f"{command}: no --airframe"
+
+
+def test_the_sweep_help_names_every_axis_it_accepts():
+    from windshear.study.config import SWEEP_AXES
+
+    description = " ".join(COMMANDS["mc sweep"].description.split())
+    assert all(axis in description for axis in SWEEP_AXES)
+    assert '"STRATEGY.PARAMETER"' in description  # a plug-in's declared parameters

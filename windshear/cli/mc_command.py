@@ -136,11 +136,15 @@ def _register_sensitivity(sub) -> None:
 
 
 def _register_sweep(sub) -> None:
+    from windshear.study.config import SWEEP_AXES
+
     sweep = sub.add_parser(
         "sweep", help="the study once per value of the strategy parameters CONFIG sweeps",
-        description="Run CONFIG once per point of its [sweep] axes (escape_pitch_deg, "
-                    "dive_pitch_deg, rate_schedule_gain_1_s, rate_schedule_max_m_s, "
-                    "altitude_band_m) with the same samples, each in DIR/variant_KK; report "
+        description="Run CONFIG once per point of its [sweep] axes (the paper's strategies' "
+                    f"{', '.join(SWEEP_AXES)}; a plug-in or literature strategy's declared "
+                    "parameters as \"STRATEGY.PARAMETER\", e.g. \"flight-path."
+                    "flight_path_deg\", docs/strategies.md) with the same samples, each in "
+                    "DIR/variant_KK; report "
                     "P(crash) per case and its paired difference from the configuration's own "
                     "setting. Writes DIR/sweep.json, DIR/sweep.csv and DIR/sweep.png.")
     sweep.add_argument("config", metavar="CONFIG", help="study configuration with [sweep]")
