@@ -27,7 +27,12 @@ def main(argv=None) -> dict:
     seeds = [d["seed"] for d in digests]
     if len(set(seeds)) != len(seeds):
         parser.error(f"a seed is given twice: {seeds}")
-    result = {"seeds": digests}
+    models = {(d["windshear_version"], d["model_fingerprint"]) for d in digests}
+    if len(models) != 1:
+        parser.error(f"the folders come from different models: {sorted(models)}")
+    first = digests[0]
+    result = {"windshear_version": first["windshear_version"], "git_commit": first["git_commit"],
+              "model_fingerprint": first["model_fingerprint"], "seeds": digests}
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps(result, indent=1) + "\n")
     return result
