@@ -68,3 +68,26 @@ def test_a_variants_seeds_read_as_studies():
     assert [s["seed"] for s in studies] == [1, 2]
     table = pooled_crash_table({"stiff": studies}, (("pitch", None),))
     assert "| pitch | 0.500 [" in table  # (50 + 50) / 200
+
+
+def test_the_digest_example_writes_one_file_and_refuses_mixed_models(tmp_path, load_example):
+    import json
+
+    folders = []
+    for seed in (1, 2):
+        folder = tmp_path / f"seed_{seed}"
+        folder.mkdir()
+        (folder / "robustness.json").write_text(json.dumps(_robustness(seed, (3, 1))))
+        folders.append(str(folder))
+    example = load_example("robustness_digests")
+    result = example.main([*folders, "--out", str(tmp_path / "out" / "digest.json")])
+    stored = json.loads((tmp_path / "out" / "digest.json").read_text())
+    assert stored == result and [d["seed"] for d in stored["seeds"]] == [1, 2]
+    assert stored["model_fingerprint"] == "f" * 16
+    other = json.loads((tmp_path / "seed_2" / "robustness.json").read_text())
+    other["model_fingerprint"] = "0" * 16
+    (tmp_path / "seed_2" / "robustness.json").write_text(json.dumps(other))
+    with pytest.raises(SystemExit):
+        example.main([*folders, "--out", str(tmp_path / "mixed.json")])
+    with pytest.raises(SystemExit):
+        example.main([folders[0], folders[0], "--out", str(tmp_path / "twice.json")])
