@@ -53,13 +53,15 @@ def test_the_transfer_table_sets_the_designs_side_by_side():
 
     def design(pitch):
         paired = {"difference": -0.1, "ci": [-0.15, -0.05]}
+        evaluations = [{"values": {"escape_pitch_deg": v, "stall_alpha_deg": 15.0}, "p": p}
+                       for v, p in ((pitch, 0.0), (pitch + 2.5, 0.0), (20.0, 0.1))]
         return {"design": {"escape_pitch_deg": pitch, "stall_alpha_deg": 15.5},
                 "out_of_sample": {"design": {"p": 0.15, "ci": [0.12, 0.19]},
-                                  "vs": {"pitch": paired}}}
+                                  "vs": {"pitch": paired}}, "evaluations": evaluations}
 
     transfer = {"carried_minus_own": {"difference": 0.02, "ci": [-0.01, 0.05]}}
     lines = transfer_table({"747": (design(8.09), None),
                             "CV-880M": (design(12.0), transfer)}).splitlines()
-    assert lines[2] == ("| 747 | 8.1 | 15.5 | 0.150 [0.120, 0.190] | -0.100 [-0.150, -0.050]* "
-                        "| - |")
+    assert lines[2] == ("| 747 | 8.1 | 15.5 | 2 of 3 at 0.000, 8.1-10.6 deg | 0.150 [0.120, 0.190] "
+                        "| -0.100 [-0.150, -0.050]* | - |")
     assert lines[3].endswith("| +0.020 [-0.010, +0.050] |")

@@ -20,7 +20,7 @@ from windshear.montecarlo.pairing import difference_text, paired_crash_differenc
 from windshear.montecarlo.results import iter_case_tables
 from windshear.study.config import StudyConfig
 
-__all__ = ["carried_design", "transfer_table"]
+__all__ = ["carried_design", "tied_best", "transfer_table"]
 
 
 def _validation_config(config: StudyConfig, design_result: dict) -> StudyConfig:
@@ -84,6 +84,31 @@ def carried_design(config: StudyConfig, design_dir, values: dict, out_dir,
             "carried_minus_own": paired_crash_difference(carried, own)}
 
 
+def tied_best(design: dict, parameter: str = "escape_pitch_deg") -> dict:
+    """The candidates that tie for the in-sample optimum and the range of one parameter over
+    them: where the objective is flat (e.g. no crash at all), the chosen design is only the first
+    of them the optimiser met.
+
+    Parameters
+    ----------
+    design : dict
+        A ``design.json``.
+    parameter : str
+        The design parameter whose range is given.
+
+    Returns
+    -------
+    dict
+        ``objective`` (the best in-sample value), ``count`` (candidates at it), ``budget`` and
+        ``low``, ``high`` (the parameter's range over them).
+    """
+    evaluations = design["evaluations"]
+    best = min(e["p"] for e in evaluations)
+    values = [e["values"][parameter] for e in evaluations if e["p"] == best]
+    return {"objective": best, "count": len(values), "budget": len(evaluations),
+            "low": min(values), "high": max(values)}
+
+
 def transfer_table(rows: dict) -> str:
     """Each airliner's own design beside the carried one, out of sample: the chosen values, the
     design's P(crash) with its exact interval, its paired difference from the paper's pitch
@@ -93,22 +118,26 @@ def transfer_table(rows: dict) -> str:
     ----------
     rows : dict
         Airliner label to ``(design, transfer)``: its ``design.json`` and
-        :func:`carried_design`'s result (None for the airliner the design is carried from).
+        :func:`carried_design`'s result (None for the airliner the design is carried from). The
+        in-sample column is :func:`tied_best`'s count, objective and pitch-target range.
 
     Returns
     -------
     str
         A Markdown table.
     """
-    lines = ["| airliner | escape_pitch_deg | stall_alpha_deg | P(crash), own design [95 %] | "
-             "own design - pitch guidance | carried design - own design |",
-             "|---|---|---|---|---|---|"]
+    lines = ["| airliner | escape_pitch_deg | stall_alpha_deg | in sample: tied for the best | "
+             "P(crash), own design [95 %] | own design - pitch guidance | carried design - own "
+             "design |", "|---|---|---|---|---|---|---|"]
     for label, (design, transfer) in rows.items():
         values, outside = design["design"], design["out_of_sample"]
         low, high = outside["design"]["ci"]
         carried = "-" if transfer is None else difference_text(transfer["carried_minus_own"])
+        ties = tied_best(design)
         lines.append(f"| {label} | {values['escape_pitch_deg']:.1f} | "
-                     f"{values['stall_alpha_deg']:.1f} | {outside['design']['p']:.3f} "
+                     f"{values['stall_alpha_deg']:.1f} | {ties['count']} of {ties['budget']} at "
+                     f"{ties['objective']:.3f}, {ties['low']:.1f}-{ties['high']:.1f} deg | "
+                     f"{outside['design']['p']:.3f} "
                      f"[{low:.3f}, {high:.3f}] | {difference_text(outside['vs']['pitch'])} | "
                      f"{carried} |")
     return "\n".join(lines)
