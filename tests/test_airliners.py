@@ -340,3 +340,18 @@ def test_the_airliners_design_problem_is_the_747s(name):
     assert design["simulation"] == airliner["simulation"]
     config = load_config(examples / "airliners" / f"design_{name}.toml")
     assert config.design["strategy"] == "pitch" and config.airframe == load_airframe(name)
+
+
+def test_the_airliners_pitch_target_sweeps_differ_only_in_the_airliner():
+    from pathlib import Path
+
+    from windshear.base.toml_file import read_toml
+
+    folder = Path(__file__).parent.parent / "examples" / "airliners"
+    sweeps = {name: read_toml(folder / f"pitch_target_sweep_{name}.toml", ValueError, "sweep")
+              for name in ("b747", "cv880m", "c5a")}
+    for name in AIRLINERS:
+        airliner = read_toml(folder / f"{name}.toml", ValueError, "configuration")
+        assert sweeps[name].pop("airframe") == airliner["airframe"]
+        assert sweeps[name].pop("simulation") == airliner["simulation"]
+        assert sweeps[name] == sweeps["b747"]
