@@ -143,8 +143,6 @@ def pooled_crash_table(studies: dict, cases: tuple, pilot: bool = True) -> str:
     str
         The table, one row per case, one column per model.
     """
-    from scipy import stats
-
     labels = list(studies)
     lines = ["| case | " + " | ".join(labels) + " |", "|---" * (len(labels) + 1) + "|"]
     for strategy, h_c in cases:
@@ -153,14 +151,33 @@ def pooled_crash_table(studies: dict, cases: tuple, pilot: bool = True) -> str:
             counts = [(c["crashes"], c["n"]) for seed in studies[label] for c in seed["cases"]
                       if c["strategy"] == strategy and c["pilot"] == pilot
                       and (h_c is None or c["h_c_m"] == h_c)]
-            crashes, n = sum(k for k, _ in counts), sum(m for _, m in counts)
-            low, high = stats.binomtest(crashes, n).proportion_ci(method="exact")
-            table = [[k, m - k] for k, m in counts]
-            homogeneity = stats.chi2_contingency(table)[1] if crashes else 1.0
-            cells.append(f"{crashes / n:.3f} [{low:.3f}, {high:.3f}], p = {homogeneity:.2f}")
+            cells.append(pooled_proportion_text(counts))
         name = strategy if h_c is None else f"{strategy} {h_c:g} m"
         lines.append(f"| {name} | " + " | ".join(cells) + " |")
     return "\n".join(lines)
+
+
+def pooled_proportion_text(counts: list) -> str:
+    """Seeds' (events, n) pooled: the proportion, its exact (Clopper-Pearson) 95 % interval and
+    the p-value of the seeds' homogeneity (Pearson's chi-square of the seeds-by-outcome table).
+
+    Parameters
+    ----------
+    counts : list of (int, int)
+        Each seed's events and runs.
+
+    Returns
+    -------
+    str
+        ``0.269 [0.251, 0.287], p = 0.85``.
+    """
+    from scipy import stats
+
+    events, n = sum(k for k, _ in counts), sum(m for _, m in counts)
+    low, high = stats.binomtest(events, n).proportion_ci(method="exact")
+    table = [[k, m - k] for k, m in counts]
+    homogeneity = stats.chi2_contingency(table)[1] if 0 < events < n else 1.0
+    return f"{events / n:.3f} [{low:.3f}, {high:.3f}], p = {homogeneity:.2f}"
 
 
 def part_table(conclusions: dict, conclusion_id: str, description: str) -> str:
