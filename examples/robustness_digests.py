@@ -1,6 +1,7 @@
-"""The robustness studies of several seeds as one small JSON (windshear.analyses.variant_digest):
-per seed what made it and, per variant, every case's summary and its paired difference from the
-base. docs/airliners.md's counterfactual and post-stall tables are rendered from these files.
+"""The robustness studies (or sweeps) of several seeds as one small JSON
+(windshear.analyses.variant_digest): per seed what made it and, per variant or sweep point, every
+case's summary and its paired difference from the base. docs/airliners.md's counterfactual,
+post-stall and pitch-target tables are rendered from these files.
 
     python examples/robustness_digests.py results/counterfactuals/seed_* \\
         --out docs/data/airliners/counterfactuals/robustness.json
@@ -14,16 +15,22 @@ import argparse
 import json
 from pathlib import Path
 
-from windshear.analyses.variant_digest import robustness_digest
+from windshear.analyses.variant_digest import robustness_digest, sweep_digest
+
+
+def _digest(folder: Path) -> dict:
+    if (folder / "sweep.json").exists():
+        return sweep_digest(json.loads((folder / "sweep.json").read_text()))
+    return robustness_digest(json.loads((folder / "robustness.json").read_text()))
 
 
 def main(argv=None) -> dict:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("folders", nargs="+", type=Path, help="mc robustness output folders")
+    parser.add_argument("folders", nargs="+", type=Path,
+                        help="mc robustness (or mc sweep) output folders, one per seed")
     parser.add_argument("--out", type=Path, required=True, help="the JSON to write")
     args = parser.parse_args(argv)
-    digests = [robustness_digest(json.loads((folder / "robustness.json").read_text()))
-               for folder in args.folders]
+    digests = [_digest(folder) for folder in args.folders]
     seeds = [d["seed"] for d in digests]
     if len(set(seeds)) != len(seeds):
         parser.error(f"a seed is given twice: {seeds}")

@@ -91,3 +91,18 @@ def test_the_digest_example_writes_one_file_and_refuses_mixed_models(tmp_path, l
         example.main([*folders, "--out", str(tmp_path / "mixed.json")])
     with pytest.raises(SystemExit):
         example.main([folders[0], folders[0], "--out", str(tmp_path / "twice.json")])
+
+
+def test_a_sweep_digests_as_variants_named_by_their_point():
+    from windshear.analyses.variant_digest import sweep_digest, sweep_point_name
+
+    base = _robustness(1, (0, 0))["variants"][0]["cases"]
+    point = _robustness(1, (12, 2))["variants"][1]["cases"]
+    sweep = {"seed": 1, "model_fingerprint": "f" * 16, "axes": {"escape_pitch_deg": [10, 15]},
+             "variants": [{"variant": 0, "values": {"escape_pitch_deg": 15.0}, "cases": base},
+                          {"variant": 1, "values": {"escape_pitch_deg": 10.0}, "cases": point}]}
+    digest = sweep_digest(sweep)
+    assert list(digest["variants"]) == ["base", "escape_pitch_deg=10"]
+    assert sweep_point_name({"a": 1.5, "b": 2.0}) == "a=1.5;b=2"
+    pooled = pooled_against_base([digest], "escape_pitch_deg=10", "pitch", None)
+    assert (pooled["only_a"], pooled["only_b"]) == (12, 2)

@@ -15,7 +15,7 @@ from __future__ import annotations
 from windshear.montecarlo.pairing import pooled_paired, pooled_text
 
 __all__ = ["KEPT_CASE_FIELDS", "against_base_table", "pooled_against_base",
-           "robustness_digest", "variant_studies"]
+           "robustness_digest", "sweep_digest", "sweep_point_name", "variant_studies"]
 
 KEPT_CASE_FIELDS = ("strategy", "h_c_m", "pilot", "n", "n_total", "n_failed", "n_no_trim",
                     "n_undecided", "n_beyond_aero_data", "crashes", "p_crash", "p_crash_ci",
@@ -51,6 +51,44 @@ def robustness_digest(robustness: dict) -> dict:
     digest["variants"] = {v["variant"]: {"changes": v["changes"],
                                          "cases": [_kept_case(c) for c in v["cases"]]}
                           for v in robustness["variants"]}
+    return digest
+
+
+def sweep_point_name(values: dict) -> str:
+    """A sweep point's name in a digest: ``escape_pitch_deg=10`` (axes joined by ``;``).
+
+    Parameters
+    ----------
+    values : dict
+        The point's value of each axis.
+
+    Returns
+    -------
+    str
+    """
+    return ";".join(f"{axis}={value:g}" for axis, value in values.items())
+
+
+def sweep_digest(sweep: dict) -> dict:
+    """:func:`robustness_digest` of one seed's ``sweep.json``: the configuration's own setting
+    is the variant ``base``, every other point is named by :func:`sweep_point_name`.
+
+    Parameters
+    ----------
+    sweep : dict
+        The content of ``sweep.json`` (:func:`windshear.analyses.sweep.run_sweep`).
+
+    Returns
+    -------
+    dict
+        As :func:`robustness_digest`, with the sweep's ``axes``.
+    """
+    digest = {key: sweep.get(key) for key in PROVENANCE}
+    digest["axes"] = sweep["axes"]
+    digest["variants"] = {
+        ("base" if k == 0 else sweep_point_name(v["values"])):
+            {"changes": v["values"], "cases": [_kept_case(c) for c in v["cases"]]}
+        for k, v in enumerate(sweep["variants"])}
     return digest
 
 
