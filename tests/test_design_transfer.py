@@ -65,3 +65,5 @@ def test_the_transfer_table_sets_the_designs_side_by_side():
     assert lines[2] == ("| 747 | 8.1 | 15.5 | 2 of 3 at 0.000, 8.1-10.6 deg | 0.150 [0.120, 0.190] "
                         "| -0.100 [-0.150, -0.050]* | - |")
     assert lines[3].endswith("| +0.020 [-0.010, +0.050] |")
+    alone = transfer_table({"747": (design(8.09), None)}).splitlines()
+    assert alone[0].endswith("| own design - pitch guidance |") and alone[2].endswith("* |")

@@ -118,26 +118,30 @@ def transfer_table(rows: dict) -> str:
     ----------
     rows : dict
         Airliner label to ``(design, transfer)``: its ``design.json`` and
-        :func:`carried_design`'s result (None for the airliner the design is carried from). The
-        in-sample column is :func:`tied_best`'s count, objective and pitch-target range.
+        :func:`carried_design`'s result (None for the airliner the design is carried from; the
+        column is left out when no row has one). The in-sample column is :func:`tied_best`'s
+        count, objective and pitch-target range.
 
     Returns
     -------
     str
         A Markdown table.
     """
-    lines = ["| airliner | escape_pitch_deg | stall_alpha_deg | in sample: tied for the best | "
-             "P(crash), own design [95 %] | own design - pitch guidance | carried design - own "
-             "design |", "|---|---|---|---|---|---|---|"]
+    carried = any(transfer is not None for _, transfer in rows.values())
+    header = ["airliner", "escape_pitch_deg", "stall_alpha_deg", "in sample: tied for the best",
+              "P(crash), own design [95 %]", "own design - pitch guidance"]
+    header += ["carried design - own design"] if carried else []
+    lines = ["| " + " | ".join(header) + " |", "|---" * len(header) + "|"]
     for label, (design, transfer) in rows.items():
         values, outside = design["design"], design["out_of_sample"]
         low, high = outside["design"]["ci"]
-        carried = "-" if transfer is None else difference_text(transfer["carried_minus_own"])
         ties = tied_best(design)
-        lines.append(f"| {label} | {values['escape_pitch_deg']:.1f} | "
-                     f"{values['stall_alpha_deg']:.1f} | {ties['count']} of {ties['budget']} at "
-                     f"{ties['objective']:.3f}, {ties['low']:.1f}-{ties['high']:.1f} deg | "
-                     f"{outside['design']['p']:.3f} "
-                     f"[{low:.3f}, {high:.3f}] | {difference_text(outside['vs']['pitch'])} | "
-                     f"{carried} |")
+        cells = [label, f"{values['escape_pitch_deg']:.1f}", f"{values['stall_alpha_deg']:.1f}",
+                 f"{ties['count']} of {ties['budget']} at {ties['objective']:.3f}, "
+                 f"{ties['low']:.1f}-{ties['high']:.1f} deg",
+                 f"{outside['design']['p']:.3f} [{low:.3f}, {high:.3f}]",
+                 difference_text(outside["vs"]["pitch"])]
+        if carried:
+            cells.append("-" if transfer is None else difference_text(transfer["carried_minus_own"]))
+        lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines)
