@@ -355,3 +355,36 @@ def test_the_airliners_pitch_target_sweeps_differ_only_in_the_airliner():
         assert sweeps[name].pop("airframe") == airliner["airframe"]
         assert sweeps[name].pop("simulation") == airliner["simulation"]
         assert sweeps[name] == sweeps["b747"]
+
+
+def test_the_design_section_is_the_stored_designs_of_todays_model():
+    import json
+    from pathlib import Path
+
+    from windshear.analyses.design_transfer import tied_best, transfer_table
+    from windshear.study.fingerprint import model_fingerprint
+
+    data = Path(__file__).parent.parent / "docs" / "data"
+    designs = {label: json.loads(path.read_text()) for label, path in (
+        ("747-100", data / "design" / "design_seed1009.json"),
+        ("CV-880M", data / "airliners" / "design" / "cv880m_seed1009_design.json"),
+        ("C-5A", data / "airliners" / "design" / "c5a_seed1009_design.json"))}
+    page = (data.parent / "airliners.md").read_text()
+    assert transfer_table({k: (d, None) for k, d in designs.items()}) in page
+    assert all(d["model_fingerprint"] == model_fingerprint() for d in designs.values())
+    assert all(d["seed"] == 1009 and d["out_of_sample"]["seed"] == 10007 for d in designs.values())
+    # the sentences: one design for all three, the lowest pitch target tried, better than 15 deg
+    chosen = [d["design"] for d in designs.values()]
+    assert chosen[0] == chosen[1] == chosen[2]
+    lowest = min(e["values"]["escape_pitch_deg"] for d in designs.values()
+                 for e in d["evaluations"])
+    assert chosen[0]["escape_pitch_deg"] == lowest
+    text = " ".join(page.split())
+    gain = [f"{-d['out_of_sample']['vs']['pitch']['difference']:.3f}" for d in designs.values()]
+    gains = f"{gain[0]}, {gain[1]} and {gain[2]}"
+    assert f"on every airliner**, by {gains} in P(crash) out of sample" in text
+    assert all(d["out_of_sample"]["vs"]["pitch"]["ci"][1] < 0 for d in designs.values())
+    ties = tied_best(designs["CV-880M"])
+    assert (f"{ties['count']} of the {ties['budget']} candidates crash in none of the "
+            f"{designs['CV-880M']['in_sample']['design']['n']} in-sample escapes, with pitch "
+            f"targets of {ties['low']:.1f}-{ties['high']:.1f} deg") in text and ties["objective"] == 0
