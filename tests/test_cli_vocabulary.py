@@ -18,7 +18,7 @@ DISTRIBUTED = {"mc run", "mc paper", "mc sensitivity", "mc sweep", "mc robustnes
                "mc design", "calibrate hold-gains", "optimal regret"}
 """Long commands whose runs spread over processes or machines: --workers N | --scheduler."""
 RESUMABLE = {"mc run", "mc paper", "mc sensitivity", "mc sweep", "mc robustness", "mc design",
-             "optimal regret", "mc rare"}
+             "optimal regret", "mc rare", "calibrate hold-gains"}
 """Commands that write a study folder piece by piece: --resume, explicit."""
 CONFIGURED = {"mc run", "mc paper", "mc sensitivity", "mc sweep", "mc robustness", "mc rare",
               "mc design"}

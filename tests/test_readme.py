@@ -9,12 +9,18 @@ README = Path(__file__).parent.parent / "README.md"
 
 
 @pytest.mark.slow
-def test_python_snippets_run():
+def test_python_snippets_run(tmp_path, monkeypatch):
     blocks = re.findall(r"```python\n(.*?)```", README.read_text(), flags=re.S)
     assert blocks
+    # the snippets' relative paths as a newcomer's checkout has them, their output kept apart
+    (tmp_path / "examples").symlink_to(README.parent / "examples")
+    monkeypatch.chdir(tmp_path)
+    namespace = {}  # one session, as a newcomer pastes them in turn
     for block in blocks:
-        namespace = {}
         exec(compile(block, str(README), "exec"), namespace)  # noqa: S102 - our own README
+        if "Study.from_toml" in block:
+            assert len(namespace["result"].cases) == 42  # the paper study's cases, 4 samples each
+            assert set(namespace["result"].cases["n_total"]) == {4}
     assert namespace["best"]["h_min_opt_m"] > namespace["result"].summary["h_min_m"]
 
 

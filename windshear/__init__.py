@@ -19,6 +19,7 @@ Specification: Dogan, A. and Kaewchay, K., "Probabilistic Human Pilot Approach: 
 Microburst Escape Maneuver", J. Guidance, Control, and Dynamics 30(2), 2007.
 """
 
+from importlib import import_module
 from importlib.metadata import PackageNotFoundError, version
 
 try:
@@ -26,4 +27,40 @@ try:
 except PackageNotFoundError:  # running from a source tree that is not installed
     __version__ = "0.0.0+unknown"
 
-__all__ = ["__version__"]
+_FRONT_DOOR = {
+    "Study": "windshear.montecarlo.study_result",
+    "StudyResult": "windshear.montecarlo.study_result",
+    "RunOptions": "windshear.montecarlo.study_result",
+    "load_study": "windshear.montecarlo.study_result",
+    "load_config": "windshear.study.config",
+    "paper_study": "windshear.study.config",
+    "ConfigError": "windshear.study.config",
+    "simulate": "windshear.guidance.simulate",
+    "SimulationResult": "windshear.guidance.simulate",
+    "EscapeStrategy": "windshear.guidance.escape_api",
+    "StrategyParameter": "windshear.guidance.escape_api",
+    "load_airframe": "windshear.symbolic.airframe",
+    "Aircraft": "windshear.symbolic.aircraft",
+    "escape_benchmark": "windshear.optimal.strategy_benchmark",
+    "run_sweep": "windshear.analyses.sweep",
+    "run_robustness": "windshear.analyses.robustness",
+    "run_design": "windshear.analyses.design",
+    "run_sensitivity": "windshear.analyses.sensitivity",
+}
+"""The front door (``import windshear as ws``): each name and the module that defines it,
+imported on first use (PEP 562), so that ``import windshear`` and ``windshear --help`` do not
+load CasADi."""
+
+__all__ = ["__version__", *_FRONT_DOOR]
+
+
+def __getattr__(name: str):
+    if name in _FRONT_DOOR:
+        value = getattr(import_module(_FRONT_DOOR[name]), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module 'windshear' has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted(__all__)

@@ -201,19 +201,14 @@ def config_with_strategies(config, names: list, designing: bool = False):
     StudyConfig
         The configuration parsed again.
     """
-    import copy
+    from windshear.study.config import ConfigError
 
-    from windshear.study.config import ConfigError, config_from_dict
-
-    raw = copy.deepcopy(config.raw)
-    if designing:
-        if len(names) != 1:
-            raise UserError("--strategy: a design designs one strategy; give it once")
-        raw.setdefault("design", {})["strategy"] = names[0]
-    else:
-        raw.setdefault("study", {})["strategies"] = list(names)
+    if designing and len(names) != 1:
+        raise UserError("--strategy: a design designs one strategy; give it once")
     try:
-        return config_from_dict(raw)
+        if designing:
+            return config.with_overrides(design_strategy=names[0])
+        return config.with_overrides(strategies=list(names))
     except ConfigError as error:
         raise UserError(str(error)) from None
 
@@ -280,17 +275,12 @@ def config_with_airframe(config, path: str | None):
     -------
     StudyConfig
     """
-    import copy
-
-    from windshear.study.config import ConfigError, config_from_dict
+    from windshear.study.config import ConfigError
 
     if path is None:
         return config
-    raw = copy.deepcopy(config.raw)
-    table = raw.get("airframe") if isinstance(raw.get("airframe"), dict) else {}
-    raw["airframe"] = {**table, "file": path}
     try:
-        return config_from_dict(raw)
+        return config.with_overrides(airframe=path)
     except ConfigError as error:
         raise UserError(f"--airframe: {error}") from None
 

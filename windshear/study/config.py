@@ -263,8 +263,27 @@ class StudyConfig:
                 result.extend((strategy, h_c, pilot_on) for h_c in altitudes)
         return result
 
+    def with_overrides(self, **overrides) -> StudyConfig:
+        """The study with some settings changed as in its file (samples, seed, strategies,
+        airframe, ...: :data:`windshear.study.overrides.OVERRIDES`) and checked again, so that
+        what derives from them follows (:func:`windshear.study.overrides.config_with_overrides`).
+
+        Parameters
+        ----------
+        **overrides
+            Setting name to new value (None: unchanged).
+
+        Returns
+        -------
+        StudyConfig
+            The changed study.
+        """
+        from windshear.study.overrides import config_with_overrides
+
+        return config_with_overrides(self, **overrides)
+
     def replace(self, **changes) -> StudyConfig:
-        """A copy with some fields changed.
+        """A copy with some fields changed (not checked again: :meth:`with_overrides` is).
 
         Parameters
         ----------
