@@ -27,6 +27,7 @@ from windshear.montecarlo.results import read_samples
 from windshear.study.config import StudyConfig
 from windshear.study.executors import LocalExecutor
 from windshear.study.fingerprint import provenance
+from windshear.study.folder_lock import folder_lock
 from windshear.study.interrupt import deferred_interrupt
 from windshear.study.owned_files import claim_role, owned_writer, refuse_foreign, write_owned_json
 from windshear.study.plan import PLAN_FILE, StudyFolderError, claim_folder
@@ -229,10 +230,16 @@ def run_precision_study(config: StudyConfig, target: PrecisionTarget, out_dir, *
     return _run(config, out_dir, target=target, **options)
 
 
-def _run(config: StudyConfig, out_dir, threads: int = 1, chunk_size: int = 100,
-         backend: str = "auto", resume: bool = False, progress: bool = True, executor=None,
-         design=None, target: PrecisionTarget | None = None) -> dict:
-    """The three kinds of study, run alike (:func:`run_study`)."""
+def _run(config: StudyConfig, out_dir, *args, **kwargs) -> dict:
+    """The three kinds of study, run alike (:func:`run_study`), one writer at a time."""
+    with folder_lock(out_dir):
+        return _run_in_folder(config, out_dir, *args, **kwargs)
+
+
+def _run_in_folder(config: StudyConfig, out_dir, threads: int = 1, chunk_size: int = 100,
+                   backend: str = "auto", resume: bool = False, progress: bool = True,
+                   executor=None, design=None, target: PrecisionTarget | None = None) -> dict:
+    """:func:`_run` with the folder's lock held."""
     config = _checked(config, design, target)
     check_still_air_approach(config.airframe, config.settings)
     out_dir = Path(out_dir)

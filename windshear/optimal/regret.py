@@ -34,6 +34,7 @@ from windshear.study.config import StudyConfig
 from windshear.study.executors import LocalExecutor
 from windshear.study.files import atomic_write_text, csv_text
 from windshear.study.fingerprint import provenance
+from windshear.study.folder_lock import folder_lock
 from windshear.study.interrupt import deferred_interrupt
 from windshear.study.owned_files import (
     claim_role,
@@ -258,6 +259,14 @@ def run_regret_study(config: StudyConfig, samples: int, out_dir,
     list of dict
         The rows, in encounter order.
     """
+    with folder_lock(out_dir):
+        return _regret_study_in_folder(config, samples, out_dir, h_c, intervals, progress,
+                                       executor, resume)
+
+
+def _regret_study_in_folder(config: StudyConfig, samples: int, out_dir, h_c: float,
+                            intervals: int, progress: bool, executor, resume: bool) -> list:
+    """:func:`run_regret_study` with the folder's lock held."""
     out = Path(out_dir)
     refuse_foreign(out / name for name in ("regret.csv", "metadata.json", "regret.png"))
     claim_role(out, "regret")
