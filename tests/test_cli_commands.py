@@ -128,6 +128,13 @@ def test_mc_run_and_report(tmp_path, capsys):
     assert main(["mc", "report", str(out), "--json", "--figures", str(figures)]) == 0
     assert json.loads(capsys.readouterr().out)["cases"] == payload["cases"]
     assert any(figures.glob("fig05*.png"))
+    # mc run --figures draws the same figures into DIR/figures, as mc paper does
+    drawn = tmp_path / "drawn"
+    assert main(["mc", "run", str(config), "--out", str(drawn), "--json", "--backend", "vm",
+                 "--figures"]) == 0
+    assert json.loads(capsys.readouterr().out)["cases"] == payload["cases"]
+    assert sorted(p.name for p in (drawn / "figures").glob("*.png")) == sorted(
+        p.name for p in figures.glob("*.png"))
 
 
 def _commands(parser, prefix=()):

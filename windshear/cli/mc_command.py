@@ -94,6 +94,9 @@ def _register_run(sub) -> None:
     run.add_argument("--target-step", type=integer_in(1, 10_000_000), default=100, metavar="N",
                      help="with --target-ci, samples added between checks, 1 to 10^7; a multiple of "
                           "--chunk (default 100)")
+    run.add_argument("--figures", action="store_true",
+                     help="also draw the paper's Figs. 5-10 and 12 into DIR/figures (what 'mc "
+                          "paper' always does)")
     set_handler(run, run_handler)
 
 
@@ -111,7 +114,8 @@ def _register_paper(sub) -> None:
     paper = sub.add_parser("paper", help="the paper's whole study, with its figures",
                            description="Pitch; dive and altitude at h_c = 10..100 m; with and "
                                        "without the pilot: the study examples/paper.toml writes "
-                                       "out (seed 20070301, 500 samples).")
+                                       "out (seed 20070301, 500 samples), with its figures in "
+                                       "DIR/figures: 'mc run examples/paper.toml --figures'.")
     paper.add_argument("config", metavar="CONFIG", nargs="?",
                        help="fly this study instead of the paper's (default: the paper's)")
     _common(paper)
@@ -508,7 +512,8 @@ def run_handler(args) -> int:
             target.stages(config.samples, args.chunk)
         except ValueError as error:
             raise UserError(f"--target-ci/--target-step: {error}") from None
-    return _execute(config, args, target=target)
+    figures = Path(args.out) / "figures" if args.figures else None
+    return _execute(config, args, figures_dir=figures, target=target)
 
 
 def sensitivity_handler(args) -> int:
