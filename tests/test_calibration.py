@@ -116,7 +116,7 @@ def test_identify_chooses_the_most_probable_candidate_and_its_credible_set():
 def test_the_command_reproduces_its_identification_in_process_and_on_a_cluster(tmp_path, capsys,
                                                                                 monkeypatch):
     arguments = ["calibrate", "hold-gains", "--samples", "3", "--seeds", "5", "6",
-                 "--grid-pi", "1,1.5", "--grid-d", "1", "--noise-seeds", "2", "--backend", "vm"]
+                 "--grid-pi", "1,1.5", "--grid-d", "1", "--noise-count", "2", "--backend", "vm"]
     assert main([*arguments, "--threads", "1", "--out", str(tmp_path / "a"), "--json"]) == 0
     first = json.loads(capsys.readouterr().out)
     # the same command again, its chunks on a local Dask cluster: the same numbers

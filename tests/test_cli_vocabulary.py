@@ -153,3 +153,22 @@ def test_the_sweep_help_names_every_axis_it_accepts():
     description = " ".join(COMMANDS["mc sweep"].description.split())
     assert all(axis in description for axis in SWEEP_AXES)
     assert '"STRATEGY.PARAMETER"' in description  # a plug-in's declared parameters
+
+
+@pytest.mark.parametrize("command", sorted(COMMANDS))
+def test_counts_are_named_as_counts(command):
+    """An option that takes how many of something (noise seeds, samples) is not named for the
+    things themselves: ``--noise-count N``, not ``--noise-seeds N`` (kept as an old alias)."""
+    for name, action in _options(COMMANDS[command]).items():
+        if (action.help or "").startswith("how many"):
+            assert name.endswith("-count"), f"{command}: {name} is a count"
+
+
+def test_the_old_count_names_still_work():
+    from windshear.cli.main import build_parser
+
+    parser = build_parser()
+    assert parser.parse_args(["mc", "conclusions", "d", "--fig11-seeds", "3"]).fig11_seeds == 3
+    assert parser.parse_args(["mc", "conclusions", "d", "--fig11-noise-count", "3"]).fig11_seeds == 3
+    assert parser.parse_args(["calibrate", "hold-gains", "--out", "o", "--noise-seeds", "4"]
+                             ).noise_seeds == 4

@@ -62,9 +62,10 @@ def register(subparsers) -> None:
                                                "0.5,0.75,1,1.5,2)")
     hold.add_argument("--grid-d", type=_scales, default=[0.5, 0.75, 1.0, 1.5, 2.0],
                       metavar="S,S,...", help="scales of K_dh, each in [0.05, 20] (default 0.5,0.75,1,1.5,2)")
-    hold.add_argument("--noise-seeds", type=integer_in(1, 1000), default=20,
-                      help="noise realisations of each Fig. 11 encounter per seed, 1 to 1000 "
-                           "(default 20)")
+    hold.add_argument("--noise-count", "--noise-seeds", type=integer_in(1, 1000), default=20,
+                      dest="noise_seeds", metavar="N",
+                      help="how many noise realisations of each Fig. 11 encounter per seed, 1 to "
+                           "1000 (default 20; --noise-seeds is its old name)")
     add_threads_argument(hold, default=None, where="default 2 in-process, 1 per Dask worker")
     add_backend_argument(hold)
     add_out_folder(hold, "calibration.json, hold_gain_posterior.png and tasks/ (each finished "

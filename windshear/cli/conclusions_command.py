@@ -42,9 +42,11 @@ def register(sub) -> None:
     parser.add_argument("--margin", type=float, default=0.05, metavar="M",
                         help="equivalence margin of 'insensitive' and 'statistically the same', "
                              "a difference of probabilities in (0, 0.5) (default 0.05)")
-    parser.add_argument("--fig11-seeds", type=integer_in(0, 10_000), default=20, metavar="N",
-                        help="noise seeds per Fig. 11 encounter, 0 to 10000, flown with each "
-                             "folder's model (default 20; 0 skips Fig. 11)")
+    parser.add_argument("--fig11-noise-count", "--fig11-seeds", type=integer_in(0, 10_000),
+                        default=20, metavar="N", dest="fig11_seeds",
+                        help="how many noise seeds per Fig. 11 encounter, 0 to 10000, flown with "
+                             "each folder's model (default 20; 0 skips Fig. 11; --fig11-seeds is "
+                             "its old name)")
     parser.add_argument("--detail", action="store_true", help="print every part and cell")
     add_threads_argument(parser)
     add_backend_argument(parser)
