@@ -21,8 +21,8 @@ RESUMABLE = {"mc run", "mc paper", "mc sensitivity", "mc sweep", "mc robustness"
              "optimal regret", "mc rare", "calibrate hold-gains"}
 """Commands that write a study folder piece by piece: --resume, explicit."""
 CONFIGURED = {"mc run", "mc paper", "mc sensitivity", "mc sweep", "mc robustness", "mc rare",
-              "mc design"}
-"""mc commands that read a study configuration: a positional CONFIG."""
+              "mc design", "optimal regret"}
+"""Commands that read a study configuration: a positional CONFIG."""
 
 
 def _commands(parser=None, path=()):
@@ -172,3 +172,15 @@ def test_the_old_count_names_still_work():
     assert parser.parse_args(["mc", "conclusions", "d", "--fig11-noise-count", "3"]).fig11_seeds == 3
     assert parser.parse_args(["calibrate", "hold-gains", "--out", "o", "--noise-seeds", "4"]
                              ).noise_seeds == 4
+
+
+def test_regret_takes_its_configuration_as_the_others_do(tmp_path, capsys):
+    from windshear.cli.main import build_parser, main
+
+    parser = build_parser()
+    assert parser.parse_args(["optimal", "regret", "c.toml", "--out", "o"]).config == "c.toml"
+    assert parser.parse_args(["optimal", "regret", "--config", "c.toml", "--out", "o"]
+                             ).config_option == "c.toml"
+    assert main(["optimal", "regret", "a.toml", "--config", "b.toml", "--out",
+                 str(tmp_path / "o")]) == 2
+    assert "CONFIG or --config, not both" in capsys.readouterr().err

@@ -87,9 +87,12 @@ def register(subparsers) -> None:
     add_out_folder(regret, "the regret study", required=True)
     regret.add_argument("--samples", type=integer_in(1, 10000), default=30, metavar="N",
                         help="encounters, 1 to 10000 (default 30)")
-    regret.add_argument("--config", metavar="TOML",
+    regret.add_argument("config", metavar="CONFIG", nargs="?",
                         help="study configuration for the microburst distribution and seed "
                              "(default: the paper study's)")
+    regret.add_argument("--config", metavar="TOML", dest="config_option",
+                        help="CONFIG given by its old option name (the positional is the one "
+                             "way every command names its configuration)")
     add_seed_argument(regret)
     add_strategy_argument(regret, "compare this strategy with the optimum instead of the "
                           "configuration's; repeat it for several", repeat=True)
@@ -197,7 +200,10 @@ def run_regret(args) -> int:
     from windshear.study.config import load_config, paper_study
 
     commanded_altitude_from(args)
-    config = load_config(args.config) if args.config else paper_study()
+    if args.config and args.config_option:
+        raise UserError("give the configuration once: CONFIG or --config, not both")
+    path = args.config or args.config_option
+    config = load_config(path) if path else paper_study()
     config = config_with_airframe(config, args.airframe)
     if args.strategy:
         config = config_with_strategies(config, args.strategy)
