@@ -108,3 +108,54 @@ def test_a_study_says_what_it_flies():
     study = ws.Study(config_from_dict({"study": {"samples": 7, "strategies": ["pitch"],
                                                  "pilot": [True]}}))
     assert repr(study).startswith("Study(7 samples") and "1 case," in repr(study)
+
+
+def _chromium():
+    import shutil
+
+    return shutil.which("chromium") or shutil.which("chromium-browser")
+
+
+def _dom(page, browser):
+    """The page as headless Chromium builds it (the flags the machine's notes give for a
+    closed network)."""
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as profile:
+        run = subprocess.run([browser, "--headless", "--no-sandbox", "--disable-gpu",
+                              "--disable-quic", "--no-first-run",
+                              "--disable-background-networking", "--disable-component-update",
+                              "--disable-sync", f"--user-data-dir={profile}", "--dump-dom",
+                              page.as_uri()], capture_output=True, text=True, timeout=120)
+    assert run.returncode == 0, run.stderr[-2000:]
+    return run.stdout
+
+
+def test_the_html_page_holds_the_table_every_figure_and_the_provenance(small_toml, tmp_path,
+                                                                         capsys):
+    import base64
+    import re
+
+    result = ws.Study.from_toml(small_toml, pilot=[True, False]).run(tmp_path / "s",
+                                                                     options=QUIET)
+    page = result.to_html(tmp_path / "study.html")
+    assert main(["mc", "report", str(tmp_path / "s"), "--html", str(tmp_path / "cli.html"),
+                 "--json"]) == 0
+    text = page.read_text()
+    assert (tmp_path / "cli.html").read_text() == text
+    figures = result.write_figures(tmp_path / "figures")
+    images = re.findall(r'<img alt="([^"]+)" src="data:image/png;base64,([^"]+)"', text)
+    assert sorted(name for name, _ in images) == sorted(p.stem for p in figures) and images
+    assert all(base64.b64decode(data)[:8] == b"\x89PNG\r\n\x1a\n" for _, data in images)
+    assert "http://" not in text and "https://" not in text  # nothing fetched
+    summary = result.case_summaries()[1]
+    low, high = summary["p_crash_ci"]
+    assert f"{summary['p_crash']:.3f} [{low:.3f}, {high:.3f}]" in text
+    assert result.metadata["model_fingerprint"] in text and "seed" in text
+    browser = _chromium()
+    if browser is None:
+        pytest.skip("no Chromium on this machine (.ci/run installs Debian's package)")
+    dom = _dom(page, browser)
+    assert dom.count("<tr>") >= 1 + len(result.case_summaries())
+    assert len(re.findall(r"<img ", dom)) == len(figures)
+    assert 'id="provenance"' in dom

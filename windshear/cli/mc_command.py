@@ -27,6 +27,7 @@ from windshear.cli.common import (
     integer_in,
     name_list,
     output_dir,
+    output_file,
     print_json,
     set_handler,
 )
@@ -106,6 +107,9 @@ def _register_report(sub) -> None:
                                         "(Clopper-Pearson and Anderson-Burstein).")
     report.add_argument("dir", metavar="DIR", help="output folder of 'windshear mc run'")
     report.add_argument("--figures", type=output_dir, metavar="FIGDIR", help="write Figs. 5-10, 12 here")
+    report.add_argument("--html", type=output_file, metavar="FILE",
+                        help="also write the study as one self-contained HTML page (table with "
+                             "limits, figures inline, provenance) that opens without windshear")
     report.add_argument("--json", action="store_true", help="print one JSON object")
     set_handler(report, report_handler)
 
@@ -597,6 +601,12 @@ def report_handler(args) -> int:
         written = write_study_figures(folder / "samples.csv", args.figures, cases)
         print(f"{command_prefix(args)}: wrote {len(written)} figures in {args.figures}: "
               f"{', '.join(Path(f).name for f in written)}", file=sys.stderr)
+    if args.html:
+        from windshear.montecarlo.html_report import study_html
+        from windshear.study.files import atomic_write_text
+
+        atomic_write_text(Path(args.html), study_html(folder / "samples.csv", cases, metadata))
+        print(f"{command_prefix(args)}: wrote {args.html}", file=sys.stderr)
     _emit(cases, metadata, args.json, folder)
     return _no_outcome_status(args, cases)
 

@@ -249,6 +249,32 @@ class StudyResult:
         out_dir = self.folder / "figures" if out_dir is None else Path(out_dir)
         return write_study_figures(self.folder / "samples.csv", out_dir, self.case_summaries())
 
+    def to_html(self, path, conclusions: dict | None = None) -> Path:
+        """Write the study as one self-contained HTML page (the per-case table with limits,
+        the figures inline, the conclusions if given, the provenance), which opens without
+        windshear (:func:`windshear.montecarlo.html_report.study_html`).
+
+        Parameters
+        ----------
+        path : str or pathlib.Path
+            The page to write.
+        conclusions : dict, optional
+            ``mc conclusions``' result (its conclusions.json) to show too.
+
+        Returns
+        -------
+        pathlib.Path
+            The page.
+        """
+        from windshear.montecarlo.html_report import study_html
+        from windshear.study.files import atomic_write_text
+
+        path = Path(path)
+        page = study_html(self.folder / "samples.csv", self.case_summaries(), self.metadata,
+                          conclusions)
+        atomic_write_text(path, page)
+        return path
+
     def __repr__(self) -> str:
         m = self.metadata
         return (f"StudyResult({str(self.folder)!r}: {m['samples']} samples, seed {m['seed']}, "
