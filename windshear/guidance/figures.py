@@ -10,7 +10,7 @@ from windshear.symbolic.plotting import headless_pyplot
 
 
 def history_figure(path, result) -> None:
-    """Altitude, airspeed, pitch and angle of attack of one run with history.
+    """Altitude, airspeed, pitch and angle of attack of one run with history, written to a file.
 
     Parameters
     ----------
@@ -18,6 +18,24 @@ def history_figure(path, result) -> None:
         Image file to write (its suffix names the format).
     result : SimulationResult
         A run simulated with ``history=True``.
+    """
+    plt = headless_pyplot()
+    fig = history_plot(result)
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def history_plot(result):
+    """The figure of :func:`history_figure`, open (for a notebook, or to draw on).
+
+    Parameters
+    ----------
+    result : SimulationResult
+        A run simulated with ``history=True``.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
     """
     plt = headless_pyplot()
     h = result.history
@@ -30,8 +48,7 @@ def history_figure(path, result) -> None:
     axes[-1].set_xlabel("time, s")
     axes[0].set_title(history_title(result), fontsize=9)
     fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    return fig
 
 
 def history_title(result) -> str:

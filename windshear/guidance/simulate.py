@@ -86,6 +86,41 @@ class SimulationResult:
     pilot_seed: int | None = None
     airframe: Airframe | None = None
 
+    def _history(self) -> dict:
+        if self.history is None:
+            raise ValueError("this run kept no time history: simulate(..., history=True)")
+        return self.history
+
+    @property
+    def frame(self):
+        """The time history as a pandas DataFrame, one row per time step (columns named with
+        their units, as :attr:`history`)."""
+        import pandas as pd
+
+        return pd.DataFrame(self._history())
+
+    def plot(self, path=None):
+        """Altitude, airspeed, pitch and angle of attack against time
+        (:func:`windshear.guidance.figures.history_plot`).
+
+        Parameters
+        ----------
+        path : str or pathlib.Path, optional
+            Write the figure there (its suffix names the format) instead of returning it.
+
+        Returns
+        -------
+        matplotlib.figure.Figure or None
+            The figure, when no path is given.
+        """
+        from windshear.guidance.figures import history_figure, history_plot
+
+        self._history()
+        if path is not None:
+            history_figure(path, self)
+            return None
+        return history_plot(self)
+
     def as_dict(self) -> dict:
         """Summary with what reproduces it: inputs, seed, time step, package versions.
 
