@@ -17,3 +17,36 @@ encounter, m (windshear's choice; the paper gives only the means)."""
 DEFAULT_COMMANDED_ALTITUDE_M = 40.0
 """h_c of dive and altitude guidance when none is given, m: the paper's Fig. 4 encounter and
 its Fig. 6 dive case."""
+COMMANDED_ALTITUDE_RANGE_M = (0.0, 1000.0)
+"""Allowed h_c, m: (0, 1000], open below (an altitude of 0 is the runway). The one home of the
+range: the study's ``commanded_altitudes_m``, ``--hc`` and ``simulate(h_c=...)`` all check it."""
+MICROBURST_RANGES = {"f_r": (0.0, 10.0), "f_h": (0.0, 10.0), "D_m": (100.0, 10000.0),
+                     "x_c_m": (-100_000.0, 100_000.0), "y_c_m": (-100_000.0, 100_000.0)}
+"""Range the simulator accepts for the intensities (dimensionless), the diameter (m) and the
+centre (m): within 100 km of the threshold, where the approach (which starts 3.4 km out) can
+still meet its winds; farther, its wind is nil, and a centre of 1e300 m overflows the model.
+The one home of these ranges: the simulator, the command line's options and their help, and
+the study's distributions (which must lie inside them) all read them here."""
+
+
+def check_commanded_altitude(h_c: float, what: str = "h_c") -> float:
+    """h_c if it lies in :data:`COMMANDED_ALTITUDE_RANGE_M`, else ValueError naming it.
+
+    Parameters
+    ----------
+    h_c : float
+        Commanded altitude, m.
+    what : str
+        Its name in the message (a strategy's, an option's).
+
+    Returns
+    -------
+    float
+        h_c.
+    """
+    import math
+
+    low, high = COMMANDED_ALTITUDE_RANGE_M
+    if not (isinstance(h_c, (int, float)) and math.isfinite(h_c) and low < h_c <= high):
+        raise ValueError(f"{what} = {h_c!r} is out of range; allowed ({low:g}, {high:g}] m")
+    return float(h_c)

@@ -10,7 +10,12 @@ import sys
 from pathlib import Path
 
 from windshear.base.backends import BACKENDS
-from windshear.base.encounter import DEFAULT_COMMANDED_ALTITUDE_M, DEFAULT_MICROBURST
+from windshear.base.encounter import (
+    COMMANDED_ALTITUDE_RANGE_M,
+    DEFAULT_COMMANDED_ALTITUDE_M,
+    DEFAULT_MICROBURST,
+    MICROBURST_RANGES,
+)
 from windshear.base.ranges import MAX_SEED
 
 
@@ -396,25 +401,24 @@ def executor_from(args):
         raise UserError(f"cannot use the Dask cluster: {error}") from None
 
 
+MICROBURST_OPTIONS = (("--fr", "f_r", "radial intensity", "", {}),
+                      ("--fh", "f_h", "downdraft intensity", "", {}),
+                      ("--D", "D_m", "diameter of the peak-outflow ring", " m",
+                       {"metavar": "M", "dest": "diameter"}),
+                      ("--xc", "x_c_m", "centre along the approach from the threshold", " m",
+                       {"metavar": "M"}),
+                      ("--yc", "y_c_m", "lateral offset of the centre", " m", {"metavar": "M"}))
+"""The microburst's options: option, parameter, what it is, unit, argparse keywords."""
+
+
 def add_microburst_arguments(parser) -> None:
-    """--fr --fh --D --xc --yc: the microburst parameters of eq. (26), defaults at the means (28)."""
-    f_r, f_h, diameter, x_c, y_c = DEFAULT_MICROBURST
-    parser.add_argument("--fr", type=finite_float, default=f_r,
-                        help=f"radial intensity, 0 to 10 (default {f_r:g})")
-    parser.add_argument("--fh", type=finite_float, default=f_h,
-                        help=f"downdraft intensity, 0 to 10 (default {f_h:g})")
-    parser.add_argument("--D", type=finite_float, default=diameter, metavar="M", dest="diameter",
-                        help=f"diameter of the peak-outflow ring, 100 to 10000 m "
-                             f"(default {diameter:g})")
-    parser.add_argument("--xc", type=finite_float, default=x_c, metavar="M",
-                        help=f"centre along the approach from the threshold, m, any finite value "
-                             f"(default {x_c:g})")
-    parser.add_argument("--yc", type=finite_float, default=y_c, metavar="M",
-                        help=f"lateral offset of the centre, m, any finite value (default {y_c:g})")
-
-
-COMMANDED_ALTITUDE_RANGE_M = (0.0, 1000.0)
-"""Allowed h_c, m: (0, 1000], as in a study's commanded_altitudes_m."""
+    """--fr --fh --D --xc --yc: the microburst parameters of eq. (26), defaults at the means (28),
+    ranges those of :data:`windshear.base.encounter.MICROBURST_RANGES`."""
+    for (option, name, what, unit, keywords), default in zip(MICROBURST_OPTIONS,
+                                                             DEFAULT_MICROBURST):
+        low, high = MICROBURST_RANGES[name]
+        parser.add_argument(option, type=finite_float, default=default, **keywords,
+                            help=f"{what}, {low:g} to {high:g}{unit} (default {default:g})")
 
 
 def add_commanded_altitude_argument(parser) -> None:

@@ -10,6 +10,7 @@ import math
 import casadi as ca
 import numpy as np
 
+from windshear.base.encounter import MICROBURST_RANGES, check_commanded_altitude
 from windshear.base.ranges import check_number
 from windshear.guidance.closed_loop import PARAMETER_LAYOUT, ClosedLoop
 from windshear.guidance.escape_api import EscapeStrategy
@@ -21,12 +22,6 @@ from windshear.symbolic.dryden import N_TURBULENCE_STATES
 from windshear.symbolic.microburst import PARAMETER_NAMES
 from windshear.symbolic.states import OUTPUT_INDEX
 from windshear.symbolic.trim import trim_glide_path
-
-MICROBURST_RANGES = {"f_r": (0.0, 10.0), "f_h": (0.0, 10.0), "D_m": (100.0, 10000.0),
-                     "x_c_m": (-100_000.0, 100_000.0), "y_c_m": (-100_000.0, 100_000.0)}
-"""Range the simulator accepts for the intensities (dimensionless), the diameter (m) and the
-centre (m): within 100 km of the threshold, where the approach (which starts 3.4 km out) can
-still meet its winds; farther, its wind is nil, and a centre of 1e300 m overflows the model."""
 
 UNUSED_COMMANDED_ALTITUDE_M = 1.0
 """Placeholder h_c of pitch guidance, which has none (see :func:`run_parameters`)."""
@@ -230,8 +225,8 @@ def run_parameters(strategy: EscapeStrategy, h_c: float, microburst, pilot: Pilo
         code = PAPER_STRATEGIES.index(strategy)
     if not strategy.needs_commanded_altitude:
         h_c = UNUSED_COMMANDED_ALTITUDE_M
-    elif not (math.isfinite(h_c) and h_c > 0.0):
-        raise ValueError(f"h_c = {h_c!r} must be a positive number of metres for {strategy.label}")
+    else:
+        check_commanded_altitude(h_c, f"h_c of {strategy.label}")
     steps = int(round(used.reaction_delay_s / settings.time_step_s))
     clipped = steps > settings.register_length - 1
     observation_variance = (used.altitude_noise_variance_m2 if strategy.observes == "altitude"

@@ -7,12 +7,15 @@ Summary-only runs fold the step over time and never build the history.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from windshear.base.encounter import DEFAULT_COMMANDED_ALTITUDE_M, DEFAULT_MICROBURST
+from windshear.base.encounter import (
+    DEFAULT_COMMANDED_ALTITUDE_M,
+    DEFAULT_MICROBURST,
+    check_commanded_altitude,
+)
 from windshear.base.provenance import provenance
 from windshear.guidance.closed_loop import ClosedLoop
 from windshear.guidance.compiled_run import compiled_loop
@@ -245,8 +248,7 @@ def simulate(strategy="pitch", h_c: float = DEFAULT_COMMANDED_ALTITUDE_M, microb
         The run's inputs, summary and (with ``history``) its time histories.
     """
     strategy = parse_strategy(strategy)
-    if not (isinstance(h_c, (int, float)) and math.isfinite(h_c) and h_c > 0.0):
-        raise ValueError(f"h_c = {h_c!r} must be a positive number of metres")
+    h_c = check_commanded_altitude(h_c)
     microburst = validate_microburst(microburst)
     if isinstance(pilot, str):
         if pilot not in ("mean", "none"):

@@ -13,11 +13,13 @@ the same window as the optimum's. Regret = optimal h_min minus the strategy's h_
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
-from windshear.base.encounter import DEFAULT_COMMANDED_ALTITUDE_M, DEFAULT_MICROBURST
+from windshear.base.encounter import (
+    DEFAULT_COMMANDED_ALTITUDE_M,
+    DEFAULT_MICROBURST,
+    check_commanded_altitude,
+)
 from windshear.guidance.lateral import aileron_command, rudder_command
 from windshear.guidance.run_setup import validate_microburst
 from windshear.guidance.settings import GuidanceSettings
@@ -198,8 +200,7 @@ def escape_benchmark(microburst=DEFAULT_MICROBURST, h_c: float = DEFAULT_COMMAND
         ``optimal`` holds the :class:`windshear.optimal.escape.OptimalEscape` itself.
     """
     microburst = validate_microburst(microburst)
-    if not (math.isfinite(h_c) and h_c > 0.0):
-        raise ValueError(f"h_c = {h_c!r} must be a positive number of metres")
+    h_c = check_commanded_altitude(h_c)
     settings = settings if settings is not None else GuidanceSettings()
     airframe = airframe if airframe is not None else load_airframe()
     start, horizon, guess, _ = escape_start_and_guess(microburst, intervals, settings, airframe)

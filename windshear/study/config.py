@@ -9,15 +9,16 @@ import math
 from dataclasses import dataclass, field
 
 from windshear.base.encounter import (
+    COMMANDED_ALTITUDE_RANGE_M,
     DEFAULT_COMMANDED_ALTITUDE_M,
     DEFAULT_MICROBURST,
     MICROBURST_HALF_RANGES,
+    MICROBURST_RANGES,
 )
 from windshear.base.ranges import MAX_SEED, check_number
 from windshear.base.toml_file import read_toml
 from windshear.base.units import KNOT_M_S
 from windshear.guidance.pilot import TABLE_1
-from windshear.guidance.run_setup import MICROBURST_RANGES
 from windshear.guidance.settings import CHOICE_SETTINGS, GuidanceSettings
 from windshear.guidance.strategies import (
     PAPER_STRATEGIES,
@@ -379,7 +380,7 @@ def _lower_end(distribution) -> float:
 MICROBURST_BOUNDS = {**MICROBURST_RANGES, "x_c_m": (-20000.0, 20000.0),
                      "y_c_m": (-20000.0, 20000.0)}
 """Where each microburst distribution must lie: a uniform's [low, high], a Rayleigh's shift and
-mean (the simulator's own range of microburst, :func:`windshear.guidance.run_setup.validate_microburst`;
+mean (the simulator's own range of microburst, :data:`windshear.base.encounter.MICROBURST_RANGES`;
 the centre within 20 km of the threshold)."""
 UNCERTAIN_BOUNDS = {"hold_gain_scale_pi": (0.0, 10.0), "hold_gain_scale_d": (0.0, 10.0),
                     "stall_alpha_deg": (0.0, 30.0), "engine_time_scale": (0.0, 10.0)}
@@ -675,7 +676,8 @@ def _study_cases(study: dict, parameter_tables: dict) -> dict:
     altitudes = study.get("commanded_altitudes_m", [10, 20, 30, 40, 50, 60, 70, 80, 90, 100])
     if not isinstance(altitudes, list) or not altitudes:
         _fail("study.commanded_altitudes_m", altitudes, "must be a non-empty list of metres")
-    altitudes = tuple(float(_number("study.commanded_altitudes_m[]", h, low=0.0, high=1000.0,
+    low, high = COMMANDED_ALTITUDE_RANGE_M
+    altitudes = tuple(float(_number("study.commanded_altitudes_m[]", h, low=low, high=high,
                                     low_open=True)) for h in altitudes)
     pilot_cases = study.get("pilot", [True, False])
     if not isinstance(pilot_cases, list) or not pilot_cases or not all(
