@@ -33,8 +33,16 @@ from windshear.symbolic.aircraft import Aircraft
 from windshear.symbolic.airframe import Airframe
 from windshear.symbolic.trim import trim_glide_path
 
-__all__ = ["SWAPPED_PROPERTIES", "property_swaps", "property_table", "property_values",
-           "static_margin", "trim_angle_of_attack_rad"]
+__all__ = [
+    "PROPERTY_LABELS",
+    "SWAPPED_PROPERTIES",
+    "TRIM_ALTITUDE_M",
+    "property_swaps",
+    "property_table",
+    "property_values",
+    "static_margin",
+    "trim_angle_of_attack_rad",
+]
 
 SWAPPED_PROPERTIES = ("wing_loading", "thrust_to_weight", "pitch_stiffness", "lift_slope",
                       "inertia", "approach_speed")

@@ -9,6 +9,16 @@ airliner and a verdict that differs between two columns differs on the same enco
 
 from __future__ import annotations
 
+__all__ = [
+    "verdict_rows",
+    "verdict_table",
+    "part_verdict_table",
+    "beyond_data_table",
+    "pooled_crash_table",
+    "pooled_proportion_text",
+    "part_table",
+]
+
 
 def verdict_rows(conclusions: dict) -> list:
     """One row per conclusion: its id, statement and each airliner's pooled verdict.

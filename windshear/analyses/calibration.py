@@ -40,6 +40,32 @@ from windshear.guidance.pilot import PilotParameters
 from windshear.guidance.strategies import ALTITUDE, DIVE, PITCH
 from windshear.study.sampling import draw_sample
 
+__all__ = [
+    "REFERENCE_GAINS",
+    "FIG11_ENCOUNTERS",
+    "FIG11_H_C_M",
+    "FIG11_PILOT_CRASHES",
+    "FIG6_TARGETS",
+    "FIG6_GAIN_FREE",
+    "FIG10_ALTITUDES_M",
+    "SWEEP_ALTITUDES_M",
+    "FIG11_NOISE_TAG",
+    "Candidate",
+    "reference_settings",
+    "fig11_samples",
+    "fig11_noise_seeds",
+    "candidate_statistics",
+    "deviance",
+    "case_record",
+    "identify",
+    "gain_free_targets",
+    "grid",
+    "CalibrationTask",
+    "task_config",
+    "run_task",
+    "run_identification",
+]
+
 REFERENCE_GAINS = {"hold_kp_rad_m": 0.01, "hold_kd_rad_s_m": 0.04, "hold_ki_rad_m_s": 0.001}
 """The gains the scales multiply: windshear 0.1's defaults, chosen by hand (soft, stable)."""
 

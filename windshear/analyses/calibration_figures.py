@@ -9,6 +9,8 @@ import numpy as np
 from windshear.study.owned_files import save_owned_figure
 from windshear.symbolic.plotting import headless_pyplot
 
+__all__ = ["gain_posterior_figure"]
+
 
 def _posterior_map(ax, identification: dict, grid_pi: list, grid_d: list, title: str):
     weights = np.full((len(grid_d), len(grid_pi)), np.nan)

@@ -41,6 +41,25 @@ from windshear.analyses.hypotheses import (
     matches_published,
 )
 
+__all__ = [
+    "CONFIDENCE",
+    "EQUIVALENCE_MARGIN",
+    "PAPER_RUNS",
+    "PAPER_ROUNDING",
+    "FIG6",
+    "make_part",
+    "conclusion_a",
+    "conclusion_b",
+    "conclusion_c",
+    "conclusion_d",
+    "conclusion_e",
+    "conclusion_f",
+    "fig6_values",
+    "CONCLUSIONS",
+    "roll_up",
+    "check_study",
+]
+
 CONFIDENCE = 0.95
 EQUIVALENCE_MARGIN = 0.05
 """The largest difference in a probability that "insensitive" or "statistically the same" allows."""

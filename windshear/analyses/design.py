@@ -36,6 +36,20 @@ from windshear.study.fingerprint import provenance
 from windshear.study.owned_files import claim_role, refuse_foreign, write_owned_json
 from windshear.study.plan import StudyFolderError
 
+__all__ = [
+    "LOW_PASS_M",
+    "designed_case",
+    "candidate_config",
+    "risk",
+    "candidate_folder",
+    "evaluate",
+    "optimise",
+    "best",
+    "compare",
+    "run_design",
+    "design_markdown",
+]
+
 LOW_PASS_M = 15.0
 """The height of objective "p_h_min_below_15m", m: a lost aircraft counts as below it."""
 

@@ -10,6 +10,8 @@ import numpy as np
 from windshear.study.owned_files import save_owned_figure
 from windshear.symbolic.plotting import headless_pyplot
 
+__all__ = ["design_figure"]
+
 
 def design_figure(result: dict, path) -> Path:
     """Draw ``design.json``'s content in two panels.

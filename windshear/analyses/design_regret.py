@@ -23,6 +23,8 @@ from windshear.study.config import config_from_dict
 from windshear.study.sampling import draw_sample
 from windshear.study.strategy_axes import with_strategy_values
 
+__all__ = ["regret_study_config", "compared_strategies", "design_regret"]
+
 
 def regret_study_config(folder: Path):
     """The configuration (with its seed) a regret study folder was run with.

@@ -25,6 +25,19 @@ from windshear.guidance.layout import Layout
 from windshear.guidance.outcome import climb_rate_m_s, undecided_mask
 from windshear.symbolic.microburst_models import model_function
 
+__all__ = [
+    "SUMMARY_BLOCKS",
+    "OUTCOME_BLOCKS",
+    "Rule",
+    "DEFAULT_RULES",
+    "period_trajectories",
+    "last_change",
+    "rule_mask",
+    "wind_speed_m_s",
+    "case_tally",
+    "merge_tallies",
+]
+
 SUMMARY_BLOCKS = ("h_min_m", "t_h_min_s", "v_min_m_s", "alpha_max_rad", "stall_triggered",
                   "crashed", "left_envelope", "landed")
 """The state blocks a run's summary is read from (:mod:`windshear.guidance.outcome`)."""

@@ -21,6 +21,8 @@ from windshear.analyses.hypotheses import proportion_side
 from windshear.guidance.outcome import lost
 from windshear.guidance.strategies import ALTITUDE
 
+__all__ = ["fly_fig11", "fig11_conclusion"]
+
 
 def fly_fig11(runner, seeds: list) -> dict:
     """Crashes of each encounter with and without the pilot, over the noise seeds.

@@ -32,6 +32,20 @@ import math
 import numpy as np
 from scipy import stats
 
+__all__ = [
+    "PAPER_RUNS",
+    "ROUNDING_VARIANCE",
+    "CREDIBLE_MASS",
+    "moments",
+    "pool",
+    "fig6_deviance",
+    "slope_weights",
+    "fig10_deviance",
+    "fig11_deviance",
+    "posterior",
+    "credible_set",
+]
+
 PAPER_RUNS = 500
 """Runs behind each of the paper's estimates (Sec. VI: about 500 per strategy and h_c)."""
 ROUNDING_VARIANCE = 0.005 ** 2 / 3.0

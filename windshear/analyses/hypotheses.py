@@ -27,6 +27,16 @@ from windshear.montecarlo.statistics import (
     paired_difference,
 )
 
+__all__ = [
+    "StudyCases",
+    "describe",
+    "less_likely",
+    "equivalent",
+    "larger_effect",
+    "matches_published",
+    "proportion_side",
+]
+
 HOLDS, CONTRADICTED, INCONCLUSIVE = "holds", "contradicted", "inconclusive"
 
 

@@ -18,6 +18,18 @@ from windshear.symbolic.aircraft import Aircraft
 from windshear.symbolic.modal_reference import ReferenceCondition, reference_condition
 from windshear.symbolic.modes import AirframeModes, airframe_modes, modes_from_blocks
 
+__all__ = [
+    "MODE_QUANTITIES",
+    "LONGITUDINAL_ROWS",
+    "LATERAL_ROWS",
+    "mode_rows",
+    "modal_comparison",
+    "modal_attribution",
+    "with_source_inertia",
+    "modes_table",
+    "attribution_table",
+]
+
 MODE_QUANTITIES = (
     ("short period", "omega_rad_s", lambda m: m.short_period.omega_rad_s),
     ("short period", "zeta", lambda m: m.short_period.zeta),

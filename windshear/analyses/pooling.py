@@ -275,5 +275,13 @@ def pooled_conclusions(frames: dict, confidence: float = CONFIDENCE,
     return per_seed, pooled
 
 
-__all__ = ["PoolingError", "cell_heterogeneity", "cell_moments", "check_poolable",
-           "conclusion_heterogeneity", "pooled_conclusions", "pooled_frame"]
+__all__ = [
+    "IGNORED_FIELDS",
+    "cell_heterogeneity",
+    "cell_moments",
+    "check_poolable",
+    "conclusion_heterogeneity",
+    "pooled_conclusions",
+    "pooled_frame",
+    "PoolingError",
+]

@@ -12,6 +12,18 @@ from scipy import stats
 
 from windshear.analyses.qmc_gain import QUANTITIES
 
+__all__ = [
+    "QUANTITY_LABELS",
+    "ratio_summary",
+    "qmc_markdown",
+    "qmc_below_text",
+    "rare_validation_markdown",
+    "group_coverage",
+    "rare_validation_text",
+    "rare_markdown",
+    "rare_efficiency_text",
+]
+
 QUANTITY_LABELS = {"p_crash": "P(crash)", "p_h_min_below_40m": "P(h_min < 40 m)",
                    "h_min_median_m": "median h_min"}
 

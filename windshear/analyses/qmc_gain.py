@@ -21,6 +21,8 @@ from windshear.montecarlo.report import case_masks
 from windshear.montecarlo.results import read_samples
 from windshear.montecarlo.statistics import variance_ratio
 
+__all__ = ["QUANTITIES", "block_estimates", "compare_studies"]
+
 QUANTITIES = ("p_crash", "p_h_min_below_40m", "h_min_median_m")
 """The estimates compared."""
 

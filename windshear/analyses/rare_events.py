@@ -57,6 +57,23 @@ from windshear.study.interrupt import deferred_interrupt
 from windshear.study.sampling import draw_pilot, draw_sample
 from windshear.symbolic.microburst import PARAMETER_NAMES
 
+__all__ = [
+    "DIMENSION",
+    "MIN_CHAINS_PER_LEVEL",
+    "PLATEAU_TIE_BREAK_M_PER_S",
+    "CrashLimitState",
+    "BatchTask",
+    "fly_batch",
+    "subset_simulation",
+    "last_level_all_failures",
+    "rare_crash_probability",
+    "RARE_STOP_MESSAGE",
+    "one_repetition",
+    "repetitions_mean",
+    "check_subset_settings",
+    "unusable_because",
+]
+
 DIMENSION = 10
 """Inputs of the limit state: 5 microburst, 5 pilot parameters."""
 MIN_CHAINS_PER_LEVEL = 10

@@ -26,6 +26,8 @@ from windshear.study.plan import (
     short_value,
 )
 
+__all__ = ["RESULT_FILE", "rare_plan", "kept_repetitions", "partial_record"]
+
 RESULT_FILE = "rare.json"
 """What ``mc rare --out DIR`` writes into DIR."""
 

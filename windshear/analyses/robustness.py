@@ -31,6 +31,19 @@ from windshear.study.files import csv_text
 from windshear.study.fingerprint import provenance
 from windshear.study.owned_files import claim_role, refuse_foreign, write_owned_json, write_owned_text
 
+__all__ = [
+    "PAIR_COLUMNS",
+    "robustness_variants",
+    "strategy_pairs",
+    "verdict",
+    "variant_pairs",
+    "variant_pilot_effects",
+    "ranking",
+    "conclusions",
+    "run_robustness",
+    "pair_rows",
+]
+
 PAIR_COLUMNS = ("variant", "pilot", "h_c_m", "strategy_a", "strategy_b", "n", "p_crash_a",
                 "p_crash_b", "difference", "ci_low", "ci_high", "verdict", "vs_base")
 """Columns of ``pairs.csv``: one row per variant, pilot setting, h_c and pair of strategies

@@ -7,6 +7,8 @@ from pathlib import Path
 from windshear.study.owned_files import save_owned_figure
 from windshear.symbolic.plotting import headless_pyplot
 
+__all__ = ["STRATEGY_STYLE", "robustness_figures"]
+
 STRATEGY_STYLE = {"pitch": ("tab:blue", "s"), "dive": ("tab:green", "o"),
                   "altitude": ("tab:red", "^")}
 

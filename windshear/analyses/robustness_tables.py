@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import math
 
+__all__ = ["case_table", "verdict_table", "robustness_markdown"]
+
 
 def _p(case) -> str:
     low, high = case["p_crash_ci"]

@@ -41,6 +41,21 @@ from windshear.study.owned_files import (
     write_owned_text,
 )
 
+__all__ = [
+    "INDEX_COLUMNS",
+    "imprecise",
+    "PAWN_SLICES",
+    "salib_problem",
+    "sobol_indices",
+    "pawn_critical_value",
+    "moment_free_indices",
+    "case_indices",
+    "study_indices",
+    "index_rows",
+    "run_sensitivity",
+    "write_design_csv",
+]
+
 INDEX_COLUMNS = ("strategy", "h_c_m", "pilot", "response", "measure", "factor", "value",
                  "ci_low", "ci_high", "imprecise", "critical", "n")
 """Columns of ``indices.csv``: one row per case, response, measure and factor (limits empty

@@ -29,6 +29,21 @@ from windshear.study.config import PILOT_FIELDS, StudyConfig
 from windshear.study.sampling import draw_sample
 from windshear.symbolic.microburst import PARAMETER_NAMES
 
+__all__ = [
+    "METHODS",
+    "Factor",
+    "study_factors",
+    "BLOCK_BASE_SAMPLES",
+    "MIN_BASE_SAMPLES",
+    "RELIABLE_BASE_SAMPLES",
+    "saltelli_unit_rows",
+    "unit_rows",
+    "design_bytes",
+    "physical_memory_bytes",
+    "SensitivityDesign",
+    "run_parameter_overrides",
+]
+
 METHODS = ("sobol", "delta", "pawn")
 """Sensitivity measures of h_min: Sobol' first-order and total indices (Saltelli design),
 Borgonovo's delta or PAWN (Latin hypercube design). The crash indicator always gets PAWN."""

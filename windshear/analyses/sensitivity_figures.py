@@ -15,6 +15,8 @@ import numpy as np
 from windshear.study.owned_files import save_owned_figure
 from windshear.symbolic.plotting import headless_pyplot
 
+__all__ = ["FIGURE_H_C_M", "GROUP_COLOURS", "chosen_cases", "sensitivity_figure"]
+
 FIGURE_H_C_M = 40.0
 """Commanded altitude of the dive and altitude-guidance bars (the nearest the study has), m."""
 

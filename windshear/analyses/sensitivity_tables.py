@@ -6,6 +6,19 @@ this module renders from the stored results, so a rerun changes the page's numbe
 
 from __future__ import annotations
 
+__all__ = [
+    "FACTOR_LABELS",
+    "SHORT_LABELS",
+    "case_label",
+    "half_width",
+    "index_cell",
+    "pawn_text",
+    "st_markdown",
+    "precision_text",
+    "left_out_text",
+    "pilot_share_text",
+]
+
 FACTOR_LABELS = {
     "f_r": "f_r", "f_h": "f_h", "D_m": "D", "x_c_m": "x_c", "y_c_m": "y_c",
     "reaction_delay_s": "reaction delay tau", "neuromuscular_lag_s": "neuromuscular lag tau_N",

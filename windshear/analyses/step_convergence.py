@@ -14,6 +14,8 @@ import numpy as np
 from windshear.guidance.outcome import lost
 from windshear.montecarlo.statistics import paired_difference
 
+__all__ = ["CASE_KEYS", "compare_runs"]
+
 CASE_KEYS = ["strategy", "h_c_m", "pilot"]
 
 

@@ -21,6 +21,8 @@ from windshear.guidance.settings import GuidanceSettings
 from windshear.symbolic.aircraft import Aircraft
 from windshear.symbolic.trim import trim_glide_path
 
+__all__ = ["rk4_amplification", "fast_modes", "fastest_modes_table", "RK4_REAL_AXIS_LIMIT"]
+
 
 def rk4_amplification(z):
     """RK4's amplification factor R(z) for ``x' = lambda x``, z = lambda dt (complex allowed).

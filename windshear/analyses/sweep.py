@@ -22,6 +22,8 @@ from windshear.study.files import csv_text
 from windshear.study.fingerprint import provenance
 from windshear.study.owned_files import claim_role, refuse_foreign, write_owned_json, write_owned_text
 
+__all__ = ["SWEEP_COLUMNS", "sweep_variants", "run_sweep", "best_variants", "sweep_rows"]
+
 SWEEP_COLUMNS = ("variant", "axis_values", "strategy", "h_c_m", "pilot", "n", "p_crash",
                  "p_crash_ci_low", "p_crash_ci_high", "vs_base", "vs_base_ci_low",
                  "vs_base_ci_high", "paired_n")

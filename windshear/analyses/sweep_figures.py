@@ -7,6 +7,8 @@ from pathlib import Path
 from windshear.study.owned_files import save_owned_figure
 from windshear.symbolic.plotting import headless_pyplot
 
+__all__ = ["sweep_figure"]
+
 
 def sweep_figure(summary: dict, path) -> Path:
     """Draw ``sweep.json``'s content: one line per case against the first axis (or the variant

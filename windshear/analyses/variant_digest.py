@@ -14,8 +14,16 @@ from __future__ import annotations
 
 from windshear.montecarlo.pairing import pooled_paired, pooled_text
 
-__all__ = ["KEPT_CASE_FIELDS", "against_base_table", "pooled_against_base",
-           "robustness_digest", "sweep_digest", "sweep_point_name", "variant_studies"]
+__all__ = [
+    "KEPT_CASE_FIELDS",
+    "PROVENANCE",
+    "against_base_table",
+    "pooled_against_base",
+    "robustness_digest",
+    "sweep_digest",
+    "sweep_point_name",
+    "variant_studies",
+]
 
 KEPT_CASE_FIELDS = ("strategy", "h_c_m", "pilot", "n", "n_total", "n_failed", "n_no_trim",
                     "n_undecided", "n_beyond_aero_data", "crashes", "p_crash", "p_crash_ci",

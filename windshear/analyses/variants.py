@@ -18,6 +18,14 @@ from windshear.montecarlo.report import streamed_case_summaries
 from windshear.montecarlo.results import iter_case_tables
 from windshear.study.config import StudyConfig
 
+__all__ = [
+    "SAME_ENCOUNTERS",
+    "table_case",
+    "check_common_encounters",
+    "pair_with_base",
+    "run_variants",
+]
+
 SAME_ENCOUNTERS = ("seed", "samples", "sampling", "scramblings")
 """What every variant must share with the base for its runs to pair with the base's."""
 

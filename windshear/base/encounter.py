@@ -9,6 +9,15 @@ and the command line's defaults are these values (tests/test_encounter.py).
 
 from __future__ import annotations
 
+__all__ = [
+    "DEFAULT_MICROBURST",
+    "MICROBURST_HALF_RANGES",
+    "DEFAULT_COMMANDED_ALTITUDE_M",
+    "COMMANDED_ALTITUDE_RANGE_M",
+    "MICROBURST_RANGES",
+    "check_commanded_altitude",
+]
+
 DEFAULT_MICROBURST = (2.0, 2.0, 2000.0, -1500.0, 0.0)
 """[f_r, f_h, D_m, x_c_m, y_c_m] of eq. (26) at the means of eq. (28)."""
 MICROBURST_HALF_RANGES = {"D_m": 1000.0, "x_c_m": 1000.0, "y_c_m": 500.0}

@@ -14,6 +14,8 @@ import subprocess
 from importlib.metadata import PackageNotFoundError, version
 from pathlib import Path
 
+__all__ = ["CORE_PACKAGES", "package_version", "git_commit", "configuration_sha256", "provenance"]
+
 CORE_PACKAGES = ("windshear", "casadi", "numpy")
 """Packages whose versions every result records."""
 

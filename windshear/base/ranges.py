@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import math
 
+__all__ = ["MAX_SEED", "range_text", "check_number"]
+
 MAX_SEED = 2**63 - 1
 """Largest seed accepted, from a TOML file as from ``--seed`` (the largest signed 64-bit integer)."""
 

@@ -5,6 +5,8 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
+__all__ = ["read_toml"]
+
 if sys.version_info >= (3, 11):
     import tomllib
 else:  # pragma: no cover

@@ -6,6 +6,19 @@ of the data sources into SI; each is exact by definition unless noted.
 
 import math
 
+__all__ = [
+    "FOOT_M",
+    "INCH_M",
+    "POUND_MASS_KG",
+    "STANDARD_GRAVITY_M_S2",
+    "POUND_FORCE_N",
+    "SLUG_KG",
+    "SLUG_FT2_KG_M2",
+    "KNOT_M_S",
+    "deg2rad",
+    "rad2deg",
+]
+
 FOOT_M = 0.3048
 """One international foot in metres."""
 INCH_M = 0.0254

@@ -17,6 +17,8 @@ from windshear.cli.common import (
     set_handler,
 )
 
+__all__ = ["register", "MAX_POLAR_POINTS", "run_polar", "run_modes"]
+
 
 def register(subparsers) -> None:
     commands = command_group(subparsers, "airframe", "inspect the airframe data",

@@ -24,6 +24,8 @@ from windshear.cli.common import (
 )
 from windshear.study.fingerprint import provenance
 
+__all__ = ["register", "run_hold_gains"]
+
 
 def _scales(text: str) -> list:
     import argparse

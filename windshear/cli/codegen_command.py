@@ -15,6 +15,8 @@ from windshear.cli.common import (
     set_handler,
 )
 
+__all__ = ["register", "run"]
+
 
 def register(subparsers) -> None:
     parser = subparsers.add_parser(

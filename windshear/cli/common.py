@@ -18,6 +18,47 @@ from windshear.base.encounter import (
 )
 from windshear.base.ranges import MAX_SEED
 
+__all__ = [
+    "UserError",
+    "input_errors",
+    "command_group",
+    "finite_float",
+    "name_list",
+    "integer_in",
+    "output_file",
+    "plot_file",
+    "output_dir",
+    "SEED",
+    "THREADS",
+    "bounded",
+    "add_backend_argument",
+    "add_threads_argument",
+    "add_seed_argument",
+    "strategy_spec",
+    "add_strategy_argument",
+    "config_with_strategies",
+    "airframe_file",
+    "airframe_from",
+    "add_airframe_argument",
+    "config_with_airframe",
+    "add_parameter_argument",
+    "strategies_with_parameters",
+    "add_resume_argument",
+    "add_quiet_argument",
+    "add_out_folder",
+    "command_prefix",
+    "set_handler",
+    "scheduler_address",
+    "add_executor_arguments",
+    "executor_from",
+    "MICROBURST_OPTIONS",
+    "add_microburst_arguments",
+    "add_commanded_altitude_argument",
+    "commanded_altitude_from",
+    "microburst_from",
+    "print_json",
+]
+
 
 class UserError(Exception):
     """A problem with the user's input or request: printed as one line, exit status 2."""

@@ -16,6 +16,8 @@ from windshear.cli.common import (
     set_handler,
 )
 
+__all__ = ["RESULT_FILE", "register", "conclusions_handler"]
+
 RESULT_FILE = "conclusions.json"
 """What ``mc conclusions --out DIR`` writes into DIR."""
 

@@ -16,6 +16,8 @@ from windshear.cli.common import (
     set_handler,
 )
 
+__all__ = ["register", "run", "demo_table"]
+
 
 def register(subparsers) -> None:
     parser = subparsers.add_parser(

@@ -12,6 +12,8 @@ from windshear.cli.common import (
     set_handler,
 )
 
+__all__ = ["FORMATS", "register", "run"]
+
 FORMATS = ("png", "pdf", "svg")
 
 

@@ -21,6 +21,8 @@ from windshear.cli import (
 )
 from windshear.cli.common import command_prefix, input_errors
 
+__all__ = ["COMMANDS", "OneLineParser", "build_parser", "main"]
+
 COMMANDS = (trim_command, airframe_command, simulate_command, figure_command, mc_command,
             calibrate_command, optimal_command,
             demo_command, codegen_command, version_command)

@@ -32,6 +32,21 @@ from windshear.cli.common import (
     set_handler,
 )
 
+__all__ = [
+    "SENSITIVITY_SAMPLES",
+    "StudyInterrupted",
+    "register",
+    "excluded",
+    "sweep_handler",
+    "robustness_handler",
+    "print_robustness_table",
+    "run_handler",
+    "sensitivity_handler",
+    "paper_handler",
+    "report_handler",
+    "design_handler",
+]
+
 SENSITIVITY_SAMPLES = 64
 """Base samples N of ``mc sensitivity`` without --samples (Sobol': N (D + 2) runs per case)."""
 

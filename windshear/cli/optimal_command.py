@@ -35,6 +35,8 @@ from windshear.cli.common import (
     strategies_with_parameters,
 )
 
+__all__ = ["register", "run_abort_landing", "run_escape", "run_regret"]
+
 
 def register(subparsers) -> None:
     commands = command_group(

@@ -28,6 +28,8 @@ from windshear.cli.common import (
     set_handler,
 )
 
+__all__ = ["register", "rare_handler", "RUNS_PER_HOUR_TWO_CORES"]
+
 
 def register(sub) -> None:
     rare = sub.add_parser(

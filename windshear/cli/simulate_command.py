@@ -26,6 +26,8 @@ from windshear.cli.common import (
     strategies_with_parameters,
 )
 
+__all__ = ["register", "PROGRESS_DELAY_S", "run", "OUTCOME_FIELDS"]
+
 
 def register(subparsers) -> None:
     parser = subparsers.add_parser(

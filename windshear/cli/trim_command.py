@@ -6,6 +6,8 @@ import math
 
 from windshear.cli.common import add_airframe_argument, bounded, finite_float, print_json, set_handler
 
+__all__ = ["register", "run"]
+
 
 def register(subparsers) -> None:
     parser = subparsers.add_parser(

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from windshear.cli.common import print_json, set_handler
 
+__all__ = ["register", "run"]
+
 
 def register(subparsers) -> None:
     parser = subparsers.add_parser(

@@ -9,6 +9,8 @@ it is), ``s_d`` multiplies K_dh. The paper gives none of these gains; the scales
 loop fly every candidate of their identification (:mod:`windshear.analyses.calibration`).
 """
 
+__all__ = ["hold_pid", "hold_filter_derivative", "bumpless_integral"]
+
 
 def hold_pid(altitude_error_m, altitude_error_rate_m_s, altitude_error_integral_m_times_s, settings,
              scale_pi=1.0, scale_d=1.0):

@@ -18,6 +18,8 @@ import casadi as ca
 
 from windshear.guidance.escape_api import EscapeStrategy, PilotView
 
+__all__ = ["PAPER_REFERENCE", "PitchGuidance", "DiveGuidance", "AltitudeGuidance"]
+
 PAPER_REFERENCE = ("Sec. IV.D and Fig. 3 of the paper (docs/model.md, "
                    "'Strategies')")
 

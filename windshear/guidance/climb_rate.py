@@ -2,6 +2,8 @@
 
 import casadi as ca
 
+__all__ = ["climb_rate_pitch_command", "scheduled_climb_rate"]
+
 
 def climb_rate_pitch_command(alpha_rad, airspeed_m_s, climb_rate_command_m_s):
     """theta_c = alpha + asin(h_dot_c / V) (12), rad; negative h_dot_c descends.

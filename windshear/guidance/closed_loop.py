@@ -56,6 +56,8 @@ from windshear.symbolic.integrators import rk4_step
 from windshear.symbolic.stall_speed import trimmed_stall_speed_m_s
 from windshear.symbolic.states import OUTPUT_INDEX
 
+__all__ = ["ENVELOPE", "PARAMETER_LAYOUT", "state_layout", "CONTINUOUS_BLOCKS", "ClosedLoop"]
+
 ENVELOPE = Envelope()
 """Bounds of meaningful states, checked at every step (a run leaving them is lost: outcome
 "loss_of_control", :mod:`windshear.guidance.outcome`)."""

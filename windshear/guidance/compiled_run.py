@@ -17,6 +17,8 @@ from windshear.guidance.strategies import strategy_bank
 from windshear.symbolic.aircraft import Aircraft
 from windshear.symbolic.airframe import Airframe
 
+__all__ = ["compiled_loop", "run_function", "period_unless_decided"]
+
 
 def compiled_loop(airframe: Airframe, settings: GuidanceSettings, strategies=()):
     """(ClosedLoop, step, run_summary) for an airframe, settings and strategies, built once and

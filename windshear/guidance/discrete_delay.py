@@ -12,6 +12,8 @@ the read, so one register and one read serve all of them.
 
 import casadi as ca
 
+__all__ = ["push", "delay_selector", "delayed", "pack_flags", "unpack_flags"]
+
 
 def push(register, value):
     """Shift the register by one step and insert the newest value at position 0.

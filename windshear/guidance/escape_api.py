@@ -24,6 +24,8 @@ import math
 import re
 from dataclasses import dataclass, field
 
+__all__ = ["OBSERVED_SIGNALS", "NAME_PATTERN", "StrategyParameter", "PilotView", "EscapeStrategy"]
+
 OBSERVED_SIGNALS = ("pitch", "altitude")
 """The signals a strategy's pilot may watch: the observation noise of Table 1 falls on it
 (n_ot on pitch attitude, n_oa on altitude)."""

@@ -8,6 +8,8 @@ from windshear.guidance.pilot import PilotParameters
 from windshear.guidance.simulate import simulate
 from windshear.symbolic.plotting import headless_pyplot
 
+__all__ = ["history_figure", "history_plot", "history_title", "figure_4", "figure_11"]
+
 
 def history_figure(path, result) -> None:
     """Altitude, airspeed, pitch and angle of attack of one run with history, written to a file.

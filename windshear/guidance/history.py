@@ -10,6 +10,8 @@ import numpy as np
 from windshear.guidance.closed_loop import PARAMETER_LAYOUT, ClosedLoop
 from windshear.symbolic.states import OUTPUT_NAMES, STATE_NAMES
 
+__all__ = ["history_table", "write_history_csv", "mode_sequence"]
+
 
 def history_table(loop: ClosedLoop, trajectory: np.ndarray, p: np.ndarray) -> dict:
     """Named time histories (SI; ``*_deg`` in degrees) from a state trajectory (nz x N).

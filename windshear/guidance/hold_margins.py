@@ -32,6 +32,8 @@ from windshear.guidance.settings import GuidanceSettings
 from windshear.symbolic.aircraft import Aircraft
 from windshear.symbolic.trim import trim_glide_path
 
+__all__ = ["LONGITUDINAL", "HoldLoopPlant", "hold_controller", "hold_loop_margins", "margin_table"]
+
 LONGITUDINAL = (0, 2, 4, 7, 11, 12)
 """u, w, q, theta, h, thrust: the states theta_c reaches at wings-level symmetric flight."""
 

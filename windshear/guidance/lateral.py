@@ -12,6 +12,8 @@ import casadi as ca
 
 from windshear.base.units import STANDARD_GRAVITY_M_S2
 
+__all__ = ["aileron_command", "localizer_bank_command", "rudder_command"]
+
 
 def aileron_command(phi_rad, p_rad_s, settings, bank_command_rad=0.0):
     """Aileron (rad) that holds the commanded bank (wings level by default).

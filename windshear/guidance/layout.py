@@ -5,6 +5,8 @@ from __future__ import annotations
 import casadi as ca
 import numpy as np
 
+__all__ = ["Layout"]
+
 
 class Layout:
     """An ordered set of named blocks with sizes.

@@ -27,6 +27,14 @@ import casadi as ca
 
 from windshear.guidance.escape_api import EscapeStrategy, PilotView, StrategyParameter
 
+__all__ = [
+    "HINTON_1989",
+    "TRAINING_AID_1987",
+    "capped_by_alpha",
+    "FlightPathGuidance",
+    "TrainingAidRecovery",
+]
+
 HINTON_1989 = ("Hinton, D. A. (1989), Piloted-Simulation Evaluation of Escape Guidance for "
                "Microburst Wind Shear Encounters, NASA TP-2886")
 TRAINING_AID_1987 = ("Federal Aviation Administration (1987), Windshear Training Aid, Vol. 1, "

@@ -23,6 +23,8 @@ import casadi as ca
 from windshear.symbolic.aircraft import Aircraft
 from windshear.symbolic.kinematics import euler_rates
 
+__all__ = ["pitch_acceleration", "ndi_terms_function", "ndi_elevator_command"]
+
 
 def pitch_acceleration(aircraft: Aircraft, x, u, wind_ned, wind_jacobian_ned):
     """theta_ddot (rad/s^2) of the full model, as a CasADi expression.

@@ -3,6 +3,8 @@
 Motor noise is added to the command before the lag (Sec. IV.E).
 """
 
+__all__ = ["neuromuscular_derivative"]
+
 
 def neuromuscular_derivative(elevator_lagged_rad, elevator_input_rad, tau_n_s):
     """d/dt of the lagged elevator command (rad/s).

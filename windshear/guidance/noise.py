@@ -14,6 +14,15 @@ import numpy as np
 
 from windshear.symbolic.dryden import N_TURBULENCE_STATES, stationary_start
 
+__all__ = [
+    "standard_noise",
+    "turbulence_sequence",
+    "turbulence_draws",
+    "run_noise",
+    "extension_noise",
+    "extension_base",
+]
+
 
 def standard_noise(seed, n_samples: int) -> np.ndarray:
     """(2, n_samples) standard-normal array: row 0 observation noise, row 1 motor noise.

@@ -43,6 +43,24 @@ import numpy as np
 from windshear.guidance.layout import Layout
 from windshear.guidance.touchdown import hard_landing_mask, off_runway_mask
 
+__all__ = [
+    "SUMMARY_COLUMNS",
+    "BOOLEAN_COLUMNS",
+    "TEXT_COLUMNS",
+    "INTEGER_COLUMNS",
+    "OUTCOMES",
+    "climb_rate_m_s",
+    "undecided_mask",
+    "summaries_from_states",
+    "without_outcome",
+    "lost",
+    "lost_without_alarm",
+    "escapes",
+    "escape_h_min",
+    "failed_columns",
+    "fly_until_decided",
+]
+
 SUMMARY_COLUMNS = ("h_min_m", "t_escape_s", "escaped", "stall_triggered", "crashed",
                    "loss_of_control", "landed", "outcome", "v_min_m_s", "alpha_max_deg", "t_h_min_s",
                    "t_end_s", "status", "delay_clipped", "extensions")

@@ -21,6 +21,8 @@ from math import factorial
 
 import casadi as ca
 
+__all__ = ["pade_coefficients", "pade_derivative", "pade_output", "pade_steady_state"]
+
 
 def pade_coefficients(order: int) -> list[float]:
     """Coefficients c_0..c_n of P_n (c_0 = 1).

@@ -13,6 +13,8 @@ from dataclasses import dataclass
 
 from windshear.base.ranges import check_number
 
+__all__ = ["DEG2_TO_RAD2", "TABLE_1", "PilotParameters"]
+
 DEG2_TO_RAD2 = (math.pi / 180.0) ** 2
 
 TABLE_1 = {

@@ -23,6 +23,16 @@ from windshear.symbolic.microburst import PARAMETER_NAMES
 from windshear.symbolic.states import OUTPUT_INDEX
 from windshear.symbolic.trim import trim_glide_path
 
+__all__ = [
+    "UNUSED_COMMANDED_ALTITUDE_M",
+    "validate_microburst",
+    "start_position",
+    "start_trim",
+    "initial_conditions",
+    "run_parameters",
+    "check_still_air_approach",
+]
+
 UNUSED_COMMANDED_ALTITUDE_M = 1.0
 """Placeholder h_c of pitch guidance, which has none (see :func:`run_parameters`)."""
 

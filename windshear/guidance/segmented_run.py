@@ -14,6 +14,8 @@ import numpy as np
 from windshear.guidance.closed_loop import ClosedLoop
 from windshear.guidance.compiled_run import period_unless_decided
 
+__all__ = ["SEGMENTS", "SegmentedRun"]
+
 SEGMENTS = 40
 """Blocks a horizon is split into: progress every 2.5 %, and a per-call overhead that is
 negligible against a long run's."""

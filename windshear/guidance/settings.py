@@ -12,6 +12,15 @@ from dataclasses import asdict, dataclass, fields
 from windshear.base.ranges import check_number, range_text
 from windshear.symbolic.microburst_models import MATCHES, MODELS, MicroburstModel
 
+__all__ = [
+    "GuidanceSettings",
+    "SETTING_RANGES",
+    "INTEGER_SETTINGS",
+    "FILTER_SAMPLINGS",
+    "CHOICE_SETTINGS",
+    "check_setting",
+]
+
 
 @dataclass(frozen=True)
 class GuidanceSettings:

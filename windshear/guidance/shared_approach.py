@@ -25,6 +25,15 @@ from windshear.guidance.closed_loop import PARAMETER_LAYOUT, ClosedLoop
 from windshear.guidance.compiled_run import period_unless_decided
 from windshear.guidance.discrete_delay import pack_flags, unpack_flags
 
+__all__ = [
+    "UNSEEN_ALTITUDE_M",
+    "prefix_loop",
+    "prefix_initial_state",
+    "approach_prefix_function",
+    "run_from_function",
+    "branch_states",
+]
+
 UNSEEN_ALTITUDE_M = 1e30
 """What the altitude register holds before the run's first step: compared with any h_c it is
 never "reached", as the flag register's initial zeros say."""

@@ -43,6 +43,8 @@ from windshear.symbolic.airframe import Airframe, airframe_record, default_airfr
 from windshear.symbolic.microburst import PARAMETER_NAMES
 from windshear.symbolic.states import STATE_NAMES
 
+__all__ = ["SimulationResult", "summarize", "simulate"]
+
 
 @dataclass
 class SimulationResult:

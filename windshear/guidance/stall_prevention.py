@@ -8,6 +8,8 @@ acts on it after the pure reaction delay (:mod:`windshear.guidance.discrete_dela
 
 import casadi as ca
 
+__all__ = ["stall_latch"]
+
 
 def stall_latch(previous_latch, airspeed_m_s, alpha_rad, stall_speed_m_s, alpha_max_rad):
     """New latch value: set when both conditions hold, cleared when neither holds.

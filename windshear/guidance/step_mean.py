@@ -16,6 +16,8 @@ import casadi as ca
 
 from windshear.symbolic.integrators import rk4_step
 
+__all__ = ["step_mean_output"]
+
 
 def step_mean_output(derivative, output, state, dt_s):
     """Mean over ``[t, t + dt]`` of a filter's output with its input held.

@@ -36,6 +36,19 @@ from windshear.guidance.builtin_strategies import AltitudeGuidance, DiveGuidance
 from windshear.guidance.escape_api import NAME_PATTERN, OBSERVED_SIGNALS, EscapeStrategy, PilotView
 from windshear.guidance.literature_strategies import FlightPathGuidance, TrainingAidRecovery
 
+__all__ = [
+    "PAPER_STRATEGIES",
+    "BUILT_IN_CLASSES",
+    "ENTRY_POINT_GROUP",
+    "StrategyError",
+    "strategy_names",
+    "parse_strategy",
+    "load_strategy",
+    "check_strategy",
+    "symbolic_view",
+    "strategy_bank",
+]
+
 PITCH, DIVE, ALTITUDE = PitchGuidance(), DiveGuidance(), AltitudeGuidance()
 """The paper's strategies (their numbers are the settings')."""
 

@@ -36,6 +36,16 @@ import numpy as np
 
 from windshear.symbolic.kinematics import body_to_ned
 
+__all__ = [
+    "ground_velocity_ned_m_s",
+    "climb_rate_expression",
+    "touchdown_checks",
+    "within_touchdown_limits",
+    "ground_contact",
+    "off_runway_mask",
+    "hard_landing_mask",
+]
+
 
 def ground_velocity_ned_m_s(aircraft_states):
     """Ground velocity, NED (m/s): the body velocity rotated by the Euler angles

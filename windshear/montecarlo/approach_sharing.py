@@ -16,6 +16,8 @@ from windshear.guidance.shared_approach import branch_states, prefix_initial_sta
 from windshear.guidance.strategies import parse_strategy
 from windshear.montecarlo.batch import BatchRunner, with_untrimmed
 
+__all__ = ["SharedApproach", "evaluate_cases", "shared_approach_functions"]
+
 
 @dataclass
 class SharedApproach:

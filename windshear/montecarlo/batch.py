@@ -25,6 +25,8 @@ from windshear.guidance.run_setup import initial_conditions, run_parameters, sta
 from windshear.guidance.strategies import parse_strategy
 from windshear.symbolic.trim import TrimError
 
+__all__ = ["PreparedStart", "with_untrimmed", "BatchRunner"]
+
 
 class PreparedStart:
     """A sample's trimmed start and its initial closed-loop states, built once per pilot switch

@@ -14,6 +14,8 @@ from pathlib import Path
 
 from windshear.study.files import atomic_write_text
 
+__all__ = ["CHECK_SUFFIX", "write_chunk", "read_chunk", "chunk_problem"]
+
 CHECK_SUFFIX = ".check"
 
 

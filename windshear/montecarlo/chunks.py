@@ -18,6 +18,8 @@ from windshear.montecarlo.results import rows_to_csv
 from windshear.study.config import StudyConfig
 from windshear.study.sampling import draw_sample
 
+__all__ = ["ChunkTask", "process_runner", "process_shared_approach", "compute_chunk", "sample_row"]
+
 
 @dataclass(frozen=True)
 class ChunkTask:

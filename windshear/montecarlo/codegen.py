@@ -22,6 +22,19 @@ import casadi as ca
 
 from windshear.base.backends import BACKENDS
 
+__all__ = [
+    "COMPILER_FLAGS",
+    "libm_returns_second_on_ties",
+    "inline_min_max",
+    "cache_directory",
+    "CompilerError",
+    "find_compiler",
+    "function_hash",
+    "compile_function",
+    "load_compiled",
+    "compiled_or_vm",
+]
+
 COMPILER_FLAGS = ("-O3", "-fPIC", "-shared", "-fvisibility=hidden", "-DGCC_HASCLASSVISIBILITY",
                   "-fno-math-errno")
 """Flags of the generated code. Hidden visibility (with CasADi's macro that keeps the entry

@@ -21,6 +21,14 @@ from windshear.montecarlo.results import COLUMN_KINDS, SAMPLE_COLUMNS, iter_case
 from windshear.study.owned_files import owned_writer
 from windshear.study.table_records import DamagedStudyError, verified_study
 
+__all__ = [
+    "PARQUET_FILE",
+    "METADATA_KEY",
+    "write_parquet",
+    "load_study_frame",
+    "read_parquet_columns",
+]
+
 PARQUET_FILE = "samples.parquet"
 METADATA_KEY = b"windshear"
 

@@ -21,6 +21,16 @@ from windshear.montecarlo.statistics import empirical_cdf
 from windshear.study.owned_files import save_owned_figure
 from windshear.symbolic.plotting import headless_pyplot
 
+__all__ = [
+    "STYLES",
+    "DODGE_M",
+    "CDF_CASES",
+    "FIGURE_NAMES",
+    "write_figures",
+    "write_study_figures",
+    "draw_figures",
+]
+
 STYLES = {"pitch": ("-", "o"), "dive": ("--", "s"), "altitude": ("-.", "^")}
 DODGE_M = {"dive": -0.8, "altitude": 0.8}
 """Horizontal offsets (m of h_c) of each strategy's markers and bars, so that two strategies'

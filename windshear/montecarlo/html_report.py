@@ -16,7 +16,7 @@ from pathlib import Path
 
 __all__ = ["study_html", "case_rows"]
 
-STYLE = ("body{font-family:sans-serif;max-width:70em;margin:2em auto;color:#222}"
+_STYLE = ("body{font-family:sans-serif;max-width:70em;margin:2em auto;color:#222}"
          "table{border-collapse:collapse;font-size:90%}td,th{border:1px solid #bbb;"
          "padding:0.2em 0.5em;text-align:right}th{background:#eee}"
          "img{max-width:48%;margin:0.5em 1%}pre{background:#f6f6f6;padding:0.5em;"
@@ -122,7 +122,7 @@ def study_html(samples_path, cases: list, metadata: dict, conclusions: dict | No
         figures = _figures(write_study_figures(samples_path, folder, cases))
     title = (f"windshear study: {metadata.get('samples')} samples, seed {metadata.get('seed')}")
     return (f'<!DOCTYPE html><html lang="en"><head><meta charset="utf-8">'
-            f"<title>{html.escape(title)}</title><style>{STYLE}</style></head><body>"
+            f"<title>{html.escape(title)}</title><style>{_STYLE}</style></head><body>"
             f"<h1>{html.escape(title)}</h1><h2>Cases</h2>{_table(case_rows(cases))}"
             f"<p>Limits: 95 % {html.escape(str(cases[0].get('interval', '')) if cases else '')}"
             f" intervals; every case flies the same microbursts and pilots.</p>"

@@ -12,6 +12,8 @@ from windshear.montecarlo.statistics import (
     paired_table_interval,
 )
 
+__all__ = ["paired_crash_difference", "difference_text", "pooled_paired", "pooled_text"]
+
 
 def paired_crash_difference(table_a: dict, table_b: dict, confidence: float = 0.95) -> dict:
     """P(crash of A) - P(crash of B) over the samples that escaped in both with finite numerics.

@@ -20,6 +20,8 @@ from dataclasses import dataclass
 
 from windshear.base.ranges import check_number
 
+__all__ = ["PrecisionTarget", "half_width", "unmet_cases"]
+
 
 @dataclass(frozen=True)
 class PrecisionTarget:

@@ -33,6 +33,15 @@ from windshear.montecarlo.statistics import (
     replicate_ratio_interval,
 )
 
+__all__ = [
+    "case_masks",
+    "aero_data_limit_deg",
+    "study_aero_data_limit_deg",
+    "case_summaries",
+    "cases_without_outcome",
+    "streamed_case_summaries",
+]
+
 
 def case_masks(table: dict):
     """Yield (strategy, h_c, pilot, mask) for each case in the table, in the order in which the

@@ -18,6 +18,15 @@ from windshear.guidance.outcome import BOOLEAN_COLUMNS, INTEGER_COLUMNS, SUMMARY
 from windshear.study.files import atomic_write_text, csv_text, write_json  # noqa: F401 (re-exported)
 from windshear.study.table_records import DamagedStudyError
 
+__all__ = [
+    "INPUT_COLUMNS",
+    "SAMPLE_COLUMNS",
+    "COLUMN_KINDS",
+    "rows_to_csv",
+    "read_samples",
+    "iter_case_tables",
+]
+
 INPUT_COLUMNS = ("sample", "strategy", "h_c_m", "pilot", "f_r", "f_h", "D_m", "x_c_m", "y_c_m",
                  "reaction_delay_s", "neuromuscular_lag_s", "altitude_noise_variance_m2",
                  "pitch_noise_variance_deg2", "motor_noise_variance_deg2")

@@ -19,6 +19,22 @@ import math
 import numpy as np
 from scipy import optimize, stats
 
+__all__ = [
+    "clopper_pearson",
+    "anderson_burstein",
+    "empirical_cdf",
+    "wilson",
+    "independent_difference",
+    "tango_restricted_b_only",
+    "tango_score",
+    "paired_table_interval",
+    "exact_mcnemar_p",
+    "paired_difference",
+    "replicate_ratio_interval",
+    "mean_interval",
+    "variance_ratio",
+]
+
 
 def _check(successes, trials):
     if trials < 0 or successes < 0 or successes > trials:

@@ -34,6 +34,19 @@ from windshear.study.plan import PLAN_FILE, StudyFolderError, claim_folder
 from windshear.study.progress import Progress
 from windshear.study.table_records import TABLE_FILES, file_record, verified_study
 
+__all__ = [
+    "case_key",
+    "StudyIncomplete",
+    "plan_tasks",
+    "chunk_path",
+    "run_study",
+    "run_design_study",
+    "run_precision_study",
+    "StageOptions",
+    "merge_chunks",
+    "load_study",
+]
+
 
 def case_key(strategy, h_c, pilot_on) -> str:
     """Name of a case in plans and chunk files, e.g. ``altitude_hc30_pilot``.

@@ -20,6 +20,32 @@ from windshear.base.ranges import check_number
 from windshear.optimal.homotopy import solve_with_homotopy
 from windshear.optimal.problem import MaxMinAltitudeProblem, OptimalSolution
 
+__all__ = [
+    "G_FT_S2",
+    "MASS_SLUG",
+    "RHO_SLUG_FT3",
+    "AREA_FT2",
+    "ALPHA_STAR",
+    "ALPHA_MAX",
+    "DELTA",
+    "H_STAR",
+    "WC",
+    "X0",
+    "GAMMA_FINAL",
+    "T_FINAL_S",
+    "wind_a",
+    "wind_b",
+    "dynamics",
+    "dynamics_function",
+    "STATE_SCALE",
+    "RATE_LIMIT_RAD_S",
+    "AbortLandingSolution",
+    "abort_landing_problem",
+    "solve_fixed_k",
+    "check_arguments",
+    "solve_abort_landing",
+]
+
 # Units as in the sources: ft, s, slug, lbf, rad.
 G_FT_S2 = 32.172
 MASS_SLUG = 4662.0

@@ -24,6 +24,8 @@ from windshear.optimal.abort_landing import (
 )
 from windshear.symbolic.integrators import rk4_step_timed
 
+__all__ = ["simulate_pitch_attitude_law"]
+
 
 def simulate_pitch_attitude_law(k: float = 1.0, pitch_deg: float = 15.0, gain_1_s: float = 10.0,
                                 time_step_s: float = 0.01) -> dict:

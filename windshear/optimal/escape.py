@@ -40,6 +40,22 @@ from windshear.symbolic.aircraft import Aircraft
 from windshear.symbolic.airframe import Airframe, load_airframe
 from windshear.symbolic.states import N_STATES, STATE_INDEX, STATE_NAMES
 
+__all__ = [
+    "ALTITUDE_ROW",
+    "N_ESCAPE_STATES",
+    "STATE_SCALE",
+    "CONTROL_SCALE",
+    "EscapeStart",
+    "OptimalEscape",
+    "N_ESCAPE_PARAMETERS",
+    "escape_dynamics",
+    "alpha_function",
+    "held_lateral_law",
+    "scaled_microburst",
+    "EscapeProblem",
+    "solve_optimal_escape",
+]
+
 ALTITUDE_ROW = STATE_INDEX["h_m"]
 N_ESCAPE_STATES = N_STATES + 1
 STATE_SCALE = (100.0, 10.0, 10.0, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 1000.0, 100.0, 100.0, 5e5, 0.1)

@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import numpy as np
 
+__all__ = ["abort_landing_figure", "escape_figure"]
+
 
 def abort_landing_figure(path, solution, pitch_law: dict) -> None:
     """Altitude and angle of attack of the optimum and the constant-pitch law (benchmark units).

@@ -9,6 +9,8 @@ from __future__ import annotations
 
 from windshear.optimal.problem import SolverFailure
 
+__all__ = ["solve_with_homotopy"]
+
 
 def solve_with_homotopy(solve, target: float, start: float, max_halvings: int = 4):
     """Solve at ``target`` intensity, falling back on a continuation from ``start``.

@@ -22,6 +22,8 @@ import numpy as np
 
 from windshear.symbolic.integrators import rk4_step_timed
 
+__all__ = ["SolverFailure", "ShootingStep", "OptimalSolution", "MaxMinAltitudeProblem"]
+
 
 class SolverFailure(RuntimeError):
     """IPOPT did not converge: never a solution. Carries the status and the last iterate.

@@ -49,6 +49,21 @@ from windshear.study.sampling import draw_sample
 from windshear.symbolic.microburst import PARAMETER_NAMES
 from windshear.symbolic.trim import TrimError
 
+__all__ = [
+    "STRATEGY_QUANTITIES",
+    "regret_columns",
+    "REGRET_COLUMNS",
+    "encounter_row",
+    "strategy_regrets",
+    "EncounterTask",
+    "process_escape_problem",
+    "solve_encounter",
+    "RegretIncomplete",
+    "run_regret_study",
+    "regret_summary",
+    "regret_figure",
+]
+
 STRATEGY_QUANTITIES = ("h_min_m", "h_min_mean_pilot_m", "regret_m", "regret_mean_pilot_m",
                        "status", "status_mean_pilot")
 """What regret.csv holds of each strategy, as columns ``STRATEGY_QUANTITY``."""

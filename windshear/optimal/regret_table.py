@@ -95,4 +95,4 @@ def ground_text(rows: list[dict], names=STRATEGY_NAMES, floor_m: float = 1.0) ->
             f"{floor_m:g} m for {'; '.join(parts)}.")
 
 
-__all__ = ["ground_text", "pilot_cost_text", "regret_markdown"]
+__all__ = ["PILOTS", "ground_text", "pilot_cost_text", "regret_markdown"]

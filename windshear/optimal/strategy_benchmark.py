@@ -29,6 +29,16 @@ from windshear.optimal.escape import EscapeProblem, EscapeStart
 from windshear.symbolic.airframe import Airframe, load_airframe
 from windshear.symbolic.states import STATE_NAMES
 
+__all__ = [
+    "STRATEGY_NAMES",
+    "NoEscape",
+    "escape_start_and_guess",
+    "strategies_lateral_law",
+    "benchmark_escape_problem",
+    "strategy_runs",
+    "escape_benchmark",
+]
+
 STRATEGY_NAMES = tuple(strategy.label for strategy in PAPER_STRATEGIES)
 
 

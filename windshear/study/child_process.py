@@ -20,6 +20,8 @@ import multiprocessing
 import os
 import signal
 
+__all__ = ["ShieldedCallError", "fork_available", "call_shielded"]
+
 
 class ShieldedCallError(RuntimeError):
     """The child raised, or ended without a result (its exit code in the message)."""

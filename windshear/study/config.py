@@ -46,6 +46,29 @@ from windshear.symbolic.dryden import INTENSITY_W20_KT, intensity_w20_m_s
 from windshear.symbolic.microburst import PARAMETER_NAMES
 from windshear.symbolic.microburst_models import MATCHES, MODELS
 
+__all__ = [
+    "PILOT_FIELDS",
+    "PAPER_SEED",
+    "ConfigError",
+    "StudyConfig",
+    "load_config",
+    "MICROBURST_BOUNDS",
+    "UNCERTAIN_BOUNDS",
+    "SWEEP_AXES",
+    "PILOT_UPPER_BOUNDS",
+    "MICROBURST_MODEL_KEYS",
+    "TURBULENCE_KEYS",
+    "ENVIRONMENT_SETTINGS",
+    "VARIANT_SECTIONS",
+    "paper_study",
+    "config_from_dict",
+    "SECTIONS",
+    "named_strategy",
+    "MICROBURST_DISTRIBUTIONS",
+    "DESIGN_PARAMETERS",
+    "DESIGN_OBJECTIVES",
+]
+
 PILOT_FIELDS = tuple(TABLE_1)
 """Pilot parameters K of eq. (27) as named in the configuration (variances of pitch and motor
 noise in deg^2, as in Table 1)."""

@@ -9,6 +9,8 @@ from __future__ import annotations
 
 from distributed.diagnostics.plugin import SchedulerPlugin
 
+__all__ = ["PLUGIN_NAME", "RescheduleCounter", "reschedules"]
+
 PLUGIN_NAME = "windshear-reschedules"
 
 

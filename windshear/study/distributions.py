@@ -14,6 +14,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
+__all__ = [
+    "rayleigh_sigma_from_mean",
+    "ShiftedRayleigh",
+    "Uniform",
+    "RAYLEIGH_COEFFICIENT_OF_VARIATION",
+    "FAMILIES",
+    "ShiftedFamily",
+]
+
 
 def rayleigh_sigma_from_mean(mean: float, shift: float = 0.0) -> float:
     """sigma of a shifted Rayleigh with the given mean and shift (Table 1's rule).

@@ -16,6 +16,8 @@ from __future__ import annotations
 
 import traceback
 
+__all__ = ["LocalExecutor", "DaskExecutor"]
+
 
 class LocalExecutor:
     """Runs tasks one after the other in this process (each uses CasADi's thread map).

@@ -19,6 +19,15 @@ from pathlib import Path
 
 import numpy as np
 
+__all__ = [
+    "sha256_of",
+    "atomic_write_text",
+    "atomic_writer",
+    "csv_text",
+    "json_ready",
+    "write_json",
+]
+
 _UMASK = os.umask(0)
 os.umask(_UMASK)
 """The process's umask, read once at import (reading it means setting it)."""

@@ -202,4 +202,12 @@ def version_record() -> dict:
             "model_fingerprint": model_fingerprint()}
 
 
-__all__ = ["fingerprint_parts", "model_fingerprint", "provenance", "version_record"]
+__all__ = [
+    "FINGERPRINT_SAMPLES",
+    "NOISE_VALUES",
+    "fingerprint_parts",
+    "model_fingerprint",
+    "provenance",
+    "source_digest",
+    "version_record",
+]

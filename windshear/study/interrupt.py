@@ -14,6 +14,8 @@ import sys
 import threading
 from contextlib import contextmanager
 
+__all__ = ["STOP_MESSAGE", "deferred_interrupt"]
+
 STOP_MESSAGE = ("Ctrl-C: stopping once the work in hand is finished; everything finished is "
                 "kept, and the same command with --resume continues. Ctrl-C again stops at once.")
 """What the first Ctrl-C prints, at once: the deferral is never silent."""

@@ -12,6 +12,8 @@ from __future__ import annotations
 
 import copy
 
+__all__ = ["OVERRIDES", "config_with_overrides"]
+
 OVERRIDES = {
     "samples": ("study", "samples"),
     "seed": ("study", "seed"),

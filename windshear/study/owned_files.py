@@ -27,6 +27,22 @@ from pathlib import Path
 from windshear.study.files import atomic_write_text, atomic_writer, json_ready, sha256_of
 from windshear.study.plan import StudyFolderError, read_json_object
 
+__all__ = [
+    "MANIFEST",
+    "ROLE_KEY",
+    "ROLES",
+    "is_foreign",
+    "refuse_foreign",
+    "record_written",
+    "folder_role",
+    "require_role",
+    "claim_role",
+    "owned_writer",
+    "write_owned_text",
+    "write_owned_json",
+    "save_owned_figure",
+]
+
 MANIFEST = "owned_files.json"
 """The manifest of the files windshear wrote in a folder: name to SHA-256."""
 ROLE_KEY = "/role"

@@ -15,6 +15,15 @@ from pathlib import Path
 
 from windshear.study.files import atomic_write_text
 
+__all__ = [
+    "PLAN_FILE",
+    "StudyFolderError",
+    "read_json_object",
+    "plan_differences",
+    "short_value",
+    "claim_folder",
+]
+
 PLAN_FILE = "plan.json"
 
 

@@ -12,6 +12,8 @@ import sys
 import threading
 import time
 
+__all__ = ["Progress", "LogProgress", "BarProgress", "StatusLine"]
+
 
 def Progress(total: int, enabled: bool = True, unit: str = "runs", delay_s: float = 0.0):
     """The progress display of ``total`` units for this process's stderr: a :class:`BarProgress`

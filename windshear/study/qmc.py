@@ -25,6 +25,8 @@ import functools
 
 import numpy as np
 
+__all__ = ["QMC_STREAM", "DIMENSIONS", "is_power_of_two", "scrambled_block", "qmc_uniforms"]
+
 QMC_STREAM = 2**31 - 1
 """First spawn-key entry of the scramblings' streams (sample indices stay below it)."""
 DIMENSIONS = 10

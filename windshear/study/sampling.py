@@ -18,6 +18,8 @@ from windshear.study.config import PILOT_FIELDS, StudyConfig, config_from_dict
 from windshear.study.qmc import qmc_uniforms
 from windshear.symbolic.microburst import PARAMETER_NAMES
 
+__all__ = ["draw_pilot", "draw_sample", "sample_pilot"]
+
 
 def draw_pilot(distributions: dict, uniforms) -> PilotParameters:
     """A pilot from the configuration's distributions and 5 uniform numbers (order PILOT_FIELDS).

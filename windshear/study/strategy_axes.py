@@ -11,6 +11,8 @@ from __future__ import annotations
 
 from windshear.guidance.strategies import parse_strategy
 
+__all__ = ["split_axis", "declared_parameter", "strategy_value", "with_strategy_values"]
+
 
 def split_axis(name: str):
     """(strategy name, parameter name) of a dotted axis, or None for a setting's name.

@@ -20,6 +20,8 @@ from windshear.study.files import sha256_of
 from windshear.study.owned_files import ROLES, require_role
 from windshear.study.plan import StudyFolderError, read_json_object
 
+__all__ = ["TABLE_FILES", "DamagedStudyError", "file_record", "verified_study"]
+
 TABLE_FILES = ("samples.csv", "samples.parquet")
 """The tables of a study folder that metadata.json records."""
 _BLOCK_BYTES = 1 << 20

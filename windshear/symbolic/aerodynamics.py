@@ -22,6 +22,22 @@ import casadi as ca
 from windshear.base.units import FOOT_M
 from windshear.symbolic.tables import piecewise_linear
 
+__all__ = [
+    "air_data",
+    "wind_rotation_body",
+    "smoothstep",
+    "ground_effect_factors",
+    "data_lift_drag",
+    "viterna_lift_drag",
+    "wing_lift_drag",
+    "lift_coefficient",
+    "pitch_moment_coefficient",
+    "drag_coefficient",
+    "SMOOTH_ABS_WIDTH_RAD",
+    "smooth_abs",
+    "aerodynamic_forces_moments",
+]
+
 
 def air_data(velocity_air_body_m_s):
     """Airspeed (m/s), angle of attack (rad) and sideslip (rad) from the air-relative velocity.

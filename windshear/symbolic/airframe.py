@@ -29,6 +29,22 @@ from windshear.symbolic.airframe_schema import FIELDS as _SCHEMA
 from windshear.symbolic.airframe_schema import SECTIONS as _SECTIONS
 from windshear.symbolic.airframe_schema import range_error, with_defaults
 
+__all__ = [
+    "AirframeError",
+    "Airframe",
+    "SCHEMA_SECTION",
+    "PACKAGED_AIRFRAMES",
+    "airframe_path",
+    "default_airframe_path",
+    "default_airframe",
+    "airframe_record",
+    "NEUTRAL_WHEN_DEFAULT",
+    "load_airframe",
+    "airframe_with_overrides",
+    "airframe_from_dict",
+    "file_field_name",
+]
+
 
 class AirframeError(ValueError):
     """An airframe file has a missing, unknown or non-physical field."""

@@ -10,6 +10,8 @@ from __future__ import annotations
 
 from windshear.symbolic.airframe import Airframe
 
+__all__ = ["airframe_characteristics", "characteristics_table", "approach_trim_table"]
+
 
 def airframe_characteristics(airframe: Airframe, approach_airspeed_m_s: float) -> dict:
     """Wing loading, CL_max, stall speed, approach speed over stall speed, T/W, engine lag.

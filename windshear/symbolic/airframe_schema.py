@@ -12,6 +12,18 @@ file. A default of :data:`REQUIRED` means the field must be given.
 
 from __future__ import annotations
 
+__all__ = [
+    "REQUIRED",
+    "NO_GROUND_EFFECT",
+    "viterna_flat_plate_drag",
+    "FIELDS",
+    "SECTIONS",
+    "OPEN_LOW",
+    "with_defaults",
+    "range_error",
+    "schema_markdown",
+]
+
 REQUIRED = "required"
 """The default of a field the file must give."""
 NO_GROUND_EFFECT = ((0.0, 1000.0), (1.0, 1.0))

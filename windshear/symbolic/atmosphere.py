@@ -4,6 +4,19 @@ All functions accept floats, numpy arrays or CasADi expressions of the geopotent
 ``altitude_m`` (m above mean sea level) and return SI values.
 """
 
+__all__ = [
+    "SEA_LEVEL_TEMPERATURE_K",
+    "SEA_LEVEL_PRESSURE_PA",
+    "SEA_LEVEL_DENSITY_KG_M3",
+    "TEMPERATURE_LAPSE_K_M",
+    "GAS_CONSTANT_AIR_J_KG_K",
+    "HEAT_CAPACITY_RATIO",
+    "temperature_k",
+    "pressure_pa",
+    "density_kg_m3",
+    "speed_of_sound_m_s",
+]
+
 SEA_LEVEL_TEMPERATURE_K = 288.15
 SEA_LEVEL_PRESSURE_PA = 101325.0
 SEA_LEVEL_DENSITY_KG_M3 = 1.225

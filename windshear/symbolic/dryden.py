@@ -42,6 +42,20 @@ import numpy as np
 
 from windshear.base.units import FOOT_M, KNOT_M_S
 
+__all__ = [
+    "N_TURBULENCE_STATES",
+    "LOW_ALTITUDE_RANGE_FT",
+    "INTENSITY_W20_KT",
+    "intensity_w20_m_s",
+    "scales_m",
+    "intensities_m_s",
+    "filter_derivative",
+    "gust_components_m_s",
+    "gust_ned_m_s",
+    "stationary_start",
+    "spatial_spectrum",
+]
+
 N_TURBULENCE_STATES = 5
 """xi_u, xi_v1, xi_v2, xi_w1, xi_w2."""
 LOW_ALTITUDE_RANGE_FT = (10.0, 1000.0)

@@ -24,6 +24,8 @@ from dataclasses import dataclass
 
 import casadi as ca
 
+__all__ = ["Envelope", "beyond_aerodynamic_data_rad"]
+
 
 @dataclass(frozen=True)
 class Envelope:

@@ -11,6 +11,8 @@ import casadi as ca
 
 from windshear.base.units import STANDARD_GRAVITY_M_S2
 
+__all__ = ["f_factor_expression"]
+
 
 def f_factor_expression(velocity_ned_m_s, wind_ned_m_s, wind_jacobian_ned_1_s, airspeed_m_s):
     """F-factor (dimensionless) as a CasADi expression.

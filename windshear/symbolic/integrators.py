@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import casadi as ca
 
+__all__ = ["rk4_step", "rk4_step_timed", "rk4_step_function", "simulate_fixed_step"]
+
 
 def rk4_step(f, x, dt_s, *args):
     """One classical Runge-Kutta (RK4) step of ``x_dot = f(x, *args)`` with inputs held (ZOH).

@@ -2,6 +2,8 @@
 
 import casadi as ca
 
+__all__ = ["body_to_ned", "euler_rates", "inertia_tensor"]
+
 
 def body_to_ned(phi_rad, theta_rad, psi_rad):
     """Rotation matrix R (3x3) with ``v_ned = R @ v_body`` for Euler angles (psi, theta, phi).

@@ -27,6 +27,14 @@ import functools
 
 import casadi as ca
 
+__all__ = [
+    "PARAMETER_NAMES",
+    "wind_ned_expression",
+    "ring_outflow_m_s",
+    "axis_downdraft_m_s",
+    "microburst_function",
+]
+
 PARAMETER_NAMES = ("f_r", "f_h", "D_m", "x_c_m", "y_c_m")
 """Names of the entries of the microburst parameter vector (eq. 26), in order."""
 

@@ -34,6 +34,8 @@ from windshear.base.ranges import check_number
 from windshear.symbolic import oseguera_bowles, vicroy
 from windshear.symbolic.microburst import axis_downdraft_m_s, ring_outflow_m_s, wind_ned_expression
 
+__all__ = ["MODELS", "MATCHES", "MicroburstModel", "model_function"]
+
 MODELS = ("paper", "oseguera-bowles", "vicroy")
 """Names of the microburst models: eqs. (17)-(20); Oseguera & Bowles 1988; Vicroy 1991."""
 MATCHES = ("outflow", "downdraft")

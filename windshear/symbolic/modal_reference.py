@@ -32,6 +32,18 @@ from windshear.base.toml_file import read_toml
 from windshear.base.units import FOOT_M, POUND_FORCE_N, SLUG_FT2_KG_M2, STANDARD_GRAVITY_M_S2
 from windshear.symbolic.modes import AirframeModes, Oscillation
 
+__all__ = [
+    "REFERENCE_FILES",
+    "SOURCE",
+    "ReferenceConditionError",
+    "ReferenceCondition",
+    "reference_names",
+    "reference_condition",
+    "source_blocks",
+    "LATERAL_FIELDS",
+    "lateral_overrides",
+]
+
 REFERENCE_FILES = {"b747": "cr2144_b747.toml", "cv880m": "cr2144_cv880m.toml", "c5a": "cr2144_c5a.toml"}
 """Packaged reference data, by airframe key."""
 SOURCE = ("Heffley, R. K. and Jewell, W. F., Aircraft Handling Qualities Data, NASA CR-2144 "

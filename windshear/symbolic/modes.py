@@ -29,6 +29,17 @@ from windshear.symbolic.aircraft import Aircraft
 from windshear.symbolic.states import STATE_INDEX
 from windshear.symbolic.trim import TrimResult, trim_glide_path
 
+__all__ = [
+    "LONGITUDINAL_STATES",
+    "LATERAL_STATES",
+    "ModeError",
+    "Oscillation",
+    "AirframeModes",
+    "modes_from_blocks",
+    "state_blocks",
+    "airframe_modes",
+]
+
 LONGITUDINAL_STATES = ("u_m_s", "w_m_s", "q_rad_s", "theta_rad")
 """States of the longitudinal block, in order."""
 LATERAL_STATES = ("v_m_s", "p_rad_s", "r_rad_s", "phi_rad")

@@ -31,6 +31,17 @@ import math
 
 import casadi as ca
 
+__all__ = [
+    "BOUNDARY_LAYER_RATIO",
+    "PEAK_RADIUS_RATIO",
+    "PEAK_HEIGHT_RATIO",
+    "PEAK_OUTFLOW_COEFFICIENT",
+    "radial_shape",
+    "vertical_profile",
+    "wind_cylindrical",
+    "parameters_from_paper",
+]
+
 BOUNDARY_LAYER_RATIO = 12.5
 """z*/eps of the report."""
 

@@ -11,6 +11,8 @@ import numpy as np
 from windshear.symbolic.aerodynamics import lift_coefficient, pitch_moment_coefficient, wing_lift_drag
 from windshear.symbolic.airframe import Airframe
 
+__all__ = ["polar_function", "polar_regimes", "polar_table", "polar_figure"]
+
 
 def polar_function(airframe: Airframe) -> ca.Function:
     """``polar(alpha_rad) -> (CL, CD, Cm)`` at zero elevator, sideslip and rates, stabilizer as

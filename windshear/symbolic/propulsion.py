@@ -12,6 +12,8 @@ import casadi as ca
 from windshear.symbolic.atmosphere import SEA_LEVEL_DENSITY_KG_M3
 from windshear.symbolic.tables import piecewise_linear
 
+__all__ = ["thrust_limits_n", "thrust_command_n"]
+
 
 def thrust_limits_n(airframe, mach, density_kg_m3):
     """(idle, maximum) total thrust in N at the given Mach number and density.

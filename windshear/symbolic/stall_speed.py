@@ -20,6 +20,8 @@ from windshear.symbolic.airframe import Airframe, AirframeError
 from windshear.symbolic.atmosphere import SEA_LEVEL_DENSITY_KG_M3, speed_of_sound_m_s
 from windshear.symbolic.propulsion import thrust_limits_n
 
+__all__ = ["trimmed_stall_speed_m_s"]
+
 
 def trimmed_stall_speed_m_s(airframe: Airframe, density_kg_m3: float = SEA_LEVEL_DENSITY_KG_M3,
                             altitude_m: float = 0.0) -> float:

@@ -25,6 +25,17 @@ Control vector u (4): elevator_rad (positive trailing edge down: nose-down momen
 throttle (0 idle, 1 maximum thrust).
 """
 
+__all__ = [
+    "STATE_NAMES",
+    "CONTROL_NAMES",
+    "OUTPUT_NAMES",
+    "STATE_INDEX",
+    "CONTROL_INDEX",
+    "OUTPUT_INDEX",
+    "N_STATES",
+    "N_CONTROLS",
+]
+
 STATE_NAMES = (
     "u_m_s", "v_m_s", "w_m_s",
     "p_rad_s", "q_rad_s", "r_rad_s",

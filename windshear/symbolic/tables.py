@@ -2,6 +2,8 @@
 
 import casadi as ca
 
+__all__ = ["piecewise_linear"]
+
 
 def piecewise_linear(x, xs, ys):
     """Linear interpolation of the table (xs, ys) at x, constant outside; pure CasADi algebra

@@ -28,6 +28,8 @@ from windshear.symbolic.atmosphere import density_kg_m3, speed_of_sound_m_s
 from windshear.symbolic.kinematics import body_to_ned
 from windshear.symbolic.propulsion import thrust_limits_n
 
+__all__ = ["TrimError", "TrimResult", "trim_glide_path", "trim_functions"]
+
 
 class TrimError(ValueError):
     """No equilibrium exists (or was found) for the requested flight condition."""

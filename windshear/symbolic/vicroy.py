@@ -27,6 +27,17 @@ import math
 
 import casadi as ca
 
+__all__ = [
+    "C1",
+    "C2",
+    "ALPHA",
+    "PEAK_HEIGHT_RATIO",
+    "PEAK_HEIGHT_PROFILE",
+    "vertical_profile",
+    "wind_cylindrical",
+    "parameters_from_paper",
+]
+
 C1 = -0.15
 """Shape constant c1 of the height profile."""
 C2 = -3.2175
