@@ -106,3 +106,24 @@ def test_a_sweep_digests_as_variants_named_by_their_point():
     assert sweep_point_name({"a": 1.5, "b": 2.0}) == "a=1.5;b=2"
     pooled = pooled_against_base([digest], "escape_pitch_deg=10", "pitch", None)
     assert (pooled["only_a"], pooled["only_b"]) == (12, 2)
+
+
+def test_a_sweep_table_pools_each_point_over_the_seeds_per_model():
+    from windshear.analyses.variant_digest import sweep_digest, sweep_table
+
+    def sweep(seed, counts):
+        base = _robustness(seed, (0, 0))["variants"][0]["cases"]
+        point = _robustness(seed, counts)["variants"][1]["cases"]
+        return sweep_digest({"seed": seed, "axes": {"escape_pitch_deg": [10.0, 15.0]},
+                             "variants": [{"values": {"escape_pitch_deg": 15.0}, "cases": base},
+                                          {"values": {"escape_pitch_deg": 10.0},
+                                           "cases": point}]})
+
+    table = sweep_table({"A": [sweep(1, (2, 12)), sweep(2, (1, 11))], "B": [sweep(1, (0, 0))]},
+                        "pitch", None)
+    rows = table.splitlines()
+    assert rows[0] == "| escape_pitch_deg | A | B |"
+    # 10 deg: A crashes 30 + 30 of 200 (40 + 2 - 12, 40 + 1 - 11), 20 fewer pairs than 15 deg
+    assert rows[2].startswith("| 10 | 0.300; -0.100 [") and rows[2].split("|")[2].count("*") == 1
+    assert rows[2].split("|")[3].strip().startswith("0.400; +0.000 [")
+    assert rows[3] == "| 15 | 0.400; the setting | 0.400; the setting |"

@@ -22,6 +22,7 @@ __all__ = [
     "robustness_digest",
     "sweep_digest",
     "sweep_point_name",
+    "sweep_table",
     "variant_studies",
 ]
 
@@ -177,4 +178,54 @@ def against_base_table(digests: list, variants: list, cases: tuple, pilot: bool 
     for name, label in variants:
         cells = [pooled_text(pooled_against_base(digests, name, s, h, pilot)) for s, h in cases]
         lines.append(f"| {label} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def _point(digest: dict, axis: str, value: float) -> str:
+    """The digest's variant flown at ``axis = value``: the named point, else the base when the
+    configuration's own setting is that value."""
+    name = sweep_point_name({axis: value})
+    if name in digest["variants"]:
+        return name
+    if digest["variants"]["base"]["changes"].get(axis) == value:
+        return "base"
+    raise KeyError(f"seed {digest.get('seed')}: no point {name}")
+
+
+def sweep_table(digests: dict, strategy: str, h_c=None, pilot: bool = True) -> str:
+    """P(crash) of one case along a one-axis sweep, per model, the seeds pooled: the proportion
+    over every seed's escapes, and its paired difference from the configuration's own setting
+    (Tango's interval on the summed discordant pairs; ``*`` where it excludes 0 and the exact
+    McNemar test agrees).
+
+    Parameters
+    ----------
+    digests : dict
+        Model label to the :func:`sweep_digest` of each of its seeds (the same sweep).
+    strategy : str
+        The case's strategy.
+    h_c : float or None
+        Its commanded altitude, m (None for pitch guidance).
+    pilot : bool
+        With the pilot model.
+
+    Returns
+    -------
+    str
+        A Markdown table, one row per swept value, one column per model.
+    """
+    first = next(iter(digests.values()))[0]
+    ((axis, values),) = first["axes"].items()
+    lines = [f"| {axis} | " + " | ".join(digests) + " |", "|---" * (len(digests) + 1) + "|"]
+    for value in values:
+        cells = []
+        for seeds in digests.values():
+            point = _point(seeds[0], axis, value)
+            cases = [_case(d["variants"][_point(d, axis, value)]["cases"], strategy, h_c, pilot)
+                     for d in seeds]
+            crashes, flown = sum(c["crashes"] for c in cases), sum(c["n"] for c in cases)
+            against = ("the setting" if point == "base" else pooled_text(
+                pooled_against_base(seeds, point, strategy, h_c, pilot)).split(" (het.")[0])
+            cells.append(f"{crashes / flown:.3f}; {against}")
+        lines.append(f"| {value:g} | " + " | ".join(cells) + " |")
     return "\n".join(lines)
