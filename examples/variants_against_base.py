@@ -13,6 +13,12 @@ docs/robustness.md and docs/model.md.
     done
     python examples/variants_against_base.py results/configurations/seed_* \\
         --out docs/data/configurations
+
+The post-stall lift drop against the abrupt blend it is built on (docs/airliners.md):
+
+    python examples/variants_against_base.py results/post_stall/seed_* --reference blend_2deg \\
+        --case pitch --case altitude:50 --case altitude:80 --case altitude:100 --no-copy \\
+        --out docs/data/post_stall/against_blend
 """
 
 from __future__ import annotations
@@ -39,7 +45,12 @@ def _tables(folder: Path) -> dict:
     return {table_case(table): table for table in iter_case_tables(folder / "samples.csv")}
 
 
-def compare(folder: Path, reference: str = "base") -> dict:
+def _case(text: str) -> tuple:
+    strategy, _, h_c = text.partition(":")
+    return strategy, float(h_c) if h_c else None
+
+
+def compare(folder: Path, reference: str = "base", cases: tuple = CASES) -> dict:
     """Each variant minus the reference, per case and pilot setting, for one seed's robustness
     folder.
 
@@ -49,6 +60,8 @@ def compare(folder: Path, reference: str = "base") -> dict:
         The output folder of one ``mc robustness`` run.
     reference : str
         The study every variant is paired with: ``base`` or one of the variants.
+    cases : tuple of (str, float or None)
+        The (strategy, h_c) compared (default :data:`CASES`).
 
     Returns
     -------
@@ -66,7 +79,7 @@ def compare(folder: Path, reference: str = "base") -> dict:
             f"{_label(strategy, h_c)}, {'with' if pilot else 'without'} pilot":
                 paired_crash_difference(tables[(strategy, h_c, pilot)],
                                         base[(strategy, h_c, pilot)])
-            for strategy, h_c in CASES for pilot in (True, False)}
+            for strategy, h_c in cases for pilot in (True, False)}
     return {"seed": summary["seed"], "reference": reference, "variant_minus_base": rows,
             "robustness": summary}
 
@@ -103,14 +116,20 @@ def main(argv=None) -> int:
                         "--reference) and robustness_N.json here")
     parser.add_argument("--reference", default="base",
                         help="the study every variant is paired with (default base)")
+    parser.add_argument("--case", action="append", type=_case, metavar="STRATEGY[:H_C]",
+                        help="compare this case (repeat it; default: pitch, dive 10 and 40 m, "
+                             "altitude 10 and 40 m)")
     parser.add_argument("--no-copy", action="store_true",
                         help="write only the paired differences, not each seed's robustness.json")
     args = parser.parse_args(argv)
-    results = [compare(folder, args.reference) for folder in args.folders]
+    cases = tuple(args.case) if args.case else CASES
+    results = [compare(folder, args.reference, cases) for folder in args.folders]
     if args.out:
         args.out.mkdir(parents=True, exist_ok=True)
         for folder, result in zip(args.folders, results):
             comparison = {k: v for k, v in result.items() if k != "robustness"}
+            comparison.update({k: result["robustness"].get(k) for k in
+                               ("windshear_version", "git_commit", "model_fingerprint")})
             suffix = "" if args.reference == "base" else f"_vs_{args.reference}"
             (args.out / f"seed_{result['seed']}{suffix}.json").write_text(
                 json.dumps(comparison, indent=1, default=str))

@@ -388,3 +388,104 @@ def test_the_design_section_is_the_stored_designs_of_todays_model():
     assert (f"{ties['count']} of the {ties['budget']} candidates crash in none of the "
             f"{designs['CV-880M']['in_sample']['design']['n']} in-sample escapes, with pitch "
             f"targets of {ties['low']:.1f}-{ties['high']:.1f} deg") in text and ties["objective"] == 0
+
+
+PART_A = "altitude guidance crashes more often than pitch guidance"
+POST_STALL = {"base": "747-100 (base)", "flat_plate_2d": "CD_max 1.98",
+              "blend_2deg": "2 deg blend", "lift_drop": "lift drop 0.25"}
+PAPER_SEEDS = [555, 1618033, 2718281, 1414213, 4669201]
+
+
+def test_the_post_stall_section_is_the_stored_variants_of_todays_model():
+    from pathlib import Path
+
+    from windshear.analyses.airliner_tables import (
+        beyond_data_table,
+        part_table,
+        part_verdict_table,
+        pooled_crash_table,
+        verdict_rows,
+        verdict_table,
+    )
+    from windshear.analyses.variant_digest import (
+        against_base_table,
+        against_reference_table,
+        pooled_against_base,
+        variant_studies,
+    )
+    from windshear.study.fingerprint import model_fingerprint
+
+    digests = _stored("post_stall", "robustness.json")["seeds"]
+    conclusions = {label: _stored("post_stall", name, "conclusions.json")
+                   for name, label in POST_STALL.items()}
+    studies = {label: variant_studies(digests, name) for name, label in POST_STALL.items()}
+    against = [_stored("post_stall", "against_blend", f"seed_{s}_vs_blend_2deg.json")
+               for s in PAPER_SEEDS]
+    page = (Path(__file__).resolve().parents[1] / "docs" / "airliners.md").read_text()
+    cases = (("pitch", None), ("dive", 40.0), ("altitude", 50.0), ("altitude", 80.0),
+             ("altitude", 100.0))
+    crash = pooled_crash_table(studies, cases)
+    for table in (verdict_table(conclusions), beyond_data_table(studies), crash,
+                  part_table(conclusions, "a", PART_A),
+                  against_base_table(digests, list(POST_STALL.items())[1:], cases),
+                  against_reference_table(against, [("lift_drop", "lift drop 0.25")],
+                                          "2 deg blend")):
+        assert table in page
+    fingerprints = {d["model_fingerprint"] for d in digests + against} | {
+        c["model_fingerprint"] for c in conclusions.values()}
+    assert fingerprints == {model_fingerprint()}
+    assert [d["seed"] for d in digests] == [a["seed"] for a in against] == PAPER_SEEDS
+    assert all(c["seeds"] == PAPER_SEEDS for c in conclusions.values())
+    # no verdict changes, not even a part's
+    assert not any(row["changes"] for row in verdict_rows(conclusions))
+    assert len(part_verdict_table(conclusions).splitlines()) == 2
+    # the base is the paper study, case for case
+    paper = {s["seed"]: s for s in _stored("paper", "studies.json")}
+    for digest in digests:
+        flown = {(c["strategy"], c["h_c_m"], c["pilot"]): (c["crashes"], c["n"])
+                 for c in paper[digest["seed"]]["cases"]}
+        assert {(c["strategy"], c["h_c_m"], c["pilot"]): (c["crashes"], c["n"])
+                for c in digest["variants"]["base"]["cases"]} == flown
+    text = " ".join(page.split())
+    with_pilot = [(c["strategy"], c["h_c_m"]) for c in digests[0]["variants"]["base"]["cases"]
+                  if c["pilot"]]
+
+    def extreme(variant, pick):
+        differences = {case: pooled_against_base(digests, variant, *case)["difference"]
+                       for case in with_pilot}
+        case = pick(differences, key=differences.get)
+        return differences[case], case[1]
+
+    flat, flat_at = extreme("flat_plate_2d", min)
+    blend, blend_at = extreme("blend_2deg", max)
+    assert (f"CD_max 1.98 lowers P(crash) by at most {-flat:.3f} (altitude guidance at "
+            f"{flat_at:g} m) and the 2 deg blend raises it by at most {blend:.3f} (at "
+            f"{blend_at:g} m)") in text
+
+    def drop(row):
+        from windshear.montecarlo.pairing import pooled_paired
+
+        return pooled_paired([a["variant_minus_base"]["lift_drop"][row]
+                              for a in against])["difference"]
+
+    assert (f"rises by {drop('altitude 80 m, with pilot'):.3f} at 80 m and "
+            f"{drop('altitude 100 m, with pilot'):.3f} at 100 m over the 2 deg blend, without "
+            f"the pilot by {drop('altitude 80 m, without pilot'):.3f} and "
+            f"{drop('altitude 100 m, without pilot'):.3f}; pitch guidance's by "
+            f"{drop('pitch, with pilot'):.3f}") in text
+    beyond = {pilot: [c for s in studies["747-100 (base)"] for c in s["cases"]
+                      if c["strategy"] == "altitude" and c["pilot"] == pilot]
+              for pilot in (True, False)}
+    share = {pilot: sum(c["n_beyond_aero_data"] for c in cs) / sum(c["n"] for c in cs)
+             for pilot, cs in beyond.items()}
+    assert (f"altitude guidance leaves the data in {share[True]:.3f} of its escapes, the "
+            f"controller's alone in {share[False]:.3f}") in text
+    cells = {label: {cell["h_c_m"]: cell["verdict"] for c in data["conclusions"]
+                     if c["id"] == "a" for p in c["pooled"]["parts"]
+                     if p["description"] == PART_A for cell in p["cells"]}
+             for label, data in conclusions.items()}
+    dropped, base = cells["lift drop 0.25"], cells["747-100 (base)"]
+    assert [h for h, v in dropped.items() if v == "holds"] == [10.0, 80.0, 90.0, 100.0]
+    assert [h for h, v in dropped.items() if v == "contradicted"] == [30.0, 40.0, 50.0, 60.0]
+    assert (base[80.0], base[90.0], base[100.0]) == ("contradicted", "inconclusive",
+                                                     "inconclusive")

@@ -127,3 +127,21 @@ def test_a_sweep_table_pools_each_point_over_the_seeds_per_model():
     assert rows[2].startswith("| 10 | 0.300; -0.100 [") and rows[2].split("|")[2].count("*") == 1
     assert rows[2].split("|")[3].strip().startswith("0.400; +0.000 [")
     assert rows[3] == "| 15 | 0.400; the setting | 0.400; the setting |"
+
+
+def test_variants_against_another_variant_pool_their_discordant_pairs():
+    from windshear.analyses.variant_digest import against_reference_table
+
+    def seed(only_a, only_b):
+        return {"reference": "blend", "variant_minus_base": {"drop": {"pitch, with pilot": {
+            "difference": (only_a - only_b) / 100, "ci": [-1, 1], "n": 100, "only_a": only_a,
+            "only_b": only_b, "mcnemar_p": 0.5}}}}
+
+    table = against_reference_table([seed(12, 2), seed(11, 1)], [("drop", "lift drop")])
+    assert table.splitlines()[0] == "| case | lift drop - blend |"
+    row = table.splitlines()[2]
+    assert row.startswith("| pitch, with pilot | +0.100 [") and "*" in row
+    assert exact_mcnemar_p(23, 3) < 0.05
+    with pytest.raises(ValueError, match="different references"):
+        against_reference_table([seed(1, 0), {**seed(1, 0), "reference": "base"}],
+                                [("drop", "d")])

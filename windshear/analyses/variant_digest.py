@@ -18,6 +18,7 @@ __all__ = [
     "KEPT_CASE_FIELDS",
     "PROVENANCE",
     "against_base_table",
+    "against_reference_table",
     "pooled_against_base",
     "robustness_digest",
     "sweep_digest",
@@ -228,4 +229,40 @@ def sweep_table(digests: dict, strategy: str, h_c=None, pilot: bool = True) -> s
                 pooled_against_base(seeds, point, strategy, h_c, pilot)).split(" (het.")[0])
             cells.append(f"{crashes / flown:.3f}; {against}")
         lines.append(f"| {value:g} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def against_reference_table(comparisons: list, variants: list,
+                            reference_label: str | None = None) -> str:
+    """Variants against another variant (not the base), per case, the seeds pooled: the rows of
+    ``examples/variants_against_base.py --reference NAME`` (one comparison per seed, each row
+    a paired difference with its discordant counts), pooled as :func:`against_base_table`
+    pools.
+
+    Parameters
+    ----------
+    comparisons : list of dict
+        Each seed's comparison (``reference``, ``variant_minus_base``: variant to row to paired
+        difference).
+    variants : list of (str, str)
+        (name, column label) of each variant, in column order.
+    reference_label : str, optional
+        The reference's name in the headings (default: its name in the comparisons).
+
+    Returns
+    -------
+    str
+        A Markdown table, one row per case and pilot setting.
+    """
+    reference = comparisons[0]["reference"]
+    if any(c["reference"] != reference for c in comparisons):
+        raise ValueError("the comparisons are against different references")
+    rows = list(comparisons[0]["variant_minus_base"][variants[0][0]])
+    lines = ["| case | " + " | ".join(f"{label} - {reference}" for _, label in variants) + " |",
+             "|---" * (len(variants) + 1) + "|"]
+    for row in rows:
+        cells = [pooled_text(pooled_paired([c["variant_minus_base"][name][row]
+                                            for c in comparisons]))
+                 for name, _ in variants]
+        lines.append(f"| {row} | " + " | ".join(cells) + " |")
     return "\n".join(lines)
