@@ -489,3 +489,19 @@ def test_the_post_stall_section_is_the_stored_variants_of_todays_model():
     assert [h for h, v in dropped.items() if v == "contradicted"] == [30.0, 40.0, 50.0, 60.0]
     assert (base[80.0], base[90.0], base[100.0]) == ("contradicted", "inconclusive",
                                                      "inconclusive")
+
+
+def test_the_readme_says_what_the_post_stall_variants_found():
+    from pathlib import Path
+
+    from windshear.analyses.airliner_tables import verdict_rows
+
+    conclusions = {name: _stored("post_stall", name, "conclusions.json") for name in POST_STALL}
+    assert not any(row["changes"] for row in verdict_rows(conclusions))
+    cells = {name: {cell["h_c_m"]: cell["verdict"] for c in data["conclusions"] if c["id"] == "a"
+                    for p in c["pooled"]["parts"] if p["description"] == PART_A
+                    for cell in p["cells"]} for name, data in conclusions.items()}
+    moved = [h for h in cells["base"] if cells["lift_drop"][h] != cells["base"][h]]
+    assert {80.0, 90.0, 100.0} <= set(moved)
+    readme = " ".join((Path(__file__).resolve().parents[1] / "README.md").read_text().split())
+    assert ("no verdict changes; the lift loss moves (a)'s cells at 80-100 m") in readme
