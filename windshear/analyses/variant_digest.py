@@ -12,6 +12,8 @@ the seeds' heterogeneity).
 
 from __future__ import annotations
 
+import math
+
 from windshear.montecarlo.pairing import pooled_paired, pooled_text
 
 __all__ = [
@@ -188,7 +190,9 @@ def _point(digest: dict, axis: str, value: float) -> str:
     name = sweep_point_name({axis: value})
     if name in digest["variants"]:
         return name
-    if digest["variants"]["base"]["changes"].get(axis) == value:
+    own = digest["variants"]["base"]["changes"].get(axis)
+    # the configuration's own setting comes back from radians: 14.999999999999998 deg
+    if own is not None and math.isclose(own, value, rel_tol=1e-9):
         return "base"
     raise KeyError(f"seed {digest.get('seed')}: no point {name}")
 
