@@ -15,7 +15,7 @@ LONG = {"mc run", "mc paper", "mc sensitivity", "mc sweep", "mc robustness", "mc
 """Commands that run for minutes (simulate at a small --dt): they show progress, so they take
 --quiet."""
 DISTRIBUTED = {"mc run", "mc paper", "mc sensitivity", "mc sweep", "mc robustness", "mc rare",
-               "mc design", "calibrate hold-gains", "optimal regret"}
+               "mc conclusions", "mc design", "calibrate hold-gains", "optimal regret"}
 """Long commands whose runs spread over processes or machines: --workers N | --scheduler."""
 RESUMABLE = {"mc run", "mc paper", "mc sensitivity", "mc sweep", "mc robustness", "mc design",
              "optimal regret", "mc rare", "calibrate hold-gains"}

@@ -221,6 +221,10 @@ def test_mc_conclusions_on_two_study_folders(tmp_path, capsys, small_studies):
                   for row in conclusion["per_study"]]
         assert pooled_n == [sum(ns) for ns in zip(*seed_n)] or conclusion["id"] == "fig11"
     assert payload["seeds"] == [3, 4] and payload["model_fingerprint"]
+    # Fig. 11 flown on two Dask workers, one folder each, gives the same conclusions
+    assert main(["mc", "conclusions", *folders, "--json", "--fig11-noise-count", "2",
+                 "--backend", "vm", "--workers", "2", "--quiet"]) == 0
+    assert json.loads(capsys.readouterr().out)["conclusions"] == payload["conclusions"]
     # one seed twice (here through a symlink) is one folder, not two seeds
     (tmp_path / "again").symlink_to(folders[0])
     assert main(["mc", "conclusions", folders[0], str(tmp_path / "again")]) == 2

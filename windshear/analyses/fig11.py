@@ -10,6 +10,8 @@ lies below, Bonferroni over the six cells.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 from windshear.analyses.calibration import (
     FIG11_ENCOUNTERS,
     FIG11_H_C_M,
@@ -21,7 +23,57 @@ from windshear.analyses.hypotheses import proportion_side
 from windshear.guidance.outcome import lost
 from windshear.guidance.strategies import ALTITUDE
 
-__all__ = ["fly_fig11", "fig11_conclusion"]
+__all__ = ["Fig11Task", "fly_fig11", "fig11_conclusion", "fly_fig11_task"]
+
+
+@dataclass(frozen=True)
+class Fig11Task:
+    """Fig. 11 for one study folder, as a task an executor can send to a worker.
+
+    Attributes
+    ----------
+    name : str
+        The folder's name.
+    configuration : dict
+        The study's configuration (its metadata's, so the folder's own model flies it).
+    seed : int
+        The study's master seed, from which the noise seeds are drawn.
+    noise_count : int
+        How many noise seeds per encounter.
+    backend : str
+        ``"auto"``, ``"c"`` or ``"vm"``.
+    threads : int
+        Threads of the batch map.
+    """
+
+    name: str
+    configuration: dict
+    seed: int
+    noise_count: int
+    backend: str = "auto"
+    threads: int = 1
+
+
+def fly_fig11_task(task: Fig11Task) -> dict:
+    """:func:`fly_fig11` of one folder's task (the same numbers wherever it runs).
+
+    Parameters
+    ----------
+    task : Fig11Task
+        The folder's task.
+
+    Returns
+    -------
+    dict
+        As :func:`fly_fig11`.
+    """
+    from windshear.analyses.calibration import fig11_noise_seeds
+    from windshear.montecarlo.chunks import process_runner
+    from windshear.study.config import config_from_dict
+
+    config = config_from_dict(task.configuration)
+    runner, _ = process_runner(config.airframe, config.settings, task.backend, task.threads)
+    return fly_fig11(runner, fig11_noise_seeds(task.seed, task.noise_count))
 
 
 def fly_fig11(runner, seeds: list) -> dict:

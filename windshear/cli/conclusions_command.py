@@ -8,9 +8,11 @@ from pathlib import Path
 from windshear.cli.common import (
     UserError,
     add_backend_argument,
+    add_executor_arguments,
     add_out_folder,
     add_quiet_argument,
     add_threads_argument,
+    executor_from,
     integer_in,
     print_json,
     set_handler,
@@ -50,8 +52,9 @@ def register(sub) -> None:
                              "each folder's model (default 20; 0 skips Fig. 11; --fig11-seeds is "
                              "its old name)")
     parser.add_argument("--detail", action="store_true", help="print every part and cell")
-    add_threads_argument(parser)
+    add_threads_argument(parser, default=None, where="default 2 in-process, 1 per Dask worker")
     add_backend_argument(parser)
+    add_executor_arguments(parser, "folders' Fig. 11 flights")
     add_out_folder(parser, RESULT_FILE)
     add_quiet_argument(parser)
     parser.add_argument("--json", action="store_true", help="print the result as JSON")
@@ -78,23 +81,30 @@ def _frames(dirs) -> dict:
     return frames
 
 
-def _fig11(frames: dict, seeds: int, backend: str, threads: int, progress: bool) -> dict:
-    """Fig. 11's counts per folder, flown with the (common) model on each folder's noise seeds."""
-    from windshear.analyses.calibration import fig11_noise_seeds
-    from windshear.analyses.fig11 import fly_fig11
-    from windshear.montecarlo.chunks import process_runner
-    from windshear.study.config import config_from_dict
+def _fig11(frames: dict, args) -> dict:
+    """Fig. 11's counts per folder, each flown with its folder's model on its noise seeds, one
+    task per folder (in this process, or on Dask workers with --workers or --scheduler)."""
+    from windshear.analyses.fig11 import Fig11Task, fly_fig11_task
 
-    result = {}
-    for name, frame in frames.items():
-        metadata = frame.attrs["windshear"]
-        config = config_from_dict(metadata["configuration"])
-        runner, _ = process_runner(config.airframe, config.settings, backend, threads)
-        if progress:
-            print(f"Fig. 11 for {name}: 3 encounters x {seeds} noise seeds x 2", file=sys.stderr,
-                  flush=True)
-        result[name] = fly_fig11(runner, fig11_noise_seeds(metadata["seed"], seeds))
-    return result
+    threads = args.threads or (2 if args.workers is None and args.scheduler is None else 1)
+    tasks = [Fig11Task(name, frame.attrs["windshear"]["configuration"],
+                       frame.attrs["windshear"]["seed"], args.fig11_seeds, args.backend,
+                       threads) for name, frame in frames.items()]
+    if not args.quiet:
+        print(f"Fig. 11: {len(tasks)} folders x 3 encounters x {args.fig11_seeds} noise seeds x 2",
+              file=sys.stderr, flush=True)
+    executor = executor_from(args)
+    result, failures = {}, []
+    try:
+        for task, counts, error in executor.run(fly_fig11_task, tasks):
+            if error is not None:
+                failures.append(f"{task.name}: {error.strip().splitlines()[-1]}")
+            result[task.name] = counts
+    finally:
+        executor.close()
+    if failures:
+        raise UserError(f"Fig. 11 could not be flown for {'; '.join(failures)}")
+    return {name: result[name] for name in frames}
 
 
 def conclusions_handler(args) -> int:
@@ -117,8 +127,7 @@ def conclusions_handler(args) -> int:
 
         refuse_foreign([Path(args.out) / RESULT_FILE])
         claim_role(args.out, "conclusions")
-    fig11 = _fig11(frames, args.fig11_seeds, args.backend, args.threads, not args.quiet) \
-        if args.fig11_seeds else None
+    fig11 = _fig11(frames, args) if args.fig11_seeds else None
     result = check_folders(frames, args.confidence, args.margin, fig11)
     if args.out:
         from windshear.study.owned_files import write_owned_json
