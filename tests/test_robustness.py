@@ -89,6 +89,17 @@ def test_small_study_base_is_the_plain_study_and_pairs_are_recomputed(tmp_path):
     assert (tmp_path / "r" / "base" / "samples.csv").read_text() == \
         (tmp_path / "plain" / "samples.csv").read_text()
     assert [v["variant"] for v in summary["variants"]] == ["base", "ob", "rough"]
+    # the result is robustness.json's content, with the figures the library drew beside it
+    from windshear.study.files import json_ready
+
+    written = json.loads((tmp_path / "r" / "robustness.json").read_text())
+    assert json.loads(json.dumps(json_ready(dict(summary)))) == written
+    pilots = {c["pilot"] for c in summary["variants"][0]["cases"]}
+    assert [f.name for f in summary.figures] == [
+        name for pilot, name in ((True, "robustness_pilot.png"), (False, "robustness_no_pilot.png"))
+        if pilot in pilots]
+    assert all(f.parent == tmp_path / "r" and f.exists() for f in summary.figures)
+    assert "robustness_pilot" in summary._repr_html_() and "base64," in summary._repr_html_()
     tables = {}
     for name in ("base", "ob", "rough"):
         with open(tmp_path / "r" / name / "samples.csv") as f:

@@ -22,6 +22,8 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
+from windshear.analyses.analysis_result import AnalysisResult
+from windshear.analyses.robustness_figures import robustness_figures
 from windshear.analyses.robustness_tables import robustness_markdown
 from windshear.analyses.variants import run_variants
 from windshear.montecarlo.pairing import paired_crash_difference
@@ -334,7 +336,7 @@ def run_robustness(config: StudyConfig, out_dir, names=None, confidence: float =
     write_owned_json(out_dir / "robustness.json", summary)
     write_owned_text(out_dir / "pairs.csv", csv_text(pair_rows(results), PAIR_COLUMNS))
     write_owned_text(out_dir / "robustness.md", robustness_markdown(summary))
-    return summary
+    return AnalysisResult(summary, "robustness", out_dir, robustness_figures(summary, out_dir))
 
 
 def pair_rows(results: list[dict]) -> list[dict]:

@@ -29,7 +29,9 @@ from pathlib import Path
 
 import numpy as np
 
+from windshear.analyses.analysis_result import AnalysisResult
 from windshear.analyses.sensitivity_design import SensitivityDesign
+from windshear.analyses.sensitivity_figures import sensitivity_figure
 from windshear.montecarlo.results import iter_case_tables
 from windshear.study.files import csv_text
 from windshear.study.fingerprint import provenance
@@ -372,8 +374,8 @@ def run_sensitivity(config, out_dir, design: SensitivityDesign, confidence: floa
 
     Returns
     -------
-    dict
-        The content of sensitivity.json.
+    AnalysisResult
+        The content of sensitivity.json, with the figure sensitivity.png.
     """
     from windshear.montecarlo.study import run_design_study
 
@@ -393,7 +395,8 @@ def run_sensitivity(config, out_dir, design: SensitivityDesign, confidence: floa
               "timings_s": metadata["timings_s"], "warnings": design.warnings,
               "cases": cases}
     write_owned_json(out_dir / "sensitivity.json", result)
-    return result
+    figure = sensitivity_figure(result, out_dir / "sensitivity.png")
+    return AnalysisResult(result, "sensitivity", out_dir, [figure])
 
 
 def write_design_csv(design: SensitivityDesign, path, block_rows: int = 20_000) -> None:

@@ -16,6 +16,8 @@ import itertools
 import math
 from pathlib import Path
 
+from windshear.analyses.analysis_result import AnalysisResult
+from windshear.analyses.sweep_figures import sweep_figure
 from windshear.analyses.variants import run_variants
 from windshear.study.config import StudyConfig
 from windshear.study.files import csv_text
@@ -78,8 +80,9 @@ def run_sweep(config: StudyConfig, out_dir, confidence: float = 0.95, **study_op
 
     Returns
     -------
-    dict
-        The content of sweep.json: the axes, and per variant its values, folder and cases.
+    AnalysisResult
+        The content of sweep.json (the axes, and per variant its values, folder and cases),
+        with the figure sweep.png.
     """
     out_dir = Path(out_dir)
     refuse_foreign(out_dir / name for name in ("sweep.json", "sweep.csv", "sweep.png"))
@@ -101,7 +104,8 @@ def run_sweep(config: StudyConfig, out_dir, confidence: float = 0.95, **study_op
                "variants": results, "best": best_variants(results)}
     write_owned_json(out_dir / "sweep.json", summary)
     write_owned_text(out_dir / "sweep.csv", csv_text(sweep_rows(results), SWEEP_COLUMNS))
-    return summary
+    figure = sweep_figure(summary, out_dir / "sweep.png")
+    return AnalysisResult(summary, "sweep", out_dir, [figure])
 
 
 def best_variants(results: list[dict]) -> list[dict]:

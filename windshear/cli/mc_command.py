@@ -414,7 +414,6 @@ def _refuse_uncertain(config) -> None:
 
 def sweep_handler(args) -> int:
     from windshear.analyses.sweep import run_sweep
-    from windshear.analyses.sweep_figures import sweep_figure
 
     config = _override(_load(args.config), args)
     if not config.sweep:
@@ -426,7 +425,7 @@ def sweep_handler(args) -> int:
                            chunks=f"{Path(args.out) / 'variant_*' / 'chunks'}")
     if summary is None:
         return 1
-    figure = sweep_figure(summary, Path(args.out) / "sweep.png")
+    (figure,) = summary.figures
     if args.json:
         print_json({**summary, "out": str(args.out), "figure": str(figure)})
         return 0
@@ -447,7 +446,6 @@ def sweep_handler(args) -> int:
 
 def robustness_handler(args) -> int:
     from windshear.analyses.robustness import run_robustness
-    from windshear.analyses.robustness_figures import robustness_figures
 
     config = _override(_load(args.config), args)
     if not config.robustness:
@@ -467,7 +465,7 @@ def robustness_handler(args) -> int:
                            chunks=f"{Path(args.out) / '*' / 'chunks'} (base and each variant)")
     if summary is None:
         return 1
-    figures = robustness_figures(summary, args.out)
+    figures = summary.figures
     if args.json:
         print_json({**summary, "out": str(args.out), "figures": [str(f) for f in figures]})
         return 0
@@ -538,7 +536,6 @@ def run_handler(args) -> int:
 def sensitivity_handler(args) -> int:
     from windshear.analyses.sensitivity import run_sensitivity
     from windshear.analyses.sensitivity_design import SensitivityDesign, study_factors
-    from windshear.analyses.sensitivity_figures import sensitivity_figure
 
     config = config_with_airframe(_load(args.config), args.airframe)
     if args.strategy:
@@ -556,7 +553,7 @@ def sensitivity_handler(args) -> int:
     result = _run_chunked(args, functools.partial(run_sensitivity, config, args.out, design))
     if result is None:
         return 1
-    figure = sensitivity_figure(result, Path(args.out) / "sensitivity.png")
+    (figure,) = result.figures
     if args.json:
         print_json({**result, "out": str(args.out), "figure": str(figure)})
         return 0
