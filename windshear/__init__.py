@@ -42,6 +42,7 @@ _FRONT_DOOR = {
     "load_airframe": "windshear.symbolic.airframe",
     "Aircraft": "windshear.symbolic.aircraft",
     "escape_benchmark": "windshear.optimal.strategy_benchmark",
+    "AnalysisResult": "windshear.analyses.analysis_result",
     "run_sweep": "windshear.analyses.sweep",
     "run_robustness": "windshear.analyses.robustness",
     "run_design": "windshear.analyses.design",
