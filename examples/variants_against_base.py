@@ -14,6 +14,12 @@ docs/robustness.md and docs/model.md.
     python examples/variants_against_base.py results/configurations/seed_* \\
         --out docs/data/configurations
 
+A sweep's points against one of them, e.g. the C-5A's pitch targets against 7.5 deg:
+
+    python examples/variants_against_base.py results/pitch_target_c5a/seed_* \\
+        --reference escape_pitch_deg=7.5 --case pitch --no-copy \\
+        --out docs/data/airliners/pitch_target/c5a_against_7.5
+
 The post-stall lift drop against the abrupt blend it is built on (docs/airliners.md):
 
     python examples/variants_against_base.py results/post_stall/seed_* --reference blend_2deg \\
@@ -28,6 +34,7 @@ import json
 import shutil
 from pathlib import Path
 
+from windshear.analyses.variant_digest import sweep_point_name
 from windshear.analyses.variants import table_case
 from windshear.montecarlo.pairing import difference_text, paired_crash_difference
 from windshear.montecarlo.results import iter_case_tables
@@ -50,6 +57,18 @@ def _case(text: str) -> tuple:
     return strategy, float(h_c) if h_c else None
 
 
+def _variant_folders(folder: Path) -> tuple:
+    """The study's summary and each variant's folder: a robustness study's variants by name, a
+    sweep's points as ``axis=value`` (the configuration's own setting also as ``base``)."""
+    if (folder / "sweep.json").exists():
+        summary = json.loads((folder / "sweep.json").read_text())
+        folders = {sweep_point_name(v["values"]): folder / v["folder"]
+                   for v in summary["variants"]}
+        return summary, {"base": folder / summary["variants"][0]["folder"], **folders}
+    summary = json.loads((folder / "robustness.json").read_text())
+    return summary, {v["variant"]: folder / v["variant"] for v in summary["variants"]}
+
+
 def compare(folder: Path, reference: str = "base", cases: tuple = CASES) -> dict:
     """Each variant minus the reference, per case and pilot setting, for one seed's robustness
     folder.
@@ -57,7 +76,8 @@ def compare(folder: Path, reference: str = "base", cases: tuple = CASES) -> dict
     Parameters
     ----------
     folder : pathlib.Path
-        The output folder of one ``mc robustness`` run.
+        The output folder of one ``mc robustness`` run, or of one ``mc sweep`` (its points
+        named ``axis=value``).
     reference : str
         The study every variant is paired with: ``base`` or one of the variants.
     cases : tuple of (str, float or None)
@@ -69,17 +89,21 @@ def compare(folder: Path, reference: str = "base", cases: tuple = CASES) -> dict
         ``seed``, ``reference``, ``variant_minus_base`` (variant to row to paired difference with
         the reference) and the study's ``robustness`` summary.
     """
-    summary = json.loads((folder / "robustness.json").read_text())
-    base = _tables(folder / reference)
+    summary, folders = _variant_folders(folder)
+    base = _tables(folders[reference])
     rows = {}
-    variants = [v["variant"] for v in summary["variants"] if v["variant"] not in ("base", reference)]
+    variants = [v for v in folders if v not in ("base", reference)]
     for variant in variants:
-        tables = _tables(folder / variant)
+        tables = _tables(folders[variant])
+        missing = [c for c in cases if not any((*c, p) in tables for p in (True, False))]
+        if missing:
+            raise SystemExit(f"{folders[variant]} has no case {missing[0]}")
         rows[variant] = {
             f"{_label(strategy, h_c)}, {'with' if pilot else 'without'} pilot":
                 paired_crash_difference(tables[(strategy, h_c, pilot)],
                                         base[(strategy, h_c, pilot)])
-            for strategy, h_c in cases for pilot in (True, False)}
+            for strategy, h_c in cases for pilot in (True, False)
+            if (strategy, h_c, pilot) in tables}
     return {"seed": summary["seed"], "reference": reference, "variant_minus_base": rows,
             "robustness": summary}
 

@@ -505,3 +505,56 @@ def test_the_readme_says_what_the_post_stall_variants_found():
     assert {80.0, 90.0, 100.0} <= set(moved)
     readme = " ".join((Path(__file__).resolve().parents[1] / "README.md").read_text().split())
     assert ("no verdict changes; the lift loss moves (a)'s cells at 80-100 m") in readme
+
+
+SWEEP_AIRLINERS = {"b747": ("747-100", 10.0), "cv880m": ("CV-880M", 10.0), "c5a": ("C-5A", 7.5)}
+
+
+def test_the_pitch_target_sweeps_on_the_page_are_the_stored_sweeps_of_todays_model():
+    from pathlib import Path
+
+    from windshear.analyses.variant_digest import (
+        against_own_reference_table,
+        sweep_point_name,
+        sweep_table,
+        variant_studies,
+    )
+    from windshear.montecarlo.pairing import pooled_paired
+    from windshear.study.fingerprint import model_fingerprint
+
+    sweeps = {label: _stored("airliners", "pitch_target", f"{name}.json")["seeds"]
+              for name, (label, _) in SWEEP_AIRLINERS.items()}
+    folder = Path(__file__).resolve().parents[1] / "docs" / "data" / "airliners" / "pitch_target"
+    against = {label: [_stored("airliners", "pitch_target", f"{name}_against_{best:g}", p.name)
+                       for p in sorted((folder / f"{name}_against_{best:g}").glob("seed_*.json"))]
+               for name, (label, best) in SWEEP_AIRLINERS.items()}
+    page = (Path(__file__).resolve().parents[1] / "docs" / "airliners.md").read_text()
+    assert sweep_table(sweeps, "pitch", None) in page
+    assert against_own_reference_table(against, "pitch, with pilot", "escape_pitch_deg",
+                                       [5.0, 7.5, 10.0, 12.5, 15.0]) in page
+    records = [s for seeds in list(sweeps.values()) + list(against.values()) for s in seeds]
+    assert {r["model_fingerprint"] for r in records} == {model_fingerprint()}
+    assert all(sorted(s["seed"] for s in seeds) == sorted(PAPER_SEEDS)
+               for seeds in list(sweeps.values()) + list(against.values()))
+    for label, best in SWEEP_AIRLINERS.values():
+        seeds = sweeps[label]
+        axis_values = seeds[0]["axes"]["escape_pitch_deg"]
+
+        def crash(value, seeds=seeds):
+            point = sweep_point_name({"escape_pitch_deg": value})
+            point = point if point in seeds[0]["variants"] else "base"
+            cases = [c for s in variant_studies(seeds, point) for c in s["cases"]]
+            return sum(c["crashes"] for c in cases) / sum(c["n"] for c in cases)
+
+        # the reference is the grid's lowest P(crash), and every other point is worse, paired
+        assert min(axis_values, key=crash) == best, label
+        for value in axis_values:
+            if value == best:
+                continue
+            pooled = pooled_paired([s["variant_minus_base"][sweep_point_name(
+                {"escape_pitch_deg": value})]["pitch, with pilot"] for s in against[label]])
+            assert pooled["ci"][0] > 0 and pooled["mcnemar_p"] < 0.05, (label, value)
+    text = " ".join(page.split())
+    assert ("The best target on the grid is 10 deg for the 747 and the CV-880M, 7.5 deg for the "
+            "C-5A") in text
+

@@ -145,3 +145,16 @@ def test_variants_against_another_variant_pool_their_discordant_pairs():
     with pytest.raises(ValueError, match="different references"):
         against_reference_table([seed(1, 0), {**seed(1, 0), "reference": "base"}],
                                 [("drop", "d")])
+
+
+def test_the_comparison_with_the_own_reference_refuses_mixed_references():
+    from windshear.analyses.variant_digest import against_own_reference_table
+
+    row = {"difference": 0.1, "ci": [0.05, 0.15], "n": 100, "only_a": 12, "only_b": 2,
+           "mcnemar_p": 0.01}
+    seeds = [{"reference": "a=1", "variant_minus_base": {"a=2": {"r": row}}},
+             {"reference": "a=2", "variant_minus_base": {"a=1": {"r": row}}}]
+    with pytest.raises(ValueError, match="different references"):
+        against_own_reference_table({"m": seeds}, "r", "a", [1.0, 2.0])
+    table = against_own_reference_table({"m": seeds[:1] * 2}, "r", "a", [1.0, 2.0])
+    assert table.splitlines()[2].startswith("| m | 1 | reference | +0.100 [")

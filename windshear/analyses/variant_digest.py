@@ -21,6 +21,7 @@ __all__ = [
     "PROVENANCE",
     "against_base_table",
     "against_reference_table",
+    "against_own_reference_table",
     "pooled_against_base",
     "robustness_digest",
     "sweep_digest",
@@ -269,4 +270,44 @@ def against_reference_table(comparisons: list, variants: list,
                                             for c in comparisons]))
                  for name, _ in variants]
         lines.append(f"| {row} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def against_own_reference_table(comparisons: dict, row: str, axis: str, values: list) -> str:
+    """Sweep points against each model's own reference point (its best, say), one row per
+    model: the paired difference of each point from that model's reference, the seeds pooled
+    (Tango's interval; ``*`` where it excludes 0 and the exact McNemar test agrees).
+
+    Parameters
+    ----------
+    comparisons : dict
+        Model label to its seeds' comparisons (``examples/variants_against_base.py --reference
+        axis=value`` on each seed's sweep).
+    row : str
+        The comparisons' row (e.g. ``"pitch, with pilot"``).
+    axis : str
+        The swept axis.
+    values : list of float
+        The points shown, in column order.
+
+    Returns
+    -------
+    str
+        A Markdown table.
+    """
+    lines = ["| model | reference | " + " | ".join(f"{v:g}" for v in values) + " |",
+             "|---" * (len(values) + 2) + "|"]
+    for label, seeds in comparisons.items():
+        reference = seeds[0]["reference"]
+        if any(s["reference"] != reference for s in seeds):
+            raise ValueError(f"{label}: the seeds are compared with different references")
+        cells = []
+        for value in values:
+            name = sweep_point_name({axis: value})
+            if name == reference:
+                cells.append("reference")
+                continue
+            pooled = pooled_paired([s["variant_minus_base"][name][row] for s in seeds])
+            cells.append(pooled_text(pooled).split(" (het.")[0])
+        lines.append(f"| {label} | {reference.split('=')[1]} | " + " | ".join(cells) + " |")
     return "\n".join(lines)
