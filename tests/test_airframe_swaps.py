@@ -244,3 +244,42 @@ def test_the_way_back_is_the_stored_data():
         for case in digest["variants"]["base"]["cases"]:
             key = (case["strategy"], case["h_c_m"], case["pilot"])
             assert (case["crashes"], case["n"]) == flown[digest["seed"]][key]
+
+
+def test_the_static_margin_acts_through_the_pilot():
+    from windshear.analyses.variant_digest import against_base_table, pooled_against_base
+    from windshear.study.fingerprint import model_fingerprint
+
+    alone = _json("counterfactuals_no_pilot", "robustness.json")["seeds"]
+    flown = _json("counterfactuals", "robustness.json")["seeds"]
+    page = (DATA.parents[1] / "airliners.md").read_text()
+    cases = (("pitch", None), ("altitude", 40.0), ("altitude", 60.0), ("altitude", 80.0))
+    assert against_base_table(alone, [("pitch_stiffness", "CV-880M's static margin, no pilot")],
+                              cases, pilot=False) in page
+    assert {d["model_fingerprint"] for d in alone} == {model_fingerprint()}
+    assert [d["seed"] for d in alone] == [d["seed"] for d in flown]
+    # the base is the paper study without the pilot, case for case
+    paper = {s["seed"]: s for s in _json("..", "paper", "studies.json")}
+    for digest in alone:
+        counts = {(c["strategy"], c["h_c_m"]): (c["crashes"], c["n"])
+                  for c in paper[digest["seed"]]["cases"] if not c["pilot"]}
+        for case in digest["variants"]["base"]["cases"]:
+            assert not case["pilot"]
+            assert (case["crashes"], case["n"]) == counts[(case["strategy"], case["h_c_m"])]
+    heights = (40.0, 50.0, 60.0, 70.0, 80.0)
+    without = [pooled_against_base(alone, "pitch_stiffness", "altitude", h, pilot=False)
+               for h in heights]
+    with_pilot = [pooled_against_base(flown, "pitch_stiffness", "altitude", h)["difference"]
+                  for h in heights]
+    decided = [h for h, p in zip(heights, without)
+               if (p["ci"][0] > 0 or p["ci"][1] < 0) and p["mcnemar_p"] < 0.05]
+    assert decided == [50.0] and without[1]["difference"] < 0
+    low, high = sorted(p["difference"] for p in without)[::len(without) - 1]
+    pitch = [pooled_against_base(d, "pitch_stiffness", "pitch", None, pilot=p)["difference"]
+             for d, p in ((alone, False), (flown, True))]
+    text = " ".join(page.split())
+    assert (f"at 40-80 m by {high:.3f} to {low:.3f}, decided by the rule above (interval and "
+            f"exact McNemar test) only at 50 m and there in the other direction, against "
+            f"+{min(with_pilot):.3f} to +{max(with_pilot):.3f} with the pilot; pitch guidance's "
+            f"falls by {-pitch[0]:.3f} either way") in text
+    assert round(pitch[0], 3) == round(pitch[1], 3)
