@@ -283,3 +283,7 @@ def test_the_static_margin_acts_through_the_pilot():
             f"+{min(with_pilot):.3f} to +{max(with_pilot):.3f} with the pilot; pitch guidance's "
             f"falls by {-pitch[0]:.3f} either way") in text
     assert round(pitch[0], 3) == round(pitch[1], 3)
+    results = " ".join((DATA.parents[1] / "results.md").read_text().split())
+    assert max(abs(p["difference"]) for p in without) < 0.005
+    assert ("without the pilot model the same swap leaves altitude guidance's P(crash) within "
+            "0.005 of the 747's at 40-80 m") in results
