@@ -505,6 +505,9 @@ def test_the_readme_says_what_the_post_stall_variants_found():
     assert {80.0, 90.0, 100.0} <= set(moved)
     readme = " ".join((Path(__file__).resolve().parents[1] / "README.md").read_text().split())
     assert ("no verdict changes; the lift loss moves (a)'s cells at 80-100 m") in readme
+    results = " ".join((Path(__file__).resolve().parents[1] / "docs" / "results.md").read_text()
+                       .split())
+    assert "Under three other post-stall models no verdict changes" in results
 
 
 SWEEP_AIRLINERS = {"b747": ("747-100", 10.0), "cv880m": ("CV-880M", 10.0), "c5a": ("C-5A", 7.5)}
