@@ -49,7 +49,13 @@ class RunOptions:
     retries: int = 2
 
     def executor(self):
-        """The executor these options ask for (in this process without workers or scheduler)."""
+        """The executor these options ask for.
+
+        Returns
+        -------
+        LocalExecutor or DaskExecutor
+            In this process without workers or a scheduler, else a Dask cluster's.
+        """
         from windshear.study.executors import DaskExecutor, LocalExecutor
 
         if self.workers is None and self.scheduler is None:
