@@ -34,6 +34,7 @@ from windshear.study.strategy_axes import (
     strategy_value,
     with_strategy_values,
 )
+from windshear.study.study_fields import PAPER_SEED, STUDY_FIELDS, study_field
 from windshear.symbolic.airframe import (
     Airframe,
     AirframeError,
@@ -47,6 +48,7 @@ from windshear.symbolic.microburst import PARAMETER_NAMES
 from windshear.symbolic.microburst_models import MATCHES, MODELS
 
 __all__ = [
+    "ANGLE_SETTINGS",
     "PILOT_FIELDS",
     "PAPER_SEED",
     "ConfigError",
@@ -72,10 +74,8 @@ __all__ = [
 PILOT_FIELDS = tuple(TABLE_1)
 """Pilot parameters K of eq. (27) as named in the configuration (variances of pitch and motor
 noise in deg^2, as in Table 1)."""
-PAPER_SEED = 20070301
-"""The paper study's master seed (examples/paper.toml's since its first version)."""
-
-_ANGLE_SETTINGS = {"glide_slope_deg", "escape_pitch_deg", "dive_pitch_deg", "stall_alpha_deg"}
+ANGLE_SETTINGS = {"glide_slope_deg", "escape_pitch_deg", "dive_pitch_deg", "stall_alpha_deg"}
+"""[simulation] keys given in degrees (the settings hold them in radians, ``_rad``)."""
 
 
 class ConfigError(ValueError):
@@ -204,7 +204,7 @@ class StudyConfig:
         if split_axis(key) is not None:
             return strategy_value(key, self.strategies + self._designed())
         value = getattr(self.settings, _setting_name(key))
-        return math.degrees(value) if key in _ANGLE_SETTINGS else float(value)
+        return math.degrees(value) if key in ANGLE_SETTINGS else float(value)
 
     def model_records(self) -> dict:
         """What a plan and its metadata record of the models beyond the paper's: each plug-in
@@ -420,11 +420,11 @@ descent schedule and altitude band. (h_c is already an axis of every study.)"""
 
 
 def _setting_name(key: str) -> str:
-    return key.replace("_deg", "_rad") if key in _ANGLE_SETTINGS else key
+    return key.replace("_deg", "_rad") if key in ANGLE_SETTINGS else key
 
 
 def _setting_value(key: str, value: float) -> float:
-    return math.radians(value) if key in _ANGLE_SETTINGS else float(value)
+    return math.radians(value) if key in ANGLE_SETTINGS else float(value)
 
 
 PILOT_UPPER_BOUNDS = {"reaction_delay_s": 5.0, "neuromuscular_lag_s": 5.0,
@@ -633,18 +633,20 @@ SECTIONS = ("study", "microburst", "turbulence", "pilot", "simulation", "airfram
 
 def _study_section(raw: dict) -> dict:
     """[study]: samples, seed, sampling and scramblings, and the cases."""
-    study = _table(raw, "study", ("samples", "seed", "strategies", "commanded_altitudes_m",
-                                  "pilot", "sampling", "scramblings"))
-    samples = _number("study.samples", study.get("samples", 500), low=1, high=10_000_000,
-                      integer=True)
-    seed = _number("study.seed", study.get("seed", PAPER_SEED), low=0, high=MAX_SEED, integer=True)
-    sampling = study.get("sampling", "mc")
-    if sampling not in ("mc", "rqmc"):
+    study = _table(raw, "study", tuple(f.name for f in STUDY_FIELDS))
+
+    def integer(name):
+        declared = study_field(name)
+        return _number(f"study.{name}", study.get(name, declared.default), low=declared.low,
+                       high=declared.high, integer=True)
+
+    samples, seed = integer("samples"), integer("seed")
+    sampling = study.get("sampling", study_field("sampling").default)
+    if sampling not in study_field("sampling").choices:
         _fail("study.sampling", sampling, "allowed: mc (pseudo-random), rqmc (scrambled Sobol')")
     if "scramblings" in study and sampling != "rqmc":
         _fail("study.scramblings", study["scramblings"], "only with sampling = \"rqmc\"")
-    scramblings = int(_number("study.scramblings", study.get("scramblings", 16), low=8,
-                              high=1024, integer=True)) if sampling == "rqmc" else 0
+    scramblings = int(integer("scramblings")) if sampling == "rqmc" else 0
     return {"samples": samples, "seed": seed, "sampling": sampling, "scramblings": scramblings,
             **_study_cases(study, _strategy_parameter_tables(raw))}
 
@@ -692,17 +694,17 @@ def _strategy_parameter_tables(raw: dict) -> dict:
 
 def _study_cases(study: dict, parameter_tables: dict) -> dict:
     """[study]'s strategies, commanded altitudes and pilot settings, each without repeats."""
-    names = study.get("strategies", ["pitch", "dive", "altitude"])
+    names = study.get("strategies", study_field("strategies").default)
     if not isinstance(names, list) or not names:
         _fail("study.strategies", names, f"must be a non-empty list of {strategy_names()}")
     strategies = tuple(named_strategy("study.strategies[]", n, parameter_tables) for n in names)
-    altitudes = study.get("commanded_altitudes_m", [10, 20, 30, 40, 50, 60, 70, 80, 90, 100])
+    altitudes = study.get("commanded_altitudes_m", study_field("commanded_altitudes_m").default)
     if not isinstance(altitudes, list) or not altitudes:
         _fail("study.commanded_altitudes_m", altitudes, "must be a non-empty list of metres")
     low, high = COMMANDED_ALTITUDE_RANGE_M
     altitudes = tuple(float(_number("study.commanded_altitudes_m[]", h, low=low, high=high,
                                     low_open=True)) for h in altitudes)
-    pilot_cases = study.get("pilot", [True, False])
+    pilot_cases = study.get("pilot", study_field("pilot").default)
     if not isinstance(pilot_cases, list) or not pilot_cases or not all(
             isinstance(v, bool) for v in pilot_cases):
         _fail("study.pilot", pilot_cases, "must be a list of true (pilot) and/or false (no pilot)")
@@ -788,7 +790,7 @@ def _simulation_section(raw: dict) -> GuidanceSettings:
                 _fail(f"simulation.{key}", value, "allowed: " + ", ".join(CHOICE_SETTINGS[name]))
         elif isinstance(value, bool) or not isinstance(value, (int, float)):
             _fail(f"simulation.{key}", value, "expected a number")
-        changes[name] = math.radians(value) if key in _ANGLE_SETTINGS else value
+        changes[name] = math.radians(value) if key in ANGLE_SETTINGS else value
     try:
         return GuidanceSettings(**changes)
     except (ValueError, TypeError) as error:
