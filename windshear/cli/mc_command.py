@@ -197,8 +197,12 @@ def _register_robustness(sub) -> None:
 def _common(parser, samples_help: str = "samples per case",
             samples_default: str = "the configuration's") -> None:
     add_out_folder(parser, "the study", required=True)
-    parser.add_argument("--samples", type=integer_in(1, 10_000_000), metavar="N",
-                        help=f"{samples_help}; 1 to 10^7 (default: {samples_default})")
+    from windshear.study.study_fields import study_field
+
+    declared = study_field("samples")
+    parser.add_argument("--samples", type=integer_in(int(declared.low), int(declared.high)),
+                        metavar="N", help=f"{samples_help}; {declared.low:g} to "
+                                          f"{declared.high:,.0f} (default: {samples_default})")
     add_seed_argument(parser)
     add_strategy_argument(parser, "fly this strategy instead of the configuration's; repeat it "
                           "for several", repeat=True)
