@@ -46,6 +46,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import stats
 
+from windshear.analyses.rare_methods import METHODS
 from windshear.guidance.outcome import lost, lost_without_alarm, without_outcome
 from windshear.guidance.strategies import parse_strategy
 from windshear.montecarlo.chunks import process_runner
@@ -64,6 +65,8 @@ __all__ = [
     "CrashLimitState",
     "BatchTask",
     "fly_batch",
+    "estimate_record",
+    "estimator",
     "subset_simulation",
     "last_level_all_failures",
     "rare_crash_probability",
@@ -308,10 +311,10 @@ def subset_simulation(limit_state, samples_per_level: int = 1000,
     try:
         algorithm.run()
     except (TypeError, RuntimeError) as error:
-        return _estimate(*last_level_all_failures(algorithm, error), confidence,
+        return estimate_record(*last_level_all_failures(algorithm, error), confidence,
                          _finished(algorithm, details, degenerate_last_level=True))
     result = algorithm.getResult()
-    return _estimate(float(result.getProbabilityEstimate()),
+    return estimate_record(float(result.getProbabilityEstimate()),
                      float(result.getCoefficientOfVariation()), confidence,
                      _finished(algorithm, details, degenerate_last_level=False))
 
@@ -362,8 +365,25 @@ def last_level_all_failures(algorithm, error) -> tuple:
     return probabilities[-1], covs[-2]
 
 
-def _estimate(p: float, cov: float, confidence: float, details: dict) -> dict:
-    """The estimate with its normal (clipped at 0) and lognormal intervals."""
+def estimate_record(p: float, cov: float, confidence: float, details: dict) -> dict:
+    """The estimate with its normal (clipped at 0) and lognormal intervals.
+
+    Parameters
+    ----------
+    p : float
+        The estimate.
+    cov : float
+        Its coefficient of variation.
+    confidence : float
+        Level of the intervals.
+    details : dict
+        What made it (method, runs, ...), kept in the record.
+
+    Returns
+    -------
+    dict
+        ``p``, ``cov``, ``ci``, ``ci_lognormal``, ``confidence`` and ``details``' keys.
+    """
     z = float(stats.norm.ppf(0.5 + confidence / 2))
     s = math.sqrt(math.log1p(cov**2)) if p > 0 and math.isfinite(cov) else math.nan
     return {"p": p, "cov": cov, "ci": [max(0.0, p * (1 - z * cov)), p * (1 + z * cov)],
@@ -372,11 +392,34 @@ def _estimate(p: float, cov: float, confidence: float, details: dict) -> dict:
             "confidence": confidence, **details}
 
 
+def estimator(method: str):
+    """The estimating function of a method: ``f(limit_state, n, seed=, progress=) -> dict``.
+
+    Parameters
+    ----------
+    method : str
+        A key of :data:`METHODS`.
+
+    Returns
+    -------
+    callable
+        :func:`subset_simulation` or
+        :func:`windshear.analyses.rare_importance.importance_sampling`.
+    """
+    if method == "subset":
+        return subset_simulation
+    if method == "importance":
+        from windshear.analyses.rare_importance import importance_sampling
+
+        return importance_sampling
+    raise ValueError(f"method = {method!r}; allowed: {', '.join(METHODS)}")
+
+
 def rare_crash_probability(config: StudyConfig, strategy, h_c: float, pilot_on: bool,
                            samples_per_level: int = 1000, seed: int = 0, repeat: int = 1,
                            backend: str = "auto", threads: int = 2, progress=None,
                            on_repetition=None, confidence: float = 0.95,
-                           executor=None, done=None) -> dict:
+                           executor=None, done=None, method: str = "subset") -> dict:
     """Subset simulation of one case, ``repeat`` times (seeds and noise samples ``seed`` ..
     ``seed + repeat - 1``), with the mean over the repetitions and its t interval.
 
@@ -391,7 +434,7 @@ def rare_crash_probability(config: StudyConfig, strategy, h_c: float, pilot_on: 
     pilot_on : bool
         With the pilot model.
     samples_per_level : int
-        Runs per level.
+        Runs per level (per step of importance sampling).
     seed : int
         First seed.
     repeat : int
@@ -412,6 +455,9 @@ def rare_crash_probability(config: StudyConfig, strategy, h_c: float, pilot_on: 
     done : tuple of (list, list), optional
         Repetitions finished and failed by an earlier, interrupted call with the same
         arguments (``--resume``): their seeds are not flown again.
+    method : str
+        ``"subset"`` (subset simulation) or ``"importance"`` (cross-entropy importance
+        sampling), :data:`METHODS`.
 
     Returns
     -------
@@ -420,12 +466,13 @@ def rare_crash_probability(config: StudyConfig, strategy, h_c: float, pilot_on: 
         and CoV, and whether it is usable.
     """
 
+    estimator(method)  # an unknown method is refused before any run
     check_subset_settings(samples_per_level)
     repetitions, failures = _repetitions(
         lambda k: CrashLimitState(config, strategy, h_c, pilot_on, noise_sample=k,
                                   backend=backend, threads=threads, executor=executor),
         samples_per_level, range(seed, seed + repeat), progress, on_repetition,
-        done if done is not None else ([], []))
+        done if done is not None else ([], []), method)
     mean = repetitions_mean(repetitions, confidence)
     problems = unusable_because(repetitions, failures)
     p, cov = mean["p"], mean["cov"]
@@ -434,8 +481,8 @@ def rare_crash_probability(config: StudyConfig, strategy, h_c: float, pilot_on: 
             "strategy": parse_strategy(strategy).label,
             "h_c_m": float(h_c) if parse_strategy(strategy).needs_commanded_altitude else None,
             "pilot": bool(pilot_on), "first_repetition": seed, "configuration": config.raw,
-            "estimator": "subset simulation (OpenTURNS SubsetSampling), P(aircraft lost) "
-                         "per encounter",
+            "method": method,
+            "estimator": f"{METHODS[method]}, P(aircraft lost) per encounter",
             "noise": "common random numbers: each repetition flies one study sample's noise",
             "samples_per_level": samples_per_level, "repetitions": repetitions,
             "runs": sum(r["runs"] for r in repetitions) + sum(f["runs"] for f in failures),
@@ -451,7 +498,8 @@ RARE_STOP_MESSAGE = ("Ctrl-C: stopping after the repetition in hand; the finishe
 """What the first Ctrl-C of ``mc rare`` says it will do."""
 
 
-def _repetitions(make_limit_state, samples_per_level, seeds, progress, on_repetition, done):
+def _repetitions(make_limit_state, samples_per_level, seeds, progress, on_repetition, done,
+                 method="subset"):
     """Run the repetitions of ``seeds`` not in ``done``; (finished, failed), in seed order. A
     repetition OpenTURNS fails on is recorded with its error and runs, the others go on. Ctrl-C
     stops after the repetition in hand (KeyboardInterrupt, the finished repetitions already
@@ -468,7 +516,7 @@ def _repetitions(make_limit_state, samples_per_level, seeds, progress, on_repeti
             report = None if progress is None else (lambda runs, k=seed - seeds[0]:
                                                     progress(k, runs))
             kind, record = one_repetition(make_limit_state(seed), samples_per_level, seed,
-                                          report)
+                                          report, method)
             (repetitions if kind == "finished" else failures).append(record)
             repetitions.sort(key=lambda r: r["seed"])
             failures.sort(key=lambda f: f["seed"])
@@ -477,8 +525,9 @@ def _repetitions(make_limit_state, samples_per_level, seeds, progress, on_repeti
     return repetitions, failures
 
 
-def one_repetition(limit_state, samples_per_level: int, seed: int, progress=None) -> tuple:
-    """One subset simulation, ("finished", estimate) or ("failed", record), flown in a child
+def one_repetition(limit_state, samples_per_level: int, seed: int, progress=None,
+                   method: str = "subset") -> tuple:
+    """One estimate, ("finished", estimate) or ("failed", record), flown in a child
     process that Ctrl-C does not reach (:mod:`windshear.study.child_process`: OpenTURNS aborts
     the process on a Ctrl-C that lands inside its callback). With a Dask executor the runs are
     flown elsewhere and the call stays here.
@@ -493,6 +542,8 @@ def one_repetition(limit_state, samples_per_level: int, seed: int, progress=None
         OpenTURNS' seed (the limit state's noise sample is the caller's).
     progress : callable, optional
         ``progress(runs)`` after every batch.
+    method : str
+        The estimator (:data:`METHODS`).
 
     Returns
     -------
@@ -502,7 +553,7 @@ def one_repetition(limit_state, samples_per_level: int, seed: int, progress=None
     """
     def work(send):
         try:
-            estimate = subset_simulation(limit_state, samples_per_level, seed=seed,
+            estimate = estimator(method)(limit_state, samples_per_level, seed=seed,
                                          progress=send)
         except (TypeError, RuntimeError) as error:
             # OpenTURNS raises from inside its estimator (e.g. a negative variance estimate of

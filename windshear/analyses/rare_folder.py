@@ -33,7 +33,7 @@ RESULT_FILE = "rare.json"
 
 
 def rare_plan(config: StudyConfig, strategy, h_c: float, pilot_on: bool,
-              samples_per_level: int, first_repetition: int) -> dict:
+              samples_per_level: int, first_repetition: int, method: str = "subset") -> dict:
     """What decides the numbers of an ``mc rare`` run's repetitions.
 
     Parameters
@@ -50,6 +50,9 @@ def rare_plan(config: StudyConfig, strategy, h_c: float, pilot_on: bool,
         Runs per level.
     first_repetition : int
         The first repetition's OpenTURNS seed and noise sample.
+    method : str
+        The estimator (recorded unless it is subset simulation, so that a folder of an
+        earlier version, which knew no other, resumes as it was).
 
     Returns
     -------
@@ -64,6 +67,7 @@ def rare_plan(config: StudyConfig, strategy, h_c: float, pilot_on: bool,
             "h_c_m": float(h_c) if strategy.needs_commanded_altitude else None,
             "pilot": bool(pilot_on), "samples_per_level": int(samples_per_level),
             "first_repetition": int(first_repetition),
+            **({} if method == "subset" else {"method": method}),
             "model_fingerprint": model_fingerprint()})))
 
 

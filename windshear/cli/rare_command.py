@@ -1,4 +1,5 @@
-"""``windshear mc rare``: a small P(crash) of one case by subset simulation."""
+"""``windshear mc rare``: a small P(crash) of one case by subset simulation or importance
+sampling."""
 
 from __future__ import annotations
 
@@ -6,6 +7,7 @@ import math
 import sys
 from pathlib import Path
 
+from windshear.analyses.rare_methods import METHODS
 from windshear.cli.common import (
     SEED,
     UserError,
@@ -47,9 +49,14 @@ def register(sub) -> None:
                       help="none: the controller alone (no noise, so the estimate is "
                            "unconditional); sample: the pilot model, its parameters among the "
                            "sampled inputs (default none)")
+    rare.add_argument("--method", choices=tuple(METHODS), default="subset",
+                      help="subset: subset simulation; importance: cross-entropy importance "
+                           "sampling toward the likeliest loss (docs/precision.md; default "
+                           "subset)")
     rare.add_argument("--samples-per-level", type=integer_in(100, 1_000_000), default=1000,
-                      metavar="N", help="runs per subset level, 100 to 10^6 (at least 10 Markov "
-                                        "chains per level; default 1000)")
+                      metavar="N", help="runs per subset level or per importance-sampling "
+                                        "step, 100 to 10^6 (at least 10 Markov chains or 10 "
+                                        "worst points per level; default 1000)")
     add_seed_argument(rare)
     rare.add_argument("--first-repetition", type=SEED, default=0, metavar="R",
                       help="OpenTURNS seed and study noise sample of the first repetition, 0 to "
@@ -75,7 +82,7 @@ def rare_handler(args) -> int:
     config = _checked_config(args)
     strategy = _strategy(config, args.strategy)
     plan = rare_plan(config, strategy, args.hc, args.pilot == "sample", args.samples_per_level,
-                     args.first_repetition)
+                     args.first_repetition, args.method)
     out = Path(args.out) / RESULT_FILE if args.out else None
     done = _kept(out, plan, args.resume)
     if not args.quiet:
@@ -190,7 +197,7 @@ def _estimate(config, strategy, args, out, plan, done) -> dict:
                                       args.samples_per_level, args.first_repetition,
                                       args.repeat, backend=args.backend, threads=threads,
                                       progress=progress, on_repetition=keep, executor=executor,
-                                      done=done)
+                                      done=done, method=args.method)
     finally:
         status.close()
         if executor is not None:
@@ -204,8 +211,10 @@ def _print_text(result) -> None:
                     if math.isfinite(r["cov"]) and r["cov"] > 0 else "no interval (degenerate)")
         untrimmed = (f", {r['n_no_trim']} untrimmable starts (counted safe: P(lost and "
                      f"trimmable))" if r.get("n_no_trim") else "")
+        stages = (f"{r['levels']} levels" if "levels" in r else f"{r['steps']} steps, toward "
+                  f"the loss at distance {r['auxiliary_distance']:.2f} in the standard space")
         print(f"seed {r['seed']}: P = {r['p']:.3e}, CoV {r['cov']:.2f}, {interval}, "
-              f"{r['levels']} levels, {r['runs']} runs{untrimmed}")
+              f"{stages}, {r['runs']} runs{untrimmed}")
     mean = result["mean"]
     if not result["usable"]:
         print(f"P(aircraft lost) per encounter: NOT USABLE (mean of the finished repetitions "
