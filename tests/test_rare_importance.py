@@ -104,3 +104,30 @@ def test_the_command_takes_the_method_and_resumes_only_the_same_one(monkeypatch,
     assert main([*command, "--method", "importance", "--resume", "--quiet"]) == 0
     text = capsys.readouterr().out
     assert "steps, toward the loss at distance" in text and "P(aircraft lost)" in text
+
+
+def _floor(z):
+    """A limit state with a floor at 19 m and its losses beyond it, as dive guidance in weak
+    microbursts has (docs/precision.md): g = 19 + |z|^2 / 1000 nearly everywhere."""
+    z = np.asarray(z)
+    return 19.0 + 1e-3 * (z**2).sum(axis=1)
+
+
+def test_a_run_that_cannot_reach_the_loss_region_stops_and_says_so(monkeypatch):
+    from windshear.analyses import rare_events
+    from windshear.analyses.rare_importance import StalledError
+    from windshear.study.config import config_from_dict
+
+    with pytest.raises(StalledError, match="after 1000 runs the worst 10% of g still lies above"):
+        importance_sampling(_floor, 200, max_steps=5)
+
+    class Floor(_AnalyticCase):
+        def __init__(self, *args, **kwargs):
+            super().__init__(*args, **kwargs)
+            self.g = _floor
+
+    monkeypatch.setattr(rare_events, "CrashLimitState", Floor)
+    result = rare_events.rare_crash_probability(config_from_dict({}), "dive", 40.0, False, 200,
+                                                repeat=2, method="importance")
+    assert not result["usable"] and len(result["failed_repetitions"]) == 2
+    assert "stalled" in result["failed_repetitions"][0]["error"]

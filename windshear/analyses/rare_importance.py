@@ -28,16 +28,24 @@ import numpy as np
 
 from windshear.analyses.rare_events import DIMENSION, estimate_record
 
-__all__ = ["QUANTILE_LEVEL", "importance_sampling"]
+__all__ = ["MAX_STEPS", "QUANTILE_LEVEL", "StalledError", "importance_sampling"]
 
 QUANTILE_LEVEL = 0.1
 """Share of each step's points the auxiliary density is moved toward (OpenTURNS' default is
 0.1 as well, the conditional probability subset simulation uses)."""
+MAX_STEPS = 20
+"""Steps before a run that has not reached the loss region stops: at a quantile level of 0.1
+each step moves the threshold about one decade of probability, so 20 steps reach 1e-20."""
+
+
+class StalledError(RuntimeError):
+    """The worst quantile of g did not reach the loss region within the step budget."""
 
 
 def importance_sampling(limit_state, samples_per_step: int = 1000,
                         quantile_level: float = QUANTILE_LEVEL, seed: int = 0,
-                        confidence: float = 0.95, progress=None) -> dict:
+                        confidence: float = 0.95, progress=None,
+                        max_steps: int = MAX_STEPS) -> dict:
     """P(g(Z) <= 0) for Z standard normal in R^10, by cross-entropy importance sampling.
 
     Parameters
@@ -54,6 +62,8 @@ def importance_sampling(limit_state, samples_per_step: int = 1000,
         Level of the interval.
     progress : callable, optional
         ``progress(runs)`` after every step.
+    max_steps : int
+        The step budget: a run whose worst quantile has not reached ``g <= 0`` by then stops.
 
     Returns
     -------
@@ -62,6 +72,12 @@ def importance_sampling(limit_state, samples_per_step: int = 1000,
         ``auxiliary_mean`` (the last auxiliary density's mean, toward the likeliest loss, in the
         standard space) and its distance from the origin, ``auxiliary_distance`` (not the
         reliability index: the mean of the last step lies short of the design point).
+
+    Raises
+    ------
+    StalledError
+        When the step budget ran out first, with the thresholds it stalled at (one
+        repetition's failure: the others go on, and the estimate is then not usable).
     """
     import openturns as ot
 
@@ -82,10 +98,22 @@ def importance_sampling(limit_state, samples_per_step: int = 1000,
     # one step's N points in one batch of runs (outer samplings x block size = N)
     algorithm.setMaximumOuterSampling(1)
     algorithm.setBlockSize(int(samples_per_step))
-    algorithm.run()
+    algorithm.setStopCallback(lambda: runs[0] >= max_steps * samples_per_step)
+    try:
+        algorithm.run()
+    except RuntimeError as error:
+        if "User stopped" not in str(error):
+            raise
+    thresholds = [float(v) for v in algorithm.getThresholdPerStep()]
+    if not thresholds or thresholds[-1] > 0.0:
+        shown = ", ".join(f"{v:.2f}" for v in thresholds[-3:])
+        raise StalledError(f"stalled: after {runs[0]} runs the worst {quantile_level:.0%} of g "
+                           f"still lies above 0 (last thresholds {shown} m); the loss region "
+                           f"lies beyond what a normal density drawn toward it reaches")
     result = algorithm.getResult()
     mean = np.array(result.getAuxiliaryDistribution().getMean(), dtype=float)
     details = {"method": "cross-entropy importance sampling", "runs": runs[0],
+               "thresholds": thresholds,
                "samples_per_level": int(samples_per_step), "steps": runs[0] // samples_per_step,
                "quantile_level": float(quantile_level), "seed": int(seed),
                "auxiliary_mean": [float(v) for v in mean],
