@@ -504,3 +504,22 @@ def test_the_rare_event_tables_are_the_stored_estimates_of_todays_model():
     for sentence in (rare_validation_text(validation), rare_efficiency_text(dive)):
         assert sentence in flat
     assert dive["usable"] and dive["failed_repetitions"] == []  # every repetition an estimate
+
+
+def test_the_importance_sampling_paragraph_is_the_stored_run_of_todays_model():
+    from windshear.analyses.precision_tables import importance_outcome_text
+    from windshear.study.fingerprint import model_fingerprint
+
+    importance, subset = _data("rare", "rare_dive_importance.json"), _data("rare", "rare_dive.json")
+    assert importance["model_fingerprint"] == subset["model_fingerprint"] == model_fingerprint()
+    assert importance["method"] == "importance" and not importance["usable"]
+    assert importance["plan"]["method"] == "importance"
+    # the same case and population as subset simulation's run
+    for key in ("configuration", "seed", "h_c_m", "pilot", "strategy", "first_repetition"):
+        assert importance[key] == subset[key], key
+    text = importance_outcome_text(importance, subset)
+    flat = " ".join(_page("precision.md").split())
+    assert text[0].upper() + text[1:] + ". The estimate is refused (not usable)." in flat
+    # the one repetition that reached the loss region lies below subset simulation's interval
+    (found,) = importance["repetitions"]
+    assert found["p"] < subset["mean"]["ci"][0]

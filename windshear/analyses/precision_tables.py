@@ -13,6 +13,7 @@ from scipy import stats
 from windshear.analyses.qmc_gain import QUANTITIES
 
 __all__ = [
+    "importance_outcome_text",
     "QUANTITY_LABELS",
     "ratio_summary",
     "qmc_markdown",
@@ -232,3 +233,37 @@ def rare_efficiency_text(result: dict) -> str:
             f"where OpenTURNS reports {reported:.2f}. Plain Monte Carlo would need about "
             f"{result['plain_mc_runs_same_cov']:,.0f} runs for the mean's CoV of "
             f"{result['mean']['cov']:.2f}; the repetitions took {result['runs']:,}.")
+
+
+def importance_outcome_text(result: dict, subset: dict) -> str:
+    """What ``mc rare --method importance`` did with each repetition, against subset
+    simulation's estimate of the same case: where it stalled (its last thresholds of g, from
+    the failure's record) and what it found where it reached the loss region.
+
+    Parameters
+    ----------
+    result : dict
+        ``rare.json`` of the importance-sampling run.
+    subset : dict
+        ``rare.json`` of subset simulation on the same case.
+
+    Returns
+    -------
+    str
+        Sentences joined by "; ", in seed order.
+    """
+    import re
+
+    parts = []
+    for failure in sorted(result["failed_repetitions"], key=lambda f: f["seed"]):
+        thresholds = re.search(r"last thresholds ([-\d., ]+) m", failure["error"])
+        shown = thresholds.group(1).replace(", ", " m, ") + " m" if thresholds else "?"
+        parts.append(f"repetition {failure['seed']} stalled after {failure['runs']:,} runs, the "
+                     f"worst 10 % of h_min still at {shown} in its last steps")
+    mean, (low, high) = subset["mean"]["p"], subset["mean"]["ci"]
+    for r in sorted(result["repetitions"], key=lambda r: r["seed"]):
+        parts.append(f"repetition {r['seed']} reached it in {r['steps']} steps ({r['runs']:,} "
+                     f"runs) but found {r['p']:.1e} (CoV {r['cov']:.2f}), {mean / r['p']:.0f} "
+                     f"times less than subset simulation's {mean:.2e} [{low:.2e}, {high:.2e}]: "
+                     f"one of the loss regions, not all")
+    return "; ".join(parts)
