@@ -84,6 +84,10 @@ def test_the_command(tmp_path, capsys):
     assert payload["strategy"] == "dive" and payload["pilot"] is False
     assert len(payload["repetitions"]) == 2 and payload["runs"] >= 400
     assert payload["usable"] is True and payload["unusable_because"] == []
+    nearest = payload["likeliest_loss"]  # the lost encounter nearest the origin, over both
+    assert nearest["distance"] == min(r["likeliest_loss"]["distance"]
+                                      for r in payload["repetitions"])
+    assert set(nearest["microburst"]) == {"f_r", "f_h", "D_m", "x_c_m", "y_c_m"}
     assert json.loads(out.read_text())["mean"]["p"] == payload["mean"]["p"]
     assert main(["mc", "rare", "examples/paper.toml", "--strategy", "dive", "--hc", "0"]) == 2
     assert "--hc" in capsys.readouterr().err
@@ -246,3 +250,24 @@ def test_another_openturns_failure_is_raised_as_before():
         last_level_all_failures(Algorithm(), TypeError("something else"))
     with pytest.raises(TypeError, match="variance"):  # the last level was no certain failure
         last_level_all_failures(Algorithm(), TypeError("The variance estimate must be >= 0"))
+
+
+def test_the_limit_state_keeps_the_likeliest_loss_it_met():
+    config = config_from_dict({})
+    g = CrashLimitState(config, "dive", 40.0, False, threads=1, backend="vm")
+    assert g.likeliest_loss() is None
+    z = np.random.default_rng(11).standard_normal((8, 10))
+    z[:5, :2] = np.array([[3.0, 3.0], [3.5, 3.0], [3.0, 4.0], [4.0, 4.0], [2.5, 3.5]])
+    values = g(z)
+    losses = np.flatnonzero(values <= 0.0)
+    assert losses.size, "strong microbursts should lose some aircraft"
+    nearest = losses[np.argmin(np.linalg.norm(z[losses], axis=1))]
+    found = g.likeliest_loss()
+    assert found["z"] == list(z[nearest]) and found["distance"] == pytest.approx(
+        np.linalg.norm(z[nearest]))
+    assert list(found["microburst"].values()) == list(g.samples(z[nearest:nearest + 1])[0]
+                                                      ["microburst"])
+    farther = losses[np.argmax(np.linalg.norm(z[losses], axis=1))]
+    assert farther != nearest  # a later batch's loss farther out does not replace it
+    assert g(z[farther:farther + 1])[0] <= 0.0
+    assert g.likeliest_loss()["z"] == list(z[nearest])

@@ -139,6 +139,7 @@ class CrashLimitState:
         self.runs = 0
         self.counts = {"n_failed": 0, "n_no_trim": 0, "n_no_alarm": 0,
                        "n_lost_without_alarm": 0}
+        self._nearest_loss = None
 
     def samples(self, z) -> list[dict]:
         """The encounters of the standard-normal points z (n, 10).
@@ -184,8 +185,36 @@ class CrashLimitState:
                      + PLATEAU_TIE_BREAK_M_PER_S * np.nan_to_num(columns["t_end_s"], nan=0.0)
                      * ok)
         # a lost aircraft fails, alarm or not (its h_min is NaN without an escape)
-        return np.where(lost(columns) & ok,
-                        np.minimum(np.nan_to_num(h_min, nan=0.0), 0.0) - 1.0, g)
+        g = np.where(lost(columns) & ok, np.minimum(np.nan_to_num(h_min, nan=0.0), 0.0) - 1.0, g)
+        self._keep_nearest_loss(np.asarray(z, dtype=float), g)
+        return g
+
+    def _keep_nearest_loss(self, z: np.ndarray, g: np.ndarray) -> None:
+        losses = np.flatnonzero(g <= 0.0)
+        if losses.size:
+            k = losses[np.argmin(np.einsum("ij,ij->i", z[losses], z[losses]))]
+            if self._nearest_loss is None or z[k] @ z[k] < self._nearest_loss @ self._nearest_loss:
+                self._nearest_loss = z[k].copy()
+
+    def likeliest_loss(self) -> dict | None:
+        """The lost encounter nearest the origin of the standard space among those flown: the
+        most probable loss the estimator met, near the design point of FORM (every loss lies
+        at least the reliability index from the origin, so its distance bounds it above).
+
+        Returns
+        -------
+        dict or None
+            ``z`` (10 standard-normal coordinates), ``distance``, and the encounter in physical
+            units: ``microburst`` (f_r, f_h, D_m, x_c_m, y_c_m) and ``pilot`` (Table 1's
+            names and units); None when no flown encounter was lost.
+        """
+        if self._nearest_loss is None:
+            return None
+        z = self._nearest_loss
+        (sample,) = self.samples(z[None, :])
+        return {"z": [float(v) for v in z], "distance": float(np.sqrt(z @ z)),
+                "microburst": dict(zip(PARAMETER_NAMES, (float(v) for v in sample["microburst"]))),
+                "pilot": sample["pilot"].as_dict()}
 
 
     def _fly(self, samples: list) -> dict:
@@ -488,6 +517,9 @@ def rare_crash_probability(config: StudyConfig, strategy, h_c: float, pilot_on: 
             "runs": sum(r["runs"] for r in repetitions) + sum(f["runs"] for f in failures),
             "failed_repetitions": failures,
             "mean": mean,
+            "likeliest_loss": min((r["likeliest_loss"] for r in repetitions
+                                   if r.get("likeliest_loss")),
+                                  key=lambda loss: loss["distance"], default=None),
             "usable": not problems, "unusable_because": problems,
             "plain_mc_runs_same_cov": plain}
 
@@ -561,6 +593,8 @@ def one_repetition(limit_state, samples_per_level: int, seed: int, progress=None
             return "failed", {"seed": seed, "error": str(error).strip().splitlines()[-1],
                               "runs": limit_state.runs}
         estimate.update(limit_state.counts, noise_sample=limit_state.noise_sample)
+        nearest = getattr(limit_state, "likeliest_loss", None)
+        estimate["likeliest_loss"] = nearest() if callable(nearest) else None
         return "finished", estimate
 
     report = progress if progress is not None else (lambda runs: None)

@@ -225,6 +225,18 @@ def _print_text(result) -> None:
     print(f"P(aircraft lost) per encounter = {mean['p']:.3e}{spread}; {result['runs']} runs in "
           f"all (plain Monte Carlo would need about {result['plain_mc_runs_same_cov']:.3g} for "
           f"the same CoV)")
+    _print_likeliest(result.get("likeliest_loss"))
+
+
+def _print_likeliest(loss) -> None:
+    if not loss:
+        return
+    m, pilot = loss["microburst"], loss["pilot"]
+    print(f"likeliest loss met: f_r {m['f_r']:.2f}, f_h {m['f_h']:.2f}, D {m['D_m']:.0f} m, "
+          f"x_c {m['x_c_m']:.0f} m, y_c {m['y_c_m']:.0f} m; reaction delay "
+          f"{pilot['reaction_delay_s']:.2f} s, lag {pilot['neuromuscular_lag_s']:.2f} s "
+          f"({loss['distance']:.2f} from the origin of the standard space: the reliability "
+          f"index is at most this)")
 
 
 def _strategy(config, name: str):
