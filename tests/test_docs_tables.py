@@ -523,3 +523,16 @@ def test_the_importance_sampling_paragraph_is_the_stored_run_of_todays_model():
     # the one repetition that reached the loss region lies below subset simulation's interval
     (found,) = importance["repetitions"]
     assert found["p"] < subset["mean"]["ci"][0]
+
+
+def test_the_likeliest_loss_of_the_rare_case_is_stored_shown_and_crashes():
+    from windshear.analyses.precision_tables import likeliest_loss_text
+    from windshear.guidance.simulate import simulate
+
+    dive = _data("rare", "rare_dive.json")
+    loss = dive["likeliest_loss"]
+    assert loss["distance"] == min(r["likeliest_loss"]["distance"] for r in dive["repetitions"])
+    flat = " ".join(_page("precision.md").split())
+    assert likeliest_loss_text(dive) in flat
+    run = simulate("dive", h_c=40.0, microburst=tuple(loss["microburst"].values()), pilot=None)
+    assert run.summary["outcome"] in ("crashed", "loss_of_control", "crashed_without_alarm")

@@ -14,6 +14,7 @@ from windshear.analyses.qmc_gain import QUANTITIES
 
 __all__ = [
     "importance_outcome_text",
+    "likeliest_loss_text",
     "QUANTITY_LABELS",
     "ratio_summary",
     "qmc_markdown",
@@ -267,3 +268,32 @@ def importance_outcome_text(result: dict, subset: dict) -> str:
                      f"times less than subset simulation's {mean:.2e} [{low:.2e}, {high:.2e}]: "
                      f"one of the loss regions, not all")
     return "; ".join(parts)
+
+
+def likeliest_loss_text(result: dict) -> str:
+    """The likeliest loss an ``mc rare`` run met, in words: the encounter (microburst and
+    pilot) and its distance from the origin of the standard space, against the estimate.
+
+    Parameters
+    ----------
+    result : dict
+        ``rare.json``.
+
+    Returns
+    -------
+    str
+        One sentence.
+    """
+    from scipy import stats
+
+    loss = result["likeliest_loss"]
+    m = loss["microburst"]
+    first_order = float(stats.norm.sf(loss["distance"]))
+    case = result["strategy"] + ("" if result["h_c_m"] is None else f" at {result['h_c_m']:g} m")
+    return (f"The likeliest loss the repetitions met is {case} in a microburst of f_r = "
+            f"{m['f_r']:.2f} and f_h = {m['f_h']:.2f}, D = {m['D_m']:.0f} m, centred "
+            f"{abs(m['x_c_m']):.0f} m {'before' if m['x_c_m'] < 0 else 'past'} the threshold "
+            f"and {abs(m['y_c_m']):.0f} m to the side, "
+            f"at {loss['distance']:.2f} from the origin of the standard space: the reliability "
+            f"index is at most {loss['distance']:.2f} (Phi(-{loss['distance']:.2f}) = "
+            f"{first_order:.1e}, against the estimate {result['mean']['p']:.2e})")
