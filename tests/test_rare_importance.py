@@ -131,3 +131,27 @@ def test_a_run_that_cannot_reach_the_loss_region_stops_and_says_so(monkeypatch):
                                                 repeat=2, method="importance")
     assert not result["usable"] and len(result["failed_repetitions"]) == 2
     assert "stalled" in result["failed_repetitions"][0]["error"]
+
+
+def test_the_command_draws_the_likeliest_loss_flown_again(monkeypatch, tmp_path, capsys):
+    from pathlib import Path
+
+    from windshear.analyses import rare_events
+
+    stored = json.loads((Path(__file__).parent.parent / "docs" / "data" / "rare" /
+                         "rare_dive.json").read_text())
+
+    def estimated(*args, **kwargs):
+        return {**stored, "failed_repetitions": []}
+
+    monkeypatch.setattr(rare_events, "rare_crash_probability", estimated)
+    figure = tmp_path / "loss.png"
+    assert main(["mc", "rare", "examples/rare_microbursts.toml", "--strategy", "dive", "--hc",
+                 "40", "--plot", str(figure), "--quiet"]) == 0
+    captured = capsys.readouterr()
+    assert figure.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert "the likeliest loss met, flown again: crashed" in captured.err
+    assert "likeliest loss met: f_r 1.17" in captured.out
+    assert main(["mc", "rare", "examples/rare_microbursts.toml", "--strategy", "dive",
+                 "--pilot", "sample", "--plot", str(figure)]) == 2
+    assert "--plot replays the likeliest loss exactly only without" in capsys.readouterr().err

@@ -66,6 +66,7 @@ __all__ = [
     "BatchTask",
     "fly_batch",
     "estimate_record",
+    "fly_likeliest_loss",
     "estimator",
     "subset_simulation",
     "last_level_all_failures",
@@ -682,3 +683,30 @@ def unusable_because(repetitions: list, failures: list) -> list:
         elif not r["p"] > 0.0:
             problems.append(f"repetition with seed {r['seed']} found no failure")
     return problems
+
+
+def fly_likeliest_loss(config: StudyConfig, strategy, h_c: float, loss: dict):
+    """Fly the likeliest loss an estimate met again, with its time history (the controller
+    alone: without the pilot's noise the replay is exactly the run the estimator flew).
+
+    Parameters
+    ----------
+    config : StudyConfig
+        The study (its settings and airframe).
+    strategy : EscapeStrategy or str
+        The escape strategy.
+    h_c : float
+        Commanded altitude, m.
+    loss : dict
+        :meth:`CrashLimitState.likeliest_loss`.
+
+    Returns
+    -------
+    windshear.guidance.simulate.SimulationResult
+        The run, with ``history``.
+    """
+    from windshear.guidance.simulate import simulate
+
+    microburst = tuple(loss["microburst"][name] for name in PARAMETER_NAMES)
+    return simulate(parse_strategy(strategy), h_c=h_c, microburst=microburst, pilot=None,
+                    settings=config.settings, airframe=config.airframe, history=True)

@@ -26,6 +26,7 @@ from windshear.cli.common import (
     config_with_airframe,
     executor_from,
     integer_in,
+    plot_file,
     print_json,
     set_handler,
 )
@@ -72,6 +73,10 @@ def register(sub) -> None:
     add_resume_argument(rare, "repetitions (a larger --repeat adds repetitions)")
     add_quiet_argument(rare)
     add_airframe_argument(rare)
+    rare.add_argument("--plot", type=plot_file, metavar="FILE",
+                      help="fly the likeliest loss met again and draw its altitude, airspeed, "
+                           "pitch and angle of attack (without the pilot only: the replay is then "
+                           "the estimator's own run)")
     rare.add_argument("--json", action="store_true", help="print the result as JSON")
     set_handler(rare, rare_handler)
 
@@ -80,6 +85,9 @@ def rare_handler(args) -> int:
     from windshear.analyses.rare_folder import RESULT_FILE, rare_plan
 
     config = _checked_config(args)
+    if args.plot and args.pilot == "sample":
+        raise UserError("--plot replays the likeliest loss exactly only without the pilot's "
+                        "noise: give --pilot none, or leave --plot out")
     strategy = _strategy(config, args.strategy)
     plan = rare_plan(config, strategy, args.hc, args.pilot == "sample", args.samples_per_level,
                      args.first_repetition, args.method)
@@ -96,6 +104,8 @@ def rare_handler(args) -> int:
 
         write_owned_json(out, result)
         print(f"{command_prefix(args)}: wrote {out}", file=sys.stderr)
+    if args.plot:
+        _plot_likeliest(config, strategy, args, result.get("likeliest_loss"))
     if args.json:
         print_json(result)
     else:
@@ -106,6 +116,20 @@ def rare_handler(args) -> int:
               + ". Raise --samples-per-level or --repeat.", file=sys.stderr)
         return 1
     return 0
+
+
+def _plot_likeliest(config, strategy, args, loss) -> None:
+    """Fly the likeliest loss again and draw it into --plot (or say there is none)."""
+    from windshear.analyses.rare_events import fly_likeliest_loss
+
+    if not loss:
+        print(f"{command_prefix(args)}: no flown encounter was lost: nothing to plot",
+              file=sys.stderr)
+        return
+    run = fly_likeliest_loss(config, strategy, args.hc, loss)
+    run.plot(args.plot)
+    print(f"{command_prefix(args)}: wrote {args.plot} (the likeliest loss met, flown again: "
+          f"{run.summary['outcome']})", file=sys.stderr)
 
 
 def _kept(out, plan, resume: bool) -> tuple:
