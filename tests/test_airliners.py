@@ -431,6 +431,13 @@ def test_the_post_stall_section_is_the_stored_variants_of_todays_model():
                   against_reference_table(against, [("lift_drop", "lift drop 0.25")],
                                           "2 deg blend")):
         assert table in page
+    # the seeds' homogeneity: smallest at altitude guidance 50 m in every model, none
+    # significant after Bonferroni over the table's cells
+    rows = [row.strip("| ").split(" | ") for row in crash.splitlines()[2:]]
+    pvalues = [[float(cell.split("p = ")[1]) for cell in row[1:]] for row in rows]
+    cells = sum(len(row) for row in pvalues)
+    assert all(min(column) == pvalues[2][k] for k, column in enumerate(zip(*pvalues)))
+    assert rows[2][0] == "altitude 50 m" and min(map(min, pvalues)) > 0.05 / cells == 0.05 / 20
     fingerprints = {d["model_fingerprint"] for d in digests + against} | {
         c["model_fingerprint"] for c in conclusions.values()}
     assert fingerprints == {model_fingerprint()}

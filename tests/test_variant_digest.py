@@ -145,6 +145,8 @@ def test_variants_against_another_variant_pool_their_discordant_pairs():
     with pytest.raises(ValueError, match="different references"):
         against_reference_table([seed(1, 0), {**seed(1, 0), "reference": "base"}],
                                 [("drop", "d")])
+    labelled = against_reference_table([seed(12, 2)], [("drop", "lift drop")], "the blend")
+    assert labelled.splitlines()[0] == "| case | lift drop - the blend |"
 
 
 def test_the_comparison_with_the_own_reference_refuses_mixed_references():

@@ -263,7 +263,8 @@ def against_reference_table(comparisons: list, variants: list,
     if any(c["reference"] != reference for c in comparisons):
         raise ValueError("the comparisons are against different references")
     rows = list(comparisons[0]["variant_minus_base"][variants[0][0]])
-    lines = ["| case | " + " | ".join(f"{label} - {reference}" for _, label in variants) + " |",
+    shown = reference_label or reference
+    lines = ["| case | " + " | ".join(f"{label} - {shown}" for _, label in variants) + " |",
              "|---" * (len(variants) + 1) + "|"]
     for row in rows:
         cells = [pooled_text(pooled_paired([c["variant_minus_base"][name][row]
