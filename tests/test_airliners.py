@@ -567,4 +567,10 @@ def test_the_pitch_target_sweeps_on_the_page_are_the_stored_sweeps_of_todays_mod
     text = " ".join(page.split())
     assert ("The best target on the grid is 10 deg for the 747 and the CV-880M, 7.5 deg for the "
             "C-5A") in text
+    # the designs' common pitch target lies between the grid's two optima
+    designs = [_stored("airliners", "design", f"{name}_seed1009_design.json")["design"]
+               for name in ("cv880m", "c5a")] + [_stored("design", "design_seed1009.json")
+                                                 ["design"]]
+    assert all(7.5 < d["escape_pitch_deg"] < 10.0 for d in designs)
+    assert "The design's 8.1 deg lies between the two optima." in text
 
