@@ -238,8 +238,8 @@ def rare_efficiency_text(result: dict) -> str:
 
 def importance_outcome_text(result: dict, subset: dict) -> str:
     """What ``mc rare --method importance`` did with each repetition, against subset
-    simulation's estimate of the same case: where it stalled (its last thresholds of g, from
-    the failure's record) and what it found where it reached the loss region.
+    simulation's estimate of the same case: where it stalled (its last thresholds of g, in the
+    failure's record) and what it found where it reached the loss region.
 
     Parameters
     ----------
@@ -253,12 +253,9 @@ def importance_outcome_text(result: dict, subset: dict) -> str:
     str
         Sentences joined by "; ", in seed order.
     """
-    import re
-
     parts = []
     for failure in sorted(result["failed_repetitions"], key=lambda f: f["seed"]):
-        thresholds = re.search(r"last thresholds ([-\d., ]+) m", failure["error"])
-        shown = thresholds.group(1).replace(", ", " m, ") + " m" if thresholds else "?"
+        shown = ", ".join(f"{v:.2f} m" for v in failure["thresholds"][-3:])
         parts.append(f"repetition {failure['seed']} stalled after {failure['runs']:,} runs, the "
                      f"worst 10 % of h_min still at {shown} in its last steps")
     mean, (low, high) = subset["mean"]["p"], subset["mean"]["ci"]

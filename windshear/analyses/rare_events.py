@@ -65,6 +65,7 @@ __all__ = [
     "CrashLimitState",
     "BatchTask",
     "fly_batch",
+    "crash_event",
     "estimate_record",
     "fly_likeliest_loss",
     "estimator",
@@ -287,6 +288,41 @@ def fly_batch(task: BatchTask) -> dict:
     return runner.evaluate(task.strategy, task.h_c, task.pilot_on, task.samples, trims)
 
 
+def crash_event(limit_state, seed: int, progress=None) -> tuple:
+    """The event ``g(Z) <= 0`` for Z standard normal in R^10, as OpenTURNS' estimators take it,
+    with OpenTURNS' generator seeded and a counter of the runs flown.
+
+    Parameters
+    ----------
+    limit_state : callable
+        ``g(z) -> (n,)`` for points z (n, 10), one batch of runs a call.
+    seed : int
+        OpenTURNS' random generator seed.
+    progress : callable, optional
+        ``progress(runs)`` after every batch.
+
+    Returns
+    -------
+    (openturns.ThresholdEvent, list)
+        The event, and a one-element list holding the runs flown so far.
+    """
+    import openturns as ot
+
+    runs = [0]
+
+    def batch(points):
+        values = np.asarray(limit_state(np.asarray(points)), dtype=float).reshape(-1, 1)
+        runs[0] += len(points)
+        if progress is not None:
+            progress(runs[0])
+        return values
+
+    model = ot.PythonFunction(DIMENSION, 1, func_sample=batch)
+    output = ot.CompositeRandomVector(model, ot.RandomVector(ot.Normal(DIMENSION)))
+    ot.RandomGenerator.SetSeed(int(seed))
+    return ot.ThresholdEvent(output, ot.LessOrEqual(), 0.0), runs
+
+
 def subset_simulation(limit_state, samples_per_level: int = 1000,
                       conditional_probability: float = 0.1, seed: int = 0,
                       confidence: float = 0.95, progress=None) -> dict:
@@ -315,19 +351,7 @@ def subset_simulation(limit_state, samples_per_level: int = 1000,
     """
     import openturns as ot
 
-    runs = [0]
-
-    def batch(points):
-        values = np.asarray(limit_state(np.asarray(points)), dtype=float).reshape(-1, 1)
-        runs[0] += len(points)
-        if progress is not None:
-            progress(runs[0])
-        return values
-
-    model = ot.PythonFunction(DIMENSION, 1, func_sample=batch)
-    output = ot.CompositeRandomVector(model, ot.RandomVector(ot.Normal(DIMENSION)))
-    event = ot.ThresholdEvent(output, ot.LessOrEqual(), 0.0)
-    ot.RandomGenerator.SetSeed(int(seed))
+    event, runs = crash_event(limit_state, seed, progress)
     algorithm = ot.SubsetSampling(event, 2.0, conditional_probability)
     # a block advances every chain by one step in one batch of runs (N p0 chains per level);
     # the outer loop is the chains' length, 1 / p0. One block of N would move each chain once
@@ -592,6 +616,9 @@ def one_repetition(limit_state, samples_per_level: int, seed: int, progress=None
             # OpenTURNS raises from inside its estimator (e.g. a negative variance estimate of
             # the chains' correlation); the repetition is reported, the others are kept
             return "failed", {"seed": seed, "error": str(error).strip().splitlines()[-1],
+                              # a stalled importance sampling says where it stalled
+                              **({"thresholds": error.thresholds}
+                                 if hasattr(error, "thresholds") else {}),
                               "runs": limit_state.runs}
         estimate.update(limit_state.counts, noise_sample=limit_state.noise_sample)
         nearest = getattr(limit_state, "likeliest_loss", None)

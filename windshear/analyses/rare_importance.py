@@ -26,7 +26,7 @@ import math
 
 import numpy as np
 
-from windshear.analyses.rare_events import DIMENSION, estimate_record
+from windshear.analyses.rare_events import crash_event, estimate_record
 
 __all__ = ["MAX_STEPS", "QUANTILE_LEVEL", "StalledError", "importance_sampling"]
 
@@ -39,7 +39,19 @@ each step moves the threshold about one decade of probability, so 20 steps reach
 
 
 class StalledError(RuntimeError):
-    """The worst quantile of g did not reach the loss region within the step budget."""
+    """The worst quantile of g did not reach the loss region within the step budget.
+
+    Parameters
+    ----------
+    message : str
+        What happened.
+    thresholds : list of float
+        The worst quantile of g at each step, m.
+    """
+
+    def __init__(self, message: str, thresholds: list):
+        super().__init__(message)
+        self.thresholds = thresholds
 
 
 def importance_sampling(limit_state, samples_per_step: int = 1000,
@@ -81,19 +93,7 @@ def importance_sampling(limit_state, samples_per_step: int = 1000,
     """
     import openturns as ot
 
-    runs = [0]
-
-    def batch(points):
-        values = np.asarray(limit_state(np.asarray(points)), dtype=float).reshape(-1, 1)
-        runs[0] += len(points)
-        if progress is not None:
-            progress(runs[0])
-        return values
-
-    model = ot.PythonFunction(DIMENSION, 1, func_sample=batch)
-    output = ot.CompositeRandomVector(model, ot.RandomVector(ot.Normal(DIMENSION)))
-    event = ot.ThresholdEvent(output, ot.LessOrEqual(), 0.0)
-    ot.RandomGenerator.SetSeed(int(seed))
+    event, runs = crash_event(limit_state, seed, progress)
     algorithm = ot.StandardSpaceCrossEntropyImportanceSampling(event, float(quantile_level))
     # one step's N points in one batch of runs (outer samplings x block size = N)
     algorithm.setMaximumOuterSampling(1)
@@ -109,7 +109,8 @@ def importance_sampling(limit_state, samples_per_step: int = 1000,
         shown = ", ".join(f"{v:.2f}" for v in thresholds[-3:])
         raise StalledError(f"stalled: after {runs[0]} runs the worst {quantile_level:.0%} of g "
                            f"still lies above 0 (last thresholds {shown} m); the loss region "
-                           f"lies beyond what a normal density drawn toward it reaches")
+                           f"lies beyond what a normal density drawn toward it reaches",
+                           thresholds)
     result = algorithm.getResult()
     mean = np.array(result.getAuxiliaryDistribution().getMean(), dtype=float)
     details = {"method": "cross-entropy importance sampling", "runs": runs[0],
