@@ -155,6 +155,12 @@ def test_the_command_reproduces_its_identification_in_process_and_on_a_cluster(t
     assert main([*arguments[:3], "4", *arguments[4:], "--out", str(tmp_path / "a"),
                  "--resume"]) == 2
     assert "samples was 3, now 4" in capsys.readouterr().err
+    # a damaged task file is one clear line, not a traceback
+    for kept in (tmp_path / "a" / "tasks").glob("*.json"):
+        kept.write_text("{not json")
+    assert main([*arguments, "--threads", "1", "--out", str(tmp_path / "a"), "--resume"]) == 2
+    err = capsys.readouterr().err
+    assert "is not a readable calibration task" in err and "Traceback" not in err
 
 
 def test_bad_grids_are_refused_before_any_work(capsys):

@@ -16,7 +16,7 @@ import json
 from pathlib import Path
 
 from windshear.study.files import atomic_write_text
-from windshear.study.plan import StudyFolderError
+from windshear.study.plan import StudyFolderError, plan_differences, read_json_object
 
 __all__ = ["TaskFolder", "task_plan"]
 
@@ -92,13 +92,12 @@ class TaskFolder:
         path = self.path / _name(task)
         if not path.exists():
             return None
-        saved = json.loads(path.read_text())
-        plan = task_plan(task)
-        for key, value in plan.items():
-            if saved["plan"].get(key) != value:
-                raise StudyFolderError(
-                    f"cannot resume {path}: {key} was {saved['plan'].get(key)!r}, now {value!r}; "
-                    f"choose another --out")
+        saved = read_json_object(path, "calibration task")
+        differing = plan_differences(saved.get("plan", {}), task_plan(task))
+        if differing:
+            key, was, now = differing[0]
+            raise StudyFolderError(f"cannot resume {path}: {key} was {was!r}, now {now!r}; "
+                                   f"choose another --out")
         return saved["statistics"]
 
     def save(self, task, statistics: dict) -> None:
