@@ -31,6 +31,7 @@ import math
 
 from windshear.symbolic.aircraft import Aircraft
 from windshear.symbolic.airframe import Airframe
+from windshear.symbolic.airframe_characteristics import airframe_characteristics
 from windshear.symbolic.trim import trim_glide_path
 
 __all__ = [
@@ -91,11 +92,12 @@ def property_values(airframe: Airframe, approach_airspeed_m_s: float) -> dict:
         Property name to value.
     """
     a = airframe
-    return {"wing_loading": a.weight_n / a.wing_area_m2,
-            "thrust_to_weight": a.static_thrust_n / a.weight_n,
+    known = airframe_characteristics(a, approach_airspeed_m_s)
+    return {"wing_loading": known["wing_loading_n_m2"],
+            "thrust_to_weight": known["static_thrust_to_weight"],
             "pitch_stiffness": static_margin(a), "lift_slope": a.lift_alpha,
             "inertia": math.sqrt(a.iyy_kg_m2 / a.mass_kg) / a.chord_m,
-            "approach_speed": approach_airspeed_m_s / a.stall_speed_m_s()}
+            "approach_speed": known["approach_over_stall"]}
 
 
 def property_table(columns: dict) -> str:

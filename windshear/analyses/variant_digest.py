@@ -231,10 +231,17 @@ def sweep_table(digests: dict, strategy: str, h_c=None, pilot: bool = True) -> s
                      for d in seeds]
             crashes, flown = sum(c["crashes"] for c in cases), sum(c["n"] for c in cases)
             against = ("the setting" if point == "base" else pooled_text(
-                pooled_against_base(seeds, point, strategy, h_c, pilot)).split(" (het.")[0])
+                pooled_against_base(seeds, point, strategy, h_c, pilot), heterogeneity=False))
             cells.append(f"{crashes / flown:.3f}; {against}")
         lines.append(f"| {value:g} | " + " | ".join(cells) + " |")
     return "\n".join(lines)
+
+
+def _common_reference(comparisons: list, what: str) -> str:
+    reference = comparisons[0]["reference"]
+    if any(c["reference"] != reference for c in comparisons):
+        raise ValueError(f"{what} are compared with different references")
+    return reference
 
 
 def against_reference_table(comparisons: list, variants: list,
@@ -259,9 +266,7 @@ def against_reference_table(comparisons: list, variants: list,
     str
         A Markdown table, one row per case and pilot setting.
     """
-    reference = comparisons[0]["reference"]
-    if any(c["reference"] != reference for c in comparisons):
-        raise ValueError("the comparisons are against different references")
+    reference = _common_reference(comparisons, "the comparisons")
     rows = list(comparisons[0]["variant_minus_base"][variants[0][0]])
     shown = reference_label or reference
     lines = ["| case | " + " | ".join(f"{label} - {shown}" for _, label in variants) + " |",
@@ -299,9 +304,7 @@ def against_own_reference_table(comparisons: dict, row: str, axis: str, values: 
     lines = ["| model | reference | " + " | ".join(f"{v:g}" for v in values) + " |",
              "|---" * (len(values) + 2) + "|"]
     for label, seeds in comparisons.items():
-        reference = seeds[0]["reference"]
-        if any(s["reference"] != reference for s in seeds):
-            raise ValueError(f"{label}: the seeds are compared with different references")
+        reference = _common_reference(seeds, f"{label}: the seeds")
         cells = []
         for value in values:
             name = sweep_point_name({axis: value})
@@ -309,6 +312,6 @@ def against_own_reference_table(comparisons: dict, row: str, axis: str, values: 
                 cells.append("reference")
                 continue
             pooled = pooled_paired([s["variant_minus_base"][name][row] for s in seeds])
-            cells.append(pooled_text(pooled).split(" (het.")[0])
+            cells.append(pooled_text(pooled, heterogeneity=False))
         lines.append(f"| {label} | {reference.split('=')[1]} | " + " | ".join(cells) + " |")
     return "\n".join(lines)

@@ -100,7 +100,7 @@ def pooled_paired(per_seed: list, confidence: float = 0.95) -> dict:
             "heterogeneity": homogeneity_test(*zip(*moments))}
 
 
-def pooled_text(pooled: dict, digits: int = 3) -> str:
+def pooled_text(pooled: dict, digits: int = 3, heterogeneity: bool = True) -> str:
     """A pooled paired difference as a table cell: the difference, its interval (``*`` when it
     excludes 0 and the exact McNemar test rejects at the same level) and the heterogeneity p.
 
@@ -110,6 +110,8 @@ def pooled_text(pooled: dict, digits: int = 3) -> str:
         :func:`pooled_paired`'s result.
     digits : int
         Decimals.
+    heterogeneity : bool
+        Add the seeds' heterogeneity p.
 
     Returns
     -------
@@ -118,5 +120,6 @@ def pooled_text(pooled: dict, digits: int = 3) -> str:
     """
     low, high = pooled["ci"]
     decided = (low > 0 or high < 0) and pooled["mcnemar_p"] < 1 - pooled["confidence"]
-    return (f"{pooled['difference']:+.{digits}f} [{low:+.{digits}f}, {high:+.{digits}f}]"
-            f"{'*' if decided else ''} (het. p {pooled['heterogeneity']['p']:.2f})")
+    text = (f"{pooled['difference']:+.{digits}f} [{low:+.{digits}f}, {high:+.{digits}f}]"
+            f"{'*' if decided else ''}")
+    return f"{text} (het. p {pooled['heterogeneity']['p']:.2f})" if heterogeneity else text
