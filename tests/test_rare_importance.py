@@ -32,13 +32,22 @@ def test_the_interval_contains_a_known_small_probability_in_most_seeds():
     spread = values.std(ddof=1) / 1e-4
     assert 0.5 < np.mean([r["cov"] for r in results]) / spread < 2.0
     assert all(r["runs"] == 1000 * r["steps"] for r in results)
+    # docs/precision.md: 3,000 runs per estimate, a CoV near 0.1, where subset simulation on
+    # the same seeds takes more runs for a wider spread
+    from windshear.analyses.rare_events import subset_simulation
+
+    assert {r["runs"] for r in results} == {3000}
+    assert 0.05 < np.mean([r["cov"] for r in results]) < 0.15
+    subset = [subset_simulation(_linear(1e-4), 1000, seed=seed) for seed in range(20)]
+    assert min(s["runs"] for s in subset) > 3000
+    assert np.std([s["p"] for s in subset]) > 2 * np.std(values)
 
 
 def test_one_in_a_million_in_a_few_thousand_runs():
     """Plain Monte Carlo needs (1 - p) / (p CoV^2) = 1e8 runs for a CoV of 0.1 at p = 1e-6."""
     results = [importance_sampling(_linear(1e-6), 1000, seed=seed) for seed in range(10)]
     values = np.array([r["p"] for r in results])
-    assert all(r["runs"] <= 6000 and r["cov"] < 0.2 for r in results)
+    assert all(r["runs"] == 4000 and r["cov"] < 0.2 for r in results)
     assert abs(values.mean() - 1e-6) < 3 * values.std(ddof=1) / math.sqrt(len(values))
 
 
