@@ -262,8 +262,8 @@ def importance_outcome_text(result: dict, subset: dict) -> str:
     for r in sorted(result["repetitions"], key=lambda r: r["seed"]):
         parts.append(f"repetition {r['seed']} reached it in {r['steps']} steps ({r['runs']:,} "
                      f"runs) but found {r['p']:.1e} (CoV {r['cov']:.2f}), {mean / r['p']:.0f} "
-                     f"times less than subset simulation's {mean:.2e} [{low:.2e}, {high:.2e}]: "
-                     f"one of the loss regions, not all")
+                     f"times less than subset simulation's {mean:.2e} [{low:.2e}, {high:.2e}], "
+                     f"below its interval")
     return "; ".join(parts)
 
 
