@@ -159,3 +159,21 @@ def test_the_html_page_holds_the_table_every_figure_and_the_provenance(small_tom
     assert dom.count("<tr>") >= 1 + len(result.case_summaries())
     assert len(re.findall(r"<img ", dom)) == len(figures)
     assert 'id="provenance"' in dom
+
+
+def test_plot_returns_the_figure_write_figures_saves_and_refuses_one_the_cases_do_not_allow(
+        small_toml, tmp_path):
+    import matplotlib.figure
+
+    result = ws.Study.from_toml(small_toml).run(tmp_path / "s", options=QUIET)
+    written = {p.name for p in result.write_figures(tmp_path / "figures")}
+    # pilot = [false] only: Fig. 7 (the controller alone) is drawn, the pilot's are refused
+    assert written == {"fig07_p_crash_no_pilot.png"}
+    for name in written:
+        fig = result.plot(name.split("_")[0])
+        assert isinstance(fig, matplotlib.figure.Figure)
+        assert fig.axes[0].get_title() != ""
+    with pytest.raises(ValueError, match="fig05_p_crash_pilot.png: this study's cases"):
+        result.plot("fig05")
+    with pytest.raises(ValueError, match="not one of"):
+        result.plot("fig99")

@@ -29,6 +29,10 @@ __all__ = [
     "write_figures",
     "write_study_figures",
     "draw_figures",
+    "study_figure",
+    "streamed_cdf_escapes",
+    "figure_file_name",
+    "PROBABILITY_FIGURES",
 ]
 
 STYLES = {"pitch": ("-", "o"), "dive": ("--", "s"), "altitude": ("-.", "^")}
@@ -172,19 +176,140 @@ def write_study_figures(samples_path, out_dir, cases: list | None = None) -> lis
         The figures written.
     """
     from windshear.montecarlo.report import streamed_case_summaries
-    from windshear.montecarlo.results import iter_case_tables
 
     cases = cases if cases is not None else streamed_case_summaries(samples_path)
+    return draw_figures(cases, streamed_cdf_escapes(samples_path), out_dir)
+
+
+def streamed_cdf_escapes(samples_path) -> dict:
+    """The escapes' h_min of the CDF figures' cases (:data:`CDF_CASES`), read from a
+    samples.csv one case at a time.
+
+    Parameters
+    ----------
+    samples_path : str or pathlib.Path
+        A study's samples.csv.
+
+    Returns
+    -------
+    dict
+        ``{(strategy, h_c or None, pilot): h_min of every escape, m}`` (a lost aircraft as
+        -inf), for the CDF cases the study has.
+    """
+    from windshear.montecarlo.results import iter_case_tables
+
     wanted, escapes = _cdf_keys(), {}
     for table in iter_case_tables(samples_path):
         for s, h, p, mask in case_masks(table):
             if (s, h, p) in wanted:
                 escapes[(s, h, p)] = escape_h_min(table, mask)
-    return draw_figures(cases, escapes, out_dir)
+    return escapes
+
+
+PROBABILITY_FIGURES = {
+    "fig05_p_crash_pilot.png": ("p_crash", ("pitch", "dive", "altitude"), (True,),
+                                "P(crash), pilots flying"),
+    "fig07_p_crash_no_pilot.png": ("p_crash", ("pitch", "dive", "altitude"), (False,),
+                                   "P(crash), controller alone"),
+    "fig09_p_crash_dive.png": ("p_crash", ("dive",), (True, False), "dive guidance"),
+    "fig10_p_crash_altitude.png": ("p_crash", ("altitude",), (True, False), "altitude guidance"),
+    "fig12_p_stall_pilot.png": ("p_stall", ("pitch", "dive", "altitude"), (True,),
+                                "P(stall prevention), pilots flying"),
+}
+"""The probability figures: (summary key, strategies drawn where the study has them, pilot
+values it must have, title)."""
+
+
+def _probability_figure(plt, name, cases):
+    key, wanted, pilot_values, title = PROBABILITY_FIGURES[name]
+    present = [s for s in ("pitch", "dive", "altitude") if any(c["strategy"] == s for c in cases)]
+    strategies = [s for s in present if s in wanted] if len(wanted) > 1 else list(wanted)
+    pilots = {c["pilot"] for c in cases}
+    if not set(pilot_values) <= pilots or not set(strategies) <= set(present):
+        return None
+    altitudes = sorted({c["h_c_m"] for c in cases if c["h_c_m"] is not None}) or [0.0, 1.0]
+    fig, ax = plt.subplots(figsize=(7.2, 4.0))
+    _probability_plot(ax, cases, key, strategies, list(pilot_values), altitudes)
+    ns = [c["n"] for c in cases if c["strategy"] in strategies and c["pilot"] in pilot_values]
+    ax.set_ylabel("probability")
+    ax.set_title(f"{title} ({_n_text(min(ns), max(ns))} escapes per case, 95 %)", fontsize=9)
+    return fig
+
+
+def _cdf_figure(plt, name, cases, escape_h_min_by_case):
+    pilots = {c["pilot"] for c in cases}
+    if name == "fig06_cdf_pilot.png":
+        if True not in pilots:
+            return None
+        title = "CDF of h_min, pilots flying ({} escapes)"
+    else:
+        if not {True, False} <= pilots or not any(c["strategy"] == "pitch" for c in cases):
+            return None
+        title = "pitch guidance: CDF of h_min ({} escapes)"
+    fig, ax = plt.subplots(figsize=(5.6, 4.0))
+    counts = _cdf_plot(ax, escape_h_min_by_case, CDF_CASES[name])
+    if not counts:
+        plt.close(fig)
+        return None
+    ax.set_title(title.format(_n_text(*counts)), fontsize=9)
+    return fig
+
+
+def study_figure(name: str, cases: list, escape_h_min_by_case: dict):
+    """One of the study's figures, drawn (not saved).
+
+    Parameters
+    ----------
+    name : str
+        One of :data:`FIGURE_NAMES` (``"fig05_p_crash_pilot.png"``; the ``.png`` may be left
+        off, or the figure named by its number, ``"fig05"``).
+    cases : list of dict
+        Case summaries (:func:`~windshear.montecarlo.report.case_summaries`).
+    escape_h_min_by_case : dict
+        ``{(strategy, h_c or None, pilot): h_min of every escape, m}`` of the CDF cases
+        (:data:`CDF_CASES`) the study has; a lost aircraft as -inf.
+
+    Returns
+    -------
+    matplotlib.figure.Figure or None
+        None when the study's cases do not allow the figure (it lacks the strategies or the
+        runs with or without the pilot that the figure compares).
+
+    Raises
+    ------
+    ValueError
+        If ``name`` is none of the figures.
+    """
+    full = figure_file_name(name)
+    plt = headless_pyplot()
+    if full in PROBABILITY_FIGURES:
+        fig = _probability_figure(plt, full, cases)
+    else:
+        fig = _cdf_figure(plt, full, cases, escape_h_min_by_case)
+    if fig is not None:
+        fig.tight_layout()
+    return fig
+
+
+def figure_file_name(name: str) -> str:
+    """The figure file a short name (``"fig05"``, ``"fig05_p_crash_pilot"``) stands for.
+
+    Raises
+    ------
+    ValueError
+        Naming the figures there are.
+    """
+    stem = name.removesuffix(".png")
+    matches = [full for full in FIGURE_NAMES
+               if stem in (full.removesuffix(".png"), full.split("_")[0])]
+    if len(matches) != 1:
+        raise ValueError(f"figure {name!r}: not one of {', '.join(FIGURE_NAMES)} (or their "
+                         "first word, fig05 ...)")
+    return matches[0]
 
 
 def draw_figures(cases: list, escape_h_min_by_case: dict, out_dir) -> list[Path]:
-    """Draw the figures from the case summaries and the escapes' h_min of the CDF cases.
+    """Draw and save every figure the case summaries allow (:func:`study_figure`).
 
     Parameters
     ----------
@@ -204,49 +329,13 @@ def draw_figures(cases: list, escape_h_min_by_case: dict, out_dir) -> list[Path]
     plt = headless_pyplot()
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
-    altitudes = sorted({c["h_c_m"] for c in cases if c["h_c_m"] is not None}) or [0.0, 1.0]
-    strategies = [s for s in ("pitch", "dive", "altitude") if any(c["strategy"] == s
-                                                                  for c in cases)]
-    pilots = sorted({c["pilot"] for c in cases}, reverse=True)
     written = []
-
-    def save(fig, name):
+    for name in FIGURE_NAMES:
+        fig = study_figure(name, cases, escape_h_min_by_case)
+        if fig is None:
+            continue
         path = out_dir / name
-        fig.tight_layout()
         save_owned_figure(fig, path, dpi=130)
         plt.close(fig)
         written.append(path)
-
-    specs = [("fig05_p_crash_pilot.png", "p_crash", strategies, [True],
-              "P(crash), pilots flying"),
-             ("fig07_p_crash_no_pilot.png", "p_crash", strategies, [False],
-              "P(crash), controller alone"),
-             ("fig09_p_crash_dive.png", "p_crash", ["dive"], [True, False], "dive guidance"),
-             ("fig10_p_crash_altitude.png", "p_crash", ["altitude"], [True, False],
-              "altitude guidance"),
-             ("fig12_p_stall_pilot.png", "p_stall", strategies, [True],
-              "P(stall prevention), pilots flying")]
-    for name, key, strats, pilot_values, title in specs:
-        if not set(pilot_values) <= set(pilots) or not set(strats) <= set(strategies):
-            continue
-        fig, ax = plt.subplots(figsize=(7.2, 4.0))
-        _probability_plot(ax, cases, key, strats, pilot_values, altitudes)
-        ns = [c["n"] for c in cases if c["strategy"] in strats and c["pilot"] in pilot_values]
-        ax.set_ylabel("probability")
-        ax.set_title(f"{title} ({_n_text(min(ns), max(ns))} escapes per case, 95 %)", fontsize=9)
-        save(fig, name)
-
-    if True in pilots:
-        fig, ax = plt.subplots(figsize=(5.6, 4.0))
-        counts = _cdf_plot(ax, escape_h_min_by_case, CDF_CASES["fig06_cdf_pilot.png"])
-        if counts:
-            ax.set_title(f"CDF of h_min, pilots flying ({_n_text(*counts)} escapes)", fontsize=9)
-            save(fig, "fig06_cdf_pilot.png")
-        else:
-            plt.close(fig)
-    if {True, False} <= set(pilots) and "pitch" in strategies:
-        fig, ax = plt.subplots(figsize=(5.6, 4.0))
-        counts = _cdf_plot(ax, escape_h_min_by_case, CDF_CASES["fig08_cdf_pitch.png"])
-        ax.set_title(f"pitch guidance: CDF of h_min ({_n_text(*counts)} escapes)", fontsize=9)
-        save(fig, "fig08_cdf_pitch.png")
     return written

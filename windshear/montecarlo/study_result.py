@@ -206,6 +206,7 @@ class StudyResult:
         self.folder = Path(folder)
         self.metadata = verified_study(self.folder, ("samples.csv",))
         self._cases = None
+        self._escapes = None
 
     def case_summaries(self) -> list:
         """Every case's summary as the report gives it (one dict per case, as ``mc run
@@ -254,6 +255,40 @@ class StudyResult:
 
         out_dir = self.folder / "figures" if out_dir is None else Path(out_dir)
         return write_study_figures(self.folder / "samples.csv", out_dir, self.case_summaries())
+
+    def plot(self, figure: str):
+        """One of the study's figures (the paper's Figs. 5-10 and 12), drawn, for a notebook.
+
+        Parameters
+        ----------
+        figure : str
+            Its name, as :meth:`write_figures` names its file (``"fig05_p_crash_pilot.png"``)
+            or by its number alone (``"fig05"``, ``"fig06"`` ... ``"fig12"``).
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+
+        Raises
+        ------
+        ValueError
+            If there is no such figure, or the study's cases do not allow it (it lacks the
+            strategies, or the runs with or without the pilot, the figure compares).
+        """
+        from windshear.montecarlo.figures import (
+            figure_file_name,
+            streamed_cdf_escapes,
+            study_figure,
+        )
+
+        name = figure_file_name(figure)
+        if self._escapes is None:
+            self._escapes = streamed_cdf_escapes(self.folder / "samples.csv")
+        fig = study_figure(name, self.case_summaries(), self._escapes)
+        if fig is None:
+            raise ValueError(f"figure {name}: this study's cases do not allow it (it lacks the "
+                             "strategies or the runs with or without the pilot it compares)")
+        return fig
 
     def to_html(self, path, conclusions: dict | None = None) -> Path:
         """Write the study as one self-contained HTML page (the per-case table with limits,
