@@ -20,6 +20,7 @@ from pathlib import Path
 from windshear.analyses.design_transfer import carried_design
 from windshear.study.config import load_config
 from windshear.study.fingerprint import provenance
+from windshear.study.run_options import RunOptions
 
 
 def main(argv=None) -> dict:
@@ -37,7 +38,7 @@ def main(argv=None) -> dict:
     source = json.loads(args.source.read_text())
     config = load_config(args.config)
     result = carried_design(config, args.design, source["design"], args.out,
-                            backend=args.backend)
+                            options=RunOptions(backend=args.backend))
     result = {**provenance(seed=result["seed"], configuration=config.raw),
               "carried_from": {"file": args.source.name, "seed": source["seed"],
                                "model_fingerprint": source.get("model_fingerprint")},

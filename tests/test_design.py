@@ -8,6 +8,7 @@ import pytest
 
 from windshear.analyses.design import best, candidate_folder, optimise, run_design
 from windshear.study.config import ConfigError, config_from_dict
+from windshear.study.run_options import RunOptions
 
 PARAMETERS = {"escape_pitch_deg": [10.0, 20.0], "stall_alpha_deg": [12.0, 16.0]}
 
@@ -60,7 +61,7 @@ def test_a_design_is_checked_on_encounters_it_never_saw(tmp_path):
                   "commanded_altitudes_m": [40], "pilot": [True]},
         "design": {"budget": 4, "validation_seed": 8, "validation_samples": 5,
                    "parameters": PARAMETERS}})
-    result = run_design(config, tmp_path, backend="vm", progress=False)
+    result = run_design(config, tmp_path, options=RunOptions(backend="vm", progress=False))
     assert len(result["evaluations"]) <= 4 and set(result["design"]) == set(PARAMETERS)
     inside, outside = result["in_sample"], result["out_of_sample"]
     assert (inside["seed"], inside["samples"]) == (3, 4)
@@ -75,9 +76,10 @@ def test_a_design_is_checked_on_encounters_it_never_saw(tmp_path):
     from windshear.study.plan import StudyFolderError
 
     with pytest.raises(StudyFolderError, match="add --resume"):
-        run_design(config, tmp_path, backend="vm", progress=False)
+        run_design(config, tmp_path, options=RunOptions(backend="vm", progress=False))
     (tmp_path / "design.json").unlink()
-    again = run_design(config, tmp_path, resume=True, backend="vm", progress=False)
+    again = run_design(config, tmp_path, options=RunOptions(resume=True, backend="vm",
+                                                              progress=False))
     assert again["design"] == result["design"] and again["evaluations"] == result["evaluations"]
 
 

@@ -7,6 +7,7 @@ import pytest
 from windshear.analyses.design import run_design
 from windshear.analyses.design_transfer import carried_design
 from windshear.study.config import config_from_dict
+from windshear.study.run_options import RunOptions
 
 
 @pytest.mark.slow
@@ -16,10 +17,10 @@ def test_the_own_values_carried_give_the_same_runs_and_others_pair(tmp_path, loa
         "design": {"strategy": "pitch", "budget": 4, "validation_seed": 5, "validation_samples": 4,
                    "parameters": {"escape_pitch_deg": [8.0, 20.0],
                                   "stall_alpha_deg": [12.0, 17.0]}}})
-    options = {"backend": "vm", "threads": 1, "progress": False}
-    result = run_design(config, tmp_path / "design", **options)
+    options = RunOptions(backend="vm", threads=1, progress=False)
+    result = run_design(config, tmp_path / "design", options=options)
     own = carried_design(config, tmp_path / "design", result["design"], tmp_path / "own",
-                         **options)
+                         options=options)
     paired = own["carried_minus_own"]
     assert (paired["only_a"], paired["only_b"], paired["difference"]) == (0, 0, 0.0)
     assert own["seed"] == 5 and own["samples"] == 4 and own["own_values"] == result["design"]

@@ -17,6 +17,7 @@ from windshear.analyses.robustness import (
 from windshear.cli.main import main
 from windshear.montecarlo.study import run_study
 from windshear.study.config import config_from_dict
+from windshear.study.run_options import RunOptions
 
 
 def _config(samples=4, **variants):
@@ -84,7 +85,7 @@ def _escaped_in_both(a, b):
 def test_small_study_base_is_the_plain_study_and_pairs_are_recomputed(tmp_path):
     config = _config(ob={"microburst": {"model": "oseguera-bowles"}},
                      rough={"turbulence": {"intensity": "moderate"}})
-    summary = run_robustness(config, tmp_path / "r", backend="vm", progress=False)
+    summary = run_robustness(config, tmp_path / "r", options=RunOptions(backend="vm", progress=False))
     run_study(config.replace(robustness={}), tmp_path / "plain", backend="vm", progress=False)
     assert (tmp_path / "r" / "base" / "samples.csv").read_text() == \
         (tmp_path / "plain" / "samples.csv").read_text()
@@ -134,7 +135,7 @@ def test_pilot_effects_are_paired_over_the_same_encounters(tmp_path):
     config = config_from_dict({
         "study": {"samples": 3, "seed": 5, "strategies": ["pitch"], "pilot": [True, False]},
         "robustness": {"variants": {"rough": {"turbulence": {"intensity": "light"}}}}})
-    summary = run_robustness(config, tmp_path / "r", backend="vm", progress=False)
+    summary = run_robustness(config, tmp_path / "r", options=RunOptions(backend="vm", progress=False))
     for variant in summary["variants"]:
         (effect,) = variant["pilot_effects"]
         assert effect["strategy"] == "pitch" and effect["h_c_m"] is None

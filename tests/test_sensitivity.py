@@ -18,6 +18,7 @@ from windshear.cli.main import main
 from windshear.montecarlo.results import read_samples
 from windshear.study.config import ConfigError, config_from_dict
 from windshear.study.distributions import ShiftedRayleigh, Uniform
+from windshear.study.run_options import RunOptions
 from windshear.study.sampling import draw_sample
 
 ISHIGAMI_S1 = (0.314, 0.442, 0.0)
@@ -86,17 +87,18 @@ SMALL = {"study": {"seed": 11, "strategies": ["pitch"], "pilot": [True, False]},
 def test_same_indices_for_any_chunking_threads_and_after_a_resume(tmp_path):
     config = config_from_dict(SMALL)
     design = SensitivityDesign("sobol", 2, study_factors(config), config.seed)
-    a = run_sensitivity(config, tmp_path / "a", design, resamples=50, threads=1, chunk_size=5,
-                        backend="vm", progress=False)
-    b = run_sensitivity(config, tmp_path / "b", design, resamples=50, threads=2, chunk_size=7,
-                        backend="vm", progress=False)
+    a = run_sensitivity(config, tmp_path / "a", design=design, resamples=50,
+                        options=RunOptions(threads=1, chunk_size=5, backend="vm", progress=False))
+    b = run_sensitivity(config, tmp_path / "b", design=design, resamples=50,
+                        options=RunOptions(threads=2, chunk_size=7, backend="vm", progress=False))
     assert json.dumps(a["cases"]) == json.dumps(b["cases"])
     assert (tmp_path / "a" / "indices.csv").read_text() == (tmp_path / "b" / "indices.csv").read_text()
     # lose a chunk: the resumed study computes it again, to the same indices
     next((tmp_path / "b" / "chunks").glob("chunk00000007_*.csv")).unlink()
     (tmp_path / "b" / "samples.csv").unlink()
-    c = run_sensitivity(config, tmp_path / "b", design, resamples=50, threads=2, chunk_size=7,
-                        backend="vm", progress=False, resume=True)
+    c = run_sensitivity(config, tmp_path / "b", design=design, resamples=50,
+                        options=RunOptions(threads=2, chunk_size=7, backend="vm", progress=False,
+                                           resume=True))
     assert json.dumps(c["cases"]) == json.dumps(a["cases"])
     by_pilot = {case["pilot"]: case for case in a["cases"]}
     # inputs the closed loop ignores get exactly 0: every pilot factor without the pilot, and

@@ -10,6 +10,7 @@ from windshear.cli.main import main
 from windshear.montecarlo.results import read_samples
 from windshear.montecarlo.study import run_study
 from windshear.study.config import ConfigError, config_from_dict
+from windshear.study.run_options import RunOptions
 
 
 def _config(**sweep):
@@ -73,7 +74,7 @@ def test_bad_sweeps_are_refused_before_anything_runs(sweep, message):
 @pytest.mark.slow
 def test_variants_fly_the_same_samples_and_are_paired_with_the_base(tmp_path):
     config = _config(escape_pitch_deg=[10, 15])
-    summary = run_sweep(config, tmp_path / "sweep", backend="vm", progress=False)
+    summary = run_sweep(config, tmp_path / "sweep", options=RunOptions(backend="vm", progress=False))
     # the base variant is the plain study of the same configuration, run for run
     run_study(config.replace(sweep={}), tmp_path / "plain", backend="vm", progress=False)
     assert (tmp_path / "sweep" / "variant_00" / "samples.csv").read_text() == \

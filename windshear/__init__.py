@@ -30,7 +30,7 @@ except PackageNotFoundError:  # running from a source tree that is not installed
 _FRONT_DOOR = {
     "Study": "windshear.montecarlo.study_result",
     "StudyResult": "windshear.montecarlo.study_result",
-    "RunOptions": "windshear.montecarlo.study_result",
+    "RunOptions": "windshear.study.run_options",
     "load_study": "windshear.montecarlo.study_result",
     "load_config": "windshear.study.config",
     "paper_study": "windshear.study.config",
@@ -42,7 +42,7 @@ _FRONT_DOOR = {
     "load_airframe": "windshear.symbolic.airframe",
     "Aircraft": "windshear.symbolic.aircraft",
     "escape_benchmark": "windshear.optimal.strategy_benchmark",
-    "AnalysisResult": "windshear.analyses.analysis_result",
+    "AnalysisResult": "windshear.study.analysis_result",
     "run_sweep": "windshear.analyses.sweep",
     "run_robustness": "windshear.analyses.robustness",
     "run_design": "windshear.analyses.design",

@@ -31,13 +31,16 @@ from windshear.guidance.outcome import escape_h_min, escapes, lost
 from windshear.montecarlo.pairing import paired_crash_difference
 from windshear.montecarlo.results import iter_case_tables
 from windshear.montecarlo.statistics import clopper_pearson
+from windshear.study.analysis_result import AnalysisResult
 from windshear.study.config import StudyConfig
 from windshear.study.fingerprint import provenance
-from windshear.study.owned_files import claim_role, refuse_foreign, write_owned_json
+from windshear.study.owned_files import claim_role, refuse_foreign
 from windshear.study.plan import StudyFolderError
+from windshear.study.run_options import RunOptions
 
 __all__ = [
     "LOW_PASS_M",
+    "DesignResult",
     "designed_case",
     "candidate_config",
     "risk",
@@ -280,8 +283,25 @@ def _trade(design_folder: Path, strategies_folder: Path) -> dict:
     return rows
 
 
-def run_design(config: StudyConfig, out_dir, resume: bool = False, regret_folder=None,
-               **study_options) -> dict:
+class DesignResult(AnalysisResult):
+    """An escape design's result (:func:`run_design`): ``design.json``'s content, which draws
+    ``design.png`` (:func:`windshear.analyses.design_figures.draw_design`)."""
+
+    kind = "design"
+    json_name = "design.json"
+    dpi = 120
+
+    def figure_names(self) -> list:
+        return ["design.png"]
+
+    def draw(self, name: str):
+        from windshear.analyses.design_figures import draw_design
+
+        return draw_design(self)
+
+
+def run_design(config: StudyConfig, out_dir, *, options: RunOptions | None = None,
+               regret_folder=None) -> DesignResult:
     """Design the escape, validate it out of sample, write ``design.json`` and ``design.png``.
 
     Parameters
@@ -290,31 +310,47 @@ def run_design(config: StudyConfig, out_dir, resume: bool = False, regret_folder
         A study with ``[design]``.
     out_dir : str or pathlib.Path
         The design's folder (candidates, in-sample and out-of-sample studies inside).
-    resume : bool
-        Continue a design already begun in ``out_dir`` (every candidate flown is reused);
-        without it a used folder is refused.
+    options : RunOptions, optional
+        Threads, chunks, backend, workers, progress; with ``resume`` a design already begun in
+        ``out_dir`` is continued (every candidate flown is reused), without it a used folder
+        is refused.
     regret_folder : str or pathlib.Path, optional
         A regret study (``windshear optimal regret``): the design is also flown on its
         encounters and its altitude regret against their optimal escapes is the ``regret``
         block (:func:`windshear.analyses.design_regret.design_regret`).
-    **study_options
-        As in :func:`evaluate` (threads, chunk_size, backend, progress, executor).
 
     Returns
     -------
-    dict
+    DesignResult
         The content of design.json: ``design`` (values), ``in_sample`` and ``out_of_sample``
         blocks, the ``optimism`` of selection, every evaluation, the provenance, and with a
         regret study its ``regret``.
     """
     if not config.design:
         raise ValueError("the configuration has no [design] section: nothing to design")
+    options = options or RunOptions()
     out_dir = Path(out_dir)
     refuse_foreign([out_dir / "design.json", out_dir / "design.png"])
     claim_role(out_dir, "design")
-    if not resume and (out_dir / "candidates").exists() and any((out_dir / "candidates").iterdir()):
+    candidates = out_dir / "candidates"
+    if not options.resume and candidates.exists() and any(candidates.iterdir()):
         raise StudyFolderError(f"{out_dir} already holds a design: add --resume to continue it, "
                                f"or choose another output folder")
+    with options.study_arguments() as arguments:
+        # every candidate's own study is continued where flown before, whatever ``resume``
+        study_options = {k: v for k, v in arguments.items() if k != "resume"}
+        result = _designed(config, out_dir, study_options)
+    if regret_folder is not None:
+        from windshear.analyses.design_regret import design_regret
+
+        result["regret"] = design_regret(regret_folder, result["design"],
+                                         designed_case(config)[0])
+    result.write(out_dir)
+    return result
+
+
+def _designed(config: StudyConfig, out_dir: Path, study_options: dict) -> DesignResult:
+    """The search, the chosen design and its in- and out-of-sample comparisons."""
     design = config.design
     evaluations = _search(config, out_dir, study_options)
     chosen = best(evaluations)
@@ -324,23 +360,13 @@ def run_design(config: StudyConfig, out_dir, resume: bool = False, regret_folder
                         out_dir / "in_sample" / "strategies", **study_options)
     out_of_sample = compare(validation, chosen["values"], out_dir / "out_of_sample" / "design",
                             out_dir / "out_of_sample" / "strategies", **study_options)
-    result = {**provenance("scipy", seed=config.seed, configuration=config.raw),
-              "problem": {**design, "parameters": {k: list(v) for k, v in
-                                                   design["parameters"].items()}},
-              "design": chosen["values"], "in_sample": in_sample,
-              "out_of_sample": out_of_sample,
-              "optimism": in_sample["design"]["p"] - out_of_sample["design"]["p"],
-              "evaluations": evaluations}
-    if regret_folder is not None:
-        from windshear.analyses.design_regret import design_regret
-
-        result["regret"] = design_regret(regret_folder, chosen["values"],
-                                         designed_case(config)[0])
-    write_owned_json(out_dir / "design.json", result)
-    from windshear.analyses.design_figures import design_figure
-
-    design_figure(result, out_dir / "design.png")
-    return result
+    return DesignResult({
+        **provenance("scipy", seed=config.seed, configuration=config.raw),
+        "problem": {**design, "parameters": {k: list(v) for k, v in
+                                             design["parameters"].items()}},
+        "design": chosen["values"], "in_sample": in_sample, "out_of_sample": out_of_sample,
+        "optimism": in_sample["design"]["p"] - out_of_sample["design"]["p"],
+        "evaluations": evaluations})
 
 
 def _search(config: StudyConfig, out_dir: Path, study_options: dict) -> list[dict]:

@@ -3,17 +3,14 @@ the strategies on fresh encounters."""
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 
-from windshear.study.owned_files import save_owned_figure
 from windshear.symbolic.plotting import headless_pyplot
 
-__all__ = ["design_figure"]
+__all__ = ["draw_design"]
 
 
-def design_figure(result: dict, path) -> Path:
+def draw_design(result: dict):
     """Draw ``design.json``'s content in two panels.
 
     Left: every candidate in the plane of the first two parameters, its in-sample objective as
@@ -25,13 +22,10 @@ def design_figure(result: dict, path) -> Path:
     ----------
     result : dict
         :func:`windshear.analyses.design.run_design`'s result.
-    path : str or pathlib.Path
-        The PNG to write.
 
     Returns
     -------
-    pathlib.Path
-        The figure written.
+    matplotlib.figure.Figure
     """
     plt = headless_pyplot()
     fig, (space, versus) = plt.subplots(1, 2, figsize=(10.4, 4.2))
@@ -51,9 +45,7 @@ def design_figure(result: dict, path) -> Path:
     space.legend(frameon=False, fontsize=8)
     _versus_panel(versus, result["out_of_sample"])
     fig.tight_layout()
-    path = save_owned_figure(fig, path, dpi=120)
-    plt.close(fig)
-    return Path(path)
+    return fig
 
 
 def _versus_panel(ax, block: dict) -> None:

@@ -19,6 +19,7 @@ from windshear.analyses.variants import table_case
 from windshear.montecarlo.pairing import difference_text, paired_crash_difference
 from windshear.montecarlo.results import iter_case_tables
 from windshear.study.config import StudyConfig
+from windshear.study.run_options import RunOptions
 
 __all__ = ["carried_design", "tied_best", "transfer_table"]
 
@@ -29,8 +30,8 @@ def _validation_config(config: StudyConfig, design_result: dict) -> StudyConfig:
     return config.replace(seed=block["seed"], samples=block["samples"])
 
 
-def carried_design(config: StudyConfig, design_dir, values: dict, out_dir,
-                   **study_options) -> dict:
+def carried_design(config: StudyConfig, design_dir, values: dict, out_dir, *,
+                   options: RunOptions | None = None) -> dict:
     """Fly ``values`` on the out-of-sample encounters of the design in ``design_dir`` and pair
     it with the design chosen there.
 
@@ -44,8 +45,8 @@ def carried_design(config: StudyConfig, design_dir, values: dict, out_dir,
         The other design, parameter name to value (the configuration's units, degrees).
     out_dir : str or pathlib.Path
         Folder for the carried design's study (resumable).
-    **study_options
-        Passed to :func:`windshear.montecarlo.study.run_study` (threads, backend, progress).
+    options : RunOptions, optional
+        Threads, backend, workers, progress (the study is always continued where flown).
 
     Returns
     -------
@@ -68,8 +69,9 @@ def carried_design(config: StudyConfig, design_dir, values: dict, out_dir,
     from windshear.montecarlo.study import run_study
 
     validation = _validation_config(config, result)
-    run_study(candidate_config(validation, values), out_dir / "design", resume=True,
-              **study_options)
+    with (options or RunOptions()).study_arguments() as arguments:
+        run_study(candidate_config(validation, values), out_dir / "design",
+                  **{**arguments, "resume": True})
     (carried,) = list(iter_case_tables(out_dir / "design" / "samples.csv"))
     outside = design_dir / "out_of_sample"
     (own,) = list(iter_case_tables(outside / "design" / "samples.csv"))

@@ -22,19 +22,25 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-from windshear.analyses.analysis_result import AnalysisResult
-from windshear.analyses.robustness_figures import robustness_figures
+from windshear.analyses.robustness_figures import (
+    draw_robustness,
+    robustness_figure_name,
+    robustness_figure_names,
+)
 from windshear.analyses.robustness_tables import robustness_markdown
 from windshear.analyses.variants import run_variants
 from windshear.montecarlo.pairing import paired_crash_difference
 from windshear.montecarlo.results import iter_case_tables
+from windshear.study.analysis_result import AnalysisResult
 from windshear.study.config import StudyConfig
 from windshear.study.files import csv_text
 from windshear.study.fingerprint import provenance
-from windshear.study.owned_files import claim_role, refuse_foreign, write_owned_json, write_owned_text
+from windshear.study.owned_files import claim_role, refuse_foreign
+from windshear.study.run_options import RunOptions
 
 __all__ = [
     "PAIR_COLUMNS",
+    "RobustnessResult",
     "robustness_variants",
     "strategy_pairs",
     "verdict",
@@ -286,10 +292,30 @@ def conclusions(results: list[dict], key: str = "pairs") -> list[dict]:
     return rows
 
 
-def run_robustness(config: StudyConfig, out_dir, names=None, confidence: float = 0.95,
-                   **study_options) -> dict:
-    """Run the base study and every variant; write ``robustness.json``, ``pairs.csv`` and the
-    tables of ``robustness.md``.
+class RobustnessResult(AnalysisResult):
+    """A robustness study's result (:func:`run_robustness`): ``robustness.json``'s content,
+    which writes ``pairs.csv`` (:data:`PAIR_COLUMNS`) and ``robustness.md`` and draws one figure
+    per pilot setting (:func:`windshear.analyses.robustness_figures.draw_robustness`)."""
+
+    kind = "robustness"
+    json_name = "robustness.json"
+
+    def text_files(self) -> dict:
+        return {"pairs.csv": csv_text(pair_rows(self["variants"]), PAIR_COLUMNS),
+                "robustness.md": robustness_markdown(self)}
+
+    def figure_names(self) -> list:
+        return robustness_figure_names(self)
+
+    def draw(self, name: str):
+        pilot = name == robustness_figure_name(True)
+        return draw_robustness(self, pilot)
+
+
+def run_robustness(config: StudyConfig, out_dir, *, options: RunOptions | None = None,
+                   names=None, confidence: float = 0.95) -> RobustnessResult:
+    """Run the base study and every variant; write ``robustness.json``, ``pairs.csv``, the
+    tables of ``robustness.md`` and the figures.
 
     Parameters
     ----------
@@ -297,17 +323,16 @@ def run_robustness(config: StudyConfig, out_dir, names=None, confidence: float =
         The study with its ``[robustness.variants]``.
     out_dir : str or pathlib.Path
         The folder (one sub-folder per variant, ``base`` for the configuration).
+    options : RunOptions, optional
+        Threads, chunks, backend, workers, resume, progress.
     names : sequence of str, optional
         Run only these variants (and the base).
     confidence : float
         Level of the intervals.
-    **study_options
-        Passed to :func:`windshear.montecarlo.study.run_study` (threads, chunk_size, backend,
-        resume, progress, executor).
 
     Returns
     -------
-    dict
+    RobustnessResult
         The content of robustness.json: per variant its settings, cases, pairs and ranking, and
         the conclusions across variants.
     """
@@ -315,28 +340,29 @@ def run_robustness(config: StudyConfig, out_dir, names=None, confidence: float =
     refuse_foreign(out_dir / name for name in ("robustness.json", "pairs.csv", "robustness.md",
                                                "robustness_pilot.png", "robustness_no_pilot.png"))
     claim_role(out_dir, "robustness")
-    results = []
-    for run in run_variants(robustness_variants(config, names), out_dir, confidence,
-                            **study_options):
-        name, variant, metadata, folder = run["name"], run["config"], run["metadata"], run["folder"]
-        results.append({"variant": name, "folder": folder.name,
-                        "changes": config.robustness.get(name, {}),
-                        "settings": variant.settings.as_dict(),
-                        "runs": metadata["runs"], "seed": metadata["seed"],
-                        "windshear_version": metadata["windshear_version"],
-                        "cases": run["cases"], "ranking": ranking(run["cases"]),
-                        "pairs": variant_pairs(folder / "samples.csv", variant, confidence),
-                        "pilot_effects": variant_pilot_effects(folder / "samples.csv", variant,
-                                                               confidence)})
+    with (options or RunOptions()).study_arguments() as arguments:
+        runs = run_variants(robustness_variants(config, names), out_dir, confidence, **arguments)
+    results = [_variant_result(config, run, confidence) for run in runs]
     summary = {**provenance(seed=config.seed, configuration=config.raw),
                "samples": config.samples, "confidence": confidence,
                "common_random_numbers": True, "variants": results,
                "conclusions": conclusions(results),
                "pilot_conclusions": conclusions(results, "pilot_effects")}
-    write_owned_json(out_dir / "robustness.json", summary)
-    write_owned_text(out_dir / "pairs.csv", csv_text(pair_rows(results), PAIR_COLUMNS))
-    write_owned_text(out_dir / "robustness.md", robustness_markdown(summary))
-    return AnalysisResult(summary, "robustness", out_dir, robustness_figures(summary, out_dir))
+    result = RobustnessResult(summary)
+    result.write(out_dir)
+    return result
+
+
+def _variant_result(config: StudyConfig, run: dict, confidence: float) -> dict:
+    name, variant, metadata, folder = run["name"], run["config"], run["metadata"], run["folder"]
+    return {"variant": name, "folder": folder.name,
+            "changes": config.robustness.get(name, {}),
+            "settings": variant.settings.as_dict(),
+            "runs": metadata["runs"], "seed": metadata["seed"],
+            "windshear_version": metadata["windshear_version"],
+            "cases": run["cases"], "ranking": ranking(run["cases"]),
+            "pairs": variant_pairs(folder / "samples.csv", variant, confidence),
+            "pilot_effects": variant_pilot_effects(folder / "samples.csv", variant, confidence)}
 
 
 def pair_rows(results: list[dict]) -> list[dict]:

@@ -2,67 +2,69 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
-from windshear.study.owned_files import save_owned_figure
 from windshear.symbolic.plotting import headless_pyplot
 
-__all__ = ["STRATEGY_STYLE", "robustness_figures"]
+__all__ = ["STRATEGY_STYLE", "robustness_figure_name", "robustness_figure_names",
+           "draw_robustness"]
 
 STRATEGY_STYLE = {"pitch": ("tab:blue", "s"), "dive": ("tab:green", "o"),
                   "altitude": ("tab:red", "^")}
 
 
-def robustness_figures(summary: dict, out_dir, columns: int = 4) -> list[Path]:
-    """Draw ``robustness.json``'s content like the paper's Figs. 5 and 7: one figure per pilot
-    setting (``robustness_pilot.png``, ``robustness_no_pilot.png``), a panel per variant, P(crash)
-    of each strategy against h_c with its 95 % limits (pitch guidance, which has no h_c, as a
-    line and a band).
+def robustness_figure_name(pilot: bool) -> str:
+    """The file of the figure of one pilot setting."""
+    return f"robustness_{'pilot' if pilot else 'no_pilot'}.png"
+
+
+def robustness_figure_names(summary: dict) -> list:
+    """The figures of ``robustness.json``'s content: one per pilot setting it flies, with the
+    pilot first."""
+    return [robustness_figure_name(pilot)
+            for pilot in sorted({c["pilot"] for c in summary["variants"][0]["cases"]},
+                                reverse=True)]
+
+
+def draw_robustness(summary: dict, pilot: bool, columns: int = 4):
+    """Draw ``robustness.json``'s content for one pilot setting like the paper's Figs. 5 and 7:
+    a panel per variant, P(crash) of each strategy against h_c with its 95 % limits (pitch
+    guidance, which has no h_c, as a line and a band).
 
     Parameters
     ----------
     summary : dict
         :func:`windshear.analyses.robustness.run_robustness`'s result.
-    out_dir : str or pathlib.Path
-        Folder of the PNGs.
+    pilot : bool
+        With the pilot (``robustness_pilot.png``) or without (``robustness_no_pilot.png``).
     columns : int
         Panels per row.
 
     Returns
     -------
-    list of pathlib.Path
-        The figures written.
+    matplotlib.figure.Figure
     """
     plt = headless_pyplot()
     variants = summary["variants"]
-    written = []
-    for pilot in sorted({c["pilot"] for c in variants[0]["cases"]}, reverse=True):
-        n_cols = min(columns, len(variants))
-        n_rows = -(-len(variants) // n_cols)
-        fig, axes = plt.subplots(n_rows, n_cols, sharex=True, sharey=True, squeeze=False,
-                                 figsize=(2.6 * n_cols + 0.4, 2.3 * n_rows + 0.7))
-        for k, variant in enumerate(variants):
-            ax = axes[k // n_cols][k % n_cols]
-            _panel(ax, [c for c in variant["cases"] if c["pilot"] == pilot])
-            ax.set_title(variant["variant"], fontsize=8)
-            if k % n_cols == 0:
-                ax.set_ylabel("P(crash)", fontsize=8)
-            if k // n_cols == n_rows - 1 or k + n_cols >= len(variants):
-                ax.set_xlabel("h_c (m)", fontsize=8)
-        for k in range(len(variants), n_rows * n_cols):
-            axes[k // n_cols][k % n_cols].set_visible(False)
-        axes[0][0].set_ylim(bottom=0.0)
-        axes[0][0].legend(fontsize=7, frameon=False)
-        fig.suptitle(f"{'With the pilot' if pilot else 'Without the pilot'}: P(crash) under each "
-                     f"model variant ({summary['samples']} samples each, common random numbers; "
-                     f"95 % Clopper-Pearson)", fontsize=9)
-        fig.tight_layout()
-        path = Path(out_dir) / f"robustness_{'pilot' if pilot else 'no_pilot'}.png"
-        path.parent.mkdir(parents=True, exist_ok=True)
-        save_owned_figure(fig, path, dpi=130)
-        plt.close(fig)
-        written.append(path)
-    return written
+    n_cols = min(columns, len(variants))
+    n_rows = -(-len(variants) // n_cols)
+    fig, axes = plt.subplots(n_rows, n_cols, sharex=True, sharey=True, squeeze=False,
+                             figsize=(2.6 * n_cols + 0.4, 2.3 * n_rows + 0.7))
+    for k, variant in enumerate(variants):
+        ax = axes[k // n_cols][k % n_cols]
+        _panel(ax, [c for c in variant["cases"] if c["pilot"] == pilot])
+        ax.set_title(variant["variant"], fontsize=8)
+        if k % n_cols == 0:
+            ax.set_ylabel("P(crash)", fontsize=8)
+        if k // n_cols == n_rows - 1 or k + n_cols >= len(variants):
+            ax.set_xlabel("h_c (m)", fontsize=8)
+    for k in range(len(variants), n_rows * n_cols):
+        axes[k // n_cols][k % n_cols].set_visible(False)
+    axes[0][0].set_ylim(bottom=0.0)
+    axes[0][0].legend(fontsize=7, frameon=False)
+    fig.suptitle(f"{'With the pilot' if pilot else 'Without the pilot'}: P(crash) under each "
+                 f"model variant ({summary['samples']} samples each, common random numbers; "
+                 f"95 % Clopper-Pearson)", fontsize=9)
+    fig.tight_layout()
+    return fig
 
 
 def _panel(ax, cases: list[dict]) -> None:

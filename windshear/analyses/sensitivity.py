@@ -29,22 +29,18 @@ from pathlib import Path
 
 import numpy as np
 
-from windshear.analyses.analysis_result import AnalysisResult
 from windshear.analyses.sensitivity_design import SensitivityDesign
-from windshear.analyses.sensitivity_figures import sensitivity_figure
+from windshear.analyses.sensitivity_figures import draw_sensitivity
 from windshear.montecarlo.results import iter_case_tables
+from windshear.study.analysis_result import AnalysisResult
 from windshear.study.files import csv_text
 from windshear.study.fingerprint import provenance
-from windshear.study.owned_files import (
-    claim_role,
-    owned_writer,
-    refuse_foreign,
-    write_owned_json,
-    write_owned_text,
-)
+from windshear.study.owned_files import claim_role, owned_writer, refuse_foreign
+from windshear.study.run_options import RunOptions
 
 __all__ = [
     "INDEX_COLUMNS",
+    "SensitivityResult",
     "imprecise",
     "PAWN_SLICES",
     "salib_problem",
@@ -348,13 +344,33 @@ def index_rows(cases: list[dict]) -> list[dict]:
     return rows
 
 
-def run_sensitivity(config, out_dir, design: SensitivityDesign, confidence: float = 0.95,
-                    resamples: int = 1000, **study_options) -> dict:
+class SensitivityResult(AnalysisResult):
+    """A sensitivity study's result (:func:`run_sensitivity`): ``sensitivity.json``'s content,
+    which writes ``indices.csv`` (:data:`INDEX_COLUMNS`) and draws ``sensitivity.png``
+    (:func:`windshear.analyses.sensitivity_figures.draw_sensitivity`)."""
+
+    kind = "sensitivity"
+    json_name = "sensitivity.json"
+
+    def text_files(self) -> dict:
+        return {"indices.csv": csv_text(index_rows(self["cases"]), INDEX_COLUMNS)}
+
+    def figure_names(self) -> list:
+        return ["sensitivity.png"]
+
+    def draw(self, name: str):
+        return draw_sensitivity(self)
+
+
+def run_sensitivity(config, out_dir, *, design: SensitivityDesign,
+                    options: RunOptions | None = None, confidence: float = 0.95,
+                    resamples: int = 1000) -> SensitivityResult:
     """Fly the design's rows for every case of ``config`` and write the indices.
 
     Writes, besides the study's own files (samples.csv, samples.parquet, metadata.json):
-    ``design.csv`` (every row's factor values), ``indices.csv`` (:data:`INDEX_COLUMNS`) and
-    ``sensitivity.json`` (the indices per case with the design, seed, confidence and versions).
+    ``design.csv`` (every row's factor values), ``indices.csv`` (:data:`INDEX_COLUMNS`),
+    ``sensitivity.json`` (the indices per case with the design, seed, confidence and versions)
+    and ``sensitivity.png``.
 
     Parameters
     ----------
@@ -364,18 +380,17 @@ def run_sensitivity(config, out_dir, design: SensitivityDesign, confidence: floa
         The output folder.
     design : SensitivityDesign
         The rows to fly.
+    options : RunOptions, optional
+        Threads, chunks, backend, workers, resume, progress.
     confidence : float
         Level of the limits.
     resamples : int
         Bootstrap resamples.
-    **study_options
-        Passed to :func:`windshear.montecarlo.study.run_design_study` (threads, chunk_size, backend,
-        resume, progress, executor).
 
     Returns
     -------
-    AnalysisResult
-        The content of sensitivity.json, with the figure sensitivity.png.
+    SensitivityResult
+        The content of sensitivity.json.
     """
     from windshear.montecarlo.study import run_design_study
 
@@ -383,20 +398,19 @@ def run_sensitivity(config, out_dir, design: SensitivityDesign, confidence: floa
     refuse_foreign(out_dir / name for name in ("design.csv", "indices.csv", "sensitivity.json",
                                                "sensitivity.png"))
     claim_role(out_dir, "sensitivity")
-    metadata = run_design_study(config, design, out_dir, **study_options)
+    with (options or RunOptions()).study_arguments() as arguments:
+        metadata = run_design_study(config, design, out_dir, **arguments)
     write_design_csv(design, out_dir / "design.csv")
     cases = study_indices(design, out_dir / "samples.csv", confidence, resamples)
-    write_owned_text(out_dir / "indices.csv", csv_text(index_rows(cases), INDEX_COLUMNS))
-    result = {"design": design.plan(), "factor_groups": {f.name: f.group for f in design.factors},
-              "confidence": confidence, "bootstrap_resamples": resamples,
-              # SALib's scrambled Sobol' points come from scipy.stats.qmc: both decide the rows
-              "runs": metadata["runs"],
-              **provenance("SALib", "scipy", seed=config.seed, configuration=config.raw),
-              "timings_s": metadata["timings_s"], "warnings": design.warnings,
-              "cases": cases}
-    write_owned_json(out_dir / "sensitivity.json", result)
-    figure = sensitivity_figure(result, out_dir / "sensitivity.png")
-    return AnalysisResult(result, "sensitivity", out_dir, [figure])
+    result = SensitivityResult({
+        "design": design.plan(), "factor_groups": {f.name: f.group for f in design.factors},
+        "confidence": confidence, "bootstrap_resamples": resamples,
+        # SALib's scrambled Sobol' points come from scipy.stats.qmc: both decide the rows
+        "runs": metadata["runs"],
+        **provenance("SALib", "scipy", seed=config.seed, configuration=config.raw),
+        "timings_s": metadata["timings_s"], "warnings": design.warnings, "cases": cases})
+    result.write(out_dir)
+    return result
 
 
 def write_design_csv(design: SensitivityDesign, path, block_rows: int = 20_000) -> None:

@@ -8,14 +8,11 @@ when the study flew it.
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 
-from windshear.study.owned_files import save_owned_figure
 from windshear.symbolic.plotting import headless_pyplot
 
-__all__ = ["FIGURE_H_C_M", "GROUP_COLOURS", "chosen_cases", "sensitivity_figure"]
+__all__ = ["FIGURE_H_C_M", "GROUP_COLOURS", "chosen_cases", "draw_sensitivity"]
 
 FIGURE_H_C_M = 40.0
 """Commanded altitude of the dive and altitude-guidance bars (the nearest the study has), m."""
@@ -51,20 +48,17 @@ def _label(case) -> str:
     return f"{case['strategy']}{h_c}"
 
 
-def sensitivity_figure(result: dict, path) -> Path:
-    """Draw the figure of ``sensitivity.json``'s content and write it to ``path``.
+def draw_sensitivity(result: dict):
+    """Draw the figure of ``sensitivity.json``'s content.
 
     Parameters
     ----------
     result : dict
         :func:`windshear.analyses.sensitivity.run_sensitivity`'s result.
-    path : str or pathlib.Path
-        The PNG to write.
 
     Returns
     -------
-    pathlib.Path
-        The figure written.
+    matplotlib.figure.Figure
     """
     plt = headless_pyplot()
     cases = chosen_cases(result["cases"])
@@ -107,8 +101,4 @@ def sensitivity_figure(result: dict, path) -> Path:
     fig.suptitle(f"Global sensitivity, {pilot} (N = {result['design']['base_samples']}, "
                  f"{result['design']['rows']} rows per case)", fontsize=10)
     fig.tight_layout()
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    save_owned_figure(fig, path, dpi=130)
-    plt.close(fig)
-    return path
+    return fig

@@ -16,15 +16,17 @@ import itertools
 import math
 from pathlib import Path
 
-from windshear.analyses.analysis_result import AnalysisResult
-from windshear.analyses.sweep_figures import sweep_figure
+from windshear.analyses.sweep_figures import draw_sweep
 from windshear.analyses.variants import run_variants
+from windshear.study.analysis_result import AnalysisResult
 from windshear.study.config import StudyConfig
 from windshear.study.files import csv_text
 from windshear.study.fingerprint import provenance
-from windshear.study.owned_files import claim_role, refuse_foreign, write_owned_json, write_owned_text
+from windshear.study.owned_files import claim_role, refuse_foreign
+from windshear.study.run_options import RunOptions
 
-__all__ = ["SWEEP_COLUMNS", "sweep_variants", "run_sweep", "best_variants", "sweep_rows"]
+__all__ = ["SWEEP_COLUMNS", "SweepResult", "sweep_variants", "run_sweep", "best_variants",
+           "sweep_rows"]
 
 SWEEP_COLUMNS = ("variant", "axis_values", "strategy", "h_c_m", "pilot", "n", "p_crash",
                  "p_crash_ci_low", "p_crash_ci_high", "vs_base", "vs_base_ci_low",
@@ -63,8 +65,28 @@ def sweep_variants(config: StudyConfig) -> list[dict]:
     return variants
 
 
-def run_sweep(config: StudyConfig, out_dir, confidence: float = 0.95, **study_options) -> dict:
-    """Run every variant and write ``sweep.json`` and ``sweep.csv`` in ``out_dir``.
+class SweepResult(AnalysisResult):
+    """A sweep's result (:func:`run_sweep`): ``sweep.json``'s content, which writes
+    ``sweep.csv`` (:data:`SWEEP_COLUMNS`) and draws ``sweep.png``
+    (:func:`windshear.analyses.sweep_figures.draw_sweep`)."""
+
+    kind = "sweep"
+    json_name = "sweep.json"
+
+    def text_files(self) -> dict:
+        return {"sweep.csv": csv_text(sweep_rows(self["variants"]), SWEEP_COLUMNS)}
+
+    def figure_names(self) -> list:
+        return ["sweep.png"]
+
+    def draw(self, name: str):
+        return draw_sweep(self)
+
+
+def run_sweep(config: StudyConfig, out_dir, *, options: RunOptions | None = None,
+              confidence: float = 0.95) -> SweepResult:
+    """Run every variant and write ``sweep.json``, ``sweep.csv`` and ``sweep.png`` in
+    ``out_dir``.
 
     Parameters
     ----------
@@ -72,25 +94,24 @@ def run_sweep(config: StudyConfig, out_dir, confidence: float = 0.95, **study_op
         The study with its ``[sweep]`` axes.
     out_dir : str or pathlib.Path
         The sweep's folder (one sub-folder per variant).
+    options : RunOptions, optional
+        Threads, chunks, backend, workers, resume, progress.
     confidence : float
         Level of the intervals.
-    **study_options
-        Passed to :func:`windshear.montecarlo.study.run_study` (threads, chunk_size, backend,
-        resume, progress, executor).
 
     Returns
     -------
-    AnalysisResult
-        The content of sweep.json (the axes, and per variant its values, folder and cases),
-        with the figure sweep.png.
+    SweepResult
+        The content of sweep.json (the axes, and per variant its values, folder and cases).
     """
     out_dir = Path(out_dir)
     refuse_foreign(out_dir / name for name in ("sweep.json", "sweep.csv", "sweep.png"))
     claim_role(out_dir, "sweep")
     variants = sweep_variants(config)
-    runs = run_variants([(f"variant_{k:02d}", variant["config"])
-                         for k, variant in enumerate(variants)], out_dir, confidence,
-                        **study_options)
+    with (options or RunOptions()).study_arguments() as arguments:
+        runs = run_variants([(f"variant_{k:02d}", variant["config"])
+                             for k, variant in enumerate(variants)], out_dir, confidence,
+                            **arguments)
     results = [{"variant": k, "values": variant["values"], "folder": run["folder"].name,
                 "runs": run["metadata"]["runs"], "seed": run["metadata"]["seed"],
                 "windshear_version": run["metadata"]["windshear_version"],
@@ -102,10 +123,9 @@ def run_sweep(config: StudyConfig, out_dir, confidence: float = 0.95, **study_op
                "samples": config.samples,
                "confidence": confidence, "common_random_numbers": True,
                "variants": results, "best": best_variants(results)}
-    write_owned_json(out_dir / "sweep.json", summary)
-    write_owned_text(out_dir / "sweep.csv", csv_text(sweep_rows(results), SWEEP_COLUMNS))
-    figure = sweep_figure(summary, out_dir / "sweep.png")
-    return AnalysisResult(summary, "sweep", out_dir, [figure])
+    result = SweepResult(summary)
+    result.write(out_dir)
+    return result
 
 
 def best_variants(results: list[dict]) -> list[dict]:

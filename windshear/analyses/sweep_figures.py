@@ -2,15 +2,12 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
-from windshear.study.owned_files import save_owned_figure
 from windshear.symbolic.plotting import headless_pyplot
 
-__all__ = ["sweep_figure"]
+__all__ = ["draw_sweep"]
 
 
-def sweep_figure(summary: dict, path) -> Path:
+def draw_sweep(summary: dict):
     """Draw ``sweep.json``'s content: one line per case against the first axis (or the variant
     number when there are several axes); the base variant marked.
 
@@ -18,13 +15,10 @@ def sweep_figure(summary: dict, path) -> Path:
     ----------
     summary : dict
         :func:`windshear.analyses.sweep.run_sweep`'s result.
-    path : str or pathlib.Path
-        The PNG to write.
 
     Returns
     -------
-    pathlib.Path
-        The figure written.
+    matplotlib.figure.Figure
     """
     plt = headless_pyplot()
     variants = summary["variants"]
@@ -51,8 +45,4 @@ def sweep_figure(summary: dict, path) -> Path:
     ax.set_title(f"Design sweep ({summary['samples']} samples per variant, common random numbers)",
                  fontsize=9)
     fig.tight_layout()
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    save_owned_figure(fig, path, dpi=130)
-    plt.close(fig)
-    return path
+    return fig

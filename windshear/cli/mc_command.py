@@ -240,17 +240,17 @@ def _override(config, args, designing: bool = False):
 
 
 def _run_chunked(args, run, chunks: str | None = None):
-    """``run(threads=..., chunk_size=..., backend=..., resume=..., progress=...,
-    executor=...)`` with this command's executor and options; None (reported on stderr) when
-    some chunks failed after their retries. Ctrl-C says how to resume and where the finished
-    chunks are (``chunks``, default DIR/chunks)."""
+    """``run(options=RunOptions(...))`` with this command's executor and options; None
+    (reported on stderr) when some chunks failed after their retries. Ctrl-C says how to
+    resume and where the finished chunks are (``chunks``, default DIR/chunks)."""
     from windshear.montecarlo.study import StudyIncomplete
+    from windshear.study.run_options import RunOptions
 
     executor = executor_from(args)
-    threads = args.threads or (2 if args.workers is None and args.scheduler is None else 1)
+    options = RunOptions(threads=args.threads, chunk_size=args.chunk, backend=args.backend,
+                         resume=args.resume, progress=not args.quiet, executor=executor)
     try:
-        return run(threads=threads, chunk_size=args.chunk, backend=args.backend,
-                   resume=args.resume, progress=not args.quiet, executor=executor)
+        return run(options=options)
     except KeyboardInterrupt:
         raise StudyInterrupted(chunks or f"{Path(args.out) / 'chunks'}") from None
     except StudyIncomplete as error:
@@ -258,6 +258,15 @@ def _run_chunked(args, run, chunks: str | None = None):
         return None
     finally:
         executor.close()
+
+
+def _one_study(run, *positional):
+    """A single study of :mod:`windshear.montecarlo.study` run with :class:`RunOptions`."""
+    def with_options(*, options):
+        with options.study_arguments() as arguments:
+            return run(*positional, **arguments)
+
+    return with_options
 
 
 def _execute(config, args, figures_dir=None, target=None) -> int:
@@ -269,8 +278,8 @@ def _execute(config, args, figures_dir=None, target=None) -> int:
         from windshear.study.owned_files import refuse_foreign
 
         refuse_foreign(Path(figures_dir) / name for name in FIGURE_NAMES)
-    run = (functools.partial(run_study, config, args.out) if target is None else
-           functools.partial(run_precision_study, config, target, args.out))
+    run = (_one_study(run_study, config, args.out) if target is None else
+           _one_study(run_precision_study, config, target, args.out))
     metadata = _run_chunked(args, run)
     if metadata is None:
         return 1
@@ -465,7 +474,7 @@ def robustness_handler(args) -> int:
         if unknown:
             raise UserError(f"--variants {', '.join(unknown)}: not declared; declared: "
                             f"{', '.join(config.robustness)}")
-    summary = _run_chunked(args, functools.partial(run_robustness, config, args.out, names),
+    summary = _run_chunked(args, functools.partial(run_robustness, config, args.out, names=names),
                            chunks=f"{Path(args.out) / '*' / 'chunks'} (base and each variant)")
     if summary is None:
         return 1
@@ -554,7 +563,7 @@ def sensitivity_handler(args) -> int:
         raise UserError(f"--samples/--method: {error}") from None
     for warning in design.warnings:  # at once, before hours of runs
         print(f"{command_prefix(args)}: warning: {warning}", file=sys.stderr)
-    result = _run_chunked(args, functools.partial(run_sensitivity, config, args.out, design))
+    result = _run_chunked(args, functools.partial(run_sensitivity, config, args.out, design=design))
     if result is None:
         return 1
     (figure,) = result.figures

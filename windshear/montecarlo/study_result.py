@@ -9,58 +9,11 @@ command line's (:func:`load_study`).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from pathlib import Path
 
-__all__ = ["RunOptions", "Study", "StudyResult", "load_study", "case_frame"]
+from windshear.study.run_options import RunOptions
 
-
-@dataclass(frozen=True)
-class RunOptions:
-    """How a study's runs are computed; none of them changes a number.
-
-    Attributes
-    ----------
-    threads : int
-        Threads of the batch map in each process (the command line's default, 2).
-    chunk_size : int
-        Samples per chunk (per task); bounds memory.
-    backend : str
-        ``"auto"``, ``"c"`` (generated C) or ``"vm"`` (CasADi's virtual machine).
-    resume : bool
-        Continue an interrupted study of the same plan in the same folder.
-    progress : bool
-        Show a progress bar on stderr.
-    workers : int or None
-        Start a local Dask cluster of this many worker processes.
-    scheduler : str or None
-        Send the chunks to a running Dask scheduler (``tcp://host:8786``).
-    retries : int
-        Retries of a failed chunk before the study stops incomplete.
-    """
-
-    threads: int = 2
-    chunk_size: int = 100
-    backend: str = "auto"
-    resume: bool = False
-    progress: bool = True
-    workers: int | None = None
-    scheduler: str | None = None
-    retries: int = 2
-
-    def executor(self):
-        """The executor these options ask for.
-
-        Returns
-        -------
-        LocalExecutor or DaskExecutor
-            In this process without workers or a scheduler, else a Dask cluster's.
-        """
-        from windshear.study.executors import DaskExecutor, LocalExecutor
-
-        if self.workers is None and self.scheduler is None:
-            return LocalExecutor(retries=self.retries)
-        return DaskExecutor(scheduler=self.scheduler, workers=self.workers, retries=self.retries)
+__all__ = ["Study", "StudyResult", "load_study", "case_frame"]
 
 
 class Study:
@@ -130,13 +83,8 @@ class Study:
         from windshear.montecarlo.study import run_study
 
         options = options or RunOptions()
-        executor = options.executor()
-        try:
-            run_study(self.config, out, threads=options.threads, chunk_size=options.chunk_size,
-                      backend=options.backend, resume=options.resume,
-                      progress=options.progress, executor=executor)
-        finally:
-            executor.close()
+        with options.study_arguments() as arguments:
+            run_study(self.config, out, **arguments)
         return load_study(out)
 
     def __repr__(self) -> str:

@@ -1,0 +1,57 @@
+"""The analyses' one protocol (issue 35, item 2): a result is its JSON's content, and writes
+the same JSON, tables and figures as the analysis that made it. Checked on results stored in
+docs/data, so a result written again must reproduce, to the byte, what the analysis wrote."""
+
+import json
+from pathlib import Path
+
+import pytest
+
+from windshear.analyses.design import DesignResult
+from windshear.analyses.robustness import RobustnessResult
+from windshear.analyses.sensitivity import SensitivityResult
+from windshear.analyses.sweep import SweepResult
+from windshear.study.owned_files import claim_role
+from windshear.study.plan import StudyFolderError
+
+DATA = Path(__file__).resolve().parents[1] / "docs" / "data"
+STORED = [(SweepResult, DATA / "pitch_target_sweep" / "sweep.json"),
+          (RobustnessResult, DATA / "robustness" / "robustness.json"),
+          (SensitivityResult, DATA / "global_sensitivity" / "sensitivity.json"),
+          (DesignResult, DATA / "design" / "design_seed1009.json")]
+
+
+@pytest.mark.parametrize("result_class, stored", STORED, ids=lambda v: getattr(v, "__name__", ""))
+def test_a_result_writes_again_what_its_analysis_wrote(result_class, stored, tmp_path):
+    result = result_class(json.loads(stored.read_text()))
+    written = result.write(tmp_path)
+    assert [p.name for p in written] == result.file_names() and result.folder == tmp_path
+    assert (tmp_path / result.json_name).read_bytes() == stored.read_bytes()
+    for name in result.text_files():
+        if (stored.parent / name).exists():  # the tables stored beside the JSON
+            assert (tmp_path / name).read_bytes() == (stored.parent / name).read_bytes()
+    assert result.figures and all(f.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+                                  for f in result.figures)
+
+
+@pytest.mark.parametrize("result_class, stored", STORED, ids=lambda v: getattr(v, "__name__", ""))
+def test_plot_draws_each_figure_and_names_the_figures_when_asked_for_another(result_class,
+                                                                            stored):
+    import matplotlib.figure
+
+    result = result_class(json.loads(stored.read_text()))
+    for name in result.figure_names():
+        figure = result.plot(name)
+        assert isinstance(figure, matplotlib.figure.Figure) and figure.axes
+    assert isinstance(result.plot(), matplotlib.figure.Figure)
+    with pytest.raises(ValueError, match="no figure 'nothing.png'; it draws"):
+        result.plot("nothing.png")
+
+
+def test_a_result_is_not_written_into_another_analysis_folder(tmp_path):
+    claim_role(tmp_path, "study")
+    result = SweepResult(json.loads(STORED[0][1].read_text()))
+    with pytest.raises(StudyFolderError, match="holds a Monte Carlo study"):
+        result.write(tmp_path)
+    with pytest.raises(ValueError, match="give the folder"):
+        SweepResult({}).write()
