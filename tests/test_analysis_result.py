@@ -7,6 +7,7 @@ from pathlib import Path
 
 import pytest
 
+from windshear.analyses.calibration_study import CalibrationResult
 from windshear.analyses.design import DesignResult
 from windshear.analyses.robustness import RobustnessResult
 from windshear.analyses.sensitivity import SensitivityResult
@@ -18,7 +19,8 @@ DATA = Path(__file__).resolve().parents[1] / "docs" / "data"
 STORED = [(SweepResult, DATA / "pitch_target_sweep" / "sweep.json"),
           (RobustnessResult, DATA / "robustness" / "robustness.json"),
           (SensitivityResult, DATA / "global_sensitivity" / "sensitivity.json"),
-          (DesignResult, DATA / "design" / "design_seed1009.json")]
+          (DesignResult, DATA / "design" / "design_seed1009.json"),
+          (CalibrationResult, DATA / "calibration" / "calibration.json")]
 
 
 @pytest.mark.parametrize("result_class, stored", STORED, ids=lambda v: getattr(v, "__name__", ""))

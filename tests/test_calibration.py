@@ -141,16 +141,26 @@ def test_the_command_reproduces_its_identification_in_process_and_on_a_cluster(t
     assert len(list((tmp_path / "a" / "tasks").glob("*.json"))) == 2 * 3
     assert main([*arguments, "--out", str(tmp_path / "a")]) == 2
     assert "add --resume" in capsys.readouterr().err
-    from windshear.analyses import calibration
+    from windshear.analyses import calibration_study
 
     def must_not_fly(task):
         raise AssertionError(f"a kept task was flown again: {task}")
 
-    monkeypatch.setattr(calibration, "run_task", must_not_fly)
+    monkeypatch.setattr(calibration_study, "run_task", must_not_fly)
     assert main([*arguments, "--threads", "1", "--out", str(tmp_path / "a"), "--resume",
                  "--json"]) == 0
     resumed = json.loads(capsys.readouterr().out)
     assert resumed["pooled"] == first["pooled"] and resumed["per_seed"] == first["per_seed"]
+    # a configuration naming the same study (its samples the 3 of --samples) is the same
+    # plan: its kept tasks are read back; another airframe is another plan, named
+    config = tmp_path / "three.toml"
+    config.write_text("[study]\nsamples = 3\n")
+    without_samples = [arguments[0], arguments[1], str(config), *arguments[4:]]
+    assert main([*without_samples, "--out", str(tmp_path / "a"), "--resume", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["pooled"] == first["pooled"]
+    assert main([*without_samples, "--airframe", "cv880m", "--out", str(tmp_path / "a"),
+                 "--resume"]) == 2
+    assert "configuration_sha256 was" in capsys.readouterr().err
     # a kept task of another plan is refused, naming the field
     assert main([*arguments[:3], "4", *arguments[4:], "--out", str(tmp_path / "a"),
                  "--resume"]) == 2

@@ -47,6 +47,7 @@ _FRONT_DOOR = {
     "run_robustness": "windshear.analyses.robustness",
     "run_design": "windshear.analyses.design",
     "run_sensitivity": "windshear.analyses.sensitivity",
+    "run_calibration": "windshear.analyses.calibration_study",
 }
 """The front door (``import windshear as ws``): each name and the module that defines it,
 imported on first use (PEP 562), so that ``import windshear`` and ``windshear --help`` do not

@@ -11,8 +11,8 @@ the sufficient statistics of each target.
 A candidate is a pair of scales (s_pi on K_ph and K_ih, s_d on K_dh) of the *reference gains*
 (0.01 rad/m, 0.04 rad s/m, 0.001 rad/(m s), windshear 0.1). Every candidate flies the same
 microbursts, pilots and noise (common random numbers). The whole identification is repeated on
-independent seeds (:func:`run_identification`): each seed's posterior and credible set, and the
-posterior of all seeds' samples pooled.
+independent seeds (:func:`windshear.analyses.calibration_study.run_calibration`): each seed's
+posterior and credible set, and the posterior of all seeds' samples pooled.
 """
 
 from __future__ import annotations
@@ -29,7 +29,6 @@ from windshear.analyses.hold_gain_likelihood import (
     fig10_deviance,
     fig11_deviance,
     moments,
-    pool,
     posterior,
     slope_weights,
 )
@@ -38,7 +37,6 @@ from windshear.guidance.noise import extension_base, run_noise
 from windshear.guidance.outcome import escape_h_min, escapes, lost
 from windshear.guidance.pilot import PilotParameters
 from windshear.guidance.strategies import ALTITUDE, DIVE, PITCH
-from windshear.study.sampling import draw_sample
 
 __all__ = [
     "REFERENCE_GAINS",
@@ -60,10 +58,6 @@ __all__ = [
     "identify",
     "gain_free_targets",
     "grid",
-    "CalibrationTask",
-    "task_config",
-    "run_task",
-    "run_identification",
 ]
 
 REFERENCE_GAINS = {"hold_kp_rad_m": 0.01, "hold_kd_rad_s_m": 0.04, "hold_ki_rad_m_s": 0.001}
@@ -348,172 +342,3 @@ def grid(grid_pi, grid_d) -> list:
         The candidates.
     """
     return [Candidate(float(a), float(b)) for a in grid_pi for b in grid_d]
-
-
-@dataclass(frozen=True)
-class CalibrationTask:
-    """One piece of the identification: a candidate's statistics on one seed's samples, or (with
-    ``candidate`` None) that seed's gain-free Fig. 6 values. Self-contained, so a Dask worker can
-    run it (:func:`run_task`).
-
-    Parameters
-    ----------
-    seed : int
-        The master seed of the samples.
-    samples : int
-        Samples per case.
-    candidate : Candidate or None
-        The gain scales, or None for the gain-free targets.
-    noise_seeds : int
-        Noise seeds per Fig. 11 encounter.
-    backend : str
-        ``"auto"``, ``"c"`` or ``"vm"``.
-    threads : int
-        Threads of the CasADi map.
-    airframe_file : str or None
-        An airframe TOML file to fly instead of the packaged 747-100.
-    """
-    seed: int
-    samples: int
-    candidate: Candidate | None
-    noise_seeds: int
-    backend: str = "auto"
-    threads: int = 1
-    airframe_file: str | None = None
-
-
-def task_config(task: CalibrationTask):
-    """The study configuration of a task: the default distributions and the reference gains.
-
-    Parameters
-    ----------
-    task : CalibrationTask
-        The task.
-
-    Returns
-    -------
-    StudyConfig
-        The task's study.
-    """
-    from windshear.study.config import config_from_dict
-
-    raw = {"study": {"samples": task.samples, "seed": task.seed}}
-    if task.airframe_file is not None:
-        raw["airframe"] = {"file": task.airframe_file}
-    config = config_from_dict(raw)
-    return config.replace(settings=reference_settings(config.settings))
-
-
-def run_task(task: CalibrationTask) -> dict:
-    """Fly one task (in this process or on a worker) and return its statistics.
-
-    Parameters
-    ----------
-    task : CalibrationTask
-        The task.
-
-    Returns
-    -------
-    dict
-        The task's statistics.
-    """
-    from windshear.montecarlo.chunks import process_runner
-
-    config = task_config(task)
-    runner, _ = process_runner(config.airframe, config.settings, task.backend, task.threads)
-    samples = [draw_sample(config, i) for i in range(config.samples)]
-    trims = runner.prepare(samples)
-    if task.candidate is None:
-        return gain_free_targets(runner, samples, trims)
-    fig11 = fig11_samples(fig11_noise_seeds(config.seed, task.noise_seeds),
-                          config.settings.noise_samples, config.settings.turbulence)
-    scale = (task.candidate.scale_pi, task.candidate.scale_d)
-    return candidate_statistics(runner, scale, samples, trims, fig11, runner.prepare(fig11))
-
-
-def _run_tasks(tasks: list, executor, progress, kept=None) -> dict:
-    """Each task's statistics: read back from ``kept`` (a :class:`TaskFolder`) where finished
-    before, flown otherwise and written there as each finishes."""
-    results, failed, missing = {}, [], []
-    for task in tasks:
-        stored = kept.load(task) if kept is not None else None
-        if stored is None:
-            missing.append(task)
-            continue
-        results[(task.seed, task.candidate)] = stored
-        if progress is not None:
-            progress(task)
-    for task, result, error in executor.run(run_task, missing) if missing else ():
-        if error is not None:
-            failed.append(f"seed {task.seed}, {task.candidate}: {error.strip().splitlines()[-1]}")
-            continue
-        if kept is not None:
-            kept.save(task, result)
-        results[(task.seed, task.candidate)] = result
-        if progress is not None:
-            progress(task)
-    if failed:
-        raise RuntimeError("calibration tasks failed after their retries: " + "; ".join(failed))
-    return results
-
-
-def run_identification(samples: int, candidates: list, seeds, noise_seeds: int = 20,
-                       executor=None, backend: str = "auto", threads: int = 1,
-                       progress=None, airframe_file: str | None = None, out_dir=None,
-                       resume: bool = False) -> dict:
-    """The identification on each seed and on all seeds' samples pooled.
-
-    Parameters
-    ----------
-    samples : int
-        Samples per case and seed (the default distributions of the study configuration).
-    candidates : list of Candidate
-        The grid (:func:`grid`).
-    seeds : sequence of int
-        Independent master seeds.
-    noise_seeds : int
-        Noise seeds per Fig. 11 encounter and master seed.
-    executor : LocalExecutor or DaskExecutor, optional
-        Where the (seed, candidate) tasks run (default: in this process).
-    backend : str
-        ``"auto"``, ``"c"`` or ``"vm"``.
-    threads : int
-        Threads of the CasADi map in each task.
-    progress : callable, optional
-        Called with each finished :class:`CalibrationTask`.
-    airframe_file : str, optional
-        An airframe TOML file to fly instead of the packaged 747-100.
-    out_dir : str or pathlib.Path, optional
-        Keep each finished task in ``out_dir/tasks/`` (:mod:`windshear.analyses.calibration_tasks`).
-    resume : bool
-        Read back the tasks kept there and fly only the rest.
-
-    Returns
-    -------
-    dict
-        ``per_seed`` and ``pooled`` identifications, the seeds, samples, noise seeds and
-        reference gains.
-    """
-    from windshear.study.executors import LocalExecutor
-
-    executor = executor if executor is not None else LocalExecutor(retries=0)
-    tasks = [CalibrationTask(int(seed), samples, candidate, noise_seeds, backend, threads,
-                             airframe_file)
-             for seed in seeds for candidate in [*candidates, None]]
-    from windshear.analyses.calibration_tasks import TaskFolder
-
-    kept = TaskFolder(out_dir, resume) if out_dir is not None else None
-    results = _run_tasks(tasks, executor, progress, kept)
-    per_seed, pooled = [], None
-    for seed in seeds:
-        statistics = [results[(int(seed), c)] for c in candidates]
-        per_seed.append({"seed": int(seed), "identification": identify(candidates, statistics),
-                         "gain_free_fig6": results[(int(seed), None)]})
-        # the per-case summaries are estimates, not sums: they do not pool
-        sums = [{key: value for key, value in s.items() if key != "cases"} for s in statistics]
-        pooled = sums if pooled is None else [pool(a, b) for a, b in zip(pooled, sums)]
-    return {"per_seed": per_seed, "pooled": identify(candidates, pooled),
-            "seeds": [int(s) for s in seeds], "samples_per_seed": samples,
-            "noise_seeds": noise_seeds, "reference_gains": REFERENCE_GAINS,
-            "grid_pi": sorted({c.scale_pi for c in candidates}),
-            "grid_d": sorted({c.scale_d for c in candidates}), "executor": executor.name}

@@ -2,14 +2,11 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 
-from windshear.study.owned_files import save_owned_figure
 from windshear.symbolic.plotting import headless_pyplot
 
-__all__ = ["gain_posterior_figure"]
+__all__ = ["draw_gain_posterior"]
 
 
 def _posterior_map(ax, identification: dict, grid_pi: list, grid_d: list, title: str):
@@ -31,21 +28,18 @@ def _posterior_map(ax, identification: dict, grid_pi: list, grid_d: list, title:
     return image
 
 
-def gain_posterior_figure(result: dict, path) -> Path:
+def draw_gain_posterior(result: dict):
     """The posterior of the hold-gain scales on each seed and pooled; circles: the 95 % credible
     set, star: the most probable candidate.
 
     Parameters
     ----------
     result : dict
-        :func:`windshear.analyses.calibration.run_identification`'s result.
-    path : str or pathlib.Path
-        Image file to write.
+        :func:`windshear.analyses.calibration_study.run_calibration`'s result.
 
     Returns
     -------
-    pathlib.Path
-        The figure written.
+    matplotlib.figure.Figure
     """
     plt = headless_pyplot()
     panels = [(r["identification"], f"seed {r['seed']}, n = {result['samples_per_seed']}")
@@ -57,7 +51,4 @@ def gain_posterior_figure(result: dict, path) -> Path:
     axes[0][0].set_ylabel("s_d (K_dh scale)")
     fig.colorbar(image, ax=axes[0][-1], label="posterior")
     fig.tight_layout()
-    path = Path(path)
-    save_owned_figure(fig, path, dpi=130)
-    plt.close(fig)
-    return path
+    return fig

@@ -1,13 +1,14 @@
 """The calibration's finished tasks kept on disk, so that an interrupted ``calibrate hold-gains``
 resumes (``--resume``) without flying them again.
 
-Each (seed, candidate) task (:class:`windshear.analyses.calibration.CalibrationTask`) is written to
-``DIR/tasks/`` as one JSON file the moment it finishes: its plan (what decides its numbers: seed,
-samples, gain scales, noise seeds, backend, airframe, model fingerprint) and its statistics. A
-resumed run reads back every file whose plan is its own and flies only the rest; a file of another
-plan is refused, naming the field. The statistics are lists and numbers (the sufficient statistics
-of :mod:`windshear.analyses.hold_gain_likelihood`), so the JSON round trip returns them exactly
-(NaN included) and the identification is the uninterrupted one.
+Each (seed, candidate) task (:class:`windshear.analyses.calibration_study.CalibrationTask`) is
+written to ``DIR/tasks/`` as one JSON file the moment it finishes: its plan (what decides its
+numbers: seed, samples, gain scales, noise seeds, backend, the configuration's checksum, the model
+fingerprint) and its statistics. A resumed run reads back every file whose plan is its own and
+flies only the rest; a file of another plan is refused, naming the field. The statistics are lists
+and numbers (the sufficient statistics of :mod:`windshear.analyses.hold_gain_likelihood`), so the
+JSON round trip returns them exactly (NaN included) and the identification is the uninterrupted
+one.
 """
 
 from __future__ import annotations
@@ -18,7 +19,13 @@ from pathlib import Path
 from windshear.study.files import atomic_write_text
 from windshear.study.plan import StudyFolderError, plan_differences, read_json_object
 
-__all__ = ["TaskFolder", "task_plan"]
+__all__ = ["DEFAULT_SEEDS", "DEFAULT_GRID", "TaskFolder", "task_plan"]
+
+DEFAULT_SEEDS = (20070301, 12345, 987654)
+"""The calibration's independent master seeds unless told otherwise (here, where the command
+line's help reads them without loading the model)."""
+DEFAULT_GRID = (0.5, 0.75, 1.0, 1.5, 2.0)
+"""The scales of s_pi and of s_d unless told otherwise."""
 
 
 def task_plan(task) -> dict:
@@ -33,15 +40,25 @@ def task_plan(task) -> dict:
     -------
     dict
         ``seed``, ``samples``, ``candidate`` ([s_pi, s_d] or None), ``noise_seeds``, ``backend``,
-        ``airframe_file`` and the ``model_fingerprint``.
+        the ``configuration_sha256`` of the study flown (its distributions, models and
+        airframe) and the ``model_fingerprint``.
     """
+    from windshear.base.provenance import configuration_sha256
     from windshear.study.fingerprint import model_fingerprint
 
     candidate = task.candidate
     return {"seed": task.seed, "samples": task.samples,
             "candidate": None if candidate is None else [candidate.scale_pi, candidate.scale_d],
             "noise_seeds": task.noise_seeds, "backend": task.backend,
-            "airframe_file": task.airframe_file, "model_fingerprint": model_fingerprint()}
+            "configuration_sha256": configuration_sha256(_flown_configuration(task.config.raw)),
+            "model_fingerprint": model_fingerprint()}
+
+
+def _flown_configuration(raw: dict) -> dict:
+    """The configuration without its ``[study]`` samples and seed, which every task replaces
+    (and the plan records as its own fields)."""
+    study = {k: v for k, v in raw.get("study", {}).items() if k not in ("samples", "seed")}
+    return {**raw, "study": study}
 
 
 def _name(task) -> str:

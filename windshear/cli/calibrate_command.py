@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 import math
-import sys
 
+from windshear.analyses.calibration_tasks import DEFAULT_GRID, DEFAULT_SEEDS
 from windshear.cli.common import (
     SEED,
     UserError,
@@ -15,14 +15,13 @@ from windshear.cli.common import (
     add_quiet_argument,
     add_resume_argument,
     add_threads_argument,
-    airframe_from,
     command_group,
+    config_with_airframe,
     executor_from,
     integer_in,
     print_json,
     set_handler,
 )
-from windshear.study.fingerprint import provenance
 
 __all__ = ["register", "run_hold_gains"]
 
@@ -54,16 +53,23 @@ def register(subparsers) -> None:
                     "seed; print the posterior's most probable candidate and 95 % credible set "
                     "per seed and pooled (windshear.analyses.hold_gain_likelihood states the "
                     "likelihood).")
-    hold.add_argument("--samples", type=integer_in(2, 100_000), default=500,
-                      help="microbursts and pilots per case and seed, 2 to 100000 (default 500)")
-    hold.add_argument("--seeds", type=SEED, nargs="+", default=[20070301, 12345, 987654],
-                      metavar="S", help="independent master seeds, each 0 to 2^63 - 1 (default 20070301 "
-                                        "12345 987654)")
-    hold.add_argument("--grid-pi", type=_scales, default=[0.5, 0.75, 1.0, 1.5, 2.0],
-                      metavar="S,S,...", help="scales of K_ph and K_ih, each in [0.05, 20] (default "
-                                               "0.5,0.75,1,1.5,2)")
-    hold.add_argument("--grid-d", type=_scales, default=[0.5, 0.75, 1.0, 1.5, 2.0],
-                      metavar="S,S,...", help="scales of K_dh, each in [0.05, 20] (default 0.5,0.75,1,1.5,2)")
+    hold.add_argument("config", nargs="?", metavar="CONFIG",
+                      help="study configuration whose distributions, models and airframe are "
+                           "flown (docs/configuration.md; default: the built-in study, the "
+                           "paper's distributions)")
+    hold.add_argument("--samples", type=integer_in(2, 100_000), default=None, metavar="N",
+                      help="microbursts and pilots per case and seed, 2 to 100000 (default: "
+                           "the configuration's, 500 for the built-in study)")
+    grid_text = ",".join(f"{s:g}" for s in DEFAULT_GRID)
+    hold.add_argument("--seeds", type=SEED, nargs="+", default=list(DEFAULT_SEEDS),
+                      metavar="S", help="independent master seeds, each 0 to 2^63 - 1 (default "
+                                        f"{' '.join(map(str, DEFAULT_SEEDS))})")
+    hold.add_argument("--grid-pi", type=_scales, default=list(DEFAULT_GRID),
+                      metavar="S,S,...", help="scales of K_ph and K_ih, each in [0.05, 20] "
+                                               f"(default {grid_text})")
+    hold.add_argument("--grid-d", type=_scales, default=list(DEFAULT_GRID),
+                      metavar="S,S,...", help=f"scales of K_dh, each in [0.05, 20] (default "
+                                               f"{grid_text})")
     hold.add_argument("--noise-count", "--noise-seeds", type=integer_in(1, 1000), default=20,
                       dest="noise_seeds", metavar="N",
                       help="how many noise realisations of each Fig. 11 encounter per seed, 1 to "
@@ -90,58 +96,39 @@ def _print_identification(label: str, identification: dict) -> None:
           f"Fig. 11 {chosen['deviance']['fig11']:.2f}); 95 % credible set: {consistent}")
 
 
+def _calibration_config(args):
+    """The configuration flown: CONFIG's or the built-in study, with --airframe and
+    --samples."""
+    from windshear.study.config import ConfigError, config_from_dict, load_config
+
+    try:
+        config = load_config(args.config) if args.config else config_from_dict({})
+    except ConfigError as error:
+        raise UserError(str(error)) from None
+    config = config_with_airframe(config, args.airframe)
+    return config if args.samples is None else config.with_overrides(samples=args.samples)
+
+
 def run_hold_gains(args) -> int:
-    from pathlib import Path
+    from windshear.analyses.calibration_study import run_calibration
+    from windshear.study.run_options import RunOptions
 
-    from windshear.analyses.calibration import grid, reference_settings, run_identification
-    from windshear.analyses.calibration_figures import gain_posterior_figure
-    from windshear.guidance.settings import GuidanceSettings
-
-    airframe_from(args)  # read and checked here, before any task runs
+    config = _calibration_config(args)  # read and checked here, before any task runs
     if args.resume and not args.out:
         raise UserError("--resume continues the tasks kept in --out DIR: give --out")
     repeated = sorted({s for s in args.seeds if args.seeds.count(s) > 1})
     if repeated:
         raise UserError(f"--seeds: {', '.join(map(str, repeated))} given more than once; the "
                         f"seeds are pooled as independent evidence, so each must differ")
-    settings = reference_settings(GuidanceSettings())
-    candidates = grid(args.grid_pi, args.grid_d)
-    total = (len(candidates) + 1) * len(args.seeds)
-    done = []
-
-    def progress(task):
-        done.append(task)
-        if args.quiet:
-            return
-        what = "gain-free targets" if task.candidate is None else (
-            f"s_pi {task.candidate.scale_pi:5.2f} s_d {task.candidate.scale_d:5.2f}")
-        print(f"[{len(done)}/{total}] seed {task.seed}: {what}", file=sys.stderr, flush=True)
-
-    if args.out:
-        from windshear.study.owned_files import claim_role, refuse_foreign, write_owned_json
-
-        refuse_foreign(Path(args.out) / name for name in ("calibration.json",
-                                                          "hold_gain_posterior.png"))
-        claim_role(args.out, "calibration")
     executor = executor_from(args)
-    threads = args.threads or (1 if args.workers or args.scheduler else 2)
+    options = RunOptions(threads=args.threads, backend=args.backend, resume=args.resume,
+                         progress=not args.quiet, executor=executor)
     try:
-        result = run_identification(args.samples, candidates, args.seeds, args.noise_seeds,
-                                    executor, args.backend, threads, progress, args.airframe,
-                                    out_dir=args.out, resume=args.resume)
+        result = run_calibration(config, args.out, options=options, seeds=args.seeds,
+                                 grid_pi=args.grid_pi, grid_d=args.grid_d,
+                                 noise_count=args.noise_seeds)
     finally:
         executor.close()
-    result.update(**provenance(), backend=args.backend,
-                  command="windshear calibrate hold-gains", settings=settings.as_dict(),
-                  airframe_file=args.airframe)
-    from windshear.guidance.hold_margins import margin_table
-
-    # the linear reason (docs/calibration.md): margins of the hold loop along the gain scale
-    result["margins"] = margin_table(settings, scales=[s for s in args.grid_pi if s in args.grid_d])
-    if args.out:
-        Path(args.out).mkdir(parents=True, exist_ok=True)
-        write_owned_json(Path(args.out) / "calibration.json", result)
-        gain_posterior_figure(result, Path(args.out) / "hold_gain_posterior.png")
     if args.json:
         print_json({k: v for k, v in result.items() if k != "settings"})
         return 0
