@@ -59,3 +59,19 @@ def test_a_result_is_not_written_into_another_analysis_folder(tmp_path):
         result.write(tmp_path)
     with pytest.raises(ValueError, match="give the folder"):
         SweepResult({}).write()
+
+
+def test_the_regret_result_writes_its_table_and_metadata_again_and_draws_them(tmp_path):
+    import csv
+
+    from windshear.optimal.regret import RegretResult
+
+    table = DATA / "regret_seed0_30.csv"
+    metadata = json.loads((DATA / "regret_seed0_30.json").read_text())
+    rows = list(csv.DictReader(table.open()))
+    result = RegretResult(metadata, rows)
+    result.write(tmp_path)
+    assert (tmp_path / "regret.csv").read_bytes() == table.read_bytes()
+    assert json.loads((tmp_path / "metadata.json").read_text()) == metadata
+    solved = sum(row["status"] == "ok" for row in rows)
+    assert result.plot().axes[0].get_title().endswith(f"({solved} encounters)")

@@ -9,6 +9,7 @@ from windshear.cli.main import main
 from windshear.optimal import regret
 from windshear.study.config import config_from_dict
 from windshear.study.plan import StudyFolderError
+from windshear.study.run_options import RunOptions
 
 
 @pytest.mark.slow
@@ -61,16 +62,18 @@ def test_arguments_are_refused_before_any_computation(argv):
 @pytest.mark.slow
 def test_regret_study_resumes_from_its_saved_encounters(tmp_path, monkeypatch):
     config = config_from_dict({"study": {"seed": 11}})
-    first = regret.run_regret_study(config, 2, tmp_path, intervals=30, progress=False)
+    first = regret.run_regret_study(config, tmp_path, samples=2, intervals=30,
+                                    options=RunOptions(progress=False))
     assert (tmp_path / "encounters" / "000001.json").exists()
 
     def must_not_run(*args, **kwargs):
         raise AssertionError("a saved encounter was computed again")
 
     monkeypatch.setattr(regret, "encounter_row", must_not_run)
-    again = regret.run_regret_study(config, 2, tmp_path, intervals=30, progress=False,
-                                    resume=True)
-    assert json.dumps(first, default=str) == json.dumps(again, default=str)
+    again = regret.run_regret_study(config, tmp_path, samples=2, intervals=30,
+                                    options=RunOptions(progress=False, resume=True))
+    assert json.dumps(first.rows, default=str) == json.dumps(again.rows, default=str)
+    assert first["summary"] == again["summary"] and first.figures[0].name == "regret.png"
     rows = list(csv.DictReader((tmp_path / "regret.csv").open()))
     assert [r["sample"] for r in rows] == ["0", "1"]
     assert {r["pitch_status"] for r in rows if r["status"] == "ok"} <= {"ok", "out_of_envelope"}
@@ -80,7 +83,8 @@ def test_regret_study_resumes_from_its_saved_encounters(tmp_path, monkeypatch):
     from windshear.study.plan import StudyFolderError
 
     with pytest.raises(StudyFolderError, match="intervals"):
-        regret.run_regret_study(config, 2, tmp_path, intervals=40, progress=False, resume=True)
+        regret.run_regret_study(config, tmp_path, samples=2, intervals=40,
+                                options=RunOptions(progress=False, resume=True))
 
 
 def test_solver_failure_is_reported_with_status_and_exit_1(monkeypatch, capsys):
@@ -107,7 +111,8 @@ def test_a_failing_encounter_is_reported_and_the_others_kept(tmp_path, monkeypat
 
     monkeypatch.setattr(regret, "encounter_row", first_fine_then_broken)
     with pytest.raises(regret.RegretIncomplete, match="encounter 1: ZeroDivisionError"):
-        regret.run_regret_study(config, 3, tmp_path, intervals=30, progress=False)
+        regret.run_regret_study(config, tmp_path, samples=3, intervals=30,
+                                options=RunOptions(progress=False))
     # encounters 0 and 2 are on disk; the rerun computes only encounter 1
     assert sorted(p.name for p in (tmp_path / "encounters").glob("0*.json")) == [
         "000000.json", "000002.json"]
@@ -117,8 +122,10 @@ def test_a_failing_encounter_is_reported_and_the_others_kept(tmp_path, monkeypat
                                                                         "status": "no_alarm"})
     # without resume the used folder is refused: nothing is recomputed or overwritten
     with pytest.raises(StudyFolderError, match="add --resume"):
-        regret.run_regret_study(config, 3, tmp_path, intervals=30, progress=False)
-    rows = regret.run_regret_study(config, 3, tmp_path, intervals=30, progress=False, resume=True)
+        regret.run_regret_study(config, tmp_path, samples=3, intervals=30,
+                                options=RunOptions(progress=False))
+    rows = regret.run_regret_study(config, tmp_path, samples=3, intervals=30,
+                                   options=RunOptions(progress=False, resume=True)).rows
     assert computed == [1] and [r["sample"] for r in rows] == [0, 1, 2]
 
 
@@ -126,7 +133,8 @@ def test_a_failing_encounter_is_reported_and_the_others_kept(tmp_path, monkeypat
 def test_regret_on_a_local_cluster_gives_the_in_process_table(tmp_path, capsys):
     pytest.importorskip("distributed")
     config = config_from_dict({"study": {"seed": 11}})
-    regret.run_regret_study(config, 2, tmp_path / "here", intervals=20, progress=False)
+    regret.run_regret_study(config, tmp_path / "here", samples=2, intervals=20,
+                            options=RunOptions(progress=False))
     assert main(["optimal", "regret", "--out", str(tmp_path / "dask"), "--samples", "2",
                  "--seed", "11", "--intervals", "20", "--workers", "2", "--quiet", "--json"]) == 0
     def table(folder):   # every column but the wall time of the solve
@@ -151,7 +159,8 @@ def test_regret_flies_the_configurations_settings_and_airframe(tmp_path, monkeyp
     monkeypatch.setattr(regret, "escape_benchmark", record)
     monkeypatch.setattr(regret, "benchmark_escape_problem", lambda *args: None)
     try:
-        regret.run_regret_study(config, 1, tmp_path, intervals=20, progress=False)
+        regret.run_regret_study(config, tmp_path, samples=1, intervals=20,
+                                options=RunOptions(progress=False))
     finally:
         regret.process_escape_problem.cache_clear()   # it cached the stand-in problem
     assert seen == [(config.settings, config.airframe)]

@@ -193,13 +193,9 @@ def run_escape(args) -> int:
 def run_regret(args) -> int:
     from pathlib import Path
 
-    from windshear.optimal.regret import (
-        RegretIncomplete,
-        regret_figure,
-        regret_summary,
-        run_regret_study,
-    )
+    from windshear.optimal.regret import RegretIncomplete, run_regret_study
     from windshear.study.config import load_config, paper_study
+    from windshear.study.run_options import RunOptions
 
     commanded_altitude_from(args)
     if args.config and args.config_option:
@@ -212,19 +208,17 @@ def run_regret(args) -> int:
     if args.seed is not None:
         config = config.replace(seed=args.seed)
     executor = executor_from(args)
+    options = RunOptions(progress=not args.quiet, resume=args.resume, executor=executor)
     try:
-        rows = run_regret_study(config, args.samples, args.out, h_c=args.hc,
-                                intervals=args.intervals, progress=not args.quiet,
-                                executor=executor, resume=args.resume)
+        result = run_regret_study(config, args.out, options=options, samples=args.samples,
+                                  h_c=args.hc, intervals=args.intervals)
     except RegretIncomplete as error:
         print(f"{command_prefix(args)}: {error}", file=sys.stderr)
         return 1
     finally:
         executor.close()
-    figure = Path(args.out) / "regret.png"
-    names = [s.label for s in config.strategies]
-    regret_figure(rows, figure, names)
-    summary = regret_summary(rows, names)
+    (figure,) = result.figures
+    summary = result["summary"]
     if args.json:
         print_json({"out": args.out, "seed": config.seed, "figure": str(figure), **summary})
     else:

@@ -30,21 +30,16 @@ from windshear.optimal.strategy_benchmark import (
     benchmark_escape_problem,
     escape_benchmark,
 )
+from windshear.study.analysis_result import AnalysisResult
 from windshear.study.config import StudyConfig
-from windshear.study.executors import LocalExecutor
 from windshear.study.files import atomic_write_text, csv_text
 from windshear.study.fingerprint import provenance
 from windshear.study.folder_lock import folder_lock
 from windshear.study.interrupt import deferred_interrupt
-from windshear.study.owned_files import (
-    claim_role,
-    refuse_foreign,
-    save_owned_figure,
-    write_owned_json,
-    write_owned_text,
-)
+from windshear.study.owned_files import claim_role, refuse_foreign
 from windshear.study.plan import claim_folder, read_json_object
 from windshear.study.progress import Progress
+from windshear.study.run_options import RunOptions
 from windshear.study.sampling import draw_sample
 from windshear.symbolic.microburst import PARAMETER_NAMES
 from windshear.symbolic.trim import TrimError
@@ -59,9 +54,10 @@ __all__ = [
     "process_escape_problem",
     "solve_encounter",
     "RegretIncomplete",
+    "RegretResult",
     "run_regret_study",
     "regret_summary",
-    "regret_figure",
+    "draw_regret",
 ]
 
 STRATEGY_QUANTITIES = ("h_min_m", "h_min_mean_pilot_m", "regret_m", "regret_mean_pilot_m",
@@ -230,13 +226,49 @@ class RegretIncomplete(RuntimeError):
     """Some encounters raised (not a solver failure, which is a row): the rest are on disk."""
 
 
-def run_regret_study(config: StudyConfig, samples: int, out_dir,
-                     h_c: float = DEFAULT_COMMANDED_ALTITUDE_M,
-                     intervals: int = 100, progress: bool = True, executor=None,
-                     resume: bool = False) -> list[dict]:
-    """Solve ``samples`` encounters (skipping those already in ``out_dir``); write the table.
+class RegretResult(AnalysisResult):
+    """A regret study's result (:func:`run_regret_study`): ``metadata.json``'s content (the
+    provenance and the ``summary``), with the table's rows, which writes ``regret.csv`` and
+    draws ``regret.png`` (:func:`draw_regret`).
 
-    Encounters are independent, so ``executor`` may solve them in parallel (a
+    Parameters
+    ----------
+    content : dict
+        metadata.json's content.
+    rows : list of dict
+        The encounters' rows, in encounter order (regret.csv).
+    names : sequence of str
+        The strategies' labels (the table's column groups).
+    folder : str or pathlib.Path, optional
+        Where its files are.
+    """
+
+    kind = "regret"
+    json_name = "metadata.json"
+    dpi = 120
+
+    def __init__(self, content: dict, rows: list, names=STRATEGY_NAMES, folder=None):
+        super().__init__(content, folder)
+        self.rows = rows
+        self.names = list(names)
+
+    def text_files(self) -> dict:
+        return {"regret.csv": csv_text(self.rows, regret_columns(self.names))}
+
+    def figure_names(self) -> list:
+        return ["regret.png"]
+
+    def draw(self, name: str):
+        return draw_regret(self.rows, self.names)
+
+
+def run_regret_study(config: StudyConfig, out_dir, *, options: RunOptions | None = None,
+                     samples: int = 30, h_c: float = DEFAULT_COMMANDED_ALTITUDE_M,
+                     intervals: int = 100) -> RegretResult:
+    """Solve ``samples`` encounters (skipping those already in ``out_dir``); write the table,
+    metadata.json and the figure.
+
+    Encounters are independent, so the options' executor may solve them in parallel (a
     :class:`windshear.study.executors.DaskExecutor` over local processes or a cluster); each
     row is written as it arrives and the table is assembled in encounter order, so the result
     does not depend on where or in which order they were solved.
@@ -244,43 +276,39 @@ def run_regret_study(config: StudyConfig, samples: int, out_dir,
     Parameters
     ----------
     config : StudyConfig
-        Microburst distributions and seed.
-    samples : int
-        Encounters.
+        Microburst distributions and seed, guidance settings, airframe, strategies.
     out_dir : str or pathlib.Path
         The study folder.
+    options : RunOptions, optional
+        Workers or scheduler, progress; ``resume`` continues a folder of the same study (the
+        finished encounters are kept), without it a folder already used is refused.
+    samples : int
+        Encounters.
     h_c : float
         Commanded altitude, m.
     intervals : int
         Shooting intervals.
-    progress : bool
-        Show a progress bar.
-    executor : LocalExecutor or DaskExecutor, optional
-        Where the encounters are solved (default: one after the other in this process).
-    resume : bool
-        Continue a folder of the same study (the finished encounters are kept); without it a
-        folder already used is refused.
 
     Raises
     ------
     RegretIncomplete
-        If an encounter raised after its retries (the others are kept; rerun with
-        ``resume=True``).
+        If an encounter raised after its retries (the others are kept; rerun with resume).
     KeyboardInterrupt
         On Ctrl-C, after the encounter in hand (the finished ones are kept).
 
     Returns
     -------
-    list of dict
-        The rows, in encounter order.
+    RegretResult
+        metadata.json's content, with the rows in encounter order.
     """
-    with folder_lock(out_dir):
-        return _regret_study_in_folder(config, samples, out_dir, h_c, intervals, progress,
-                                       executor, resume)
+    options = options or RunOptions(retries=0)
+    with folder_lock(out_dir), options.opened_executor() as executor:
+        return _regret_study_in_folder(config, samples, out_dir, h_c, intervals,
+                                       options.progress, executor, options.resume)
 
 
 def _regret_study_in_folder(config: StudyConfig, samples: int, out_dir, h_c: float,
-                            intervals: int, progress: bool, executor, resume: bool) -> list:
+                            intervals: int, progress: bool, executor, resume: bool):
     """:func:`run_regret_study` with the folder's lock held."""
     out = Path(out_dir)
     refuse_foreign(out / name for name in ("regret.csv", "metadata.json", "regret.png"))
@@ -293,7 +321,6 @@ def _regret_study_in_folder(config: StudyConfig, samples: int, out_dir, h_c: flo
                  resume=resume, pieces="*.json")
     names = [s.label for s in config.strategies]
     columns = regret_columns(names)
-    executor = executor if executor is not None else LocalExecutor(retries=0)
     todo = [EncounterTask(config, index, h_c, intervals) for index in range(samples)
             if not (folder / f"{index:06d}.json").exists()]
     _solve_missing(todo, executor, folder, samples, progress)
@@ -301,13 +328,13 @@ def _regret_study_in_folder(config: StudyConfig, samples: int, out_dir, h_c: flo
     for index in range(samples):
         row = read_json_object(folder / f"{index:06d}.json", "encounter result")
         rows.append({k: (math.nan if row.get(k) is None else row[k]) for k in columns})
-    write_owned_text(out / "regret.csv", csv_text(rows, columns))
-    write_owned_json(out / "metadata.json", {
+    result = RegretResult({
         **provenance(seed=config.seed, configuration=config.raw), "samples": samples,
         "configuration": config.raw, **config.model_records(),
         "h_c_m": h_c, "intervals": intervals, "pilot": "Table 1 means, noise seed = sample",
-        "executor": executor.name, "summary": regret_summary(rows, names)})
-    return rows
+        "executor": executor.name, "summary": regret_summary(rows, names)}, rows, names)
+    result.write(out)
+    return result
 
 
 def _solve_missing(todo: list, executor, folder: Path, samples: int, progress: bool) -> None:
@@ -365,17 +392,19 @@ def regret_summary(rows: list[dict], names=STRATEGY_NAMES) -> dict:
     return summary
 
 
-def regret_figure(rows: list[dict], path, names=STRATEGY_NAMES) -> None:
+def draw_regret(rows: list[dict], names=STRATEGY_NAMES):
     """Empirical CDFs of the regret of each strategy, without (solid) and with the pilot (dashed).
 
     Parameters
     ----------
     rows : list of dict
         Encounter rows.
-    path : str or pathlib.Path
-        Image file to write.
     names : sequence of str
         The strategies (default the paper's three).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
     """
     from windshear.symbolic.plotting import headless_pyplot
 
@@ -397,5 +426,4 @@ def regret_figure(rows: list[dict], path, names=STRATEGY_NAMES) -> None:
     if axes.get_legend_handles_labels()[0]:
         axes.legend(fontsize=8)
     figure.tight_layout()
-    save_owned_figure(figure, path, dpi=120)
-    plt.close(figure)
+    return figure
