@@ -21,6 +21,9 @@ def test_python_snippets_run(tmp_path, monkeypatch):
         if "Study.from_toml" in block:
             assert len(namespace["result"].cases) == 42  # the paper study's cases, 4 samples each
             assert set(namespace["result"].cases["n_total"]) == {4}
+        if "run_sweep" in block:
+            assert [f.name for f in namespace["sweep"].figures] == ["sweep.png"]
+            assert len(namespace["sweep"]["variants"]) == 9
     assert namespace["best"]["h_min_opt_m"] > namespace["result"].summary["h_min_m"]
 
 
