@@ -75,3 +75,20 @@ def test_the_regret_result_writes_its_table_and_metadata_again_and_draws_them(tm
     assert json.loads((tmp_path / "metadata.json").read_text()) == metadata
     solved = sum(row["status"] == "ok" for row in rows)
     assert result.plot().axes[0].get_title().endswith(f"({solved} encounters)")
+
+
+def test_the_rare_result_draws_the_likeliest_loss_it_met_flown_again(tmp_path):
+    import matplotlib.figure
+
+    from windshear.analyses.rare_study import RareResult
+    from windshear.study.config import load_config
+
+    stored = DATA / "rare" / "rare_dive.json"
+    content = json.loads(stored.read_text())
+    assert RareResult(content).write(tmp_path) == [tmp_path / "rare.json"]
+    assert json.loads((tmp_path / "rare.json").read_text()) == content
+    with pytest.raises(ValueError, match="given its configuration"):
+        RareResult(content).plot()
+    config = load_config(Path(__file__).resolve().parents[1] / "examples" / "rare_microbursts.toml")
+    figure = RareResult(content, config).plot()
+    assert isinstance(figure, matplotlib.figure.Figure) and len(figure.axes) >= 4

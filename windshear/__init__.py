@@ -49,6 +49,7 @@ _FRONT_DOOR = {
     "run_sensitivity": "windshear.analyses.sensitivity",
     "run_calibration": "windshear.analyses.calibration_study",
     "run_regret_study": "windshear.optimal.regret",
+    "run_rare": "windshear.analyses.rare_study",
 }
 """The front door (``import windshear as ws``): each name and the module that defines it,
 imported on first use (PEP 562), so that ``import windshear`` and ``windshear --help`` do not

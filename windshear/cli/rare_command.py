@@ -82,28 +82,22 @@ def register(sub) -> None:
 
 
 def rare_handler(args) -> int:
-    from windshear.analyses.rare_folder import RESULT_FILE, rare_plan
-
     config = _checked_config(args)
     if args.plot and args.pilot == "sample":
         raise UserError("--plot replays the likeliest loss exactly only without the pilot's "
                         "noise: give --pilot none, or leave --plot out")
+    if args.resume and not args.out:
+        raise UserError("--resume needs --out DIR: the folder whose repetitions it continues")
     strategy = _strategy(config, args.strategy)
-    plan = rare_plan(config, strategy, args.hc, args.pilot == "sample", args.samples_per_level,
-                     args.first_repetition, args.method)
-    out = Path(args.out) / RESULT_FILE if args.out else None
-    done = _kept(out, plan, args.resume)
     if not args.quiet:
-        _print_size(args, out, done)
-    result = {**_estimate(config, strategy, args, out, plan, done), "plan": plan}
+        _print_size(args, _kept(config, strategy, args))
+    result = _estimate(config, strategy, args)
     for failure in result["failed_repetitions"]:
         print(f"seed {failure['seed']}: OpenTURNS failed ({failure['error']}) after "
               f"{failure['runs']} runs; left out of the mean", file=sys.stderr)
-    if out is not None:
-        from windshear.study.owned_files import write_owned_json
-
-        write_owned_json(out, result)
-        print(f"{command_prefix(args)}: wrote {out}", file=sys.stderr)
+    if args.out:
+        print(f"{command_prefix(args)}: wrote {result.folder / result.json_name}",
+              file=sys.stderr)
     if args.plot:
         _plot_likeliest(config, strategy, args, result.get("likeliest_loss"))
     if args.json:
@@ -132,25 +126,19 @@ def _plot_likeliest(config, strategy, args, loss) -> None:
           f"{run.summary['outcome']})", file=sys.stderr)
 
 
-def _kept(out, plan, resume: bool) -> tuple:
-    """The repetitions kept in ``out`` by an earlier run (--resume), its folder claimed."""
-    from windshear.analyses.rare_folder import kept_repetitions
-    from windshear.study.owned_files import claim_role, refuse_foreign
-    from windshear.study.plan import StudyFolderError
+def _kept(config, strategy, args) -> tuple:
+    """The repetitions an earlier run kept in --out (--resume), checked against this run's plan
+    before anything flies."""
+    from windshear.analyses.rare_folder import kept_repetitions, rare_plan
 
-    if out is None:
-        if resume:
-            raise UserError("--resume needs --out DIR: the folder whose repetitions it continues")
+    if not args.out:
         return [], []
-    try:
-        refuse_foreign([out])
-        claim_role(out.parent, "rare")
-        return kept_repetitions(out.parent, plan, resume)
-    except StudyFolderError as error:
-        raise UserError(str(error)) from None
+    plan = rare_plan(config, strategy, args.hc, args.pilot == "sample", args.samples_per_level,
+                     args.first_repetition, args.method)
+    return kept_repetitions(args.out, plan, args.resume)
 
 
-def _print_size(args, out, done) -> None:
+def _print_size(args, done) -> None:
     """How many runs the command will fly, and how long that takes on this machine's kind."""
     # the number of levels is the estimator's own: about log10(1 / p) at p0 = 0.1
     todo = args.repeat - sum(1 for r in done[0] + done[1]
@@ -158,6 +146,7 @@ def _print_size(args, out, done) -> None:
                              < args.first_repetition + args.repeat)
     low, high = 2 * args.samples_per_level, 6 * args.samples_per_level
     hours = todo * high / RUNS_PER_HOUR_TWO_CORES
+    out = Path(args.out or ".") / "rare.json"
     kept = (f" ({args.repeat - todo} kept in {out} are not flown again)" if todo < args.repeat
             else "")
     print(f"{command_prefix(args)}: {todo} repetition(s) to fly{kept}, {args.samples_per_level:,} "
@@ -194,36 +183,20 @@ def _checked_config(args):
     return config if args.seed is None else config.replace(seed=args.seed)
 
 
-def _estimate(config, strategy, args, out, plan, done) -> dict:
-    """The repetitions, with a status line and the finished ones kept in ``out`` as they end."""
-    from windshear.analyses.rare_events import rare_crash_probability
-    from windshear.analyses.rare_folder import partial_record
-    from windshear.study.progress import StatusLine
-
-    status = StatusLine(enabled=not args.quiet)
-
-    def progress(repetition, runs):
-        # the number of levels is not known in advance: runs so far, per repetition
-        levels = runs // args.samples_per_level
-        status.update(f"{command_prefix(args)}: repetition {repetition + 1}/{args.repeat}: "
-                      f"{runs} runs ({levels} levels)", key=(repetition, levels))
-
-    def keep(finished, failed):
-        if out is not None:
-            from windshear.study.owned_files import write_owned_json
-
-            write_owned_json(out, partial_record(plan, finished, failed))
+def _estimate(config, strategy, args):
+    """:func:`windshear.analyses.rare_study.run_rare` with this command's options."""
+    from windshear.analyses.rare_study import run_rare
+    from windshear.study.run_options import RunOptions
 
     executor = None if args.workers is None and args.scheduler is None else executor_from(args)
-    threads = args.threads or (1 if executor is not None else 2)
+    options = RunOptions(threads=args.threads, backend=args.backend, resume=args.resume,
+                         progress=not args.quiet, executor=executor)
     try:
-        return rare_crash_probability(config, strategy, args.hc, args.pilot == "sample",
-                                      args.samples_per_level, args.first_repetition,
-                                      args.repeat, backend=args.backend, threads=threads,
-                                      progress=progress, on_repetition=keep, executor=executor,
-                                      done=done, method=args.method)
+        return run_rare(config, args.out, options=options, strategy=strategy, h_c=args.hc,
+                        pilot=args.pilot == "sample", samples_per_level=args.samples_per_level,
+                        first_repetition=args.first_repetition, repeat=args.repeat,
+                        method=args.method)
     finally:
-        status.close()
         if executor is not None:
             executor.close()
 
