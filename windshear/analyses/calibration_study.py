@@ -27,6 +27,7 @@ from windshear.analyses.calibration import (
     identify,
     reference_settings,
 )
+from windshear.analyses.calibration_figures import draw_gain_posterior
 from windshear.analyses.calibration_tasks import DEFAULT_GRID, DEFAULT_SEEDS
 from windshear.analyses.hold_gain_likelihood import pool
 from windshear.study.analysis_result import AnalysisResult
@@ -160,18 +161,21 @@ def _progress_printer(total: int, shown: bool):
 class CalibrationResult(AnalysisResult):
     """The identification's result (:func:`run_calibration`): ``calibration.json``'s content,
     which draws ``hold_gain_posterior.png``
-    (:func:`windshear.analyses.calibration_figures.draw_gain_posterior`)."""
+    (:func:`windshear.analyses.calibration_figures.draw_gain_posterior`).
+
+    Parameters
+    ----------
+    content : dict
+        calibration.json's content.
+    folder : str or pathlib.Path, optional
+        Where its files are (set by :meth:`write`).
+    """
 
     kind = "calibration"
     json_name = "calibration.json"
 
-    def figure_names(self) -> list:
-        return ["hold_gain_posterior.png"]
-
-    def draw(self, name: str):
-        from windshear.analyses.calibration_figures import draw_gain_posterior
-
-        return draw_gain_posterior(self)
+    def _figures(self) -> dict:
+        return {"hold_gain_posterior.png": lambda: draw_gain_posterior(self)}
 
 
 def run_calibration(config: StudyConfig, out=None, *, options: RunOptions | None = None,

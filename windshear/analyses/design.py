@@ -25,6 +25,7 @@ from pathlib import Path
 
 import numpy as np
 
+from windshear.analyses.design_figures import draw_design
 from windshear.analyses.variants import table_case
 from windshear.base.encounter import DEFAULT_COMMANDED_ALTITUDE_M
 from windshear.guidance.outcome import escape_h_min, escapes, lost
@@ -285,19 +286,22 @@ def _trade(design_folder: Path, strategies_folder: Path) -> dict:
 
 class DesignResult(AnalysisResult):
     """An escape design's result (:func:`run_design`): ``design.json``'s content, which draws
-    ``design.png`` (:func:`windshear.analyses.design_figures.draw_design`)."""
+    ``design.png`` (:func:`windshear.analyses.design_figures.draw_design`).
+
+    Parameters
+    ----------
+    content : dict
+        design.json's content.
+    folder : str or pathlib.Path, optional
+        Where its files are (set by :meth:`write`).
+    """
 
     kind = "design"
     json_name = "design.json"
     dpi = 120
 
-    def figure_names(self) -> list:
-        return ["design.png"]
-
-    def draw(self, name: str):
-        from windshear.analyses.design_figures import draw_design
-
-        return draw_design(self)
+    def _figures(self) -> dict:
+        return {"design.png": lambda: draw_design(self)}
 
 
 def run_design(config: StudyConfig, out_dir, *, options: RunOptions | None = None,

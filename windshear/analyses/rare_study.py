@@ -25,6 +25,15 @@ class RareResult(AnalysisResult):
     :meth:`plot` flies the likeliest loss again and draws its altitude, airspeed, pitch and
     angle of attack (without the pilot only, where the replay is the estimator's own run); it
     needs the study configuration, given at construction.
+
+    Parameters
+    ----------
+    content : dict
+        rare.json's content.
+    config : StudyConfig, optional
+        The study estimated on (its settings and airframe fly the likeliest loss again).
+    folder : str or pathlib.Path, optional
+        Where its files are (set by :meth:`write`).
     """
 
     kind = "rare"
@@ -35,7 +44,16 @@ class RareResult(AnalysisResult):
         self.config = config
 
     def plot(self, name: str | None = None):
-        """The likeliest loss met, flown again (a Matplotlib Figure).
+        """The likeliest loss met, flown again.
+
+        Parameters
+        ----------
+        name : str, optional
+            Not used: the result has this one figure.
+
+        Returns
+        -------
+        matplotlib.figure.Figure
 
         Raises
         ------

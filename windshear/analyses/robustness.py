@@ -19,6 +19,7 @@ one, and *weakens* (or *emerges*) when one side finds no difference.
 
 from __future__ import annotations
 
+import functools
 import math
 from pathlib import Path
 
@@ -295,21 +296,27 @@ def conclusions(results: list[dict], key: str = "pairs") -> list[dict]:
 class RobustnessResult(AnalysisResult):
     """A robustness study's result (:func:`run_robustness`): ``robustness.json``'s content,
     which writes ``pairs.csv`` (:data:`PAIR_COLUMNS`) and ``robustness.md`` and draws one figure
-    per pilot setting (:func:`windshear.analyses.robustness_figures.draw_robustness`)."""
+    per pilot setting (:func:`windshear.analyses.robustness_figures.draw_robustness`).
+
+    Parameters
+    ----------
+    content : dict
+        robustness.json's content.
+    folder : str or pathlib.Path, optional
+        Where its files are (set by :meth:`write`).
+    """
 
     kind = "robustness"
     json_name = "robustness.json"
 
-    def text_files(self) -> dict:
+    def _tables(self) -> dict:
         return {"pairs.csv": csv_text(pair_rows(self["variants"]), PAIR_COLUMNS),
                 "robustness.md": robustness_markdown(self)}
 
-    def figure_names(self) -> list:
-        return robustness_figure_names(self)
-
-    def draw(self, name: str):
-        pilot = name == robustness_figure_name(True)
-        return draw_robustness(self, pilot)
+    def _figures(self) -> dict:
+        with_pilot = robustness_figure_name(True)
+        return {name: functools.partial(draw_robustness, self, name == with_pilot)
+                for name in robustness_figure_names(self)}
 
 
 def run_robustness(config: StudyConfig, out_dir, *, options: RunOptions | None = None,

@@ -12,13 +12,34 @@ STRATEGY_STYLE = {"pitch": ("tab:blue", "s"), "dive": ("tab:green", "o"),
 
 
 def robustness_figure_name(pilot: bool) -> str:
-    """The file of the figure of one pilot setting."""
+    """The file of the figure of one pilot setting.
+
+    Parameters
+    ----------
+    pilot : bool
+        With the pilot or without.
+
+    Returns
+    -------
+    str
+        ``robustness_pilot.png`` or ``robustness_no_pilot.png``.
+    """
     return f"robustness_{'pilot' if pilot else 'no_pilot'}.png"
 
 
 def robustness_figure_names(summary: dict) -> list:
     """The figures of ``robustness.json``'s content: one per pilot setting it flies, with the
-    pilot first."""
+    pilot first.
+
+    Parameters
+    ----------
+    summary : dict
+        :func:`windshear.analyses.robustness.run_robustness`'s result.
+
+    Returns
+    -------
+    list of str
+    """
     return [robustness_figure_name(pilot)
             for pilot in sorted({c["pilot"] for c in summary["variants"][0]["cases"]},
                                 reverse=True)]

@@ -347,19 +347,24 @@ def index_rows(cases: list[dict]) -> list[dict]:
 class SensitivityResult(AnalysisResult):
     """A sensitivity study's result (:func:`run_sensitivity`): ``sensitivity.json``'s content,
     which writes ``indices.csv`` (:data:`INDEX_COLUMNS`) and draws ``sensitivity.png``
-    (:func:`windshear.analyses.sensitivity_figures.draw_sensitivity`)."""
+    (:func:`windshear.analyses.sensitivity_figures.draw_sensitivity`).
+
+    Parameters
+    ----------
+    content : dict
+        sensitivity.json's content.
+    folder : str or pathlib.Path, optional
+        Where its files are (set by :meth:`write`).
+    """
 
     kind = "sensitivity"
     json_name = "sensitivity.json"
 
-    def text_files(self) -> dict:
+    def _tables(self) -> dict:
         return {"indices.csv": csv_text(index_rows(self["cases"]), INDEX_COLUMNS)}
 
-    def figure_names(self) -> list:
-        return ["sensitivity.png"]
-
-    def draw(self, name: str):
-        return draw_sensitivity(self)
+    def _figures(self) -> dict:
+        return {"sensitivity.png": lambda: draw_sensitivity(self)}
 
 
 def run_sensitivity(config, out_dir, *, design: SensitivityDesign,

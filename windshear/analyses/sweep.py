@@ -68,19 +68,24 @@ def sweep_variants(config: StudyConfig) -> list[dict]:
 class SweepResult(AnalysisResult):
     """A sweep's result (:func:`run_sweep`): ``sweep.json``'s content, which writes
     ``sweep.csv`` (:data:`SWEEP_COLUMNS`) and draws ``sweep.png``
-    (:func:`windshear.analyses.sweep_figures.draw_sweep`)."""
+    (:func:`windshear.analyses.sweep_figures.draw_sweep`).
+
+    Parameters
+    ----------
+    content : dict
+        sweep.json's content.
+    folder : str or pathlib.Path, optional
+        Where its files are (set by :meth:`write`).
+    """
 
     kind = "sweep"
     json_name = "sweep.json"
 
-    def text_files(self) -> dict:
+    def _tables(self) -> dict:
         return {"sweep.csv": csv_text(sweep_rows(self["variants"]), SWEEP_COLUMNS)}
 
-    def figure_names(self) -> list:
-        return ["sweep.png"]
-
-    def draw(self, name: str):
-        return draw_sweep(self)
+    def _figures(self) -> dict:
+        return {"sweep.png": lambda: draw_sweep(self)}
 
 
 def run_sweep(config: StudyConfig, out_dir, *, options: RunOptions | None = None,

@@ -260,26 +260,25 @@ def _run_chunked(args, run, chunks: str | None = None):
         executor.close()
 
 
-def _one_study(run, *positional):
-    """A single study of :mod:`windshear.montecarlo.study` run with :class:`RunOptions`."""
-    def with_options(*, options):
-        with options.study_arguments() as arguments:
-            return run(*positional, **arguments)
+def _one_study(config, out, target=None, *, options):
+    """One study (to a precision ``target`` if given) run with :class:`RunOptions`."""
+    from windshear.montecarlo.study import run_precision_study, run_study
 
-    return with_options
+    with options.study_arguments() as arguments:
+        if target is None:
+            return run_study(config, out, **arguments)
+        return run_precision_study(config, target, out, **arguments)
 
 
 def _execute(config, args, figures_dir=None, target=None) -> int:
     from windshear.montecarlo.report import streamed_case_summaries
-    from windshear.montecarlo.study import run_precision_study, run_study
 
     if figures_dir is not None:
         from windshear.montecarlo.figures import FIGURE_NAMES
         from windshear.study.owned_files import refuse_foreign
 
         refuse_foreign(Path(figures_dir) / name for name in FIGURE_NAMES)
-    run = (_one_study(run_study, config, args.out) if target is None else
-           _one_study(run_precision_study, config, target, args.out))
+    run = functools.partial(_one_study, config, args.out, target)
     metadata = _run_chunked(args, run)
     if metadata is None:
         return 1

@@ -294,6 +294,16 @@ def study_figure(name: str, cases: list, escape_h_min_by_case: dict):
 def figure_file_name(name: str) -> str:
     """The figure file a short name (``"fig05"``, ``"fig05_p_crash_pilot"``) stands for.
 
+    Parameters
+    ----------
+    name : str
+        A figure's file name, without its ``.png``, or its first word.
+
+    Returns
+    -------
+    str
+        One of :data:`FIGURE_NAMES`.
+
     Raises
     ------
     ValueError

@@ -252,14 +252,11 @@ class RegretResult(AnalysisResult):
         self.rows = rows
         self.names = list(names)
 
-    def text_files(self) -> dict:
+    def _tables(self) -> dict:
         return {"regret.csv": csv_text(self.rows, regret_columns(self.names))}
 
-    def figure_names(self) -> list:
-        return ["regret.png"]
-
-    def draw(self, name: str):
-        return draw_regret(self.rows, self.names)
+    def _figures(self) -> dict:
+        return {"regret.png": lambda: draw_regret(self.rows, self.names)}
 
 
 def run_regret_study(config: StudyConfig, out_dir, *, options: RunOptions | None = None,

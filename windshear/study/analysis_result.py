@@ -41,8 +41,8 @@ class AnalysisResult(dict):
 
     Notes
     -----
-    A subclass names its files: :meth:`figure_names` and :meth:`draw` for the figures,
-    :meth:`text_files` for the CSV and markdown tables made from the content.
+    A subclass names its files: its ``_figures()`` maps each figure's file to the function
+    drawing it, its ``_tables()`` each table's file to its text.
     """
 
     kind = "analysis"
@@ -53,20 +53,58 @@ class AnalysisResult(dict):
         super().__init__(content)
         self.folder = None if folder is None else Path(folder)
 
-    def figure_names(self) -> list:
-        """The figure files this result draws (PNG names)."""
-        return []
-
-    def draw(self, name: str):
-        """Draw one of :meth:`figure_names` (a Matplotlib Figure, not saved)."""
-        raise ValueError(f"{type(self).__name__} draws no figure {name!r}")
-
-    def text_files(self) -> dict:
-        """``{file name: text}`` of the tables made from the content (CSV, markdown)."""
+    def _figures(self) -> dict:
+        """``{file name: function drawing it}``: a subclass's figures (none here)."""
         return {}
 
+    def _tables(self) -> dict:
+        """``{file name: text}``: a subclass's tables made from the content (none here)."""
+        return {}
+
+    def figure_names(self) -> list:
+        """The figure files this result draws.
+
+        Returns
+        -------
+        list of str
+            PNG file names.
+        """
+        return list(self._figures())
+
+    def draw(self, name: str):
+        """Draw one of :meth:`figure_names`, not saved.
+
+        Parameters
+        ----------
+        name : str
+            The figure's file name.
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+        """
+        figures = self._figures()
+        if name not in figures:
+            raise ValueError(f"{type(self).__name__} draws no figure {name!r}")
+        return figures[name]()
+
+    def text_files(self) -> dict:
+        """The tables made from the content.
+
+        Returns
+        -------
+        dict
+            ``{file name: text}`` (CSV, markdown).
+        """
+        return self._tables()
+
     def file_names(self) -> list:
-        """Every file :meth:`write` writes."""
+        """Every file :meth:`write` writes.
+
+        Returns
+        -------
+        list of str
+        """
         json_names = [self.json_name] if self.json_name else []
         return [*json_names, *self.text_files(), *self.figure_names()]
 
