@@ -5,6 +5,8 @@ from pathlib import Path
 
 import pytest
 
+from windshear.analyses import calibration_tables, results_tables, variant_tables
+
 ROOT = Path(__file__).parent.parent
 DATA = ROOT / "docs" / "data"
 
@@ -31,15 +33,14 @@ def _data(*parts):
 def test_the_results_tables_are_the_stored_studies_and_conclusions(load_example):
     from windshear.analyses.conclusion_report import conclusion_statements, markdown_summary
 
-    tables = load_example("paper_tables")
     page = _page("results.md")
     studies = _data("paper", "studies.json")
-    assert tables.pooled_study_table(studies) in page
-    assert tables.per_seed_table(studies) in page
+    assert results_tables.pooled_study_table(studies) in page
+    assert results_tables.per_seed_table(studies) in page
     conclusions = _data("conclusions", "conclusions.json")
     assert markdown_summary(conclusions) in page
     assert conclusion_statements(conclusions) in page
-    assert tables.gain_table(_data("conclusions", "gain_uncertainty.json")) in page
+    assert calibration_tables.gain_table(_data("conclusions", "gain_uncertainty.json")) in page
 
 
 def test_the_conclusions_are_pooled_over_five_independent_seeds_of_todays_model():
@@ -59,7 +60,7 @@ def test_the_conclusions_are_pooled_over_five_independent_seeds_of_todays_model(
 def test_the_calibration_table_is_the_stored_identification(load_example):
     result = _data("calibration", "calibration.json")
     assert len(result["per_seed"]) >= 3
-    assert load_example("paper_tables").calibration_table(result) in _page("calibration.md")
+    assert calibration_tables.calibration_table(result) in _page("calibration.md")
 
 
 def test_the_sweep_mechanism_table_is_the_stored_comparison(load_example):
@@ -104,7 +105,7 @@ def test_the_gain_uncertainty_example_checks_each_credible_candidate(tmp_path, l
     for row in result["summary"]:
         assert sum(row["posterior_mass"].values()) == pytest.approx(1.0)
         assert all(len(v) == 2 for v in row["verdicts"].values())  # one verdict per seed
-    table = load_example("paper_tables").gain_table(result)
+    table = calibration_tables.gain_table(result)
     assert table.count("\n") == len(result["summary"]) + 1
 
 
@@ -127,27 +128,24 @@ def test_the_sweep_mechanism_example_pairs_the_two_sweeps(tmp_path, load_example
 
 
 def test_the_robustness_tables_are_the_stored_study(load_example):
-    tables = load_example("paper_tables")
     result = _data("robustness", "robustness.json")
     page = _page("robustness.md")
-    assert tables.robustness_crash_table(result) in page
-    assert tables.robustness_verdict_table(result) in page
+    assert variant_tables.robustness_crash_table(result) in page
+    assert variant_tables.robustness_verdict_table(result) in page
 
 
 def test_the_model_sensitivity_table_is_the_stored_comparison(load_example):
-    tables = load_example("paper_tables")
     result = _data("sensitivity", "sensitivity.json")
-    assert tables.model_sensitivity_table(result) in _page("results.md")
+    assert variant_tables.model_sensitivity_table(result) in _page("results.md")
     for rows in result.values():  # every row carries the exact test a verdict needs
         assert all("mcnemar_p" in row for row in rows)
 
 
 def test_the_localizer_loop_statement_is_the_stored_comparison(load_example):
-    tables = load_example("paper_tables")
     rows = _data("sensitivity", "sensitivity.json")["localizer_loop"]
     up, down = sum(r["difference"] > 0 for r in rows), sum(r["difference"] < 0 for r in rows)
     largest = max(r["difference"] for r in rows)
-    significant = sum(map(tables.significant, rows))
+    significant = sum(map(variant_tables.significant, rows))
     second = _data("sensitivity", "localizer_loop_seed12345.json")
     study = next(s for s in _data("historical", "paper_studies_0.7.json")
                  if s["seed"] == second["seed"])
@@ -164,11 +162,10 @@ def test_the_localizer_loop_statement_is_the_stored_comparison(load_example):
 
 
 def test_the_paper_statements_are_rendered_from_the_stored_studies(load_example):
-    tables = load_example("paper_tables")
     studies = _data("paper", "studies.json")
     page = " ".join(_page("results.md").split())
-    for sentence in (tables.runs_accounting(studies), tables.heterogeneity_note(studies),
-                     tables.altitude_minimum_text(_data("paper", "altitude_minimum.json"))):
+    for sentence in (results_tables.runs_accounting(studies), results_tables.heterogeneity_note(studies),
+                     results_tables.altitude_minimum_text(_data("paper", "altitude_minimum.json"))):
         assert " ".join(sentence.split()) in page
     # the page says no run without alarm was lost: the data say so too
     assert all(c["crashes_without_alarm"] == 0 for s in studies for c in s["cases"])
@@ -315,11 +312,11 @@ def _configurations():
 
 
 def test_the_configuration_tables_are_the_stored_studies(load_example):
-    tables, example = load_example("paper_tables"), load_example("variants_against_base")
+    example = load_example("variants_against_base")
     comparisons, studies = _configurations()
     page = _page("robustness.md")
-    assert tables.robustness_crash_table(studies[0]) in page
-    assert tables.robustness_verdict_table(studies[0]) in page
+    assert variant_tables.robustness_crash_table(studies[0]) in page
+    assert variant_tables.robustness_verdict_table(studies[0]) in page
     for variant in ("flaps20_pa", "flaps20_75", "flaps30_report_inertia"):
         assert example.difference_table(comparisons, variant) in page
     assert [c["seed"] for c in comparisons] == [s["seed"] for s in studies] == \
