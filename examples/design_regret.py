@@ -13,28 +13,7 @@ import json
 from pathlib import Path
 
 from windshear.analyses.design_regret import design_regret
-from windshear.montecarlo.pairing import difference_text
-
-COMPARED = ("pitch", "dive", "altitude")
-
-
-def markdown_table(results: list, compared=COMPARED) -> str:
-    """Per design and pilot setting: the design's regret (median, mean [95 %]) and its paired
-    mean difference from each strategy's regret (design minus strategy, m; ``*``: the interval
-    excludes 0)."""
-    lines = ["| design | pilot | n | median regret, m | mean [95 %], m | "
-             + " | ".join(f"minus {name} [95 %], m" for name in compared) + " |",
-             "|---|---|---|---|---|" + "---|" * len(compared)]
-    for result in results:
-        name = ", ".join(f"{k} {v:.1f}" for k, v in result["values"].items())
-        for label, pilot in (("regret_m", "none"), ("regret_mean_pilot_m", "mean")):
-            s = result["summary"][label]
-            cells = []
-            for other in compared:
-                cells.append(difference_text(result["vs"][f"{other}_{label}"], digits=1))
-            lines.append(f"| {name} | {pilot} | {s['n']} | {s['median']:.1f} | {s['mean']:.1f} "
-                         f"[{s['ci'][0]:.1f}, {s['ci'][1]:.1f}] | " + " | ".join(cells) + " |")
-    return "\n".join(lines)
+from windshear.analyses.design_tables import COMPARED, design_regret_table
 
 
 def main(argv=None) -> list:
@@ -53,7 +32,7 @@ def main(argv=None) -> list:
                                args.compared)
         results.append({**result, "design_seed": design["seed"]})
     Path(args.out).write_text(json.dumps(results, indent=1))
-    print(markdown_table(results, args.compared))
+    print(design_regret_table(results, args.compared))
     return results
 
 

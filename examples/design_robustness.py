@@ -18,8 +18,9 @@ import argparse
 import json
 from pathlib import Path
 
+from windshear.analyses.design_tables import design_robustness_table
 from windshear.guidance.strategies import PITCH
-from windshear.montecarlo.pairing import difference_text, paired_crash_difference
+from windshear.montecarlo.pairing import paired_crash_difference
 from windshear.montecarlo.results import iter_case_tables
 from windshear.montecarlo.study import run_study
 from windshear.study.config import load_config
@@ -62,24 +63,6 @@ def fly(configs: dict, designs: list, out: Path, **options) -> list:
     return rows
 
 
-def markdown_table(result: dict) -> str:
-    """One row per variant: per design and pilot setting, design minus pitch guidance, and the
-    design's and pitch guidance's P(crash) (``*``: the 95 % interval excludes 0)."""
-    designs = result["variants"][0]["designs"]
-    header = " | ".join(f"design {d['design_seed']}, {p} pilot: design - pitch [95 %] "
-                        f"(P(crash) design / pitch)" for d in designs for p in ("with", "without"))
-    lines = [f"| model | {header} |", "|---|" + "---|" * (2 * len(designs))]
-    for row in result["variants"]:
-        cells = []
-        for design in row["designs"]:
-            for pilot in ("with", "without"):
-                d = design["pilot"][pilot]
-                p_design, p_pitch = ((d["both"] + d[k]) / d["n"] for k in ("only_a", "only_b"))
-                cells.append(f"{difference_text(d)} ({p_design:.3f} / {p_pitch:.3f})")
-        lines.append(f"| {row['variant']} | " + " | ".join(cells) + " |")
-    return "\n".join(lines)
-
-
 def main(argv=None) -> dict:
     """Fly every variant (resumable), write design_robustness.json, print the table."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -102,7 +85,7 @@ def main(argv=None) -> dict:
               "variants": fly(configs, designs, out, threads=args.threads,
                               backend=args.backend)}
     (out / "design_robustness.json").write_text(json.dumps(result, indent=1))
-    print(markdown_table(result))
+    print(design_robustness_table(result))
     return result
 
 

@@ -16,6 +16,7 @@ import dataclasses
 from pathlib import Path
 
 from windshear.analyses.early_decision import DEFAULT_RULES, case_tally, merge_tallies, period_trajectories
+from windshear.analyses.validation_tables import early_decision_table
 from windshear.base.backends import BACKENDS
 from windshear.guidance.compiled_run import compiled_loop, period_unless_decided
 from windshear.montecarlo.chunks import process_runner
@@ -26,22 +27,6 @@ from windshear.study.fingerprint import provenance
 from windshear.study.sampling import draw_sample
 
 PAPER = Path(__file__).parent / "paper.toml"
-
-
-def markdown_table(results: list[dict]) -> str:
-    """The rules' rows of docs/validation.md, one column pair per seed."""
-    seeds = " | ".join(f"seed {r['seed']}: frozen too early (outcome changed) / steps saved"
-                       for r in results)
-    lines = [f"| rule | {seeds} |", "|---|" + "---|" * len(results)]
-    for name in results[0]["rules"]:
-        cells = []
-        for result in results:
-            row = result["rules"][name]
-            cells.append(f"{row['frozen_too_early']} of {row['escapes']} "
-                         f"({row['outcome_changed']}) / "
-                         f"{100 * row['saved_fraction_after_alarm']:.1f} %")
-        lines.append(f"| {name} | " + " | ".join(cells) + " |")
-    return "\n".join(lines)
 
 
 def study(samples: int, seed: int, backend: str, threads: int) -> dict:
@@ -76,7 +61,7 @@ def main(argv=None) -> dict:
     results = [study(args.samples, seed, args.backend, args.threads) for seed in args.seed]
     for result in results:
         write_json(args.out / f"early_decision_seed{result['seed']}.json", result)
-    print(markdown_table(results))
+    print(early_decision_table(results))
     return {"results": results}
 
 

@@ -17,6 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
+from windshear.analyses.sweep_tables import mechanism_table
 from windshear.guidance.outcome import lost
 from windshear.montecarlo import load_study_frame
 from windshear.montecarlo.statistics import paired_difference
@@ -50,49 +51,6 @@ def compare(base_dir: Path, counterfactual_dir: Path) -> list:
     return sorted(rows, key=lambda row: row["escape_pitch_deg"])
 
 
-def markdown_table(rows: list) -> str:
-    """The rows as the Markdown table of docs/sensitivity.md."""
-    lines = ["| pitch target, deg | P(crash), pilots | without stall prevention | paired "
-             "difference [95 %] | P(stall prevention) | median v_min, m/s (without) |",
-             "|---|---|---|---|---|---|"]
-    for r in rows:
-        lines.append(f"| {r['escape_pitch_deg']:g} | {r['p_crash']:.3f} | "
-                     f"{r['p_crash_without_stall_prevention']:.3f} | {r['difference']:+.3f} "
-                     f"[{r['ci'][0]:+.3f}, {r['ci'][1]:+.3f}] | {r['p_stall_prevention']:.3f} | "
-                     f"{r['v_min_median_m_s']:.1f} ({r['v_min_median_without_m_s']:.1f}) |")
-    return "\n".join(lines)
-
-
-def seeds_table(sweeps: list) -> str:
-    """P(crash) with pilots and the paired difference from 15 deg per target, on each seed.
-
-    Parameters
-    ----------
-    sweeps : list of dict
-        sweep.json of ``windshear mc sweep`` on each seed (the first in full, the others'
-        paired differences beside it).
-    """
-    def pilot_cases(sweep):
-        return {round(v["values"]["escape_pitch_deg"], 6): next(c for c in v["cases"]
-                                                              if c["pilot"])
-                for v in sweep["variants"]}
-    tables = [pilot_cases(sweep) for sweep in sweeps]
-    header = " | ".join(f"seed {sweep['seed']}" for sweep in sweeps[1:])
-    lines = [f"| pitch target, deg | P(crash), pilots, seed {sweeps[0]['seed']} [95 %] | paired "
-             f"difference from 15 deg [95 %] | {header} | P(stall prevention) |",
-             "|---|---|---|" + "---|" * len(sweeps[1:]) + "---|"]
-    for target in sorted(tables[0]):
-        case = tables[0][target]
-        cells = []
-        for table in tables:
-            vs = table[target]["vs_base"]
-            cells.append(f"{vs['difference']:+.3f} [{vs['ci'][0]:+.3f}, {vs['ci'][1]:+.3f}]")
-        low, high = case["p_crash_ci"]
-        lines.append(f"| {target:g} | {case['p_crash']:.3f} [{low:.3f}, {high:.3f}] | "
-                     + " | ".join(cells) + f" | {case['p_stall']:.3f} |")
-    return "\n".join(lines)
-
-
 def main(argv=None) -> list:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("base", type=Path)
@@ -102,7 +60,7 @@ def main(argv=None) -> list:
     rows = compare(args.base, args.counterfactual)
     if args.out:
         args.out.write_text(json.dumps(rows, indent=1))
-    print(markdown_table(rows))
+    print(mechanism_table(rows))
     return rows
 
 

@@ -35,8 +35,9 @@ import shutil
 from pathlib import Path
 
 from windshear.analyses.variant_digest import sweep_point_name
+from windshear.analyses.variant_tables import difference_table
 from windshear.analyses.variants import table_case
-from windshear.montecarlo.pairing import difference_text, paired_crash_difference
+from windshear.montecarlo.pairing import paired_crash_difference
 from windshear.montecarlo.results import iter_case_tables
 
 CASES = (("pitch", None), ("dive", 10.0), ("dive", 40.0), ("altitude", 10.0),
@@ -106,31 +107,6 @@ def compare(folder: Path, reference: str = "base", cases: tuple = CASES) -> dict
             if (strategy, h_c, pilot) in tables}
     return {"seed": summary["seed"], "reference": reference, "variant_minus_base": rows,
             "robustness": summary}
-
-
-def difference_table(results: list, variant: str) -> str:
-    """P(crash) of ``variant`` minus the reference's (the base's), per case, one column per seed.
-
-    Parameters
-    ----------
-    results : list of dict
-        :func:`compare` per seed.
-    variant : str
-        A variant of the robustness study.
-
-    Returns
-    -------
-    str
-        A Markdown table.
-    """
-    reference = results[0].get("reference", "base")
-    lines = ["| case | " + " | ".join(f"seed {r['seed']}: {variant} - {reference} [95 %]"
-                                      for r in results) + " |",
-             "|---|" + "---|" * len(results)]
-    for row in results[0]["variant_minus_base"][variant]:
-        cells = [difference_text(r["variant_minus_base"][variant][row]) for r in results]
-        lines.append(f"| {row} | " + " | ".join(cells) + " |")
-    return "\n".join(lines)
 
 
 def main(argv=None) -> int:

@@ -59,7 +59,9 @@ def test_the_design_examples_run_on_small_studies(tmp_path, load_example):
     result = robustness.main([*designs, "--out", str(tmp_path / "r"), "--samples", "2",
                               "--backend", "vm", "--threads", "1", "--variants", "base", "vicroy"])
     assert [row["variant"] for row in result["variants"]] == ["base", "vicroy"]
-    assert "vicroy" in robustness.markdown_table(result)
+    from windshear.analyses.design_tables import design_robustness_table
+
+    assert "vicroy" in design_robustness_table(result)
     _regret_folder(tmp_path)
     regret = load_example("design_regret")
     (result,) = regret.main([str(tmp_path), *designs, "--out", str(tmp_path / "regret.json"),

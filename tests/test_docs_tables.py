@@ -5,21 +5,28 @@ from pathlib import Path
 
 import pytest
 
-from windshear.analyses import calibration_tables, results_tables, variant_tables
+from windshear.analyses import (
+    calibration_tables,
+    design_tables,
+    literature_tables,
+    results_tables,
+    sweep_tables,
+    validation_tables,
+    variant_tables,
+)
 
 ROOT = Path(__file__).parent.parent
 DATA = ROOT / "docs" / "data"
 
 
-def test_the_time_step_table_is_the_stored_study(load_example):
+def test_the_time_step_table_is_the_stored_study():
     from windshear.study.fingerprint import model_fingerprint
 
-    study = load_example("time_step_study")
     result = json.loads((DATA / "time_step" / "time_step_study.json").read_text())
     page = (ROOT / "docs" / "validation.md").read_text()
     assert result["model_fingerprint"] == model_fingerprint()
-    assert study.markdown_table(result) in page
-    assert study.default_summary(result) in " ".join(page.split())
+    assert validation_tables.time_step_table(result) in page
+    assert validation_tables.default_step_summary(result) in " ".join(page.split())
 
 
 def _page(name):
@@ -30,7 +37,7 @@ def _data(*parts):
     return json.loads(DATA.joinpath(*parts).read_text())
 
 
-def test_the_results_tables_are_the_stored_studies_and_conclusions(load_example):
+def test_the_results_tables_are_the_stored_studies_and_conclusions():
     from windshear.analyses.conclusion_report import conclusion_statements, markdown_summary
 
     page = _page("results.md")
@@ -57,15 +64,15 @@ def test_the_conclusions_are_pooled_over_five_independent_seeds_of_todays_model(
         assert conclusion["stable"] == (not conclusion["heterogeneity"]["significant"])
 
 
-def test_the_calibration_table_is_the_stored_identification(load_example):
+def test_the_calibration_table_is_the_stored_identification():
     result = _data("calibration", "calibration.json")
     assert len(result["per_seed"]) >= 3
     assert calibration_tables.calibration_table(result) in _page("calibration.md")
 
 
-def test_the_sweep_mechanism_table_is_the_stored_comparison(load_example):
+def test_the_sweep_mechanism_table_is_the_stored_comparison():
     rows = _data("pitch_target_sweep", "mechanism.json")
-    assert load_example("sweep_mechanism").markdown_table(rows) in _page("sensitivity.md")
+    assert sweep_tables.mechanism_table(rows) in _page("sensitivity.md")
 
 
 @pytest.mark.slow
@@ -127,21 +134,21 @@ def test_the_sweep_mechanism_example_pairs_the_two_sweeps(tmp_path, load_example
                                                 - r["p_crash"])
 
 
-def test_the_robustness_tables_are_the_stored_study(load_example):
+def test_the_robustness_tables_are_the_stored_study():
     result = _data("robustness", "robustness.json")
     page = _page("robustness.md")
     assert variant_tables.robustness_crash_table(result) in page
     assert variant_tables.robustness_verdict_table(result) in page
 
 
-def test_the_model_sensitivity_table_is_the_stored_comparison(load_example):
+def test_the_model_sensitivity_table_is_the_stored_comparison():
     result = _data("sensitivity", "sensitivity.json")
     assert variant_tables.model_sensitivity_table(result) in _page("results.md")
     for rows in result.values():  # every row carries the exact test a verdict needs
         assert all("mcnemar_p" in row for row in rows)
 
 
-def test_the_localizer_loop_statement_is_the_stored_comparison(load_example):
+def test_the_localizer_loop_statement_is_the_stored_comparison():
     rows = _data("sensitivity", "sensitivity.json")["localizer_loop"]
     up, down = sum(r["difference"] > 0 for r in rows), sum(r["difference"] < 0 for r in rows)
     largest = max(r["difference"] for r in rows)
@@ -161,7 +168,7 @@ def test_the_localizer_loop_statement_is_the_stored_comparison(load_example):
             ) in page
 
 
-def test_the_paper_statements_are_rendered_from_the_stored_studies(load_example):
+def test_the_paper_statements_are_rendered_from_the_stored_studies():
     studies = _data("paper", "studies.json")
     page = " ".join(_page("results.md").split())
     for sentence in (results_tables.runs_accounting(studies), results_tables.heterogeneity_note(studies),
@@ -248,28 +255,26 @@ def _literature():
             [_data("literature", f"stall_prevention_seed{s}.json") for s in seeds])
 
 
-def test_the_literature_tables_are_the_stored_studies(load_example):
-    example = load_example("literature_escapes")
+def test_the_literature_tables_are_the_stored_studies():
     results, effects = _literature()
     page = _page("results.md")
-    for table in (example.pooled_case_table(results), example.pooled_pairs_table(results),
-                  example.pooled_counterfactual_table(effects),
-                  example.literature_statements(results, effects),
-                  example.case_table(results), example.markdown_table(results),
-                  example.counterfactual_table(effects),
-                  example.without_stall_prevention_table(effects)):
+    for table in (literature_tables.pooled_case_table(results), literature_tables.pooled_pairs_table(results),
+                  literature_tables.pooled_counterfactual_table(effects),
+                  literature_tables.literature_statements(results, effects),
+                  literature_tables.case_table(results), literature_tables.pairs_table(results),
+                  literature_tables.counterfactual_table(effects),
+                  literature_tables.without_stall_prevention_table(effects)):
         assert table in page
 
 
-def test_the_literature_statements_hold_on_the_pooled_seeds(load_example):
+def test_the_literature_statements_hold_on_the_pooled_seeds():
     from windshear.study.fingerprint import model_fingerprint
 
-    example = load_example("literature_escapes")
     results, effects = _literature()
     assert len(results) >= 5
     assert {r["model_fingerprint"] for r in results + effects} == {model_fingerprint()}
-    pairs = example.pooled_pairs(results)
-    counter = example.pooled_counterfactual(effects)
+    pairs = literature_tables.pooled_pairs(results)
+    counter = literature_tables.pooled_counterfactual(effects)
     for pilot in ("with", "without"):
         # flight-path crashes more than every paper case, decided on the pooled pairs
         assert all(p["ci"][0] > 0 and p["mcnemar_p"] < 0.05
@@ -282,12 +287,12 @@ def test_the_literature_statements_hold_on_the_pooled_seeds(load_example):
         assert counter["without_stall_prevention"][pilot]["training-aid - pitch"]["ci"][1] < 0
 
 
-def test_the_design_robustness_and_regret_tables_are_the_stored_runs(load_example):
+def test_the_design_robustness_and_regret_tables_are_the_stored_runs():
     robustness = _data("design", "design_robustness.json")
     page = _page("design.md")
-    assert load_example("design_robustness").markdown_table(robustness) in page
+    assert design_tables.design_robustness_table(robustness) in page
     regret = _data("design", "design_regret_seed0_30.json")
-    assert load_example("design_regret").markdown_table(regret) in page
+    assert design_tables.design_regret_table(regret) in page
     # the base model's row is the design's own out-of-sample check, flown again
     base = robustness["variants"][0]
     assert base["variant"] == "base"
@@ -311,14 +316,13 @@ def _configurations():
             [_data("configurations", f"robustness_{s}.json") for s in CONFIGURATION_SEEDS])
 
 
-def test_the_configuration_tables_are_the_stored_studies(load_example):
-    example = load_example("variants_against_base")
+def test_the_configuration_tables_are_the_stored_studies():
     comparisons, studies = _configurations()
     page = _page("robustness.md")
     assert variant_tables.robustness_crash_table(studies[0]) in page
     assert variant_tables.robustness_verdict_table(studies[0]) in page
     for variant in ("flaps20_pa", "flaps20_75", "flaps30_report_inertia"):
-        assert example.difference_table(comparisons, variant) in page
+        assert variant_tables.difference_table(comparisons, variant) in page
     assert [c["seed"] for c in comparisons] == [s["seed"] for s in studies] == \
         list(CONFIGURATION_SEEDS)
 
@@ -369,11 +373,10 @@ def test_the_configurations_keep_the_upper_ranking_and_flip_the_20_m_dive():
                    if r["strategy"] in ("pitch", "altitude") for v in r["agreement"].values())
 
 
-def test_the_lateral_counterfactual_is_the_stored_study_and_moves_nothing(load_example):
-    example = load_example("variants_against_base")
+def test_the_lateral_counterfactual_is_the_stored_study_and_moves_nothing():
     comparisons = [_data("lateral", f"seed_{s}.json") for s in CONFIGURATION_SEEDS]
     studies = [_data("lateral", f"robustness_{s}.json") for s in CONFIGURATION_SEEDS]
-    assert example.difference_table(comparisons, "cr2144_lateral") in _page("model.md")
+    assert variant_tables.difference_table(comparisons, "cr2144_lateral") in _page("model.md")
     rows = _rows(comparisons, "cr2144_lateral")
     assert -0.0155 <= min(r["difference"] for r in rows) and max(r["difference"] for r in rows) \
         <= 0.0 and sum(map(_excludes_zero, rows)) == 5
@@ -384,8 +387,7 @@ def test_the_lateral_counterfactual_is_the_stored_study_and_moves_nothing(load_e
         assert sum(r["agreement"]["cr2144_lateral"] != "holds" for r in verdicts) == 1
 
 
-def test_the_flap20_terms_are_the_stored_studies(load_example):
-    vb = load_example("variants_against_base")
+def test_the_flap20_terms_are_the_stored_studies():
     studies = {}
     for suffix, variant in (("", "flaps30_84"), ("_vs_flaps30_84", "flap20_lift_84"),
                             ("_vs_flaps30_84", "flap20_drag_84"),
@@ -394,7 +396,7 @@ def test_the_flap20_terms_are_the_stored_studies(load_example):
                             for s in CONFIGURATION_SEEDS]
     page = _page("robustness.md")
     for variant in ("flaps30_84", "flap20_lift_84"):
-        assert vb.difference_table(studies[variant], variant) in page
+        assert variant_tables.difference_table(studies[variant], variant) in page
 
     def span(variant, prefix=""):
         rows = _rows(studies[variant], variant, prefix)

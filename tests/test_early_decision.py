@@ -16,6 +16,7 @@ from windshear.analyses.early_decision import (
     period_trajectories,
     rule_mask,
 )
+from windshear.analyses.validation_tables import early_decision_table
 from windshear.guidance.closed_loop import PARAMETER_LAYOUT
 from windshear.guidance.compiled_run import compiled_loop, period_unless_decided
 from windshear.guidance.settings import GuidanceSettings
@@ -123,7 +124,7 @@ def test_the_recording_is_the_summary_run_and_a_wrong_one_is_refused(load_exampl
 def test_the_validation_table_is_the_stored_study(load_example):
     results = [json.loads(path.read_text()) for path in sorted(DATA.glob("*.json"))]
     assert len({r["seed"] for r in results}) >= 2
-    table = load_example("early_decision_study").markdown_table(
+    table = early_decision_table(
         sorted(results, key=lambda r: r["seed"]))
     assert table in (Path(__file__).parent.parent / "docs" / "validation.md").read_text()
 

@@ -8,6 +8,7 @@ import casadi as ca
 import numpy as np
 import pytest
 
+from windshear.analyses.literature_tables import counterfactual_table, pairs_table
 from windshear.guidance.escape_api import PilotView
 from windshear.guidance.settings import GuidanceSettings
 from windshear.guidance.strategies import parse_strategy
@@ -92,11 +93,11 @@ def test_the_comparison_example_pairs_each_escape_with_the_papers_cases(tmp_path
                           for b in ("pitch", "dive 20 m", "dive 40 m", "altitude 20 m",
                                     "altitude 40 m")}
     assert all(p["n"] <= 2 for p in pairs.values())
-    assert "flight-path - pitch" in example.markdown_table([result])
+    assert "flight-path - pitch" in pairs_table([result])
     assert (tmp_path / "literature_seed3.json").exists()
     effect = json.loads((tmp_path / "stall_prevention_seed3.json").read_text())
     assert "flight-path, with pilot" in effect["off_minus_on"]
-    assert "flight-path, with pilot" in example.counterfactual_table([effect])
+    assert "flight-path, with pilot" in counterfactual_table([effect])
 
 
 @pytest.mark.slow

@@ -5,8 +5,10 @@ variants, and each model-sensitivity variant's largest paired effect.
 
 from __future__ import annotations
 
+from windshear.montecarlo.pairing import difference_text
+
 __all__ = ["ROBUSTNESS_CASES", "robustness_crash_table", "robustness_verdict_table",
-           "MODEL_VARIANTS", "significant", "model_sensitivity_table"]
+           "MODEL_VARIANTS", "significant", "model_sensitivity_table", "difference_table"]
 
 
 ROBUSTNESS_CASES = (("pitch", None, True), ("dive", 10.0, True), ("dive", 40.0, True),
@@ -142,4 +144,29 @@ def model_sensitivity_table(result: dict) -> str:
         lines.append(f"| `{name}` | {MODEL_VARIANTS.get(name, '')} | {_label(top)}: "
                      f"{top['difference']:+.3f} [{top['ci'][0]:+.3f}, {top['ci'][1]:+.3f}] | "
                      f"{effects} (of {len(rows)}) |")
+    return "\n".join(lines)
+
+
+def difference_table(results: list, variant: str) -> str:
+    """P(crash) of ``variant`` minus the reference's (the base's), per case, one column per seed.
+
+    Parameters
+    ----------
+    results : list of dict
+        :func:`compare` per seed.
+    variant : str
+        A variant of the robustness study.
+
+    Returns
+    -------
+    str
+        A Markdown table.
+    """
+    reference = results[0].get("reference", "base")
+    lines = ["| case | " + " | ".join(f"seed {r['seed']}: {variant} - {reference} [95 %]"
+                                      for r in results) + " |",
+             "|---|" + "---|" * len(results)]
+    for row in results[0]["variant_minus_base"][variant]:
+        cells = [difference_text(r["variant_minus_base"][variant][row]) for r in results]
+        lines.append(f"| {row} | " + " | ".join(cells) + " |")
     return "\n".join(lines)
