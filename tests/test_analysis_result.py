@@ -9,6 +9,7 @@ from pathlib import Path
 import pytest
 
 from windshear.analyses.calibration_study import CalibrationResult
+from windshear.analyses.conclusions_study import ConclusionsResult
 from windshear.analyses.design import DesignResult
 from windshear.analyses.robustness import RobustnessResult
 from windshear.analyses.sensitivity import SensitivityResult
@@ -21,7 +22,8 @@ STORED = [(SweepResult, DATA / "pitch_target_sweep" / "sweep.json"),
           (RobustnessResult, DATA / "robustness" / "robustness.json"),
           (SensitivityResult, DATA / "global_sensitivity" / "sensitivity.json"),
           (DesignResult, DATA / "design" / "design_seed1009.json"),
-          (CalibrationResult, DATA / "calibration" / "calibration.json")]
+          (CalibrationResult, DATA / "calibration" / "calibration.json"),
+          (ConclusionsResult, DATA / "conclusions" / "conclusions.json")]
 
 
 @pytest.mark.parametrize("result_class, stored", STORED, ids=lambda v: getattr(v, "__name__", ""))
@@ -34,8 +36,8 @@ def test_a_result_writes_again_what_its_analysis_wrote(result_class, stored, tmp
     for name in result.text_files():
         if (stored.parent / name).exists():  # the tables stored beside the JSON
             assert (tmp_path / name).read_bytes() == (stored.parent / name).read_bytes()
-    assert result.figures and all(f.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-                                  for f in result.figures)
+    assert all(f.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" for f in result.figures)
+    assert result.figures or result_class is ConclusionsResult  # the one result without a figure
 
 
 @pytest.mark.parametrize("result_class, stored", STORED, ids=lambda v: getattr(v, "__name__", ""))
@@ -47,7 +49,8 @@ def test_plot_draws_each_figure_and_names_the_figures_when_asked_for_another(res
     for name in result.figure_names():
         figure = result.plot(name)
         assert isinstance(figure, matplotlib.figure.Figure) and figure.axes
-    assert isinstance(result.plot(), matplotlib.figure.Figure)
+    if result.figure_names():
+        assert isinstance(result.plot(), matplotlib.figure.Figure)
     with pytest.raises(ValueError, match="no figure 'nothing.png'; it draws"):
         result.plot("nothing.png")
 

@@ -50,6 +50,8 @@ _FRONT_DOOR = {
     "run_calibration": "windshear.analyses.calibration_study",
     "run_regret_study": "windshear.optimal.regret",
     "run_rare": "windshear.analyses.rare_study",
+    "run_conclusions": "windshear.analyses.conclusions_study",
+    "solve_optimal_escape": "windshear.optimal.escape",
 }
 """The front door (``import windshear as ws``): each name and the module that defines it,
 imported on first use (PEP 562), so that ``import windshear`` and ``windshear --help`` do not
