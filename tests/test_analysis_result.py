@@ -95,3 +95,26 @@ def test_the_rare_result_draws_the_likeliest_loss_it_met_flown_again(tmp_path):
     config = load_config(Path(__file__).resolve().parents[1] / "examples" / "rare_microbursts.toml")
     figure = RareResult(content, config).plot()
     assert isinstance(figure, matplotlib.figure.Figure) and len(figure.axes) >= 4
+
+
+def test_every_analysis_of_the_front_door_has_the_one_signature():
+    """``run_<analysis>(config, out, *, options=None, **parameters) -> <Analysis>Result``."""
+    import inspect
+    import typing
+
+    import windshear as ws
+    from windshear.study.analysis_result import AnalysisResult
+
+    analyses = [name for name in ws.__all__ if name.startswith("run_")]
+    assert len(analyses) == 8, analyses
+    for name in analyses:
+        function = getattr(ws, name)
+        parameters = list(inspect.signature(function).parameters.values())
+        first, out = parameters[:2]
+        assert first.name in ("config", "folders") and first.kind is first.POSITIONAL_OR_KEYWORD
+        assert out.name in ("out", "out_dir"), name
+        options = inspect.signature(function).parameters["options"]
+        assert options.kind is options.KEYWORD_ONLY and options.default is None, name
+        assert all(p.kind is p.KEYWORD_ONLY for p in parameters[2:]), name
+        returned = typing.get_type_hints(function, vars(inspect.getmodule(function)))["return"]
+        assert issubclass(returned, AnalysisResult), name
