@@ -114,3 +114,16 @@ def tmp_config(study):
     path.write_text('[study]\nsamples = 6\nseed = 3\nstrategies = ["pitch", "dive"]\n'
                     'commanded_altitudes_m = [30]\npilot = [false]\n')
     return path
+
+
+def test_an_edited_metadata_is_refused_by_the_manifests_checksum(study, capsys):
+    # a valid JSON with its table records intact: only the manifest's SHA-256 can tell
+    metadata = json.loads((study / "metadata.json").read_text())
+    (study / "metadata.json").write_text(json.dumps({**metadata, "seed": 4}, indent=2))
+    with pytest.raises(DamagedStudyError, match="metadata.json is damaged: its SHA-256"):
+        verified_study(study)
+    assert main(["mc", "report", str(study)]) == 2
+    assert "metadata.json is damaged" in capsys.readouterr().err
+    run_study(config_from_dict(SMALL), study, threads=1, chunk_size=3, backend="vm",
+              progress=False, resume=True)
+    assert verified_study(study)["seed"] == 3  # rewritten by the resumed study

@@ -52,6 +52,7 @@ _FRONT_DOOR = {
     "run_rare": "windshear.analyses.rare_study",
     "run_conclusions": "windshear.analyses.conclusions_study",
     "solve_optimal_escape": "windshear.optimal.escape",
+    "load_result": "windshear.analyses.saved_results",
 }
 """The front door (``import windshear as ws``): each name and the module that defines it,
 imported on first use (PEP 562), so that ``import windshear`` and ``windshear --help`` do not

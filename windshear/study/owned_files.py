@@ -31,8 +31,11 @@ __all__ = [
     "MANIFEST",
     "ROLE_KEY",
     "ROLES",
+    "ChangedFileError",
     "is_foreign",
     "refuse_foreign",
+    "changed_since_written",
+    "refuse_changed",
     "record_written",
     "folder_role",
     "require_role",
@@ -93,6 +96,56 @@ def refuse_foreign(paths) -> None:
             raise StudyFolderError(
                 f"{path} exists and windshear did not write it: it is left untouched; move it "
                 f"away or choose another output folder")
+
+
+class ChangedFileError(StudyFolderError):
+    """A file windshear wrote no longer has the SHA-256 its folder's manifest recorded."""
+
+
+def changed_since_written(path) -> str | None:
+    """Why a file windshear wrote no longer is what it wrote, or None.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        A file in an output folder.
+
+    Returns
+    -------
+    str or None
+        ``"it is missing"`` or ``"its SHA-256 differs from ..."`` for a file the manifest
+        records; None for a file as written, or one the manifest does not record (windshear's
+        own from before manifests, or the user's).
+    """
+    path = Path(path)
+    recorded = _manifest(path.parent).get(path.name) if path.parent.is_dir() else None
+    if recorded is None:
+        return None
+    if not path.exists():
+        return "it is missing"
+    found = sha256_of(path)
+    if found != recorded:
+        return (f"its SHA-256 ({found[:12]}...) differs from the one recorded when windshear "
+                f"wrote it ({recorded[:12]}..., {MANIFEST}): changed or damaged since")
+    return None
+
+
+def refuse_changed(paths) -> None:
+    """Raise :class:`ChangedFileError` naming the first of ``paths`` that windshear wrote and
+    that changed since (:func:`changed_since_written`): a reader's check, before it reports
+    anything from the file.
+
+    Parameters
+    ----------
+    paths : iterable of str or pathlib.Path
+        The files a reader is about to read.
+    """
+    for path in map(Path, paths):
+        why = changed_since_written(path)
+        if why is not None:
+            raise ChangedFileError(f"{path} is damaged: {why}; nothing was read from it. Run the "
+                                   f"command that wrote it again (with --resume where it has "
+                                   f"one)")
 
 
 def _write_manifest(folder: Path, manifest: dict) -> None:

@@ -8,6 +8,11 @@ conclusions, the sweep and robustness summaries) calls :func:`verified_study` fi
 refuses with one line naming the file. ``windshear mc run ... --resume`` on the same folder
 rebuilds both tables from the chunks, which carry checksums of their own.
 
+metadata.json itself is checked first against the SHA-256 the folder's manifest recorded when
+it was written (:func:`windshear.study.owned_files.refuse_changed`): one chain of checksums,
+from ``owned_files.json`` to metadata.json to the tables (and, while a study runs, to each
+chunk's check line, :mod:`windshear.montecarlo.chunk_files`).
+
 A folder written before windshear 0.7 has no records; its samples.csv is then checked against
 the run count of its metadata.json, the only record it has.
 """
@@ -17,7 +22,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from windshear.study.files import sha256_of
-from windshear.study.owned_files import ROLES, require_role
+from windshear.study.owned_files import ROLES, ChangedFileError, refuse_changed, require_role
 from windshear.study.plan import StudyFolderError, read_json_object
 
 __all__ = ["TABLE_FILES", "DamagedStudyError", "file_record", "verified_study"]
@@ -27,7 +32,7 @@ TABLE_FILES = ("samples.csv", "samples.parquet")
 _BLOCK_BYTES = 1 << 20
 
 
-class DamagedStudyError(StudyFolderError):
+class DamagedStudyError(ChangedFileError):
     """A study's table or metadata does not match what the study wrote."""
 
 
@@ -81,6 +86,10 @@ def verified_study(folder, tables=TABLE_FILES, roles=("study",)) -> dict:
     folder = Path(folder)
     require_role(folder, *roles)
     metadata = read_json_object(folder / "metadata.json", "study metadata.json")
+    try:  # the chain's root: the manifest's SHA of metadata.json, which records the tables'
+        refuse_changed([folder / "metadata.json"])
+    except ChangedFileError as error:
+        raise DamagedStudyError(str(error)) from None
     if "design" in metadata and "sensitivity" not in roles:  # written before roles were kept
         raise StudyFolderError(f"{folder} holds a {ROLES['sensitivity']}, not a "
                                f"{ROLES['study']}")
