@@ -184,3 +184,20 @@ def test_regret_takes_its_configuration_as_the_others_do(tmp_path, capsys):
     assert main(["optimal", "regret", "a.toml", "--config", "b.toml", "--out",
                  str(tmp_path / "o")]) == 2
     assert "CONFIG or --config, not both" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("command", ["mc run", "mc sweep", "mc robustness", "mc design"])
+def test_the_study_options_take_their_range_from_the_study_declarations(command):
+    """--samples and --seed of a study are ``[study]``'s samples and seed: the same range as the
+    loader's (study/study_fields.py), stated in the help and enforced by the type."""
+    from windshear.study.study_fields import study_field
+
+    options = _options(COMMANDS[command])
+    for option, name in (("--samples", "samples"), ("--seed", "seed")):
+        declared, action = study_field(name), options[option]
+        low, high = int(declared.low), int(declared.high)
+        assert action.type(str(low)) == low and action.type(str(high)) == high
+        for outside in (low - 1, high + 1):
+            with pytest.raises(argparse.ArgumentTypeError):
+                action.type(str(outside))
+        assert f"{low:g} to" in action.help

@@ -17,6 +17,7 @@ from windshear.base.encounter import (
     MICROBURST_RANGES,
 )
 from windshear.base.ranges import MAX_SEED
+from windshear.study.study_fields import study_field
 
 __all__ = [
     "UserError",
@@ -171,8 +172,10 @@ def output_dir(text: str) -> str:
     return text
 
 
-SEED = integer_in(0, MAX_SEED)
-"""argparse type of every seed (numpy's SeedSequence takes non-negative integers)."""
+_SEED_FIELD = study_field("seed")
+SEED = integer_in(int(_SEED_FIELD.low), int(_SEED_FIELD.high))
+"""argparse type of every seed, its range ``[study] seed``'s declaration (numpy's SeedSequence
+takes non-negative integers)."""
 THREADS = integer_in(1, 256)
 
 
@@ -200,10 +203,18 @@ def add_threads_argument(parser, default: int | None = 2, where: str = "") -> No
                         help=f"threads of the batch map, 1 to 256 ({shown})")
 
 
+def _seed_range_text() -> str:
+    high = "2^63 - 1" if _SEED_FIELD.high == MAX_SEED else f"{_SEED_FIELD.high:g}"
+    return f"{_SEED_FIELD.low:g} to {high}"
+
+
 def add_seed_argument(parser) -> None:
-    """--seed S: the study's master seed, 0 to 2^63 - 1, instead of the configuration's."""
+    """--seed S: the study's master seed instead of the configuration's, its range and meaning
+    ``[study] seed``'s declaration (:data:`windshear.study.study_fields.STUDY_FIELDS`)."""
+    meaning = _SEED_FIELD.meaning.split(":", 1)[-1].strip()
     parser.add_argument("--seed", type=SEED, metavar="S",
-                        help="master seed, 0 to 2^63 - 1 (default: the configuration's)")
+                        help=f"master seed, {_seed_range_text()}: {meaning} (default: the "
+                             "configuration's)")
 
 
 def strategy_spec(text: str) -> str:
