@@ -1,7 +1,8 @@
 """Design an escape for the pilot population, then check it on encounters it never saw.
 
 ``[design]`` names an escape (strategy, h_c, with or without the pilot), an objective
-(P(crash) or P(h_min < 15 m) over the escapes, :data:`windshear.study.config.DESIGN_OBJECTIVES`),
+(P(crash) or P(h_min < 15 m) over the escapes,
+:data:`windshear.study.analysis_sections.DESIGN_OBJECTIVES`),
 at least two of its parameters with their ranges, and a budget of candidate designs. Each
 candidate is the study's case flown with those settings on the study's own encounters, pilots
 and noise (common random numbers, so the objective is a deterministic function of the design and

@@ -3,7 +3,7 @@
 The factors are the five microburst parameters and the five pilot parameters of the study
 configuration, each with its configured distribution, and any model parameter the
 configuration declares uncertain (``[uncertain]``,
-:data:`windshear.study.config.UNCERTAIN_BOUNDS`). SALib draws the rows in the unit cube
+:data:`windshear.study.analysis_sections.UNCERTAIN_BOUNDS`). SALib draws the rows in the unit cube
 (Saltelli's extension of Sobol' sequences for Sobol' indices, Latin hypercube for the delta
 and PAWN measures); each column is mapped through its factor's quantile
 function (``from_uniform``: the shifted Rayleigh (16), the uniform, or a shifted gamma, Weibull

@@ -2,7 +2,7 @@
 ``"STRATEGY.PARAMETER"`` (e.g. ``"pitch-ramp.ramp_rate_deg_s"``), in the parameter's declared unit.
 
 The paper's own numbers (the 15 deg target, the rate schedule, ...) are settings and keep their
-``[simulation]`` names (:data:`windshear.study.config.SWEEP_AXES`); a plug-in's numbers live in
+``[simulation]`` names (:data:`windshear.study.analysis_sections.SWEEP_AXES`); a plug-in's numbers live in
 its instance (:class:`windshear.guidance.escape_api.EscapeStrategy`), so a variant of them is the
 strategy built again with other values: another compiled loop, like a changed setting.
 """
