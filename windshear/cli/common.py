@@ -17,6 +17,7 @@ from windshear.base.encounter import (
     MICROBURST_RANGES,
 )
 from windshear.base.ranges import MAX_SEED
+from windshear.study.run_options import RUN_OPTION_RANGES
 from windshear.study.study_fields import study_field
 
 __all__ = [
@@ -176,7 +177,7 @@ _SEED_FIELD = study_field("seed")
 SEED = integer_in(int(_SEED_FIELD.low), int(_SEED_FIELD.high))
 """argparse type of every seed, its range ``[study] seed``'s declaration (numpy's SeedSequence
 takes non-negative integers)."""
-THREADS = integer_in(1, 256)
+THREADS = integer_in(*RUN_OPTION_RANGES["threads"])
 
 
 def bounded(name: str, value: float, low: float | None = None, high: float | None = None,
@@ -196,11 +197,16 @@ def add_backend_argument(parser) -> None:
                              "CasADi's VM (default auto)")
 
 
+def _range(option: str) -> str:
+    low, high = RUN_OPTION_RANGES[option]
+    return f"{low} to {high}"
+
+
 def add_threads_argument(parser, default: int | None = 2, where: str = "") -> None:
     """--threads K: threads of the batch map, 1 to 256."""
     shown = f"default {default}" if default is not None else where
     parser.add_argument("--threads", type=THREADS, default=default, metavar="K",
-                        help=f"threads of the batch map, 1 to 256 ({shown})")
+                        help=f"threads of the batch map, {_range('threads')} ({shown})")
 
 
 def _seed_range_text() -> str:
@@ -432,13 +438,15 @@ def scheduler_address(text: str) -> str:
 def add_executor_arguments(parser, pieces: str) -> None:
     """--workers N | --scheduler ADDRESS, and --retries: where the study's ``pieces`` run."""
     where = parser.add_mutually_exclusive_group()
-    where.add_argument("--workers", type=integer_in(1, 1024), metavar="N",
-                       help="start a local Dask cluster of N worker processes, 1 to 1024")
+    where.add_argument("--workers", type=integer_in(*RUN_OPTION_RANGES["workers"]), metavar="N",
+                       help=f"start a local Dask cluster of N worker processes, "
+                            f"{_range('workers')}")
     where.add_argument("--scheduler", metavar="ADDRESS", type=scheduler_address,
                        help=f"send the {pieces} to a running Dask scheduler (tcp://host:8786)")
-    parser.add_argument("--retries", type=integer_in(0, 100), default=2, metavar="R",
-                        help="retries of a failed task or of a dead worker's task, 0 to 100 "
-                             "(default 2)")
+    parser.add_argument("--retries", type=integer_in(*RUN_OPTION_RANGES["retries"]), default=2,
+                        metavar="R",
+                        help=f"retries of a failed task or of a dead worker's task, "
+                             f"{_range('retries')} (default 2)")
 
 
 def executor_from(args):

@@ -209,8 +209,13 @@ def _common(parser, samples_help: str = "samples per case",
     add_airframe_argument(parser)
     add_threads_argument(parser, default=None,
                          where="default 2 in-process, 1 per Dask worker")
-    parser.add_argument("--chunk", type=integer_in(1, 100_000), default=100, metavar="N",
-                        help="samples per batch call, 1 to 100000; bounds memory (default 100)")
+    from windshear.study.run_options import RUN_OPTION_RANGES, RunOptions
+
+    low, high = RUN_OPTION_RANGES["chunk_size"]
+    default = RunOptions.chunk_size
+    parser.add_argument("--chunk", type=integer_in(low, high), default=default, metavar="N",
+                        help=f"samples per batch call, {low} to {high}; bounds memory (default "
+                             f"{default})")
     add_backend_argument(parser)
     add_resume_argument(parser, "chunks")
     add_executor_arguments(parser, "chunks")

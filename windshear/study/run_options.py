@@ -9,7 +9,14 @@ from __future__ import annotations
 import contextlib
 from dataclasses import dataclass
 
-__all__ = ["RunOptions"]
+from windshear.base.backends import BACKENDS
+
+__all__ = ["RUN_OPTION_RANGES", "RunOptions"]
+
+RUN_OPTION_RANGES = {"threads": (1, 256), "chunk_size": (1, 100_000), "retries": (0, 100),
+                     "workers": (1, 1024)}
+"""Each integer run option's allowed closed range: the one home the command line's types and
+help (``--threads``, ``--chunk``, ``--retries``, ``--workers``) read too."""
 
 
 @dataclass(frozen=True)
@@ -51,6 +58,16 @@ class RunOptions:
     executor: object | None = None
 
     def __post_init__(self):
+        for name, (low, high) in RUN_OPTION_RANGES.items():
+            value = getattr(self, name)
+            if value is None and name in ("threads", "workers"):
+                continue
+            if isinstance(value, bool) or not isinstance(value, int) or not low <= value <= high:
+                raise ValueError(f"RunOptions.{name} = {value!r}; allowed integers {low} to "
+                                 f"{high}")
+        if self.backend not in BACKENDS:
+            raise ValueError(f"RunOptions.backend = {self.backend!r}; allowed "
+                             f"{', '.join(BACKENDS)}")
         if self.workers is not None and self.scheduler is not None:
             raise ValueError("RunOptions: give workers or scheduler, not both")
 
