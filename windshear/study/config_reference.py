@@ -70,7 +70,8 @@ def simulation_rows() -> list:
     Returns
     -------
     list of dict
-        ``key``, ``default``, ``allowed``, ``meaning``.
+        ``key``, ``concern`` (:data:`windshear.guidance.settings.CONCERNS`), ``default``,
+        ``allowed``, ``meaning``.
     """
     docs, default = setting_docs(), GuidanceSettings()
     angle_keys = {key.replace("_deg", "_rad"): key for key in ANGLE_SETTINGS}
@@ -94,7 +95,8 @@ def simulation_rows() -> list:
         meaning = _first_sentence(docs.get(name, ""))
         if key != name:  # given in degrees here; the docstring speaks of the radians inside
             meaning = meaning.replace(", rad (", " (").replace(", rad", "")
-        rows.append({"key": key, "default": shown, "allowed": allowed, "meaning": meaning})
+        rows.append({"key": key, "concern": field.metadata["concern"], "default": shown,
+                     "allowed": allowed, "meaning": meaning})
     return rows
 
 
@@ -137,9 +139,9 @@ def configuration_reference() -> str:
     str
         docs/configuration.md's text.
     """
-    simulation = _table(("key", "default", "allowed", "meaning"),
-                        [(f"`{r['key']}`", r["default"], r["allowed"], r["meaning"])
-                         for r in simulation_rows()])
+    simulation = _table(("key", "concern", "default", "allowed", "meaning"),
+                        [(f"`{r['key']}`", r["concern"], r["default"], r["allowed"],
+                          r["meaning"]) for r in simulation_rows()])
     parts = [
         INTRODUCTION.format(sections=", ".join(f"`[{s}]`" for s in SECTIONS)),
         "## [study]\n\nThe cases (strategy x h_c x pilot) and the samples every case flies.\n\n"
