@@ -386,6 +386,9 @@ def strategies_with_parameters(names, parameters) -> tuple:
     strategies = tuple(parse_strategy(name) for name in names)
     try:
         for name, value in parameters:
+            if declared_parameter(name, strategies).in_settings:
+                raise ValueError(f"{name} is a setting of the paper's strategies, not a value of "
+                                 f"one: a study's [simulation] table sets it")
             declared_parameter(name, strategies).check(value)
         return with_strategy_values(strategies, dict(parameters))
     except (ValueError, StrategyError) as error:

@@ -159,17 +159,21 @@ def _register_sensitivity(sub) -> None:
 
 
 def _register_sweep(sub) -> None:
+    from windshear.guidance.strategies import PAPER_STRATEGIES
     from windshear.study.config import SWEEP_AXES
 
+    # the paper's strategies' declared parameters, as their declarations give them
+    declared = ", ".join(f"{s.name}.{p.name}" for s in PAPER_STRATEGIES for p in s.parameters)
     sweep = sub.add_parser(
         "sweep", help="the study once per value of the strategy parameters CONFIG sweeps",
-        description="Run CONFIG once per point of its [sweep] axes (the paper's strategies' "
-                    f"{', '.join(SWEEP_AXES)}; a plug-in or literature strategy's declared "
-                    "parameters as \"STRATEGY.PARAMETER\", e.g. \"flight-path."
-                    "flight_path_deg\", docs/strategies.md) with the same samples, each in "
-                    "DIR/variant_KK; report "
-                    "P(crash) per case and its paired difference from the configuration's own "
-                    "setting. Writes DIR/sweep.json, DIR/sweep.csv and DIR/sweep.png.")
+        description="Run CONFIG once per point of its [sweep] axes, each a strategy's declared "
+                    f"parameter as \"STRATEGY.PARAMETER\": the paper's strategies' {declared} "
+                    f"(settings, also by their [simulation] names {', '.join(SWEEP_AXES)}; the "
+                    "escape pitch target is shared by the three), or a plug-in or literature "
+                    "strategy's, e.g. \"flight-path.flight_path_deg\" (docs/strategies.md), with "
+                    "the same samples, each in DIR/variant_KK; report P(crash) per case and its "
+                    "paired difference from the configuration's own setting. Writes "
+                    "DIR/sweep.json, DIR/sweep.csv and DIR/sweep.png.")
     sweep.add_argument("config", metavar="CONFIG", help="study configuration with [sweep]")
     _common(sweep)
     set_handler(sweep, sweep_handler)

@@ -7,21 +7,60 @@
   below ``exit_f_factor``); after a stall-prevention dip below h_c the hold hands back to the
   rate mode, which climbs to h_c again.
 
-Their numbers are the settings' (``escape_pitch_rad``, ``dive_pitch_rad``, the rate schedule,
-``altitude_band_m``, ``exit_f_factor``), which every study, sweep and design already varies by
-name; the loop compiles them in as constants.
+Their numbers are declared as each strategy's parameters (``pitch.escape_pitch_deg``,
+``dive.dive_pitch_deg``, ``altitude.rate_schedule_gain_1_s``, ...: the one vocabulary of sweep
+axes and design variables that a plug-in's parameters share) whose values are the settings'
+(:attr:`StrategyParameter.in_settings`), so that every study, sweep and design that varies them
+by their ``[simulation]`` names (``escape_pitch_deg``, ...) still does, and the loop compiles
+them in as constants. The escape pitch target is shared: it is the climb pitch of all three, so
+``dive.escape_pitch_deg`` and ``pitch.escape_pitch_deg`` are one number.
 """
 
 from __future__ import annotations
 
+import math
+
 import casadi as ca
 
-from windshear.guidance.escape_api import EscapeStrategy, PilotView
+from windshear.guidance.escape_api import EscapeStrategy, PilotView, StrategyParameter
+from windshear.guidance.settings import SETTING_RANGES, GuidanceSettings
 
-__all__ = ["PAPER_REFERENCE", "PitchGuidance", "DiveGuidance", "AltitudeGuidance"]
+__all__ = ["PAPER_REFERENCE", "settings_parameter", "PitchGuidance", "DiveGuidance",
+           "AltitudeGuidance"]
 
 PAPER_REFERENCE = ("Sec. IV.D and Fig. 3 of the paper (docs/model.md, "
                    "'Strategies')")
+
+
+def settings_parameter(name: str, description: str) -> StrategyParameter:
+    """A parameter of the paper's strategies whose value is the setting of the same name, its
+    default and range the setting's declaration (:mod:`windshear.guidance.settings`).
+
+    Parameters
+    ----------
+    name : str
+        The configuration's name (``escape_pitch_deg``: degrees for a ``_rad`` setting).
+    description : str
+        What it is, one line.
+
+    Returns
+    -------
+    StrategyParameter
+        Declared ``in_settings``.
+    """
+    degrees = name.endswith("_deg")
+    field = name.removesuffix("_deg") + "_rad" if degrees else name
+    def shown(value):  # in degrees to 9 decimals: -15 deg is -15, not -14.999999999999998
+        return round(math.degrees(value), 9) if degrees else value
+
+    low, high, _, _ = SETTING_RANGES[field]
+    return StrategyParameter(name, shown(getattr(GuidanceSettings(), field)), shown(low),
+                             shown(high), description, in_settings=True)
+
+
+_ESCAPE_PITCH = settings_parameter(
+    "escape_pitch_deg", "the escape pitch target, the climb pitch of all three strategies "
+                        "(FAA Windshear Training Aid: 15 deg)")
 
 
 class PitchGuidance(EscapeStrategy):
@@ -30,11 +69,12 @@ class PitchGuidance(EscapeStrategy):
     Parameters
     ----------
     **values
-        None: its numbers are the settings' (the module docstring).
+        None: its numbers are declared ``in_settings`` (the module docstring).
     """
 
     name = "pitch"
     modes = ("pitch 15 deg",)
+    parameters = (_ESCAPE_PITCH,)
     reference = PAPER_REFERENCE
 
     def pitch_command_rad(self, mode, view: PilotView):
@@ -61,12 +101,14 @@ class DiveGuidance(EscapeStrategy):
     Parameters
     ----------
     **values
-        None: its numbers are the settings' (the module docstring).
+        None: its numbers are declared ``in_settings`` (the module docstring).
     """
 
     name = "dive"
     modes = ("dive (0 deg)", "climb (15 deg)")
     needs_commanded_altitude = True
+    parameters = (settings_parameter("dive_pitch_deg", "the pitch of the dive down to h_c "
+                                                       "(Sec. IV.D: 0 deg)"), _ESCAPE_PITCH)
     reference = PAPER_REFERENCE
 
     def next_mode(self, mode, view: PilotView):
@@ -112,7 +154,7 @@ class AltitudeGuidance(EscapeStrategy):
     Parameters
     ----------
     **values
-        None: its numbers are the settings' (the module docstring).
+        None: its numbers are declared ``in_settings`` (the module docstring).
     """
 
     name = "altitude"
@@ -120,6 +162,13 @@ class AltitudeGuidance(EscapeStrategy):
     observes = "altitude"
     needs_commanded_altitude = True
     hold_mode = 2
+    parameters = (
+        settings_parameter("rate_schedule_gain_1_s", "climb rate commanded per metre of "
+                                                     "altitude error in the rate mode (eq. 12)"),
+        settings_parameter("rate_schedule_max_m_s", "the rate mode's largest climb or descent "
+                                                    "rate"),
+        settings_parameter("altitude_band_m", "h_c counts as reached within this band"),
+        _ESCAPE_PITCH)
     reference = PAPER_REFERENCE
 
     def conditions(self, view: PilotView) -> dict:

@@ -57,6 +57,11 @@ class StrategyParameter:
         Allowed closed range, in the name's unit.
     description : str
         One line: what it is and where it comes from.
+    in_settings : bool
+        True for a number of the paper's strategies: its value is the
+        :class:`~windshear.guidance.settings.GuidanceSettings` field named :attr:`si_name`,
+        which every study records and may change (``[simulation]``, a sweep axis under either
+        name), not a value of the strategy's instance.
     """
 
     name: str
@@ -64,6 +69,7 @@ class StrategyParameter:
     low: float
     high: float
     description: str = ""
+    in_settings: bool = False
 
     def __post_init__(self):
         if not _PARAMETER_PATTERN.match(self.name):
@@ -206,7 +212,8 @@ class EscapeStrategy:
     hold_mode : int or None
         The mode in which the shared altitude hold (eqs. 13-14) flies to h_c, if any.
     parameters : tuple of StrategyParameter
-        Its own numbers, each given a value at construction (default: the declared default).
+        Its own numbers, each given a value at construction (default: the declared default);
+        the paper's strategies declare theirs ``in_settings`` (their values are the settings').
     reference : str
         Where the law comes from (a citation), for the docs and the results' provenance.
 
@@ -235,7 +242,12 @@ class EscapeStrategy:
         if twice:
             raise ValueError(f"strategy {self.name}: parameter(s) {', '.join(twice)} declared "
                              "more than once; each parameter needs a name of its own")
-        declared = {parameter.name: parameter for parameter in self.parameters}
+        declared = {parameter.name: parameter for parameter in self.parameters
+                    if not parameter.in_settings}
+        settings = sorted(p.name for p in self.parameters if p.in_settings and p.name in values)
+        if settings:
+            raise ValueError(f"strategy {self.name}: {', '.join(settings)} is a setting of the "
+                             f"paper's strategies: give it in [simulation] or as a sweep axis")
         unknown = sorted(set(values) - set(declared))
         if unknown:
             allowed = ", ".join(declared) or "none"

@@ -15,7 +15,7 @@ from windshear.guidance.settings import GuidanceSettings
 from windshear.study import config_checks as checks
 from windshear.study.config_checks import ConfigError
 from windshear.study.distributions import FAMILIES, ShiftedFamily, Uniform
-from windshear.study.strategy_axes import declared_parameter, split_axis
+from windshear.study.strategy_axes import declared_parameter, setting_alias, split_axis
 
 if TYPE_CHECKING:
     from windshear.study.config import StudyConfig
@@ -206,6 +206,16 @@ def sweep_section(raw: dict, settings: GuidanceSettings, strategies: tuple) -> d
         checks.fail("sweep", table, "must be a table of axis = [values]")
     checks.table({"sweep": {k: v for k, v in table.items() if split_axis(k) is None}}, "sweep",
                  SWEEP_AXES)
+    axes_of = {}
+    for name in table:
+        try:
+            setting = setting_alias(name, strategies) or name
+        except ValueError as error:
+            raise ConfigError(f"sweep.{name}: {error}") from None
+        if setting in axes_of:
+            checks.fail(f"sweep.{name}", table[name], f"the same number as sweep.{axes_of[setting]} "
+                        f"(the setting {setting}): give it once")
+        axes_of[setting] = name
     for name, values in table.items():
         if not isinstance(values, list) or not values or any(
                 isinstance(v, bool) or not isinstance(v, (int, float)) for v in values):
@@ -235,8 +245,11 @@ def check_axis_value(field_name, name, value, settings, strategies) -> None:
         The strategies flown (their declared parameters are axes too).
     """
     try:
-        if split_axis(name) is None:
-            settings.replace(**{checks.setting_name(name): checks.setting_value(name, value)})
+        alias = setting_alias(name, strategies)
+        if split_axis(name) is None or alias is not None:
+            setting = alias or name
+            settings.replace(**{checks.setting_name(setting): checks.setting_value(setting,
+                                                                                    value)})
         else:
             declared_parameter(name, strategies).check(value)
     except (ValueError, TypeError) as error:

@@ -36,6 +36,7 @@ from windshear.study.config_checks import ANGLE_SETTINGS, ConfigError, named_str
 from windshear.study.distributions import FAMILIES
 from windshear.study.qmc import is_power_of_two
 from windshear.study.strategy_axes import (
+    setting_alias,
     split_axis,
     strategy_value,
     with_strategy_values,
@@ -201,8 +202,12 @@ class StudyConfig:
         float
             The setting's value, in the configuration's units.
         """
+        strategies = self.strategies + self._designed()
         if split_axis(key) is not None:
-            return strategy_value(key, self.strategies + self._designed())
+            alias = setting_alias(key, strategies)
+            if alias is None:
+                return strategy_value(key, strategies)
+            key = alias
         value = getattr(self.settings, checks.setting_name(key))
         return math.degrees(value) if key in ANGLE_SETTINGS else float(value)
 
@@ -244,8 +249,12 @@ class StudyConfig:
         StudyConfig
             The changed study (its strategies and [design] strategy rebuilt where needed).
         """
-        settings = {k: v for k, v in values.items() if split_axis(k) is None}
-        plugins = {k: v for k, v in values.items() if split_axis(k) is not None}
+        strategies = self.strategies + self._designed()
+        aliases = {k: setting_alias(k, strategies) for k in values}
+        settings = {aliases[k] or k: v for k, v in values.items()
+                    if split_axis(k) is None or aliases[k] is not None}
+        plugins = {k: v for k, v in values.items()
+                   if split_axis(k) is not None and aliases[k] is None}
         changes = {"settings": self.settings_with(settings)}
         if plugins:
             changes["strategies"] = with_strategy_values(self.strategies, plugins)
