@@ -2,6 +2,18 @@
 
 The paper leaves these open (docs/paper-errata.md, "Gaps"); each default is stated here
 with its reason, and docs/model.md repeats them. None was tuned to match a figure of the paper.
+
+Each field is declared once (:func:`setting`): its type and unit (the annotation and the name's
+suffix), default, allowed range or choices and concern in dataclass field metadata, its meaning
+in the docstring under it. The loader, the command line, :func:`windshear.simulate` and
+docs/configuration.md read these declarations. Dataclass metadata rather than pydantic: the
+settings stay the frozen, hashable, flat record the compiled loop takes its constants from and
+every stored result records (``as_dict``, the same bytes as before), with no new dependency and
+no validation layer between a field and its value; the checks are :func:`check_setting`'s, on
+construction. The fields are grouped by concern (:data:`CONCERNS`, :func:`settings_of`: the
+simulation, the environment, the approach, the escape, the NDI law, altitude guidance, stall
+prevention, the lateral loops) rather than nested in one class per concern, which would change
+every reader's path and the record every result holds.
 """
 
 from __future__ import annotations
