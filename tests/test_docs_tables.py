@@ -535,3 +535,30 @@ def test_the_likeliest_loss_of_the_rare_case_is_stored_shown_and_crashes():
     assert likeliest_loss_text(dive) in flat
     run = simulate("dive", h_c=40.0, microburst=tuple(loss["microburst"].values()), pilot=None)
     assert run.summary["outcome"] in ("crashed", "loss_of_control", "crashed_without_alarm")
+
+
+def test_the_likeliest_loss_beside_its_optimal_escape_is_todays_model():
+    """The stored record is flown and solved again (about 15 s): the same alarm, the same ground
+    contact, the same optimal escape, and the page's sentences are its rendering."""
+    from windshear.analyses.precision_tables import likeliest_loss_escape_text
+    from windshear.analyses.rare_study import RareResult, likeliest_loss_record
+    from windshear.study.config import load_config
+    from windshear.study.fingerprint import model_fingerprint
+
+    stored = _data("rare", "likeliest_loss_escape.json")
+    assert stored["model_fingerprint"] == model_fingerprint()
+    assert likeliest_loss_escape_text(stored) in " ".join(_page("precision.md").split())
+    result = RareResult(_data("rare", stored["source"]),
+                        load_config(ROOT / "examples" / "rare_microbursts.toml"))
+    again = likeliest_loss_record(result)
+    assert again["outcome"] == stored["outcome"]
+    assert again["ground_contact"]["limits_broken"] == stored["ground_contact"]["limits_broken"]
+    assert again["h_min_m"] == pytest.approx(stored["h_min_m"])
+    for key in ("time_s", "h_m", "x_m"):
+        assert again["alarm"][key] == pytest.approx(stored["alarm"][key]), key
+    for key in ("x_m", "y_m", "sink_rate_m_s", "bank_deg"):
+        assert again["ground_contact"][key] == pytest.approx(stored["ground_contact"][key]), key
+    assert again["optimal_escape"]["h_min_m"] == pytest.approx(
+        stored["optimal_escape"]["h_min_m"], abs=1e-6)
+    # the loss is a touchdown within every landing limit, counted as a crash after the alarm
+    assert stored["ground_contact"]["limits_broken"] == [] and stored["outcome"] == "crashed"

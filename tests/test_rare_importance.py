@@ -160,6 +160,8 @@ def test_the_command_draws_the_likeliest_loss_flown_again(monkeypatch, tmp_path,
     captured = capsys.readouterr()
     assert figure.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert "the likeliest loss met, flown again: crashed" in captured.err
+    # beside it the optimal escape of the same encounter, whose h_min the message gives
+    assert "the optimal escape of the same encounter: h_min" in captured.err
     assert "likeliest loss met: f_r 1.17" in captured.out
     assert main(["mc", "rare", "examples/rare_microbursts.toml", "--strategy", "dive",
                  "--pilot", "sample", "--plot", str(figure)]) == 2

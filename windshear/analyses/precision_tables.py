@@ -15,6 +15,7 @@ from windshear.analyses.qmc_gain import QUANTITIES
 __all__ = [
     "importance_outcome_text",
     "likeliest_loss_text",
+    "likeliest_loss_escape_text",
     "QUANTITY_LABELS",
     "ratio_summary",
     "qmc_markdown",
@@ -294,3 +295,36 @@ def likeliest_loss_text(result: dict) -> str:
             f"at {loss['distance']:.2f} from the origin of the standard space: the reliability "
             f"index is at most {loss['distance']:.2f} (Phi(-{loss['distance']:.2f}) = "
             f"{first_order:.1e}, against the estimate {result['mean']['p']:.2e})")
+
+
+def likeliest_loss_escape_text(record: dict) -> str:
+    """The likeliest loss flown again and beside its optimal escape, in words
+    (:func:`windshear.analyses.rare_study.likeliest_loss_record`).
+
+    Parameters
+    ----------
+    record : dict
+        ``likeliest_loss_escape.json``.
+
+    Returns
+    -------
+    str
+        Two sentences.
+    """
+    alarm, contact, best = record["alarm"], record["ground_contact"], record["optimal_escape"]
+    where = (f"{alarm['x_m']:.0f} m past the threshold" if alarm["x_m"] >= 0
+             else f"{-alarm['x_m']:.0f} m before the threshold")
+    if contact is None:
+        met = f"it is {record['outcome'].replace('_', ' ')} (h_min {record['h_min_m']:.2f} m)"
+    else:
+        limits = ("within every landing limit" if not contact["limits_broken"] else
+                  "breaking " + ", ".join(contact["limits_broken"]))
+        met = (f"it meets the runway {contact['x_m']:.0f} m past the threshold at "
+               f"{contact['sink_rate_m_s']:.1f} m/s sink, {limits}, and is counted "
+               f"{record['outcome'].replace('_', ' ')} because every ground contact after the "
+               f"alarm is")
+    return (f"Flown again, its F-factor alarm fires {alarm['h_m']:.1f} m above the ground, "
+            f"{where}, {alarm['time_s']:.1f} s into the approach; {met}. Over the "
+            f"{best['horizon_s']:.1f} s from that alarm to where pitch guidance meets the ground, "
+            f"the best escape of the same encounter (the optimal escape, IPOPT, "
+            f"{best['intervals']} intervals) keeps {best['h_min_m']:.2f} m above it")

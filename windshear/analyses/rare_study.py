@@ -15,7 +15,7 @@ from windshear.study.analysis_result import AnalysisResult
 from windshear.study.config import StudyConfig
 from windshear.study.run_options import RunOptions
 
-__all__ = ["RareResult", "run_rare"]
+__all__ = ["RareResult", "run_rare", "likeliest_loss_record"]
 
 
 class RareResult(AnalysisResult):
@@ -43,13 +43,61 @@ class RareResult(AnalysisResult):
         super().__init__(content, folder)
         self.config = config
 
-    def plot(self, name: str | None = None):
-        """The likeliest loss met, flown again.
+    def likeliest_loss(self) -> dict:
+        """The likeliest loss the estimate met, to fly again.
+
+        Returns
+        -------
+        dict
+            ``rare.json``'s ``likeliest_loss``: the microburst, the pilot and the distance from
+            the origin of the standard space.
+
+        Raises
+        ------
+        ValueError
+            Without the configuration, with the pilot's noise (a replay would not be the
+            estimator's run), or when no flown encounter was lost.
+        """
+        loss = self.get("likeliest_loss")
+        if self.config is None or self.get("pilot") or not loss:
+            raise ValueError("rare result: the likeliest loss is drawn without the pilot, for a "
+                             "result that met one, given its configuration")
+        return loss
+
+    def likeliest_loss_escape(self, intervals: int = 100) -> dict:
+        """The optimal escape (maximum minimum altitude, IPOPT) of the likeliest loss's
+        encounter, beside the strategy that lost it (about 25 s).
+
+        Parameters
+        ----------
+        intervals : int
+            Shooting intervals.
+
+        Returns
+        -------
+        dict
+            :func:`windshear.optimal.strategy_benchmark.escape_benchmark`'s result for that
+            microburst and h_c, with the study's settings and airframe.
+        """
+        from windshear.optimal.strategy_benchmark import escape_benchmark
+        from windshear.symbolic.microburst import PARAMETER_NAMES
+
+        loss = self.likeliest_loss()
+        microburst = tuple(loss["microburst"][name] for name in PARAMETER_NAMES)
+        return escape_benchmark(microburst, self["h_c_m"] or 50.0, intervals,
+                                self.config.settings, self.config.airframe,
+                                strategies=(self["strategy"],))
+
+    def plot(self, name: str | None = None, escape: dict | None = None):
+        """The likeliest loss met, flown again; with ``escape``, the optimal escape's altitude
+        of the same encounter drawn beside it.
 
         Parameters
         ----------
         name : str, optional
             Not used: the result has this one figure.
+        escape : dict, optional
+            :meth:`likeliest_loss_escape`'s result.
 
         Returns
         -------
@@ -63,12 +111,17 @@ class RareResult(AnalysisResult):
         """
         from windshear.analyses.rare_events import fly_likeliest_loss
 
-        loss = self.get("likeliest_loss")
-        if self.config is None or self.get("pilot") or not loss:
-            raise ValueError("rare result: the likeliest loss is drawn without the pilot, for a "
-                             "result that met one, given its configuration")
-        return fly_likeliest_loss(self.config, self["strategy"], self["h_c_m"] or 0.0,
-                                  loss).plot()
+        loss = self.likeliest_loss()
+        figure = fly_likeliest_loss(self.config, self["strategy"], self["h_c_m"] or 0.0,
+                                    loss).plot()
+        if escape is not None:
+            optimal = escape["optimal"].optimal
+            altitude = figure.axes[0]
+            altitude.plot(optimal.time_s, optimal.states[11], color="tab:blue", lw=1.5,
+                          label=f"optimal escape (h_min {escape['h_min_opt_m']:.1f} m)")
+            altitude.plot([], [], color="k", label=f"{self['strategy']} (lost)")
+            altitude.legend(fontsize=8, frameon=False)
+        return figure
 
 
 def _kept(out, plan: dict, resume: bool) -> tuple:
@@ -159,3 +212,50 @@ def run_rare(config: StudyConfig, out=None, *, options: RunOptions | None = None
     if out is not None:
         result.write(out)
     return result
+
+
+def likeliest_loss_record(result: RareResult, intervals: int = 100) -> dict:
+    """What the likeliest loss of an estimate is, flown again and set beside its optimal escape:
+    where and when the alarm fired, how the aircraft met the ground, and the best minimum
+    altitude any escape from that alarm reaches (IPOPT, :meth:`RareResult.likeliest_loss_escape`).
+
+    Parameters
+    ----------
+    result : RareResult
+        An estimate without the pilot that met a loss, with its configuration.
+    intervals : int
+        Shooting intervals of the optimal escape.
+
+    Returns
+    -------
+    dict
+        JSON-ready: ``microburst``, ``h_c_m``, ``alarm`` (time s, altitude m, x m past the
+        threshold), ``ground_contact`` (:func:`windshear.guidance.touchdown.ground_contact`, or
+        None), ``outcome`` and ``h_min_m`` of the strategy, and ``optimal_escape`` (h_min m,
+        horizon s, IPOPT status), with the provenance.
+    """
+    import numpy as np
+
+    from windshear.analyses.rare_events import fly_likeliest_loss
+    from windshear.guidance.touchdown import ground_contact
+    from windshear.study.fingerprint import provenance
+
+    loss = result.likeliest_loss()
+    run = fly_likeliest_loss(result.config, result["strategy"], result["h_c_m"] or 0.0, loss)
+    h = run.history
+    alarm = int(np.flatnonzero(np.asarray(h["escaped"]) > 0.5)[0])
+    states = [h[n][-1] for n in ("u_m_s", "v_m_s", "w_m_s", "p_rad_s", "q_rad_s", "r_rad_s",
+                                 "phi_rad", "theta_rad", "psi_rad", "x_m", "y_m", "h_m",
+                                 "thrust_n")]
+    contact = ground_contact(states, result.config.settings) if h["h_m"][-1] <= 0.0 else None
+    escape = result.likeliest_loss_escape(intervals)
+    return {**provenance(configuration=result.config.raw), "strategy": result["strategy"],
+            "h_c_m": result["h_c_m"], "microburst": loss["microburst"],
+            "distance": loss["distance"],
+            "alarm": {"time_s": float(h["time_s"][alarm]), "h_m": float(h["h_m"][alarm]),
+                      "x_m": float(h["x_m"][alarm])},
+            "ground_contact": contact, "outcome": run.summary["outcome"],
+            "h_min_m": run.summary["h_min_m"],
+            "optimal_escape": {"h_min_m": escape["h_min_opt_m"],
+                               "horizon_s": escape["horizon_s"], "status": escape["status"],
+                               "intervals": intervals}}

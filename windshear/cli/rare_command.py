@@ -99,7 +99,7 @@ def rare_handler(args) -> int:
         print(f"{command_prefix(args)}: wrote {result.folder / result.json_name}",
               file=sys.stderr)
     if args.plot:
-        _plot_likeliest(config, strategy, args, result.get("likeliest_loss"))
+        _plot_likeliest(args, result)
     if args.json:
         print_json(result)
     else:
@@ -112,18 +112,23 @@ def rare_handler(args) -> int:
     return 0
 
 
-def _plot_likeliest(config, strategy, args, loss) -> None:
-    """Fly the likeliest loss again and draw it into --plot (or say there is none)."""
-    from windshear.analyses.rare_events import fly_likeliest_loss
+def _plot_likeliest(args, result) -> None:
+    """Fly the likeliest loss again, solve its optimal escape, and draw both into --plot (or say
+    there is no loss to draw)."""
+    from windshear.symbolic.plotting import headless_pyplot
 
-    if not loss:
+    if not result.get("likeliest_loss"):
         print(f"{command_prefix(args)}: no flown encounter was lost: nothing to plot",
               file=sys.stderr)
         return
-    run = fly_likeliest_loss(config, strategy, args.hc, loss)
-    run.plot(args.plot)
+    escape = result.likeliest_loss_escape()
+    figure = result.plot(escape=escape)
+    figure.savefig(args.plot, dpi=120)
+    headless_pyplot().close(figure)
+    flown = escape["strategies"][result["strategy"]]
     print(f"{command_prefix(args)}: wrote {args.plot} (the likeliest loss met, flown again: "
-          f"{run.summary['outcome']})", file=sys.stderr)
+          f"{flown['outcome']}, h_min {flown['h_min_m']:.2f} m; the optimal escape of the same "
+          f"encounter: h_min {escape['h_min_opt_m']:.2f} m)", file=sys.stderr)
 
 
 def _kept(config, strategy, args) -> tuple:
