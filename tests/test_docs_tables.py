@@ -533,6 +533,15 @@ def test_the_likeliest_loss_of_the_rare_case_is_stored_shown_and_crashes():
     assert loss["distance"] == min(r["likeliest_loss"]["distance"] for r in dive["repetitions"])
     flat = " ".join(_page("precision.md").split())
     assert likeliest_loss_text(dive) in flat
+    from windshear.analyses.precision_tables import loss_importance_text
+    from windshear.analyses.rare_study import loss_importance
+
+    assert loss_importance_text(dive) in flat
+    importance = loss_importance(loss, pilot_on=False)
+    assert sum(importance["factors"].values()) == pytest.approx(1.0)
+    # without the pilot only the microburst's coordinates count: a tighter bound than all ten
+    assert importance["distance"] < loss["distance"]
+    assert importance["distance"] == pytest.approx(float(sum(v * v for v in loss["z"][:5]))**0.5)
     run = simulate("dive", h_c=40.0, microburst=tuple(loss["microburst"].values()), pilot=None)
     assert run.summary["outcome"] in ("crashed", "loss_of_control", "crashed_without_alarm")
 

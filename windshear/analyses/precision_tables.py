@@ -16,6 +16,7 @@ __all__ = [
     "importance_outcome_text",
     "likeliest_loss_text",
     "likeliest_loss_escape_text",
+    "loss_importance_text",
     "QUANTITY_LABELS",
     "ratio_summary",
     "qmc_markdown",
@@ -328,3 +329,30 @@ def likeliest_loss_escape_text(record: dict) -> str:
             f"{best['horizon_s']:.1f} s from that alarm to where pitch guidance meets the ground, "
             f"the best escape of the same encounter (the optimal escape, IPOPT, "
             f"{best['intervals']} intervals) keeps {best['h_min_m']:.2f} m above it")
+
+
+def loss_importance_text(result: dict) -> str:
+    """The likeliest loss's importance factors and the reliability bound over the coordinates
+    that change a run (:func:`windshear.analyses.rare_study.loss_importance`), in words.
+
+    Parameters
+    ----------
+    result : dict
+        ``rare.json``.
+
+    Returns
+    -------
+    str
+        One sentence.
+    """
+    from windshear.analyses.rare_study import loss_importance
+
+    importance = loss_importance(result["likeliest_loss"], result["pilot"])
+    ranked = sorted(importance["factors"].items(), key=lambda item: -item[1])
+    factors = ", ".join(f"{name} {share:.2f}" for name, share in ranked)
+    counted = "its five microburst coordinates" if not result["pilot"] else "all ten coordinates"
+    return (f"Its importance factors, the squared direction cosines of its point in the standard "
+            f"space (FORM's, were it the design point), over {counted}: {factors}; over them it "
+            f"lies {importance['distance']:.2f} from the origin, so the reliability index is at "
+            f"most {importance['distance']:.2f} (Phi(-{importance['distance']:.2f}) = "
+            f"{importance['bound']:.1e})")

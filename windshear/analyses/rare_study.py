@@ -15,7 +15,7 @@ from windshear.study.analysis_result import AnalysisResult
 from windshear.study.config import StudyConfig
 from windshear.study.run_options import RunOptions
 
-__all__ = ["RareResult", "run_rare", "likeliest_loss_record"]
+__all__ = ["RareResult", "run_rare", "likeliest_loss_record", "loss_importance"]
 
 
 class RareResult(AnalysisResult):
@@ -259,3 +259,41 @@ def likeliest_loss_record(result: RareResult, intervals: int = 100) -> dict:
             "optimal_escape": {"h_min_m": escape["h_min_opt_m"],
                                "horizon_s": escape["horizon_s"], "status": escape["status"],
                                "intervals": intervals}}
+
+
+def loss_importance(loss: dict, pilot_on: bool) -> dict:
+    """The importance factors of the likeliest loss: the squared direction cosines of its point
+    in the standard space, FORM's importance factors were it the design point.
+
+    Without the pilot the five pilot coordinates change no run (the controller flies alone), so
+    the loss moved onto ``z_pilot = 0`` is lost too: only the microburst's coordinates count,
+    and the distance over them is a tighter bound on the reliability index.
+
+    Parameters
+    ----------
+    loss : dict
+        ``rare.json``'s ``likeliest_loss`` (its ``z``: the microburst's five coordinates, then
+        the pilot's five in Table 1's order).
+    pilot_on : bool
+        Whether the estimate flew the pilot model.
+
+    Returns
+    -------
+    dict
+        ``factors`` (coordinate name to its share of the squared distance, summing to 1),
+        ``distance`` (over the coordinates that count) and ``bound`` (Phi(-distance), the
+        first-order probability at that distance).
+    """
+    import numpy as np
+    from scipy import stats
+
+    from windshear.guidance.pilot import TABLE_1
+    from windshear.symbolic.microburst import PARAMETER_NAMES
+
+    z = np.asarray(loss["z"], dtype=float)
+    names = list(PARAMETER_NAMES) + list(TABLE_1)
+    if not pilot_on:
+        z, names = z[:len(PARAMETER_NAMES)], names[:len(PARAMETER_NAMES)]
+    distance = float(np.sqrt(z @ z))
+    return {"factors": {name: float(v * v / distance**2) for name, v in zip(names, z)},
+            "distance": distance, "bound": float(stats.norm.sf(distance))}

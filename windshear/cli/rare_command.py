@@ -227,18 +227,24 @@ def _print_text(result) -> None:
     print(f"P(aircraft lost) per encounter = {mean['p']:.3e}{spread}; {result['runs']} runs in "
           f"all (plain Monte Carlo would need about {result['plain_mc_runs_same_cov']:.3g} for "
           f"the same CoV)")
-    _print_likeliest(result.get("likeliest_loss"))
+    _print_likeliest(result)
 
 
-def _print_likeliest(loss) -> None:
+def _print_likeliest(result) -> None:
+    from windshear.analyses.rare_study import loss_importance
+
+    loss = result.get("likeliest_loss")
     if not loss:
         return
     m, pilot = loss["microburst"], loss["pilot"]
+    importance = loss_importance(loss, result["pilot"])
+    factors = ", ".join(f"{name} {share:.2f}" for name, share in importance["factors"].items())
     print(f"likeliest loss met: f_r {m['f_r']:.2f}, f_h {m['f_h']:.2f}, D {m['D_m']:.0f} m, "
           f"x_c {m['x_c_m']:.0f} m, y_c {m['y_c_m']:.0f} m; reaction delay "
           f"{pilot['reaction_delay_s']:.2f} s, lag {pilot['neuromuscular_lag_s']:.2f} s "
-          f"({loss['distance']:.2f} from the origin of the standard space: the reliability "
-          f"index is at most this)")
+          f"({importance['distance']:.2f} from the origin of the standard space over the "
+          f"coordinates that change a run: the reliability index is at most this); importance "
+          f"factors {factors}")
 
 
 def _strategy(config, name: str):
