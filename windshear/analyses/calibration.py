@@ -71,8 +71,10 @@ FIG6_TARGETS = {30.0: 1.0, 100.0: 0.45}
 """Fig. 6: P(h_min < 40 m) of altitude guidance flown by pilots, by h_c (m)."""
 FIG6_GAIN_FREE = {"pitch": 0.33, "dive_40": 0.99}
 FIG10_ALTITUDES_M = (10.0, 20.0, 30.0, 40.0, 50.0, 60.0, 70.0, 80.0, 90.0, 100.0)
-SWEEP_ALTITUDES_M = (30.0, 50.0, 100.0)
-"""Pilot cases flown for every candidate: Fig. 6's two and Fig. 11's h_c."""
+SWEEP_ALTITUDES_M = tuple(FIG6_TARGETS)
+"""Pilot cases flown on the study samples for every candidate: Fig. 6's two, the only targets
+there with the pilot (Fig. 11's h_c is flown on its own three encounters; windshear 0.11 also
+flew 50 m here, which no likelihood term uses: 8 % of the runs)."""
 FIG11_NOISE_TAG = 11
 """Spawn key of Fig. 11's noise seeds, apart from the study samples' (i,)."""
 
