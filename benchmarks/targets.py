@@ -1,4 +1,5 @@
-"""Issue 12's speed and memory targets, each measured and reported as met or not (``make bench``).
+"""Issue 12's speed and memory targets, and issue 36's rare-event targets, each measured and
+reported as met or not (``make bench``).
 
 Every row runs the command a user runs, in a fresh process, and reads its wall time and peak
 resident memory from the operating system (``RUSAGE_CHILDREN``). The kernel rows count the
@@ -6,8 +7,9 @@ compiled step's instructions and time the compiled map at 1 and 2 threads.
 
 Run:  python benchmarks/targets.py [--full] [--json FILE]
 
-``--full`` adds the slow rows: peak memory at 10,000 samples and the 30-encounter regret study
-(together about an hour on 2 cores). Without it those rows say "not measured".
+``--full`` adds the slow rows: peak memory at 10,000 samples, the 30-encounter regret study and
+issue 36's importance-sampling estimate (together over an hour on 2 cores). Without it the first
+two say "not measured" and the estimate is the stored one (docs/data/rare/), said so in its row.
 """
 
 from __future__ import annotations
@@ -153,6 +155,7 @@ def rows(full: bool) -> list[dict]:
         add(f"us per step per core, {threads} thread(s)",
             numbers[f"us_per_step_per_core_{threads}_threads"], "us", "(reported)", None)
     add("thread scaling, 2 vs 1 threads", numbers["thread_scaling"], "x", "(reported)", None)
+    rare_rows(add, full)
     for label, tables in MODEL_VARIANTS.items():
         numbers = kernel(tables)
         add(f"{label}: instructions per step", numbers["instructions_per_step"], "",
@@ -160,6 +163,47 @@ def rows(full: bool) -> list[dict]:
         add(f"{label}: us per step per core, 2 threads",
             numbers["us_per_step_per_core_2_threads"], "us", "(reported)", None)
     return table
+
+
+RARE = ROOT / "docs" / "data" / "rare"
+RARE_CASE = ["mc", "rare", str(ROOT / "examples" / "rare_microbursts.toml"), "--strategy", "dive",
+             "--hc", "40", "--method", "importance", "--samples-per-level", "1000",
+             "--repeat", "4", "--quiet", "--json"]
+"""Issue 36's first target: dive guidance at 40 m without the pilot in weak microbursts."""
+
+
+def rare_estimate(full: bool) -> tuple:
+    """The importance-sampling estimate of :data:`RARE_CASE`: flown now with ``full`` (about
+    80,000 runs at most, some 10 min on 2 cores), else the stored one."""
+    if not full:
+        return json.loads((RARE / "rare_dive_importance.json").read_text()), "stored"
+    with tempfile.TemporaryDirectory() as folder:
+        subprocess.run([sys.executable, "-m", "windshear", *RARE_CASE, "--out", folder],
+                       stdout=subprocess.DEVNULL, check=False)
+        return json.loads((Path(folder) / "rare.json").read_text()), "measured"
+
+
+def rare_rows(add, full: bool) -> None:
+    """Issue 36's targets for ``mc rare --method importance``, each met or not."""
+    subset = json.loads((RARE / "rare_dive.json").read_text())["mean"]
+    low, high = subset["ci"]
+    estimate, how = rare_estimate(full)
+    mean, usable = estimate["mean"], estimate["usable"]
+    finished = estimate["repetitions"]
+    runs = max((r["runs"] for r in finished), default=None)
+    inside = usable and low <= mean["p"] <= high
+    add("mc rare --method importance, dive 40 m, weak microbursts: estimate", mean["p"], "",
+        f"inside subset simulation's [{low:.3g}, {high:.3g}]", inside,
+        f"({how}; {'usable' if usable else 'not usable: ' + '; '.join(estimate['unusable_because'])})")
+    cov = max((r["cov"] for r in finished), default=None)
+    add("  its CoV per repetition", cov, "", "<= 0.1", usable and cov is not None and cov <= 0.1,
+        f"({how})")
+    add("  its runs per repetition (plain Monte Carlo: about 490,000)", runs, "",
+        "<= 20,000 (25x fewer)", usable and runs is not None and runs <= 20_000, f"({how})")
+    add("a case near 1e-6: CoV <= 0.2 in <= 50,000 runs, agreeing with subset simulation", None,
+        "", "met", None, "no such case is stated yet")
+    add("the same case with the pilot, its noise share stated", None, "", "met", None,
+        "not measured")
 
 
 MODEL_VARIANTS = {"Oseguera-Bowles microburst": {"microburst": {"model": "oseguera-bowles"}},
