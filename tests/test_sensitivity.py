@@ -92,6 +92,10 @@ def test_same_indices_for_any_chunking_threads_and_after_a_resume(tmp_path):
     b = run_sensitivity(config, tmp_path / "b", design=design, resamples=50,
                         options=RunOptions(threads=2, chunk_size=7, backend="vm", progress=False))
     assert json.dumps(a["cases"]) == json.dumps(b["cases"])
+    # without a design, the study's own of the method and base samples: the same indices
+    d = run_sensitivity(config, tmp_path / "d", method="sobol", base_samples=2, resamples=50,
+                        options=RunOptions(threads=1, chunk_size=5, backend="vm", progress=False))
+    assert json.dumps(d["cases"]) == json.dumps(a["cases"]) and d["design"] == a["design"]
     assert (tmp_path / "a" / "indices.csv").read_text() == (tmp_path / "b" / "indices.csv").read_text()
     # lose a chunk: the resumed study computes it again, to the same indices
     next((tmp_path / "b" / "chunks").glob("chunk00000007_*.csv")).unlink()

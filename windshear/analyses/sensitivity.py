@@ -29,7 +29,11 @@ from pathlib import Path
 
 import numpy as np
 
-from windshear.analyses.sensitivity_design import SensitivityDesign
+from windshear.analyses.sensitivity_design import (
+    DEFAULT_BASE_SAMPLES,
+    SensitivityDesign,
+    study_factors,
+)
 from windshear.analyses.sensitivity_figures import draw_sensitivity
 from windshear.montecarlo.results import iter_case_tables
 from windshear.study.analysis_result import AnalysisResult
@@ -367,8 +371,9 @@ class SensitivityResult(AnalysisResult):
         return {"sensitivity.png": lambda: draw_sensitivity(self)}
 
 
-def run_sensitivity(config, out_dir, *, design: SensitivityDesign,
-                    options: RunOptions | None = None, confidence: float = 0.95,
+def run_sensitivity(config, out_dir, *, options: RunOptions | None = None,
+                    design: SensitivityDesign | None = None, method: str = "sobol",
+                    base_samples: int = DEFAULT_BASE_SAMPLES, confidence: float = 0.95,
                     resamples: int = 1000) -> SensitivityResult:
     """Fly the design's rows for every case of ``config`` and write the indices.
 
@@ -383,10 +388,15 @@ def run_sensitivity(config, out_dir, *, design: SensitivityDesign,
         The study (cases, distributions, settings, seed).
     out_dir : str or pathlib.Path
         The output folder.
-    design : SensitivityDesign
-        The rows to fly.
     options : RunOptions, optional
         Threads, chunks, backend, workers, resume, progress.
+    design : SensitivityDesign, optional
+        The rows to fly; default the design of ``method`` with ``base_samples`` over the
+        study's factors (:func:`windshear.analyses.sensitivity_design.study_factors`).
+    method : str
+        ``"sobol"``, ``"delta"`` or ``"pawn"``, without a design.
+    base_samples : int
+        Base samples N, without a design.
     confidence : float
         Level of the limits.
     resamples : int
@@ -399,6 +409,8 @@ def run_sensitivity(config, out_dir, *, design: SensitivityDesign,
     """
     from windshear.montecarlo.study import run_design_study
 
+    if design is None:
+        design = SensitivityDesign(method, base_samples, study_factors(config), config.seed)
     out_dir = Path(out_dir)
     refuse_foreign(out_dir / name for name in ("design.csv", "indices.csv", "sensitivity.json",
                                                "sensitivity.png"))

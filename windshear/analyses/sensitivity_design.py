@@ -35,6 +35,7 @@ __all__ = [
     "study_factors",
     "BLOCK_BASE_SAMPLES",
     "MIN_BASE_SAMPLES",
+    "DEFAULT_BASE_SAMPLES",
     "RELIABLE_BASE_SAMPLES",
     "saltelli_unit_rows",
     "unit_rows",
@@ -89,6 +90,11 @@ BLOCK_BASE_SAMPLES = 4096
 """Base samples whose rows are built at a time: the design is never held whole while it runs."""
 MIN_BASE_SAMPLES = 2
 """Fewest base samples a design accepts (the estimators need two)."""
+DEFAULT_BASE_SAMPLES = 64
+"""Base samples N of a sensitivity study unless told otherwise (``mc sensitivity`` without
+--samples, :func:`windshear.analyses.sensitivity.run_sensitivity` without a design): Sobol' flies
+N (D + 2) runs per case, a few minutes for the paper's cases; its indices are then screening
+values, their limits wide (docs/sensitivity.md)."""
 RELIABLE_BASE_SAMPLES = 512
 """Below this, a result carries a warning, printed before the runs start and with the indices:
 Saltelli's estimators on few base samples give indices outside [0, 1] (N = 3 gave ST = 2.44)

@@ -33,7 +33,6 @@ from windshear.cli.common import (
 )
 
 __all__ = [
-    "SENSITIVITY_SAMPLES",
     "StudyInterrupted",
     "register",
     "excluded",
@@ -47,8 +46,6 @@ __all__ = [
     "design_handler",
 ]
 
-SENSITIVITY_SAMPLES = 64
-"""Base samples N of ``mc sensitivity`` without --samples (Sobol': N (D + 2) runs per case)."""
 
 
 class StudyInterrupted(KeyboardInterrupt):
@@ -142,6 +139,8 @@ def _register_paper(sub) -> None:
 
 
 def _register_sensitivity(sub) -> None:
+    from windshear.analyses.sensitivity_design import DEFAULT_BASE_SAMPLES
+
     sensitivity = sub.add_parser(
         "sensitivity", help="global sensitivity of h_min and crash to every uncertain input",
         description="Sobol' indices (or delta, PAWN) of h_min and PAWN of the crash indicator "
@@ -154,7 +153,7 @@ def _register_sensitivity(sub) -> None:
                              help="measure of h_min (default sobol: S1 and ST)")
     _common(sensitivity, samples_help="base samples N (Sobol': N (D + 2) runs per case, a power "
                                       "of 2 is best; delta, pawn: N runs per case)",
-            samples_default=f"{SENSITIVITY_SAMPLES}, not the configuration's samples")
+            samples_default=f"{DEFAULT_BASE_SAMPLES}, not the configuration's samples")
     set_handler(sensitivity, sensitivity_handler)
 
 
@@ -556,7 +555,11 @@ def run_handler(args) -> int:
 
 def sensitivity_handler(args) -> int:
     from windshear.analyses.sensitivity import run_sensitivity
-    from windshear.analyses.sensitivity_design import SensitivityDesign, study_factors
+    from windshear.analyses.sensitivity_design import (
+        DEFAULT_BASE_SAMPLES,
+        SensitivityDesign,
+        study_factors,
+    )
 
     config = config_with_airframe(_load(args.config), args.airframe)
     if args.strategy:
@@ -565,7 +568,7 @@ def sensitivity_handler(args) -> int:
         config = config.replace(seed=args.seed)
     try:
         design = SensitivityDesign(args.method, args.samples if args.samples is not None
-                                   else SENSITIVITY_SAMPLES,
+                                   else DEFAULT_BASE_SAMPLES,
                                    study_factors(config), config.seed)
     except ValueError as error:
         raise UserError(f"--samples/--method: {error}") from None
