@@ -43,6 +43,14 @@ class RareResult(AnalysisResult):
         super().__init__(content, folder)
         self.config = config
 
+    @property
+    def commanded_altitude_m(self) -> float:
+        """The estimate's h_c, m (the default encounter's for a strategy that flies none)."""
+        from windshear.base.encounter import DEFAULT_COMMANDED_ALTITUDE_M
+
+        h_c = self.get("h_c_m")
+        return DEFAULT_COMMANDED_ALTITUDE_M if h_c is None else float(h_c)
+
     def likeliest_loss(self) -> dict:
         """The likeliest loss the estimate met, to fly again.
 
@@ -84,7 +92,7 @@ class RareResult(AnalysisResult):
 
         loss = self.likeliest_loss()
         microburst = tuple(loss["microburst"][name] for name in PARAMETER_NAMES)
-        return escape_benchmark(microburst, self["h_c_m"] or 50.0, intervals,
+        return escape_benchmark(microburst, self.commanded_altitude_m, intervals,
                                 self.config.settings, self.config.airframe,
                                 strategies=(self["strategy"],))
 
@@ -112,7 +120,7 @@ class RareResult(AnalysisResult):
         from windshear.analyses.rare_events import fly_likeliest_loss
 
         loss = self.likeliest_loss()
-        figure = fly_likeliest_loss(self.config, self["strategy"], self["h_c_m"] or 0.0,
+        figure = fly_likeliest_loss(self.config, self["strategy"], self.commanded_altitude_m,
                                     loss).plot()
         if escape is not None:
             optimal = escape["optimal"].optimal
@@ -241,7 +249,7 @@ def likeliest_loss_record(result: RareResult, intervals: int = 100) -> dict:
     from windshear.study.fingerprint import provenance
 
     loss = result.likeliest_loss()
-    run = fly_likeliest_loss(result.config, result["strategy"], result["h_c_m"] or 0.0, loss)
+    run = fly_likeliest_loss(result.config, result["strategy"], result.commanded_altitude_m, loss)
     h = run.history
     alarm = int(np.flatnonzero(np.asarray(h["escaped"]) > 0.5)[0])
     states = [h[n][-1] for n in ("u_m_s", "v_m_s", "w_m_s", "p_rad_s", "q_rad_s", "r_rad_s",
