@@ -99,3 +99,15 @@ def test_a_plugin_is_designed_by_its_own_parameters():
     with pytest.raises(ConfigError, match=r"design.parameters.pitch-ramp.ramp_rate_deg_s = 0"):
         config_from_dict({"design": {"strategy": ramp, "parameters": {
             "pitch-ramp.target_pitch_deg": [8, 20], "pitch-ramp.ramp_rate_deg_s": [0, 6]}}})
+
+
+def test_an_rqmc_design_is_refused_before_anything_flies(tmp_path):
+    config = config_from_dict({
+        "study": {"samples": 16, "seed": 3, "strategies": ["pitch"], "pilot": [True],
+                  "sampling": "rqmc", "scramblings": 8},
+        "design": {"strategy": "pitch", "budget": 4,
+                   "parameters": {"escape_pitch_deg": [8.0, 20.0],
+                                  "stall_alpha_deg": [12.0, 17.0]}}})
+    with pytest.raises(ConfigError, match="study.sampling = \"rqmc\" is not allowed for a design"):
+        run_design(config, tmp_path / "d", options=RunOptions(progress=False))
+    assert not (tmp_path / "d").exists()

@@ -104,3 +104,21 @@ def test_mc_run_refuses_a_sweep_and_mc_sweep_needs_one(tmp_path, capsys):
     plain.write_text("[study]\nsamples = 2\n")
     assert main(["mc", "sweep", str(plain), "--out", str(tmp_path / "o2")]) != 0
     assert "no [sweep]" in capsys.readouterr().err
+
+
+@pytest.mark.slow
+def test_an_rqmc_sweep_pairs_by_scramblings(tmp_path):
+    """Issue 36, item 4: under sampling = "rqmc" each variant's difference from the base has
+    the t interval over the scramblings (tests/test_pairing.py checks its coverage), and its case
+    summaries the RQMC intervals of the report."""
+    raw = {"study": {"samples": 16, "seed": 5, "strategies": ["pitch"], "pilot": [False],
+                     "sampling": "rqmc", "scramblings": 8},
+           "sweep": {"pitch.escape_pitch_deg": [10.0, 15.0]}}
+    summary = run_sweep(config_from_dict(raw), tmp_path / "sweep",
+                        options=RunOptions(backend="vm", progress=False, threads=1))
+    base, other = summary["variants"]
+    paired = other["cases"][0]["vs_base"]
+    assert paired["scramblings"] == 8 and paired["mcnemar_p"] is None
+    assert paired["interval"] == "student-t over the RQMC scramblings"
+    assert other["cases"][0]["interval"] == "student-t over the RQMC scramblings"
+    assert base["cases"][0]["vs_base"]["difference"] == 0.0

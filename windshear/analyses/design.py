@@ -34,7 +34,7 @@ from windshear.montecarlo.pairing import paired_crash_difference
 from windshear.montecarlo.results import iter_case_tables
 from windshear.montecarlo.statistics import clopper_pearson
 from windshear.study.analysis_result import AnalysisResult
-from windshear.study.config import StudyConfig
+from windshear.study.config import ConfigError, StudyConfig
 from windshear.study.fingerprint import provenance
 from windshear.study.owned_files import claim_role, refuse_foreign
 from windshear.study.plan import StudyFolderError
@@ -333,6 +333,11 @@ def run_design(config: StudyConfig, out_dir, *, options: RunOptions | None = Non
     """
     if not config.design:
         raise ValueError("the configuration has no [design] section: nothing to design")
+    if config.sampling != "mc":
+        # its objective's limits and the validation's pairs are plain Monte Carlo's
+        raise ConfigError("study.sampling = \"rqmc\" is not allowed for a design: its "
+                          "intervals are plain Monte Carlo's (Clopper-Pearson, Tango); use "
+                          "sampling = \"mc\"")
     options = options or RunOptions()
     out_dir = Path(out_dir)
     refuse_foreign([out_dir / "design.json", out_dir / "design.png"])

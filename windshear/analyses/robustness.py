@@ -29,7 +29,7 @@ from windshear.analyses.robustness_figures import (
     robustness_figure_names,
 )
 from windshear.analyses.robustness_tables import robustness_markdown
-from windshear.analyses.variants import run_variants
+from windshear.analyses.variants import run_variants, scrambling_points
 from windshear.montecarlo.pairing import paired_crash_difference
 from windshear.montecarlo.results import iter_case_tables
 from windshear.study.analysis_result import AnalysisResult
@@ -77,9 +77,6 @@ def robustness_variants(config: StudyConfig, names=None) -> list[tuple[str, Stud
     """
     if not config.robustness:
         raise ValueError("the configuration declares no [robustness.variants]: nothing to compare")
-    if config.sampling != "mc":
-        raise ValueError("the robustness pairs are run by run (paired intervals): use "
-                         "sampling = \"mc\"")
     chosen = list(config.robustness) if names is None else list(names)
     for name in chosen:
         if name not in config.robustness:
@@ -134,8 +131,10 @@ def verdict(difference: float, ci, strategy_a: str, strategy_b: str, mcnemar_p: 
         Its interval.
     strategy_a, strategy_b : str
         The strategies' names.
-    mcnemar_p : float
-        The exact McNemar p-value of the pair (0: the interval decides alone).
+    mcnemar_p : float or None
+        The exact McNemar p-value of the pair (0 or None: the interval decides alone, as under
+        randomised QMC, whose pairs are not independent and whose interval is Student's t over
+        the scramblings, :func:`windshear.montecarlo.pairing.paired_crash_difference`).
     confidence : float
         The interval's level; the test's is 1 - confidence.
 
@@ -144,7 +143,8 @@ def verdict(difference: float, ci, strategy_a: str, strategy_b: str, mcnemar_p: 
     str
         The verdict.
     """
-    if math.isnan(difference) or ci[0] <= 0.0 <= ci[1] or mcnemar_p >= 1.0 - confidence:
+    if math.isnan(difference) or ci[0] <= 0.0 <= ci[1] or (
+            mcnemar_p is not None and mcnemar_p >= 1.0 - confidence):
         return "no difference"
     return f"{strategy_a} safer" if difference < 0.0 else f"{strategy_b} safer"
 
@@ -180,7 +180,8 @@ def variant_pairs(samples_csv, config: StudyConfig, confidence: float = 0.95) ->
     rows = []
     for pilot, h_c, (a, h_a), (b, h_b) in strategy_pairs(config):
         table_a, table_b = tables[(a, h_a, pilot)], tables[(b, h_b, pilot)]
-        paired = paired_crash_difference(table_a, table_b, confidence)
+        paired = paired_crash_difference(table_a, table_b, confidence,
+                                         scrambling_points(config))
         rows.append({"pilot": pilot, "h_c_m": h_c, "strategy_a": a, "strategy_b": b,
                      "n": paired["n"], "difference": paired["difference"], "ci": paired["ci"],
                      "mcnemar_p": paired["mcnemar_p"],
@@ -215,7 +216,8 @@ def variant_pilot_effects(samples_csv, config: StudyConfig, confidence: float = 
         altitudes = config.commanded_altitudes_m if strategy.needs_commanded_altitude else (None,)
         for h_c in altitudes:
             paired = paired_crash_difference(tables[(strategy.label, h_c, True)],
-                                             tables[(strategy.label, h_c, False)], confidence)
+                                             tables[(strategy.label, h_c, False)], confidence,
+                                             scrambling_points(config))
             rows.append({"strategy": strategy.label, "h_c_m": h_c, "n": paired["n"],
                          "difference": paired["difference"], "ci": paired["ci"],
                          "mcnemar_p": paired["mcnemar_p"],

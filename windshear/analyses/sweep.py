@@ -52,9 +52,6 @@ def sweep_variants(config: StudyConfig) -> list[dict]:
     """
     if not config.sweep:
         raise ValueError("the configuration has no [sweep] section: nothing to sweep")
-    if config.sampling != "mc":
-        raise ValueError("a sweep pairs its variants run by run (paired intervals): use "
-                         "sampling = \"mc\"")
     base = {axis: config.setting(axis) for axis in config.sweep}
     variants = [{"values": base, "config": config}]
     for point in itertools.product(*config.sweep.values()):

@@ -22,6 +22,7 @@ __all__ = [
     "SAME_ENCOUNTERS",
     "table_case",
     "check_common_encounters",
+    "scrambling_points",
     "pair_with_base",
     "run_variants",
 ]
@@ -71,8 +72,24 @@ def check_common_encounters(base: StudyConfig, variants) -> None:
                              f"{sorted(str(c) for c in extra)[:3]}")
 
 
+def scrambling_points(config) -> int:
+    """Samples per scrambling of an RQMC study, 0 for plain Monte Carlo: what its paired
+    intervals and case summaries need (:func:`windshear.montecarlo.pairing.paired_crash_difference`).
+
+    Parameters
+    ----------
+    config : StudyConfig
+        The study.
+
+    Returns
+    -------
+    int
+    """
+    return config.points_per_scrambling if config.sampling == "rqmc" else 0
+
+
 def pair_with_base(samples_csv, base_samples_csv, cases: list[dict],
-                   confidence: float = 0.95) -> None:
+                   confidence: float = 0.95, points_per_scrambling: int = 0) -> None:
     """Add ``vs_base`` (the paired P(crash) difference, this study minus the base) to each case
     summary of a study, in place; the study's cases are a subset of the base's, in its order.
 
@@ -84,6 +101,9 @@ def pair_with_base(samples_csv, base_samples_csv, cases: list[dict],
         The study's case summaries (:func:`streamed_case_summaries`), in its case order.
     confidence : float
         Level of the intervals.
+    points_per_scrambling : int
+        0 for plain Monte Carlo, else the RQMC study's samples per scrambling
+        (:func:`scrambling_points`).
     """
     base_tables = iter_case_tables(base_samples_csv)
     for case, table in zip(cases, iter_case_tables(samples_csv)):
@@ -93,7 +113,8 @@ def pair_with_base(samples_csv, base_samples_csv, cases: list[dict],
                 break
         else:
             raise ValueError(f"case {key} is not in {base_samples_csv} (or not in its order)")
-        case["vs_base"] = paired_crash_difference(table, base_table, confidence)
+        case["vs_base"] = paired_crash_difference(table, base_table, confidence,
+                                                  points_per_scrambling)
 
 
 def run_variants(variants, out_dir, confidence: float = 0.95, base_folder=None,
@@ -131,10 +152,13 @@ def run_variants(variants, out_dir, confidence: float = 0.95, base_folder=None,
     for name, config in variants:
         folder = out_dir / name
         metadata = run_study(config, folder, **study_options)
+        cases = streamed_case_summaries(folder / "samples.csv", confidence,
+                                        points_per_scrambling=scrambling_points(config))
         runs.append({"name": name, "folder": folder, "config": config, "metadata": metadata,
-                     "cases": streamed_case_summaries(folder / "samples.csv", confidence)})
+                     "cases": cases})
     base_samples = (Path(base_folder) if base_folder is not None else runs[0]["folder"]) \
         / "samples.csv"
     for run in runs:
-        pair_with_base(run["folder"] / "samples.csv", base_samples, run["cases"], confidence)
+        pair_with_base(run["folder"] / "samples.csv", base_samples, run["cases"], confidence,
+                       scrambling_points(run["config"]))
     return runs

@@ -10,17 +10,25 @@ from windshear.montecarlo.statistics import (
     exact_mcnemar_p,
     paired_difference,
     paired_table_interval,
+    replicate_ratio_interval,
 )
 
 __all__ = ["paired_crash_difference", "difference_text", "pooled_paired", "pooled_text"]
 
 
-def paired_crash_difference(table_a: dict, table_b: dict, confidence: float = 0.95) -> dict:
+def paired_crash_difference(table_a: dict, table_b: dict, confidence: float = 0.95,
+                            points_per_scrambling: int = 0) -> dict:
     """P(crash of A) - P(crash of B) over the samples that escaped in both with finite numerics.
 
     A crash is any lost aircraft (ground contact or loss of control,
-    :func:`windshear.guidance.outcome.lost`); the interval is Tango's paired score interval of
-    :func:`windshear.montecarlo.statistics.paired_difference`.
+    :func:`windshear.guidance.outcome.lost`). For plain Monte Carlo the pairs are independent:
+    the interval is Tango's paired score interval of
+    :func:`windshear.montecarlo.statistics.paired_difference`, with the exact McNemar test. For
+    randomised QMC (``points_per_scrambling`` > 0) the pairs of one scrambling are not
+    independent, so neither applies: each scrambling gives its own paired difference, and the
+    interval is Student's t over the R scramblings
+    (:func:`windshear.montecarlo.statistics.replicate_ratio_interval`, the construction of the
+    report's RQMC intervals); ``mcnemar_p`` is then None and the interval alone decides a verdict.
 
     Parameters
     ----------
@@ -29,23 +37,34 @@ def paired_crash_difference(table_a: dict, table_b: dict, confidence: float = 0.
         outcome columns), over the same sample indices.
     confidence : float
         Two-sided level.
+    points_per_scrambling : int
+        0 for plain Monte Carlo; for an RQMC study, its samples per scrambling (sample ``i``
+        belongs to scrambling ``i // points_per_scrambling``).
 
     Returns
     -------
     dict
         ``difference``, ``ci`` (a list), ``n`` (paired samples), ``only_a``, ``only_b``, ``both``,
-        ``mcnemar_p``.
+        ``mcnemar_p``; under RQMC ``mcnemar_p`` is None, and ``scramblings`` and ``interval``
+        say how ``ci`` was made.
     """
     order_a = np.argsort(table_a["sample"], kind="stable")
     order_b = np.argsort(table_b["sample"], kind="stable")
-    if not np.array_equal(np.asarray(table_a["sample"])[order_a],
-                          np.asarray(table_b["sample"])[order_b]):
+    samples = np.asarray(table_a["sample"])[order_a]
+    if not np.array_equal(samples, np.asarray(table_b["sample"])[order_b]):
         raise ValueError("the two cases were not flown on the same samples")
     usable = ((table_a["status"][order_a] == "ok") & (table_b["status"][order_b] == "ok")
               & table_a["escaped"][order_a] & table_b["escaped"][order_b])
-    result = paired_difference(lost(table_a)[order_a][usable], lost(table_b)[order_b][usable],
-                               confidence)
-    return {**result, "ci": list(result["ci"])}
+    a, b = lost(table_a)[order_a][usable], lost(table_b)[order_b][usable]
+    result = paired_difference(a, b, confidence)
+    result = {**result, "ci": list(result["ci"])}
+    if points_per_scrambling:
+        replicate = samples[usable].astype(int) // points_per_scrambling
+        over = replicate_ratio_interval(a.astype(float) - b, np.ones(a.size, bool), replicate,
+                                        confidence)
+        result.update(ci=over["ci"], mcnemar_p=None, scramblings=over["replicates"],
+                      interval="student-t over the RQMC scramblings")
+    return result
 
 
 def difference_text(paired: dict, digits: int = 3) -> str:
