@@ -4,7 +4,8 @@ Runs the paper's study (examples/paper.toml) twice with the same seed and the sa
 samples, R scramblings x 2^m points: once with pseudo-random microbursts and pilots, once with
 scrambled Sobol' points (the noise is the same in both). Compares, for every case, the
 between-block variance of P(crash), P(h_min < 40 m) and the median h_min
-(windshear.analyses.qmc_gain). docs/precision.md reports the result.
+(windshear.analyses.qmc_gain), and of every case's paired difference from pitch guidance
+(what sweeps and the robustness study pair). docs/precision.md reports the result.
 
     python examples/qmc_variance_ratio.py --out results/qmc            # 16 x 32 samples, ~4 min
     python examples/qmc_variance_ratio.py --out /tmp/q --points 8 --scramblings 8 --cases 2
@@ -18,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
-from windshear.analyses.qmc_gain import QUANTITIES, compare_studies
+from windshear.analyses.qmc_gain import QUANTITIES, compare_paired, compare_studies
 from windshear.montecarlo.study import run_study
 from windshear.study.config import load_config
 from windshear.study.files import write_json
@@ -49,17 +50,22 @@ def main(argv=None) -> dict:
                                               "scramblings": args.scramblings}})
     for name, config in (("mc", plain), ("rqmc", rqmc)):
         run_study(config, args.out / name, threads=args.threads, resume=True)
-    rows = compare_studies(args.out / "mc" / "samples.csv", args.out / "rqmc" / "samples.csv",
-                           args.points)
+    tables = (args.out / "mc" / "samples.csv", args.out / "rqmc" / "samples.csv")
+    rows = compare_studies(*tables, args.points)
+    paired = compare_paired(*tables, args.points)
     summary = {**provenance(seed=plain.seed, configuration=plain.raw),
                "seed": plain.seed, "samples": plain.samples, "points": args.points,
                "scramblings": args.scramblings, "cases": rows,
                "median_ratio": {q: float(np.nanmedian([r["ratio"] for r in rows
                                                        if r["quantity"] == q and
                                                        np.isfinite(r["ratio"])]))
-                                for q in QUANTITIES}}
+                                for q in QUANTITIES},
+               "paired_vs_pitch": paired,
+               "median_paired_ratio": float(np.nanmedian([r["ratio"] for r in paired
+                                                          if np.isfinite(r["ratio"])]))}
     write_json(args.out / "qmc_gain.json", summary)
-    print(json.dumps(summary["median_ratio"], indent=1))
+    print(json.dumps({**summary["median_ratio"],
+                      "paired_vs_pitch": summary["median_paired_ratio"]}, indent=1))
     return summary
 
 

@@ -483,6 +483,11 @@ def test_the_qmc_tables_are_the_stored_comparisons():
     assert f"a median factor of {s['median']:.2f}" in flat
     assert f"significantly in {s['above']} of {s['cases']} cases and in none the other way" in flat
     assert s["below"] == 0
+    # the paired differences from pitch guidance, measured on the same two studies
+    from windshear.analyses.precision_tables import paired_ratio_text
+
+    assert paired_ratio_text(today) in flat
+    assert len(today["paired_vs_pitch"]) == 40  # every case but pitch guidance's two
 
 
 def test_the_rare_event_tables_are_the_stored_estimates_of_todays_model():

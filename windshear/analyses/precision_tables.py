@@ -21,6 +21,7 @@ __all__ = [
     "ratio_summary",
     "qmc_markdown",
     "qmc_below_text",
+    "paired_ratio_text",
     "rare_validation_markdown",
     "group_coverage",
     "rare_validation_text",
@@ -102,6 +103,32 @@ def qmc_below_text(*results: dict) -> str:
     counts = [sum(ratio_summary(r, q)["below"] for q in QUANTITIES) for r in results]
     sizes = ", ".join(f"{c} at {r['samples']:,} samples" for c, r in zip(counts, results))
     return f"Case-quantities with a ratio significantly below 1: {sizes}."
+
+
+def paired_ratio_text(result: dict) -> str:
+    """What RQMC buys on the paired differences from pitch guidance (the median ratio with its
+    quartiles, and the cases significantly above and below 1), in words.
+
+    Parameters
+    ----------
+    result : dict
+        A stored ``qmc_gain.json`` with its ``paired_vs_pitch`` rows.
+
+    Returns
+    -------
+    str
+        One sentence.
+    """
+    rows = [r for r in result["paired_vs_pitch"] if np.isfinite(r["ratio"])]
+    ratios = np.array([r["ratio"] for r in rows])
+    low, high = np.quantile(ratios, [0.25, 0.75])
+    above = sum(r["ci"][0] > 1 for r in rows)
+    below = sum(r["ci"][1] < 1 for r in rows)
+    return (f"On the paired differences from pitch guidance (every other case minus pitch "
+            f"guidance with the same pilot setting, {result['samples']:,} samples, "
+            f"{result['scramblings']} scramblings), the median variance ratio is "
+            f"{float(np.median(ratios)):.2f} (quartiles {low:.2f}-{high:.2f}), significantly "
+            f"above 1 in {above} of {len(rows)} cases and below it in {below}")
 
 
 def rare_validation_markdown(result: dict) -> str:

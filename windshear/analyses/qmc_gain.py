@@ -8,6 +8,10 @@ the between-block variance over R. The ratio var(MC) / var(RQMC) is the factor b
 cuts the runs needed for a given precision. Its 95 % interval is the F distribution's with
 (R - 1, R - 1) degrees of freedom (the blocks are independent; exact for normal block
 estimates, approximate otherwise).
+
+The same for the paired differences the sweeps and the robustness study report
+(:func:`compare_paired`): per block, P(crash of a case) minus P(crash of pitch guidance with the
+same pilot setting) over the samples that escaped in both.
 """
 
 from __future__ import annotations
@@ -21,7 +25,8 @@ from windshear.montecarlo.report import case_masks
 from windshear.montecarlo.results import read_samples
 from windshear.montecarlo.statistics import variance_ratio
 
-__all__ = ["QUANTITIES", "block_estimates", "compare_studies"]
+__all__ = ["QUANTITIES", "block_estimates", "compare_studies", "paired_block_estimates",
+           "compare_paired"]
 
 QUANTITIES = ("p_crash", "p_h_min_below_40m", "h_min_median_m")
 """The estimates compared."""
@@ -87,4 +92,72 @@ def compare_studies(mc_samples_csv, rqmc_samples_csv, points: int,
                          "mc": float(np.nanmean(blocks_mc[name])),
                          "rqmc": float(np.nanmean(blocks_q[name])),
                          **variance_ratio(blocks_mc[name], blocks_q[name], confidence)})
+    return rows
+
+
+def paired_block_estimates(table: dict, mask_a, mask_b, points: int) -> np.ndarray:
+    """Per block of ``points`` samples, the paired difference P(crash of A) - P(crash of B) over
+    the block's samples that escaped in both (NaN for a block without one).
+
+    Parameters
+    ----------
+    table : dict
+        Per-run table.
+    mask_a, mask_b : numpy.ndarray of bool
+        The two cases' rows (flown on the same samples).
+    points : int
+        Samples per block.
+
+    Returns
+    -------
+    numpy.ndarray
+        R block differences.
+    """
+    def by_sample(mask):
+        index = escapes(table, mask)
+        return dict(zip(np.asarray(table["sample"])[index].astype(int), lost(table, index)))
+
+    a, b = by_sample(mask_a), by_sample(mask_b)
+    both = sorted(set(a) & set(b))
+    blocks = int(np.max(np.asarray(table["sample"])[mask_a])) // points + 1
+    sums, counts = np.zeros(blocks), np.zeros(blocks)
+    for sample in both:
+        sums[sample // points] += float(a[sample]) - float(b[sample])
+        counts[sample // points] += 1
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return np.where(counts > 0, sums / counts, math.nan)
+
+
+def compare_paired(mc_samples_csv, rqmc_samples_csv, points: int,
+                   confidence: float = 0.95) -> list[dict]:
+    """Per case other than pitch guidance, its paired difference from pitch guidance with the
+    same pilot setting in both studies, and the variance ratio of the block differences.
+
+    Parameters
+    ----------
+    mc_samples_csv, rqmc_samples_csv : str or pathlib.Path
+        The two studies' tables (the same cases and sample count).
+    points : int
+        Samples per block (the RQMC study's points per scrambling).
+    confidence : float
+        Level of the ratio's interval.
+
+    Returns
+    -------
+    list of dict
+        One row per case: ``strategy``, ``h_c_m``, ``pilot``, the two mean differences and the
+        ratio var(MC) / var(RQMC) with its interval.
+    """
+    mc, rqmc = read_samples(mc_samples_csv), read_samples(rqmc_samples_csv)
+    cases_mc, cases_q = list(case_masks(mc)), list(case_masks(rqmc))
+    pitch = {p: (m, q) for (s, _, p, m), (_, _, _, q) in zip(cases_mc, cases_q) if s == "pitch"}
+    rows = []
+    for (strategy, h_c, pilot, mask_mc), (_, _, _, mask_q) in zip(cases_mc, cases_q):
+        if strategy == "pitch" or pilot not in pitch:
+            continue
+        blocks_mc = paired_block_estimates(mc, mask_mc, pitch[pilot][0], points)
+        blocks_q = paired_block_estimates(rqmc, mask_q, pitch[pilot][1], points)
+        rows.append({"strategy": strategy, "h_c_m": h_c, "pilot": pilot,
+                     "mc": float(np.nanmean(blocks_mc)), "rqmc": float(np.nanmean(blocks_q)),
+                     **variance_ratio(blocks_mc, blocks_q, confidence)})
     return rows
