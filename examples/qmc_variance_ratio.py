@@ -28,6 +28,12 @@ from windshear.study.fingerprint import provenance
 PAPER = Path(__file__).parent / "paper.toml"
 
 
+def _median(rows: list) -> float:
+    """The median of the rows' finite ratios (NaN when a small study gives none)."""
+    ratios = [r["ratio"] for r in rows if np.isfinite(r["ratio"])]
+    return float(np.median(ratios)) if ratios else float("nan")
+
+
 def main(argv=None) -> dict:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", required=True, type=Path)
@@ -56,13 +62,9 @@ def main(argv=None) -> dict:
     summary = {**provenance(seed=plain.seed, configuration=plain.raw),
                "seed": plain.seed, "samples": plain.samples, "points": args.points,
                "scramblings": args.scramblings, "cases": rows,
-               "median_ratio": {q: float(np.nanmedian([r["ratio"] for r in rows
-                                                       if r["quantity"] == q and
-                                                       np.isfinite(r["ratio"])]))
+               "median_ratio": {q: _median([r for r in rows if r["quantity"] == q])
                                 for q in QUANTITIES},
-               "paired_vs_pitch": paired,
-               "median_paired_ratio": float(np.nanmedian([r["ratio"] for r in paired
-                                                          if np.isfinite(r["ratio"])]))}
+               "paired_vs_pitch": paired, "median_paired_ratio": _median(paired)}
     write_json(args.out / "qmc_gain.json", summary)
     print(json.dumps({**summary["median_ratio"],
                       "paired_vs_pitch": summary["median_paired_ratio"]}, indent=1))

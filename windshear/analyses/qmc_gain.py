@@ -95,6 +95,13 @@ def compare_studies(mc_samples_csv, rqmc_samples_csv, points: int,
     return rows
 
 
+def _finite_mean(values) -> float:
+    """The mean of the finite values (NaN, not a warning, when a small study has none)."""
+    finite = np.asarray(values, dtype=float)
+    finite = finite[np.isfinite(finite)]
+    return float(finite.mean()) if finite.size else math.nan
+
+
 def paired_block_estimates(table: dict, mask_a, mask_b, points: int) -> np.ndarray:
     """Per block of ``points`` samples, the paired difference P(crash of A) - P(crash of B) over
     the block's samples that escaped in both (NaN for a block without one).
@@ -158,6 +165,6 @@ def compare_paired(mc_samples_csv, rqmc_samples_csv, points: int,
         blocks_mc = paired_block_estimates(mc, mask_mc, pitch[pilot][0], points)
         blocks_q = paired_block_estimates(rqmc, mask_q, pitch[pilot][1], points)
         rows.append({"strategy": strategy, "h_c_m": h_c, "pilot": pilot,
-                     "mc": float(np.nanmean(blocks_mc)), "rqmc": float(np.nanmean(blocks_q)),
+                     "mc": _finite_mean(blocks_mc), "rqmc": _finite_mean(blocks_q),
                      **variance_ratio(blocks_mc, blocks_q, confidence)})
     return rows
