@@ -1,4 +1,5 @@
 import json
+import math
 
 import pytest
 
@@ -93,6 +94,27 @@ def test_simulate_in_another_microburst_model_and_turbulence(capsys):
     assert main(["simulate", "--strategy", "pitch", "--microburst-model", "vicroy",
                  "--peak-outflow-height", "2"]) == 2
     assert "--peak-outflow-height" in capsys.readouterr().err
+
+
+def test_simulate_flies_a_configurations_settings_and_records_it(tmp_path, capsys):
+    """A configuration sets what no option does (the paper's strategies' numbers are settings:
+    tests/test_strategy_axes.py); the options still change it; a bad one is refused by field."""
+    from windshear.guidance.settings import GuidanceSettings
+    from windshear.guidance.simulate import simulate
+
+    config = tmp_path / "dive5.toml"
+    config.write_text("[simulation]\ndive_pitch_deg = 5\n\n[turbulence]\nintensity = \"light\"\n")
+    assert main(["simulate", str(config), "--strategy", "dive", "--turbulence", "none",
+                 "--json"]) == 0
+    payload = json.loads(capsys.readouterr().out)
+    settings = GuidanceSettings().replace(dive_pitch_rad=math.radians(5.0))
+    expected = simulate("dive", settings=settings).summary["h_min_m"]
+    assert payload["h_min_m"] == expected and payload["turbulence_w20_m_s"] == 0.0
+    assert payload["h_min_m"] != simulate("dive").summary["h_min_m"]
+    assert payload["configuration"]["simulation"] == {"dive_pitch_deg": 5}
+    config.write_text("[simulation]\ndive_pitch_deg = 50\n")
+    assert main(["simulate", str(config), "--strategy", "dive"]) == 2
+    assert "dive_pitch" in capsys.readouterr().err
 
 
 @pytest.mark.slow

@@ -21,8 +21,9 @@ RESUMABLE = {"mc run", "mc paper", "mc sensitivity", "mc sweep", "mc robustness"
              "optimal regret", "mc rare", "calibrate hold-gains"}
 """Commands that write a study folder piece by piece: --resume, explicit."""
 CONFIGURED = {"mc run", "mc paper", "mc sensitivity", "mc sweep", "mc robustness", "mc rare",
-              "mc design", "optimal regret"}
-"""Commands that read a study configuration: a positional CONFIG."""
+              "mc design", "optimal regret", "calibrate hold-gains", "simulate"}
+"""Commands that read a study configuration: a positional CONFIG (optional for the last three,
+which have built-in defaults)."""
 
 
 def _commands(parser=None, path=()):

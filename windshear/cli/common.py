@@ -388,7 +388,8 @@ def strategies_with_parameters(names, parameters) -> tuple:
         for name, value in parameters:
             if declared_parameter(name, strategies).in_settings:
                 raise ValueError(f"{name} is a setting of the paper's strategies, not a value of "
-                                 f"one: a study's [simulation] table sets it")
+                                 f"one: a configuration's [simulation] table sets it "
+                                 f"(simulate CONFIG, or a study)")
             declared_parameter(name, strategies).check(value)
         return with_strategy_values(strategies, dict(parameters))
     except (ValueError, StrategyError) as error:

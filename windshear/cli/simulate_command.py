@@ -17,6 +17,7 @@ from windshear.cli.common import (
     bounded,
     command_prefix,
     commanded_altitude_from,
+    config_with_airframe,
     finite_float,
     microburst_from,
     output_file,
@@ -34,26 +35,30 @@ def register(subparsers) -> None:
         "simulate", help="simulate one microburst encounter and escape",
         description="Fly the trimmed approach into a microburst; when the F-factor alarm fires, "
                     "escape with the chosen strategy. Prints the summary.")
+    parser.add_argument("config", nargs="?", metavar="CONFIG",
+                        help="a study configuration whose settings ([simulation], the [microburst] "
+                             "model, [turbulence]), airframe and [strategy_parameters] the run "
+                             "flies; the options below change them (default: the built-in "
+                             "settings)")
     add_strategy_argument(parser, "the escape strategy", required=True)
     add_parameter_argument(parser)
     add_commanded_altitude_argument(parser)
     add_microburst_arguments(parser)
     add_airframe_argument(parser)
     parser.add_argument("--microburst-model", choices=("paper", "oseguera-bowles", "vicroy"),
-                        default="paper",
                         help="wind field: the paper's eqs. (17)-(20), Oseguera & Bowles 1988 or "
-                             "Vicroy 1991, the last two matched to --fr/--fh/--D (default paper)")
-    parser.add_argument("--match", choices=("outflow", "downdraft"), default="outflow",
+                             "Vicroy 1991, the last two matched to --fr/--fh/--D (default: "
+                             "CONFIG's, else paper)")
+    parser.add_argument("--match", choices=("outflow", "downdraft"),
                         help="which of the paper's intensities a mass-conserving model keeps: "
                              "the peak outflow (--fr) or the axis downdraft at 100 m (--fh) "
-                             "(default outflow)")
-    parser.add_argument("--peak-outflow-height", type=finite_float, default=75.0, metavar="M",
+                             "(default: CONFIG's, else outflow)")
+    parser.add_argument("--peak-outflow-height", type=finite_float, metavar="M",
                         help="height of the peak outflow of a mass-conserving model, 10 to 1000 m "
-                             "(default 75)")
+                             "(default: CONFIG's, else 75)")
     parser.add_argument("--turbulence", choices=("none", "light", "moderate", "severe"),
-                        default="none",
                         help="Dryden turbulence of MIL-F-8785C at this intensity, from its own "
-                             "noise stream (default none)")
+                             "noise stream (default: CONFIG's, else none)")
     parser.add_argument("--pilot", choices=("none", "mean", "sample"), default="none",
                         help="no pilot (controller alone), the mean pilot of Table 1, or a pilot "
                              "sampled from Table 1's distributions (default none)")
@@ -83,11 +88,12 @@ def run(args) -> int:
 
     commanded_altitude_from(args)
     microburst = microburst_from(args)
-    settings = _settings(args)
+    config = _configuration(args)
+    settings = _settings(args, config)
     pilot = _pilot(args)
-    airframe = airframe_from(args)
+    airframe = config.airframe if config is not None else airframe_from(args)
     want_history = bool(args.plot or args.csv)
-    (strategy,) = strategies_with_parameters([args.strategy], args.parameter)
+    strategy = _strategy(args, config)
     with _StepProgress(enabled=not args.quiet) as progress:
         result = simulate(strategy, h_c=args.hc, microburst=microburst, pilot=pilot,
                           pilot_seed=args.pilot_seed, settings=settings, history=want_history,
@@ -99,6 +105,11 @@ def run(args) -> int:
         history_figure(args.plot, result)
         print(f"{command_prefix(args)}: wrote {args.plot}", file=sys.stderr)
     payload = result.as_dict()
+    if config is not None:  # what the run's settings came from, to reproduce it
+        from windshear.base.provenance import configuration_sha256
+
+        payload.update(configuration=config.raw,
+                       configuration_sha256=configuration_sha256(config.raw))
     failed = result.summary["status"] != "ok"
     if failed:
         payload = _without_outcome(payload)
@@ -117,23 +128,57 @@ def run(args) -> int:
     return 0
 
 
-def _settings(args):
-    """The run's settings from the options, each range checked."""
+def _configuration(args):
+    """CONFIG (checked now), or None."""
+    if args.config is None:
+        return None
+    from windshear.study.config import ConfigError, load_config
+
+    try:
+        return config_with_airframe(load_config(args.config), args.airframe)
+    except ConfigError as error:
+        raise UserError(str(error)) from None
+
+
+def _settings(args, config):
+    """The run's settings: CONFIG's (or the built-in ones) changed by the options, each range
+    checked."""
     from windshear.guidance.settings import GuidanceSettings
     from windshear.symbolic.dryden import intensity_w20_m_s
 
+    changes = {}
     if args.dt is not None:
-        bounded("--dt", args.dt, 1e-4, 0.1)
-    bounded("--peak-outflow-height", args.peak_outflow_height, 10.0, 1000.0)
+        changes["time_step_s"] = bounded("--dt", args.dt, 1e-4, 0.1)
+    if args.peak_outflow_height is not None:
+        changes["peak_outflow_height_m"] = bounded("--peak-outflow-height",
+                                                   args.peak_outflow_height, 10.0, 1000.0)
+    if args.microburst_model is not None:
+        changes["microburst_model"] = args.microburst_model
+    if args.match is not None:
+        changes["microburst_match"] = args.match
+    if args.turbulence is not None:
+        changes["turbulence_w20_m_s"] = (0.0 if args.turbulence == "none"
+                                         else intensity_w20_m_s(args.turbulence))
+    base = config.settings if config is not None else GuidanceSettings()
     try:
-        return GuidanceSettings(
-            **({} if args.dt is None else {"time_step_s": args.dt}),
-            microburst_model=args.microburst_model,
-            microburst_match=args.match, peak_outflow_height_m=args.peak_outflow_height,
-            turbulence_w20_m_s=0.0 if args.turbulence == "none"
-            else intensity_w20_m_s(args.turbulence))
+        return base.replace(**changes)
     except ValueError as error:
         raise UserError(str(error)) from None
+
+
+def _strategy(args, config):
+    """--strategy with CONFIG's [strategy_parameters] values, then --parameter's."""
+    from windshear.study.config import ConfigError, named_strategy
+    from windshear.study.config_checks import strategy_parameter_tables
+
+    if config is None:
+        return strategies_with_parameters([args.strategy], args.parameter)[0]
+    try:
+        named = named_strategy("--strategy", args.strategy,
+                               strategy_parameter_tables(config.raw))
+    except ConfigError as error:
+        raise UserError(str(error)) from None
+    return strategies_with_parameters([named], args.parameter)[0]
 
 
 def _pilot(args):
