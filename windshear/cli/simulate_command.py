@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import sys
 
+from windshear.base.ranges import range_text
 from windshear.cli.common import (
     SEED,
     UserError,
@@ -26,8 +27,14 @@ from windshear.cli.common import (
     set_handler,
     strategies_with_parameters,
 )
+from windshear.guidance.settings import SETTING_RANGES
 
 __all__ = ["register", "PROGRESS_DELAY_S", "run", "OUTCOME_FIELDS"]
+
+
+def _setting_range(name: str) -> str:
+    """A setting's declared range in words (guidance/settings.py is its one home)."""
+    return range_text(*SETTING_RANGES[name])
 
 
 def register(subparsers) -> None:
@@ -54,8 +61,9 @@ def register(subparsers) -> None:
                              "the peak outflow (--fr) or the axis downdraft at 100 m (--fh) "
                              "(default: CONFIG's, else outflow)")
     parser.add_argument("--peak-outflow-height", type=finite_float, metavar="M",
-                        help="height of the peak outflow of a mass-conserving model, 10 to 1000 m "
-                             "(default: CONFIG's, else 75)")
+                        help=f"height of the peak outflow of a mass-conserving model, "
+                             f"{_setting_range('peak_outflow_height_m')} m (default: CONFIG's, "
+                             f"else 75)")
     parser.add_argument("--turbulence", choices=("none", "light", "moderate", "severe"),
                         help="Dryden turbulence of MIL-F-8785C at this intensity, from its own "
                              "noise stream (default: CONFIG's, else none)")
@@ -67,8 +75,8 @@ def register(subparsers) -> None:
                              "(default 0: "
                              "the same pilot every time; give another N for another pilot)")
     parser.add_argument("--dt", type=finite_float, metavar="S",
-                        help="time step, [0.0001, 0.1] s; must divide the 0.1 s noise period "
-                             "(default: the settings' time_step_s, 0.01 s)")
+                        help=f"time step, {_setting_range('time_step_s')} s; must divide the "
+                             f"0.1 s noise period (default: the settings' time_step_s, 0.01 s)")
     parser.add_argument("--json", action="store_true", help="print one JSON object")
     parser.add_argument("--plot", type=plot_file, metavar="FILE",
                         help="write altitude/airspeed/pitch plots")
@@ -148,10 +156,11 @@ def _settings(args, config):
 
     changes = {}
     if args.dt is not None:
-        changes["time_step_s"] = bounded("--dt", args.dt, 1e-4, 0.1)
+        changes["time_step_s"] = bounded("--dt", args.dt, *SETTING_RANGES["time_step_s"])
     if args.peak_outflow_height is not None:
         changes["peak_outflow_height_m"] = bounded("--peak-outflow-height",
-                                                   args.peak_outflow_height, 10.0, 1000.0)
+                                                   args.peak_outflow_height,
+                                                   *SETTING_RANGES["peak_outflow_height_m"])
     if args.microburst_model is not None:
         changes["microburst_model"] = args.microburst_model
     if args.match is not None:
