@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from scipy import stats
 
-from windshear.analyses.qmc_gain import block_estimates
+from windshear.analyses.qmc_gain import block_estimates, paired_block_estimates
 from windshear.montecarlo.statistics import replicate_ratio_interval, variance_ratio
 from windshear.study.config import ConfigError, config_from_dict
 from windshear.study.qmc import qmc_uniforms, scrambled_block
@@ -99,6 +99,18 @@ def test_block_estimates_by_hand():
     np.testing.assert_allclose(blocks["p_crash"], [0.5, 0.0])
     np.testing.assert_allclose(blocks["p_h_min_below_40m"], [1.0, 0.0])
     np.testing.assert_allclose(blocks["h_min_median_m"], [0.0, 50.0])
+
+
+def test_paired_block_estimates_by_hand():
+    # two cases on samples 0-3: A crashes on 0 and 3, B on 1; sample 2 escaped only in A
+    crashed = np.array([True, False, False, True, False, True, False, False])
+    table = {"sample": np.array([0, 1, 2, 3, 0, 1, 2, 3]),
+             "escaped": np.array([True, True, True, True, True, True, False, True]),
+             "status": np.array(["ok"] * 8), "crashed": crashed,
+             "loss_of_control": np.zeros(8, bool), "h_min_m": np.zeros(8)}
+    a, b = np.arange(8) < 4, np.arange(8) >= 4
+    # block 0: samples 0, 1 (1 - 0 and 0 - 1: mean 0); block 1: sample 3 only (1 - 0)
+    np.testing.assert_allclose(paired_block_estimates(table, a, b, 2), [0.0, 1.0])
 
 
 @pytest.mark.slow

@@ -17,10 +17,14 @@ from windshear.study.analysis_result import AnalysisResult
 from windshear.study.plan import StudyFolderError
 from windshear.study.run_options import RunOptions
 
-__all__ = ["RESULT_FILE", "ConclusionsResult", "study_frames", "run_conclusions"]
+__all__ = ["RESULT_FILE", "Fig11Error", "ConclusionsResult", "study_frames", "run_conclusions"]
 
 RESULT_FILE = "conclusions.json"
 """What ``mc conclusions --out DIR`` writes into DIR."""
+
+
+class Fig11Error(RuntimeError):
+    """Fig. 11 could not be flown for some folders (after the executor's retries)."""
 
 
 class ConclusionsResult(AnalysisResult):
@@ -100,7 +104,7 @@ def _fig11(frames: dict, options: RunOptions, noise_count: int) -> dict:
                 failures.append(f"{task.name}: {error.strip().splitlines()[-1]}")
             result[task.name] = counts
     if failures:
-        raise RuntimeError(f"Fig. 11 could not be flown for {'; '.join(failures)}")
+        raise Fig11Error(f"Fig. 11 could not be flown for {'; '.join(failures)}")
     return {name: result[name] for name in frames}
 
 
@@ -134,6 +138,8 @@ def run_conclusions(folders, out=None, *, options: RunOptions | None = None,
         A confidence or margin out of its range (before anything is read).
     PoolingError
         Folders that cannot be pooled (another configuration or model), before any flight.
+    Fig11Error
+        If Fig. 11 could not be flown for a folder.
     """
     from windshear.analyses.conclusion_report import check_folders
     from windshear.analyses.pooling import check_poolable

@@ -122,15 +122,15 @@ def paired_block_estimates(table: dict, mask_a, mask_b, points: int) -> np.ndarr
     """
     def by_sample(mask):
         index = escapes(table, mask)
-        return dict(zip(np.asarray(table["sample"])[index].astype(int), lost(table, index)))
+        return np.asarray(table["sample"])[index].astype(int), lost(table, index)
 
-    a, b = by_sample(mask_a), by_sample(mask_b)
-    both = sorted(set(a) & set(b))
+    samples_a, lost_a = by_sample(mask_a)
+    samples_b, lost_b = by_sample(mask_b)
+    both, in_a, in_b = np.intersect1d(samples_a, samples_b, return_indices=True)
     blocks = int(np.max(np.asarray(table["sample"])[mask_a])) // points + 1
-    sums, counts = np.zeros(blocks), np.zeros(blocks)
-    for sample in both:
-        sums[sample // points] += float(a[sample]) - float(b[sample])
-        counts[sample // points] += 1
+    differences = lost_a[in_a].astype(float) - lost_b[in_b]
+    sums = np.bincount(both // points, weights=differences, minlength=blocks)
+    counts = np.bincount(both // points, minlength=blocks)
     with np.errstate(invalid="ignore", divide="ignore"):
         return np.where(counts > 0, sums / counts, math.nan)
 

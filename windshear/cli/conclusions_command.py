@@ -57,7 +57,7 @@ def register(sub) -> None:
 
 def conclusions_handler(args) -> int:
     from windshear.analyses.conclusion_report import text_report
-    from windshear.analyses.conclusions_study import run_conclusions
+    from windshear.analyses.conclusions_study import Fig11Error, run_conclusions
     from windshear.analyses.pooling import PoolingError
     from windshear.study.run_options import RunOptions
 
@@ -72,7 +72,7 @@ def conclusions_handler(args) -> int:
         result = run_conclusions(args.dirs, args.out, options=options,
                                  confidence=args.confidence, margin=args.margin,
                                  fig11_noise_count=args.fig11_seeds)
-    except (PoolingError, RuntimeError) as error:
+    except (PoolingError, Fig11Error) as error:
         raise UserError(str(error)) from None
     finally:
         executor.close()
