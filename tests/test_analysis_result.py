@@ -31,6 +31,7 @@ def test_a_result_writes_again_what_its_analysis_wrote(result_class, stored, tmp
     result = result_class(json.loads(stored.read_text()))
     written = result.write(tmp_path)
     assert [p.name for p in written] == result.file_names() and result.folder == tmp_path
+    assert set(result.file_names()) <= set(result_class.files)  # claimed before its run
     # the same content (the stored calibration.json was indented by another writer)
     assert json.loads((tmp_path / result.json_name).read_text()) == json.loads(stored.read_text())
     for name in result.text_files():

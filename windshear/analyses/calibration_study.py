@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import sys
 from dataclasses import dataclass
-from pathlib import Path
 
 from windshear.analyses.calibration import (
     REFERENCE_GAINS,
@@ -173,6 +172,7 @@ class CalibrationResult(AnalysisResult):
 
     kind = "calibration"
     json_name = "calibration.json"
+    files = ("calibration.json", "hold_gain_posterior.png")
 
     def _figures(self) -> dict:
         return {"hold_gain_posterior.png": lambda: draw_gain_posterior(self)}
@@ -209,7 +209,6 @@ def run_calibration(config: StudyConfig, out=None, *, options: RunOptions | None
     from windshear.analyses.calibration_tasks import TaskFolder
     from windshear.guidance.hold_margins import margin_table
     from windshear.study.fingerprint import provenance
-    from windshear.study.owned_files import claim_role, refuse_foreign
 
     options = options or RunOptions()
     seeds = [int(s) for s in seeds]
@@ -217,9 +216,7 @@ def run_calibration(config: StudyConfig, out=None, *, options: RunOptions | None
         raise ValueError("seeds: each must differ (they are pooled as independent evidence)")
     candidates = grid(grid_pi, grid_d)
     if out is not None:
-        refuse_foreign(Path(out) / name for name in ("calibration.json",
-                                                     "hold_gain_posterior.png"))
-        claim_role(out, "calibration")
+        CalibrationResult.claim(out)
     kept = TaskFolder(out, options.resume) if out is not None else None
     tasks = [CalibrationTask(config, seed, config.samples, candidate, noise_count,
                              options.backend, options.threads_per_process)

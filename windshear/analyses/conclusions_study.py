@@ -42,6 +42,7 @@ class ConclusionsResult(AnalysisResult):
 
     kind = "conclusions"
     json_name = RESULT_FILE
+    files = (RESULT_FILE, "conclusions.md")
 
     def _tables(self) -> dict:
         from windshear.analyses.conclusion_report import markdown_summary
@@ -152,10 +153,7 @@ def run_conclusions(folders, out=None, *, options: RunOptions | None = None,
     frames = study_frames(folders)
     check_poolable({name: frame.attrs.get("windshear", {}) for name, frame in frames.items()})
     if out is not None:
-        from windshear.study.owned_files import claim_role, refuse_foreign
-
-        refuse_foreign([Path(out) / RESULT_FILE, Path(out) / "conclusions.md"])
-        claim_role(out, "conclusions")
+        ConclusionsResult.claim(out)
     fig11 = _fig11(frames, options, fig11_noise_count) if fig11_noise_count else None
     result = ConclusionsResult(check_folders(frames, confidence, margin, fig11))
     if out is not None:

@@ -36,7 +36,6 @@ from windshear.montecarlo.statistics import clopper_pearson
 from windshear.study.analysis_result import AnalysisResult
 from windshear.study.config import ConfigError, StudyConfig
 from windshear.study.fingerprint import provenance
-from windshear.study.owned_files import claim_role, refuse_foreign
 from windshear.study.plan import StudyFolderError
 from windshear.study.run_options import RunOptions
 
@@ -299,6 +298,7 @@ class DesignResult(AnalysisResult):
 
     kind = "design"
     json_name = "design.json"
+    files = ("design.json", "design.png")
     dpi = 120
 
     def _figures(self) -> dict:
@@ -340,8 +340,7 @@ def run_design(config: StudyConfig, out_dir, *, options: RunOptions | None = Non
                           "sampling = \"mc\"")
     options = options or RunOptions()
     out_dir = Path(out_dir)
-    refuse_foreign([out_dir / "design.json", out_dir / "design.png"])
-    claim_role(out_dir, "design")
+    DesignResult.claim(out_dir)
     candidates = out_dir / "candidates"
     if not options.resume and candidates.exists() and any(candidates.iterdir()):
         raise StudyFolderError(f"{out_dir} already holds a design: add --resume to continue it, "

@@ -38,6 +38,7 @@ class RareResult(AnalysisResult):
 
     kind = "rare"
     json_name = RESULT_FILE
+    files = (RESULT_FILE,)
 
     def __init__(self, content: dict, config: StudyConfig | None = None, folder=None):
         super().__init__(content, folder)
@@ -134,14 +135,11 @@ class RareResult(AnalysisResult):
 
 def _kept(out, plan: dict, resume: bool) -> tuple:
     """The repetitions an earlier run kept in ``out`` (``resume``), its folder claimed."""
-    from windshear.study.owned_files import claim_role, refuse_foreign
-
     if out is None:
         if resume:
             raise ValueError("resume needs a folder: the one whose repetitions it continues")
         return [], []
-    refuse_foreign([Path(out) / RESULT_FILE])
-    claim_role(out, "rare")
+    RareResult.claim(out)
     return kept_repetitions(out, plan, resume)
 
 

@@ -36,7 +36,6 @@ from windshear.study.analysis_result import AnalysisResult
 from windshear.study.config import StudyConfig
 from windshear.study.files import csv_text
 from windshear.study.fingerprint import provenance
-from windshear.study.owned_files import claim_role, refuse_foreign
 from windshear.study.run_options import RunOptions
 
 __all__ = [
@@ -310,6 +309,8 @@ class RobustnessResult(AnalysisResult):
 
     kind = "robustness"
     json_name = "robustness.json"
+    files = ("robustness.json", "pairs.csv", "robustness.md",
+             *(robustness_figure_name(pilot) for pilot in (True, False)))
 
     def _tables(self) -> dict:
         return {"pairs.csv": csv_text(pair_rows(self["variants"]), PAIR_COLUMNS),
@@ -346,9 +347,7 @@ def run_robustness(config: StudyConfig, out_dir, *, options: RunOptions | None =
         the conclusions across variants.
     """
     out_dir = Path(out_dir)
-    refuse_foreign(out_dir / name for name in ("robustness.json", "pairs.csv", "robustness.md",
-                                               "robustness_pilot.png", "robustness_no_pilot.png"))
-    claim_role(out_dir, "robustness")
+    RobustnessResult.claim(out_dir)
     with (options or RunOptions()).study_arguments() as arguments:
         runs = run_variants(robustness_variants(config, names), out_dir, confidence, **arguments)
     results = [_variant_result(config, run, confidence) for run in runs]

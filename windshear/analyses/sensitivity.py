@@ -39,7 +39,7 @@ from windshear.montecarlo.results import iter_case_tables
 from windshear.study.analysis_result import AnalysisResult
 from windshear.study.files import csv_text
 from windshear.study.fingerprint import provenance
-from windshear.study.owned_files import claim_role, owned_writer, refuse_foreign
+from windshear.study.owned_files import owned_writer
 from windshear.study.run_options import RunOptions
 
 __all__ = [
@@ -363,6 +363,7 @@ class SensitivityResult(AnalysisResult):
 
     kind = "sensitivity"
     json_name = "sensitivity.json"
+    files = ("design.csv", "indices.csv", "sensitivity.json", "sensitivity.png")
 
     def _tables(self) -> dict:
         return {"indices.csv": csv_text(index_rows(self["cases"]), INDEX_COLUMNS)}
@@ -412,9 +413,7 @@ def run_sensitivity(config, out_dir, *, options: RunOptions | None = None,
     if design is None:
         design = SensitivityDesign(method, base_samples, study_factors(config), config.seed)
     out_dir = Path(out_dir)
-    refuse_foreign(out_dir / name for name in ("design.csv", "indices.csv", "sensitivity.json",
-                                               "sensitivity.png"))
-    claim_role(out_dir, "sensitivity")
+    SensitivityResult.claim(out_dir)
     with (options or RunOptions()).study_arguments() as arguments:
         metadata = run_design_study(config, design, out_dir, **arguments)
     write_design_csv(design, out_dir / "design.csv")

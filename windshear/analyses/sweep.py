@@ -22,7 +22,6 @@ from windshear.study.analysis_result import AnalysisResult
 from windshear.study.config import StudyConfig
 from windshear.study.files import csv_text
 from windshear.study.fingerprint import provenance
-from windshear.study.owned_files import claim_role, refuse_foreign
 from windshear.study.run_options import RunOptions
 
 __all__ = ["SWEEP_COLUMNS", "SweepResult", "sweep_variants", "run_sweep", "best_variants",
@@ -77,6 +76,7 @@ class SweepResult(AnalysisResult):
 
     kind = "sweep"
     json_name = "sweep.json"
+    files = ("sweep.json", "sweep.csv", "sweep.png")
 
     def _tables(self) -> dict:
         return {"sweep.csv": csv_text(sweep_rows(self["variants"]), SWEEP_COLUMNS)}
@@ -107,8 +107,7 @@ def run_sweep(config: StudyConfig, out_dir, *, options: RunOptions | None = None
         The content of sweep.json (the axes, and per variant its values, folder and cases).
     """
     out_dir = Path(out_dir)
-    refuse_foreign(out_dir / name for name in ("sweep.json", "sweep.csv", "sweep.png"))
-    claim_role(out_dir, "sweep")
+    SweepResult.claim(out_dir)
     variants = sweep_variants(config)
     with (options or RunOptions()).study_arguments() as arguments:
         runs = run_variants([(f"variant_{k:02d}", variant["config"])

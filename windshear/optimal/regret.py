@@ -36,7 +36,6 @@ from windshear.study.files import atomic_write_text, csv_text
 from windshear.study.fingerprint import provenance
 from windshear.study.folder_lock import folder_lock
 from windshear.study.interrupt import deferred_interrupt
-from windshear.study.owned_files import claim_role, refuse_foreign
 from windshear.study.plan import claim_folder, read_json_object
 from windshear.study.progress import Progress
 from windshear.study.run_options import RunOptions
@@ -245,6 +244,7 @@ class RegretResult(AnalysisResult):
 
     kind = "regret"
     json_name = "metadata.json"
+    files = ("regret.csv", "metadata.json", "regret.png")
     dpi = 120
 
     def __init__(self, content: dict, rows: list, names=STRATEGY_NAMES, folder=None):
@@ -308,8 +308,7 @@ def _regret_study_in_folder(config: StudyConfig, samples: int, out_dir, h_c: flo
                             intervals: int, progress: bool, executor, resume: bool):
     """:func:`run_regret_study` with the folder's lock held."""
     out = Path(out_dir)
-    refuse_foreign(out / name for name in ("regret.csv", "metadata.json", "regret.png"))
-    claim_role(out, "regret")
+    RegretResult.claim(out)
     folder = out / "encounters"
     # resuming continues only the same study: same seed, h_c, mesh, version
     claim_folder(folder, {"windshear_version": windshear.__version__, "seed": config.seed,

@@ -34,6 +34,9 @@ class AnalysisResult(dict):
         The analysis, also its folder's role (:data:`windshear.study.owned_files.ROLES`).
     json_name : str or None
         Its JSON file.
+    files : tuple of str
+        Every file the analysis may write into its folder (checked by :meth:`claim` before
+        anything runs, and by :meth:`write`).
     dpi : int
         Resolution of its PNG figures.
     folder : pathlib.Path or None
@@ -47,11 +50,27 @@ class AnalysisResult(dict):
 
     kind = "analysis"
     json_name: str | None = None
+    files: tuple = ()
     dpi = 130
 
     def __init__(self, content: dict, folder=None):
         super().__init__(content)
         self.folder = None if folder is None else Path(folder)
+
+    @classmethod
+    def claim(cls, folder) -> None:
+        """Claim ``folder`` for this analysis before anything runs: refuse a folder of another
+        role, or one holding a file of :attr:`files` that windshear did not write.
+
+        Parameters
+        ----------
+        folder : str or pathlib.Path
+            The analysis's folder.
+        """
+        from windshear.study.owned_files import claim_role, refuse_foreign
+
+        refuse_foreign(Path(folder) / name for name in cls.files)
+        claim_role(folder, cls.kind)
 
     def _figures(self) -> dict:
         """``{file name: function drawing it}``: a subclass's figures (none here)."""
@@ -155,9 +174,6 @@ class AnalysisResult(dict):
             The files written.
         """
         from windshear.study.owned_files import (
-            ROLES,
-            claim_role,
-            refuse_foreign,
             save_owned_figure,
             write_owned_json,
             write_owned_text,
@@ -167,9 +183,11 @@ class AnalysisResult(dict):
         folder = Path(folder) if folder is not None else self.folder
         if folder is None:
             raise ValueError(f"{self.kind} result: give the folder to write into")
-        refuse_foreign(folder / name for name in self.file_names())
-        if self.kind in ROLES:
-            claim_role(folder, self.kind)
+        undeclared = sorted(set(self.file_names()) - set(self.files))
+        if undeclared:  # a subclass's files must be claimable before its analysis runs
+            raise ValueError(f"{type(self).__name__} writes {', '.join(undeclared)}, not in its "
+                             f"files")
+        self.claim(folder)
         folder.mkdir(parents=True, exist_ok=True)
         written = []
         if self.json_name:
