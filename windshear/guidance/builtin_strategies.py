@@ -22,7 +22,7 @@ import math
 
 import casadi as ca
 
-from windshear.guidance.escape_api import EscapeStrategy, PilotView, StrategyParameter
+from windshear.guidance.escape_api import EscapeStrategy, PilotView, StrategyParameter, si_name
 from windshear.guidance.settings import SETTING_RANGES, GuidanceSettings
 
 __all__ = ["PAPER_REFERENCE", "settings_parameter", "PitchGuidance", "DiveGuidance",
@@ -48,8 +48,8 @@ def settings_parameter(name: str, description: str) -> StrategyParameter:
     StrategyParameter
         Declared ``in_settings``.
     """
-    degrees = name.endswith("_deg")
-    field = name.removesuffix("_deg") + "_rad" if degrees else name
+    field = si_name(name)
+    degrees = field != name
     def shown(value):  # in degrees to 9 decimals: -15 deg is -15, not -14.999999999999998
         return round(math.degrees(value), 9) if degrees else value
 

@@ -24,7 +24,8 @@ import math
 import re
 from dataclasses import dataclass, field
 
-__all__ = ["OBSERVED_SIGNALS", "NAME_PATTERN", "StrategyParameter", "PilotView", "EscapeStrategy"]
+__all__ = ["OBSERVED_SIGNALS", "NAME_PATTERN", "si_name", "StrategyParameter", "PilotView",
+           "EscapeStrategy"]
 
 OBSERVED_SIGNALS = ("pitch", "altitude")
 """The signals a strategy's pilot may watch: the observation noise of Table 1 falls on it
@@ -36,6 +37,22 @@ underscores (a parameter), starting with a letter."""
 
 _PARAMETER_PATTERN = re.compile(r"^[a-z][a-z0-9_]{0,59}$")
 _DEGREES = re.compile(r"_deg(?=_|$)")
+
+
+def si_name(name: str) -> str:
+    """The name a value in degrees is read under in radians (``_deg`` becomes ``_rad``); any
+    other name unchanged.
+
+    Parameters
+    ----------
+    name : str
+        A parameter's name with its unit suffix.
+
+    Returns
+    -------
+    str
+    """
+    return _DEGREES.sub("_rad", name, count=1)
 
 
 @dataclass(frozen=True)
@@ -112,7 +129,7 @@ class StrategyParameter:
     @property
     def si_name(self) -> str:
         """The name the strategy reads the value under (``_deg`` becomes ``_rad``)."""
-        return _DEGREES.sub("_rad", self.name, count=1)
+        return si_name(self.name)
 
     def to_si(self, value: float) -> float:
         """The value in SI (radians for a ``_deg`` parameter).
