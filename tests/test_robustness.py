@@ -189,3 +189,19 @@ def test_the_documented_example_is_the_paper_study_under_its_variants():
     assert models["vicroy_downdraft"] == "vicroy" and models["gamma_pilots"] == "paper"
     saved = json.loads((root / "docs" / "data" / "robustness" / "robustness.json").read_text())
     assert [v["variant"] for v in saved["variants"]] == ["base", *example.robustness]
+
+
+@pytest.mark.slow
+def test_an_rqmc_robustness_study_decides_by_the_t_interval_over_scramblings(tmp_path):
+    """docs/precision.md: under sampling = "rqmc" the robustness pairs use the t interval over
+    the scramblings, with no McNemar test; the study runs, writes its tables and figures."""
+    raw = {"study": {"samples": 16, "seed": 3, "strategies": ["pitch", "dive"],
+                     "commanded_altitudes_m": [40], "pilot": [True, False],
+                     "sampling": "rqmc", "scramblings": 8},
+           "robustness": {"variants": {"ob": {"microburst": {"model": "oseguera-bowles"}}}}}
+    summary = run_robustness(config_from_dict(raw), tmp_path / "r",
+                             options=RunOptions(backend="vm", progress=False, threads=1))
+    rows = [row for variant in summary["variants"] for row in variant["pairs"]
+            + variant["pilot_effects"]]
+    assert rows and all(row["mcnemar_p"] is None for row in rows)
+    assert (tmp_path / "r" / "pairs.csv").exists() and (tmp_path / "r" / "robustness.md").exists()
