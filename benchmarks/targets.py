@@ -166,43 +166,56 @@ def rows(full: bool) -> list[dict]:
 
 
 RARE = ROOT / "docs" / "data" / "rare"
-RARE_CASE = ["mc", "rare", str(ROOT / "examples" / "rare_microbursts.toml"), "--strategy", "dive",
-             "--hc", "40", "--method", "importance", "--samples-per-level", "1000",
-             "--repeat", "4", "--quiet", "--json"]
-"""Issue 36's first target: dive guidance at 40 m without the pilot in weak microbursts."""
+RARE_CASES = {
+    "weak": ["mc", "rare", str(ROOT / "examples" / "rare_microbursts.toml"), "--strategy", "dive",
+             "--hc", "40", "--method", "design-point", "--samples-per-level", "2000",
+             "--repeat", "4", "--quiet", "--json"],
+    "weaker": ["mc", "rare", str(ROOT / "examples" / "rarer_microbursts.toml"), "--strategy",
+               "dive", "--hc", "40", "--method", "design-point", "--samples-per-level", "2000",
+               "--repeat", "4", "--quiet", "--json"]}
+"""Issue 36's targets: dive guidance at 40 m without the pilot in weak microbursts (about 2e-4)
+and in weaker ones (about 1e-6), by importance sampling at the design point."""
+RARE_STORED = {"weak": "rare_dive_design_point.json",
+               "weaker": "rarer_dive_design_point_partial.json"}
+"""Each case's stored design-point run (the weaker one stopped, its repetitions kept)."""
 
 
-def rare_estimate(full: bool) -> tuple:
-    """The importance-sampling estimate of :data:`RARE_CASE`: flown now with ``full`` (about
-    80,000 runs at most, some 10 min on 2 cores), else the stored one."""
+def rare_estimate(case: str, full: bool) -> tuple:
+    """The design-point estimate of a case of :data:`RARE_CASES`: flown now with ``full``
+    (about 20,000 runs, some 3 min on 2 cores), else the stored one."""
     if not full:
-        return json.loads((RARE / "rare_dive_importance.json").read_text()), "stored"
+        return json.loads((RARE / RARE_STORED[case]).read_text()), "stored"
     with tempfile.TemporaryDirectory() as folder:
-        subprocess.run([sys.executable, "-m", "windshear", *RARE_CASE, "--out", folder],
+        subprocess.run([sys.executable, "-m", "windshear", *RARE_CASES[case], "--out", folder],
                        stdout=subprocess.DEVNULL, check=False)
         return json.loads((Path(folder) / "rare.json").read_text()), "measured"
 
 
 def rare_rows(add, full: bool) -> None:
-    """Issue 36's targets for ``mc rare --method importance``, each met or not."""
-    subset = json.loads((RARE / "rare_dive.json").read_text())["mean"]
-    low, high = subset["ci"]
-    estimate, how = rare_estimate(full)
+    """Issue 36's targets for ``mc rare --method design-point``, each met or not."""
+    from windshear.analyses.rare_method_tables import agreement
+
+    subset = json.loads((RARE / "rare_dive.json").read_text())
+    low, high = subset["mean"]["ci"]
+    estimate, how = rare_estimate("weak", full)
     mean, usable = estimate["mean"], estimate["usable"]
-    finished = estimate["repetitions"]
-    runs = max((r["runs"] for r in finished), default=None)
     inside = usable and low <= mean["p"] <= high
-    add("mc rare --method importance, dive 40 m, weak microbursts: estimate", mean["p"], "",
+    add("mc rare --method design-point, dive 40 m, weak microbursts: estimate", mean["p"], "",
         f"inside subset simulation's [{low:.3g}, {high:.3g}]", inside,
-        f"({how}; {'usable' if usable else 'not usable: ' + '; '.join(estimate['unusable_because'])})")
-    cov = max((r["cov"] for r in finished), default=None)
-    add("  its CoV per repetition", cov, "", "<= 0.1", usable and cov is not None and cov <= 0.1,
+        f"({how}; agreement z = {agreement(estimate, subset)['z']:.2f})")
+    add("  the CoV of its mean", mean["cov"], "", "<= 0.1", usable and mean["cov"] <= 0.1,
         f"({how})")
-    add("  its runs per repetition (plain Monte Carlo: about 490,000)", runs, "",
-        "<= 20,000 (25x fewer)", usable and runs is not None and runs <= 20_000, f"({how})")
-    add("a case near 1e-6: CoV <= 0.2 in <= 50,000 runs, agreeing with subset simulation", None,
-        "", "met", None, "no such case is stated yet")
-    add("the same case with the pilot, its noise share stated", None, "", "met", None,
+    plain = estimate["plain_mc_runs_same_cov"]
+    add(f"  its runs, everything included (plain Monte Carlo: {plain:,.0f})", estimate["runs"],
+        "", "<= 20,000 and 25x fewer",
+        usable and estimate["runs"] <= 20_000 and plain >= 25 * estimate["runs"], f"({how})")
+    weaker, how = rare_estimate("weaker", full)
+    stalled = len(weaker["failed_repetitions"])
+    met = bool(weaker.get("usable")) and weaker["mean"]["cov"] <= 0.2 and weaker["runs"] <= 50_000
+    add("a case near 1e-6 (examples/rarer_microbursts.toml): CoV <= 0.2 in <= 50,000 runs, "
+        "agreeing with subset simulation", weaker.get("mean", {}).get("p"), "", "met", met,
+        f"({how}; {stalled} repetition(s) stalled; subset simulation's estimate not stored)")
+    add("the weak case with the pilot, its noise share stated", None, "", "met", None,
         "not measured")
 
 

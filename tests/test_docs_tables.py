@@ -576,3 +576,34 @@ def test_the_likeliest_loss_beside_its_optimal_escape_is_todays_model():
         stored["optimal_escape"]["h_min_m"], abs=1e-6)
     # the loss is a touchdown within every landing limit, counted as a crash after the alarm
     assert stored["ground_contact"]["limits_broken"] == [] and stored["outcome"] == "crashed"
+
+
+def test_the_rare_method_comparison_is_the_stored_runs_of_todays_model():
+    from windshear.analyses.rare_method_tables import (
+        agreement_text,
+        design_point_text,
+        partial_outcome_text,
+        rare_methods_markdown,
+    )
+    from windshear.study.fingerprint import model_fingerprint
+
+    page = _page("precision.md")
+    flat = " ".join(page.split())
+    subset, design = _data("rare", "rare_dive.json"), _data("rare", "rare_dive_design_point.json")
+    assert subset["model_fingerprint"] == design["model_fingerprint"] == model_fingerprint()
+    assert (subset["method"], design["method"]) == ("subset", "design-point")
+    assert subset["usable"] and design["usable"]
+    for key in ("configuration", "h_c_m", "pilot", "strategy"):
+        assert design[key] == subset[key], key
+    label = "weak microbursts (mean 0.5)"
+    assert rare_methods_markdown([(label, subset), (label, design)]) in page
+    assert agreement_text(design, subset) in flat and design_point_text(design) in flat
+    # issue 36's first target, as benchmarks/targets.py checks it
+    assert design["runs"] <= 20_000 and design["mean"]["cov"] <= 0.1
+    assert design["plain_mc_runs_same_cov"] >= 25 * design["runs"]
+    assert subset["mean"]["ci"][0] <= design["mean"]["p"] <= subset["mean"]["ci"][1]
+    # the case near 1e-6: stopped, its repetitions as they ended
+    partial = _data("rare", "rarer_dive_design_point_partial.json")
+    assert partial["plan"]["model_fingerprint"] == model_fingerprint()
+    assert partial["plan"]["method"] == "design-point" and partial["partial"]
+    assert partial_outcome_text(partial) in flat

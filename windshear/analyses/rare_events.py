@@ -143,6 +143,12 @@ class CrashLimitState:
                        "n_lost_without_alarm": 0}
         self._nearest_loss = None
 
+    @property
+    def inert_coordinates(self) -> tuple:
+        """The standard-space coordinates no run depends on: the pilot's five without the
+        pilot (tuple of int)."""
+        return () if self.pilot_on else tuple(range(5, DIMENSION))
+
     def samples(self, z) -> list[dict]:
         """The encounters of the standard-normal points z (n, 10).
 
@@ -212,7 +218,23 @@ class CrashLimitState:
         """
         if self._nearest_loss is None:
             return None
-        z = self._nearest_loss
+        return self.encounter(self._nearest_loss)
+
+    def encounter(self, z) -> dict:
+        """A point of the standard space with its encounter in physical units.
+
+        Parameters
+        ----------
+        z : array_like (10,)
+            The point.
+
+        Returns
+        -------
+        dict
+            ``z``, ``distance`` (from the origin), ``microburst`` (f_r, f_h, D_m, x_c_m, y_c_m)
+            and ``pilot`` (Table 1's names and units).
+        """
+        z = np.asarray(z, dtype=float)
         (sample,) = self.samples(z[None, :])
         return {"z": [float(v) for v in z], "distance": float(np.sqrt(z @ z)),
                 "microburst": dict(zip(PARAMETER_NAMES, (float(v) for v in sample["microburst"]))),
@@ -457,8 +479,9 @@ def estimator(method: str):
     Returns
     -------
     callable
-        :func:`subset_simulation` or
-        :func:`windshear.analyses.rare_importance.importance_sampling`.
+        :func:`subset_simulation`,
+        :func:`windshear.analyses.rare_importance.importance_sampling` or
+        :func:`windshear.analyses.rare_design_point.design_point_sampling`.
     """
     if method == "subset":
         return subset_simulation
@@ -466,6 +489,10 @@ def estimator(method: str):
         from windshear.analyses.rare_importance import importance_sampling
 
         return importance_sampling
+    if method == "design-point":
+        from windshear.analyses.rare_design_point import design_point_sampling
+
+        return design_point_sampling
     raise ValueError(f"method = {method!r}; allowed: {', '.join(METHODS)}")
 
 
@@ -510,8 +537,9 @@ def rare_crash_probability(config: StudyConfig, strategy, h_c: float, pilot_on: 
         Repetitions finished and failed by an earlier, interrupted call with the same
         arguments (``--resume``): their seeds are not flown again.
     method : str
-        ``"subset"`` (subset simulation) or ``"importance"`` (cross-entropy importance
-        sampling), :data:`METHODS`.
+        ``"subset"`` (subset simulation), ``"importance"`` (cross-entropy importance
+        sampling) or ``"design-point"`` (importance sampling at the design point),
+        :data:`METHODS`.
 
     Returns
     -------

@@ -3,9 +3,36 @@ lists them without loading the model)."""
 
 from __future__ import annotations
 
-__all__ = ["METHODS"]
+__all__ = ["METHODS", "runs_per_repetition"]
 
 METHODS = {"subset": "subset simulation (OpenTURNS SubsetSampling)",
            "importance": "cross-entropy importance sampling (OpenTURNS "
-                         "StandardSpaceCrossEntropyImportanceSampling)"}
+                         "StandardSpaceCrossEntropyImportanceSampling)",
+           "design-point": "importance sampling centred on the design point (OpenTURNS "
+                           "ImportanceSamplingExperiment; the design point found by a "
+                           "cross-entropy search)"}
 """Each method's name and what the result calls it."""
+
+
+def runs_per_repetition(method: str, samples_per_level: int) -> tuple:
+    """(fewest, most) runs one repetition takes for a probability of 1e-2 to 1e-6.
+
+    Subset simulation and cross-entropy steps take about log10(1 / p) levels of N; the
+    design-point method a search of 2 to 6 levels of 500, 9 bisection runs and N around the
+    design point.
+
+    Parameters
+    ----------
+    method : str
+        A key of :data:`METHODS`.
+    samples_per_level : int
+        N.
+
+    Returns
+    -------
+    tuple of int
+        The range.
+    """
+    if method == "design-point":
+        return 2 * 500 + 9 + samples_per_level, 6 * 500 + 9 + samples_per_level
+    return 2 * samples_per_level, 6 * samples_per_level

@@ -150,9 +150,8 @@ def _status(options: RunOptions, repeat: int, samples_per_level: int):
 
     def progress(repetition, runs):
         # the number of levels is not known in advance: runs so far, per repetition
-        levels = runs // samples_per_level
-        status.update(f"windshear mc rare: repetition {repetition + 1}/{repeat}: {runs} runs "
-                      f"({levels} levels)", key=(repetition, levels))
+        status.update(f"windshear mc rare: repetition {repetition + 1}/{repeat}: {runs} runs",
+                      key=(repetition, runs // samples_per_level))
 
     return status, progress
 

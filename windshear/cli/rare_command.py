@@ -7,7 +7,7 @@ import math
 import sys
 from pathlib import Path
 
-from windshear.analyses.rare_methods import METHODS
+from windshear.analyses.rare_methods import METHODS, runs_per_repetition
 from windshear.cli.common import (
     SEED,
     UserError,
@@ -52,12 +52,14 @@ def register(sub) -> None:
                            "sampled inputs (default none)")
     rare.add_argument("--method", choices=tuple(METHODS), default="subset",
                       help="subset: subset simulation; importance: cross-entropy importance "
-                           "sampling toward the likeliest loss (docs/precision.md; default "
-                           "subset)")
+                           "sampling toward the likeliest loss; design-point: importance "
+                           "sampling centred on the design point a short subset simulation "
+                           "finds (docs/precision.md; default subset)")
     rare.add_argument("--samples-per-level", type=integer_in(100, 1_000_000), default=1000,
                       metavar="N", help="runs per subset level or per importance-sampling "
-                                        "step, 100 to 10^6 (at least 10 Markov chains or 10 "
-                                        "worst points per level; default 1000)")
+                                        "step, or (design-point) around the design point, "
+                                        "100 to 10^6 (at least 10 Markov chains or 10 worst "
+                                        "points per level; default 1000)")
     add_seed_argument(rare)
     rare.add_argument("--first-repetition", type=SEED, default=0, metavar="R",
                       help="OpenTURNS seed and study noise sample of the first repetition, 0 to "
@@ -145,18 +147,18 @@ def _kept(config, strategy, args) -> tuple:
 
 def _print_size(args, done) -> None:
     """How many runs the command will fly, and how long that takes on this machine's kind."""
-    # the number of levels is the estimator's own: about log10(1 / p) at p0 = 0.1
     todo = args.repeat - sum(1 for r in done[0] + done[1]
                              if args.first_repetition <= r["seed"]
                              < args.first_repetition + args.repeat)
-    low, high = 2 * args.samples_per_level, 6 * args.samples_per_level
+    low, high = runs_per_repetition(args.method, args.samples_per_level)
     hours = todo * high / RUNS_PER_HOUR_TWO_CORES
     out = Path(args.out or ".") / "rare.json"
     kept = (f" ({args.repeat - todo} kept in {out} are not flown again)" if todo < args.repeat
             else "")
     print(f"{command_prefix(args)}: {todo} repetition(s) to fly{kept}, {args.samples_per_level:,} "
-          f"runs per level: {low:,} to {high:,} runs each for a probability of 1e-2 to 1e-6, up "
-          f"to {_duration(hours)} on 2 cores (a paper study's 21,000 runs take about 2.5 min)"
+          f"runs per level ({args.method}): {low:,} to {high:,} runs each for a probability of "
+          f"1e-2 to 1e-6, up to {_duration(hours)} on 2 cores (a paper study's 21,000 runs take "
+          f"about 2.5 min)"
           + ("; --out keeps each finished repetition" if out is not None else
              "; without --out nothing is kept if the run is stopped"), file=sys.stderr)
 
@@ -206,6 +208,19 @@ def _estimate(config, strategy, args):
             executor.close()
 
 
+def _stages(repetition: dict) -> str:
+    """What a repetition's estimator did, in its own terms."""
+    r = repetition
+    if "levels" in r:
+        return f"{r['levels']} levels"
+    if "design_point" in r:
+        return (f"{r['search_runs']} runs to find the design point at distance "
+                f"{r['design_point_distance']:.2f}, {r['samples_per_level']} around it "
+                f"({r['lost_share']:.0%} lost)")
+    return (f"{r['steps']} steps, toward the loss at distance {r['auxiliary_distance']:.2f} in "
+            f"the standard space")
+
+
 def _print_text(result) -> None:
     for r in result["repetitions"]:
         interval = (f"95 % [{r['ci'][0]:.2e}, {r['ci'][1]:.2e}] (lognormal "
@@ -213,8 +228,7 @@ def _print_text(result) -> None:
                     if math.isfinite(r["cov"]) and r["cov"] > 0 else "no interval (degenerate)")
         untrimmed = (f", {r['n_no_trim']} untrimmable starts (counted safe: P(lost and "
                      f"trimmable))" if r.get("n_no_trim") else "")
-        stages = (f"{r['levels']} levels" if "levels" in r else f"{r['steps']} steps, toward "
-                  f"the loss at distance {r['auxiliary_distance']:.2f} in the standard space")
+        stages = _stages(r)
         print(f"seed {r['seed']}: P = {r['p']:.3e}, CoV {r['cov']:.2f}, {interval}, "
               f"{stages}, {r['runs']} runs{untrimmed}")
     mean = result["mean"]

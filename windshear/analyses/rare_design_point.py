@@ -1,0 +1,255 @@
+"""P(crash) when it is small, by importance sampling around the likeliest loss (issue 36).
+
+Two stages, both in the standard normal space of the 10 microburst and pilot parameters that
+subset simulation uses (:mod:`windshear.analyses.rare_events`, whose limit state it shares):
+
+1. **The search for the design point** (the likeliest loss, FORM's design point): a subset
+   simulation with few runs per level (OpenTURNS' ``SubsetSampling``, 500 a level), run until its
+   last level is the loss region. Its Markov chains of the last level sample the standard
+   density given a loss; the mean of its losses (if lost, else the loss nearest the origin),
+   moved along its ray from the origin to the boundary by bisection (8 runs), is the design
+   point.
+   The search's own estimate is not used.
+2. **Importance sampling around it**: N independent points of the unit normal density centred
+   on the design point (OpenTURNS' ``ProbabilitySimulationAlgorithm`` with an
+   ``ImportanceSamplingExperiment``), each weighted by the ratio of the standard normal density
+   to it (Harbitz 1986; Melchers 1999, Sec. 3.5). The estimate is unbiased wherever the centre
+   lies (it is chosen from the search's points, which the N points are independent of); a poor
+   centre only widens the interval, which the weighted sample's variance and the t interval over
+   ``--repeat`` repetitions both show.
+
+Why this and not FORM or the cross-entropy method. h_min is flat where the alarm never fires
+and steps from the escapes (g > 0) to a loss (g <= -1), so FORM's gradient search meets zero
+gradients and a jump. The cross-entropy method needs no gradient but ranks points by g alone,
+and dive guidance in weak microbursts bottoms out on a floor near 20 m for every alarm above
+h_c: its worst tenth sits on that floor and it stalled there (``--method importance``,
+docs/precision.md), or its last density, fitted to one step's worst tenth, was narrower than the
+loss region and its estimate fell 2x below subset simulation's interval with a CoV that did not
+say so. Markov chains walk off the floor, and the unit covariance keeps the standard density's
+spread. A density fitted to the search's losses (an even mixture of it and the unit one) was
+tried: on the analytic limit state at 1e-6 its estimates spread 1.5x wider than the unit
+density's and more than its CoV said (tests/test_rare_design_point.py keeps the unit one's
+check).
+
+Without the pilot the five pilot coordinates change no run; the design point is put on their
+origin (the nominal density there, the best one for a coordinate nothing depends on).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from windshear.analyses.rare_events import DIMENSION, crash_event, estimate_record
+from windshear.analyses.rare_importance import QUANTILE_LEVEL, StalledError
+
+__all__ = ["SEARCH_PER_LEVEL", "MAX_SEARCH_LEVELS", "BISECTION_STEPS", "boundary_on_ray", "LossRecorder",
+           "design_point_sampling"]
+
+SEARCH_PER_LEVEL = 500
+"""Runs of each level of the search (50 Markov chains)."""
+MAX_SEARCH_LEVELS = 20
+"""Levels before a search that has met no loss stops (StalledError)."""
+BISECTION_STEPS = 8
+"""Runs that move the design point from the search's nearest loss to the boundary on its ray
+from the origin (within 1/256 of its distance)."""
+
+
+class LossRecorder:
+    """The limit state, recording the losses the search meets.
+
+    Parameters
+    ----------
+    limit_state : callable
+        ``g(z) -> (n,)``.
+    """
+
+    def __init__(self, limit_state):
+        self.limit_state = limit_state
+        self.searching = True
+        self.search_losses = []
+        self.sampled_losses = 0
+
+    def __call__(self, z) -> np.ndarray:
+        """g at the points z (n, 10), its losses recorded while searching.
+
+        Parameters
+        ----------
+        z : array_like (n, 10)
+            Points in standard space.
+        """
+        z = np.asarray(z, dtype=float)
+        g = np.asarray(self.limit_state(z), dtype=float)
+        lost = g <= 0.0
+        if self.searching:
+            self.search_losses.extend(z[lost])
+        else:
+            self.sampled_losses += int(lost.sum())
+        return g
+
+    def nearest_loss(self) -> np.ndarray | None:
+        """The recorded loss nearest the origin.
+
+        Returns
+        -------
+        numpy.ndarray (10,) or None
+            The point, or None before any loss.
+        """
+        if not self.search_losses:
+            return None
+        losses = np.array(self.search_losses)
+        return losses[np.argmin(np.einsum("ij,ij->i", losses, losses))].copy()
+
+
+def _search(event, recorder: LossRecorder, runs: list, per_level: int,
+            max_levels: int) -> list:
+    """Stage 1: subset simulation until a level is lost; its levels' thresholds."""
+    import openturns as ot
+
+    algorithm = ot.SubsetSampling(event, 2.0, QUANTILE_LEVEL)
+    chains = max(1, int(round(per_level * QUANTILE_LEVEL)))
+    algorithm.setBlockSize(chains)
+    algorithm.setMaximumOuterSampling(int(round(per_level / chains)))
+    algorithm.setStopCallback(lambda: runs[0] >= max_levels * per_level)
+    try:
+        algorithm.run()
+    except (TypeError, RuntimeError) as error:
+        # OpenTURNS' estimate of the search may fail (docs/precision.md) once the losses are met;
+        # the search is done when it has met one, and its estimate is not used
+        budget_spent = any(text in str(error) for text in ("User stopped", "Interruption"))
+        if not recorder.search_losses and not budget_spent:
+            raise
+    thresholds = [float(v) for v in algorithm.getThresholdPerStep()]
+    if not recorder.search_losses:
+        raise StalledError(f"stalled: the search for the design point flew {runs[0]} runs and "
+                           f"met no loss", thresholds)
+    return thresholds
+
+
+def lost_direction(recorder: LossRecorder, inert: list, runs: list) -> np.ndarray:
+    """A lost point along the losses' mean: the mean itself when it is lost (one run), else the
+    nearest loss. On a linear limit state the mean of the losses lies on the ray to the design
+    point; the nearest loss lies off it, and the boundary on its ray farther than the design
+    point.
+
+    Parameters
+    ----------
+    recorder : LossRecorder
+        The search's losses.
+    inert : list of int
+        Coordinates no run depends on, put on their origin.
+    runs : list
+        The one-element run counter.
+
+    Returns
+    -------
+    numpy.ndarray (10,)
+        A lost point.
+    """
+    mean = np.mean(recorder.search_losses, axis=0)
+    mean[inert] = 0.0
+    runs[0] += 1
+    if float(np.asarray(recorder(mean[None, :]), dtype=float)[0]) <= 0.0:
+        return mean
+    nearest = recorder.nearest_loss()
+    nearest[inert] = 0.0
+    return nearest
+
+
+def boundary_on_ray(limit_state, loss: np.ndarray, runs: list,
+                    steps: int = BISECTION_STEPS) -> np.ndarray:
+    """The lost point nearest the origin on the segment from the origin to a loss, by bisection.
+
+    The search's nearest loss lies somewhere inside the loss region; importance sampling
+    centred beyond the boundary gives the points between it and the boundary large weights.
+    The origin (the median encounter) is taken to be safe; the end of the bracket kept is always
+    a flown loss.
+
+    Parameters
+    ----------
+    limit_state : callable
+        ``g(z) -> (n,)``.
+    loss : numpy.ndarray (10,)
+        A lost point.
+    runs : list
+        The one-element run counter, increased by the runs flown here.
+    steps : int
+        Bisection steps (one run each).
+
+    Returns
+    -------
+    numpy.ndarray (10,)
+        The lost point.
+    """
+    safe, lost = 0.0, 1.0
+    for _ in range(int(steps)):
+        middle = 0.5 * (safe + lost)
+        g = float(np.asarray(limit_state((middle * loss)[None, :]), dtype=float)[0])
+        runs[0] += 1
+        safe, lost = (safe, middle) if g <= 0.0 else (middle, lost)
+    return lost * loss
+
+
+def design_point_sampling(limit_state, samples: int = 2000, seed: int = 0,
+                          confidence: float = 0.95, progress=None,
+                          search_per_level: int = SEARCH_PER_LEVEL,
+                          max_search_levels: int = MAX_SEARCH_LEVELS) -> dict:
+    """P(g(Z) <= 0) for Z standard normal in R^10: the design point, then importance sampling.
+
+    Parameters
+    ----------
+    limit_state : callable
+        ``g(z) -> (n,)`` for points z (n, 10), one batch of runs a call; its
+        ``inert_coordinates``, if it has them, change no run.
+    samples : int
+        N, the runs of the importance sampling around the design point.
+    seed : int
+        OpenTURNS' random generator seed: the same seed gives the same estimate.
+    confidence : float
+        Level of the interval.
+    progress : callable, optional
+        ``progress(runs)`` after every batch.
+    search_per_level : int
+        Runs of each level of the search.
+    max_search_levels : int
+        The search's budget in levels.
+
+    Returns
+    -------
+    dict
+        ``p``, ``cov``, ``ci`` and ``ci_lognormal``; ``runs`` (the search's and the sampling's),
+        ``search_runs`` (with the bisection's), ``search_thresholds`` (each level's), ``search_losses``,
+        ``design_point`` (10 coordinates), ``design_point_distance`` and ``lost_share`` (of the
+        N points).
+
+    Raises
+    ------
+    StalledError
+        When the search met no loss within its budget.
+    """
+    import openturns as ot
+
+    recorder = LossRecorder(limit_state)
+    event, runs = crash_event(recorder, seed, progress)
+    thresholds = _search(event, recorder, runs, search_per_level, max_search_levels)
+    inert = list(getattr(limit_state, "inert_coordinates", ()))
+    centre = boundary_on_ray(recorder, lost_direction(recorder, inert, runs), runs)
+    search_runs = runs[0]
+    recorder.searching = False
+    density = ot.Normal(ot.Point(centre), ot.Point([1.0] * DIMENSION),
+                        ot.CorrelationMatrix(DIMENSION))
+    algorithm = ot.ProbabilitySimulationAlgorithm(event, ot.ImportanceSamplingExperiment(density))
+    algorithm.setMaximumOuterSampling(1)
+    algorithm.setBlockSize(int(samples))
+    algorithm.run()
+    result = algorithm.getResult()
+    details = {"method": "importance sampling at the design point", "runs": runs[0],
+               "search_runs": search_runs, "search_per_level": int(search_per_level),
+               "search_thresholds": thresholds, "search_losses": len(recorder.search_losses),
+               "samples_per_level": int(samples), "seed": int(seed),
+               "design_point": [float(v) for v in centre],
+               "design_point_distance": float(math.sqrt(float(centre @ centre))),
+               "lost_share": recorder.sampled_losses / int(samples)}
+    return estimate_record(float(result.getProbabilityEstimate()),
+                           float(result.getCoefficientOfVariation()), confidence, details)
