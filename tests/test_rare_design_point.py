@@ -98,19 +98,22 @@ def test_a_search_that_cannot_reach_the_loss_region_stops_and_says_so():
         design_point_sampling(floor, 500, search_per_level=200, max_search_levels=5)
 
 
+class _LinearCase:
+    """A stand-in for CrashLimitState: the linear limit state at 1e-4, flown in this process."""
+
+    def __init__(self, *args, noise_sample=0, **kwargs):
+        self.noise_sample, self.runs, self.counts, self.executor = noise_sample, 0, {}, "here"
+
+    def __call__(self, z):
+        self.runs += len(z)
+        return _linear(1e-4)(z)
+
+
 def test_rare_crash_probability_takes_the_method(monkeypatch):
     from windshear.analyses import rare_events
     from windshear.study.config import config_from_dict
 
-    class Linear:
-        def __init__(self, *args, noise_sample=0, **kwargs):
-            self.noise_sample, self.runs, self.counts, self.executor = noise_sample, 0, {}, "here"
-
-        def __call__(self, z):
-            self.runs += len(z)
-            return _linear(1e-4)(z)
-
-    monkeypatch.setattr(rare_events, "CrashLimitState", Linear)
+    monkeypatch.setattr(rare_events, "CrashLimitState", _LinearCase)
     result = rare_events.rare_crash_probability(config_from_dict({}), "dive", 40.0, False, 1000,
                                                 repeat=4, method="design-point")
     assert result["method"] == "design-point" and "design point" in result["estimator"]
@@ -125,15 +128,7 @@ def test_the_command_takes_the_method_and_says_what_it_did(monkeypatch, tmp_path
     from windshear.analyses import rare_events
     from windshear.cli.main import main
 
-    class Linear:
-        def __init__(self, *args, noise_sample=0, **kwargs):
-            self.noise_sample, self.runs, self.counts, self.executor = noise_sample, 0, {}, "here"
-
-        def __call__(self, z):
-            self.runs += len(z)
-            return _linear(1e-4)(z)
-
-    monkeypatch.setattr(rare_events, "CrashLimitState", Linear)
+    monkeypatch.setattr(rare_events, "CrashLimitState", _LinearCase)
     command = ["mc", "rare", "examples/paper.toml", "--strategy", "dive", "--repeat", "2",
                "--samples-per-level", "1000", "--method", "design-point"]
     assert main([*command, "--out", str(tmp_path / "a")]) == 0
