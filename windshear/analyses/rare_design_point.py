@@ -44,8 +44,8 @@ import numpy as np
 from windshear.analyses.rare_events import DIMENSION, crash_event, estimate_record
 from windshear.analyses.rare_importance import QUANTILE_LEVEL, StalledError
 
-__all__ = ["SEARCH_PER_LEVEL", "MAX_SEARCH_LEVELS", "BISECTION_STEPS", "boundary_on_ray", "LossRecorder",
-           "design_point_sampling"]
+__all__ = ["SEARCH_PER_LEVEL", "MAX_SEARCH_LEVELS", "BISECTION_STEPS", "lost_direction",
+           "boundary_on_ray", "LossRecorder", "design_point_sampling"]
 
 SEARCH_PER_LEVEL = 500
 """Runs of each level of the search (50 Markov chains)."""
