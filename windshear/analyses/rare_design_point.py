@@ -4,16 +4,17 @@ Two stages, both in the standard normal space of the 10 microburst and pilot par
 subset simulation uses (:mod:`windshear.analyses.rare_events`, whose limit state it shares):
 
 1. **The search for the design point** (the likeliest loss, FORM's design point): a subset
-   simulation with few runs per level (OpenTURNS' ``SubsetSampling``, 500 a level), run until its
-   last level is the loss region. Its Markov chains of the last level sample the standard
-   density given a loss; the mean of its losses (if lost, else the loss nearest the origin),
-   moved along its ray from the origin to the boundary by bisection (8 runs), is the design
-   point.
-   The search's own estimate is not used.
+   simulation with few runs per level (OpenTURNS' ``SubsetSampling``,
+   :data:`~windshear.analyses.rare_methods.SEARCH_PER_LEVEL` a level), run until it meets
+   losses. Its Markov chains of the last level sample the standard density given a loss; the
+   mean of its losses (if lost, else the loss nearest the origin), moved along its ray from the
+   origin to the boundary by bisection, is the design point. The search's own estimate is not
+   used.
 2. **Importance sampling around it**: N independent points of the unit normal density centred
    on the design point (OpenTURNS' ``ProbabilitySimulationAlgorithm`` with an
    ``ImportanceSamplingExperiment``), each weighted by the ratio of the standard normal density
-   to it (Harbitz 1986; Melchers 1999, Sec. 3.5). The estimate is unbiased wherever the centre
+   to it (Harbitz 1986, Structural Safety 3; Melchers, Structural Reliability Analysis and
+   Prediction, 1999). The estimate is unbiased wherever the centre
    lies (it is chosen from the search's points, which the N points are independent of); a poor
    centre only widens the interval, which the weighted sample's variance and the t interval over
    ``--repeat`` repetitions both show.
@@ -23,13 +24,13 @@ and steps from the escapes (g > 0) to a loss (g <= -1), so FORM's gradient searc
 gradients and a jump. The cross-entropy method needs no gradient but ranks points by g alone,
 and dive guidance in weak microbursts bottoms out on a floor near 20 m for every alarm above
 h_c: its worst tenth sits on that floor and it stalled there (``--method importance``,
-docs/precision.md), or its last density, fitted to one step's worst tenth, was narrower than the
-loss region and its estimate fell 2x below subset simulation's interval with a CoV that did not
-say so. Markov chains walk off the floor, and the unit covariance keeps the standard density's
-spread. A density fitted to the search's losses (an even mixture of it and the unit one) was
-tried: on the analytic limit state at 1e-6 its estimates spread 1.5x wider than the unit
-density's and more than its CoV said (tests/test_rare_design_point.py keeps the unit one's
-check).
+docs/precision.md). Exploratory runs, not stored (docs/precision.md says which): with a later
+alarm ranked worse, the cross-entropy method reached the losses but its two estimates, 8.9e-5
+and 1.2e-4 at a CoV of 0.14 and 0.12, lay 1.7-2.3x below subset simulation's 2.09e-4; a density
+fitted to the search's losses (an even mixture of it and the unit one) spread 1.5x wider than
+the unit density's on the analytic limit state at 1e-6, and more than its CoV said (40 seeds).
+The search's chains reached the losses in every repetition of the weak case, not in two of three
+of the weaker one (docs/precision.md): that is this method's open problem.
 
 Without the pilot the five pilot coordinates change no run; the design point is put on their
 origin (the nominal density there, the best one for a coordinate nothing depends on).
@@ -41,19 +42,23 @@ import math
 
 import numpy as np
 
-from windshear.analyses.rare_events import DIMENSION, crash_event, estimate_record
-from windshear.analyses.rare_importance import QUANTILE_LEVEL, StalledError
+from windshear.analyses.rare_events import (
+    CONDITIONAL_PROBABILITY,
+    DIMENSION,
+    counted,
+    estimate_record,
+    event_of,
+    nearest_to_origin,
+    subset_algorithm,
+)
+from windshear.analyses.rare_importance import StalledError
+from windshear.analyses.rare_methods import BISECTION_STEPS, SEARCH_PER_LEVEL
 
-__all__ = ["SEARCH_PER_LEVEL", "MAX_SEARCH_LEVELS", "BISECTION_STEPS", "lost_direction",
-           "boundary_on_ray", "LossRecorder", "design_point_sampling"]
+__all__ = ["MAX_SEARCH_LEVELS", "lost_direction", "boundary_on_ray", "LossRecorder",
+           "design_point_sampling"]
 
-SEARCH_PER_LEVEL = 500
-"""Runs of each level of the search (50 Markov chains)."""
 MAX_SEARCH_LEVELS = 20
 """Levels before a search that has met no loss stops (StalledError)."""
-BISECTION_STEPS = 8
-"""Runs that move the design point from the search's nearest loss to the boundary on its ray
-from the origin (within 1/256 of its distance)."""
 
 
 class LossRecorder:
@@ -96,21 +101,13 @@ class LossRecorder:
         numpy.ndarray (10,) or None
             The point, or None before any loss.
         """
-        if not self.search_losses:
-            return None
-        losses = np.array(self.search_losses)
-        return losses[np.argmin(np.einsum("ij,ij->i", losses, losses))].copy()
+        return nearest_to_origin(self.search_losses) if self.search_losses else None
 
 
 def _search(event, recorder: LossRecorder, runs: list, per_level: int,
             max_levels: int) -> list:
     """Stage 1: subset simulation until a level is lost; its levels' thresholds."""
-    import openturns as ot
-
-    algorithm = ot.SubsetSampling(event, 2.0, QUANTILE_LEVEL)
-    chains = max(1, int(round(per_level * QUANTILE_LEVEL)))
-    algorithm.setBlockSize(chains)
-    algorithm.setMaximumOuterSampling(int(round(per_level / chains)))
+    algorithm, _ = subset_algorithm(event, per_level, CONDITIONAL_PROBABILITY)
     algorithm.setStopCallback(lambda: runs[0] >= max_levels * per_level)
     try:
         algorithm.run()
@@ -127,7 +124,12 @@ def _search(event, recorder: LossRecorder, runs: list, per_level: int,
     return thresholds
 
 
-def lost_direction(recorder: LossRecorder, inert: list, runs: list) -> np.ndarray:
+def _lost(batch, point: np.ndarray) -> bool:
+    """Whether the aircraft is lost at one point (one run, counted by ``batch``)."""
+    return float(batch(point[None, :])[0, 0]) <= 0.0
+
+
+def lost_direction(batch, recorder: LossRecorder, inert: list) -> np.ndarray:
     """A lost point along the losses' mean: the mean itself when it is lost (one run), else the
     nearest loss. On a linear limit state the mean of the losses lies on the ray to the design
     point; the nearest loss lies off it, and the boundary on its ray farther than the design
@@ -135,12 +137,13 @@ def lost_direction(recorder: LossRecorder, inert: list, runs: list) -> np.ndarra
 
     Parameters
     ----------
+    batch : callable
+        ``batch(points) -> (n, 1)``, the counted limit state
+        (:func:`~windshear.analyses.rare_events.counted`).
     recorder : LossRecorder
         The search's losses.
     inert : list of int
         Coordinates no run depends on, put on their origin.
-    runs : list
-        The one-element run counter.
 
     Returns
     -------
@@ -149,31 +152,27 @@ def lost_direction(recorder: LossRecorder, inert: list, runs: list) -> np.ndarra
     """
     mean = np.mean(recorder.search_losses, axis=0)
     mean[inert] = 0.0
-    runs[0] += 1
-    if float(np.asarray(recorder(mean[None, :]), dtype=float)[0]) <= 0.0:
+    if _lost(batch, mean):
         return mean
     nearest = recorder.nearest_loss()
     nearest[inert] = 0.0
     return nearest
 
 
-def boundary_on_ray(limit_state, loss: np.ndarray, runs: list,
-                    steps: int = BISECTION_STEPS) -> np.ndarray:
+def boundary_on_ray(batch, loss: np.ndarray, steps: int = BISECTION_STEPS) -> np.ndarray:
     """The lost point nearest the origin on the segment from the origin to a loss, by bisection.
 
-    The search's nearest loss lies somewhere inside the loss region; importance sampling
-    centred beyond the boundary gives the points between it and the boundary large weights.
-    The origin (the median encounter) is taken to be safe; the end of the bracket kept is always
-    a flown loss.
+    The search's losses lie somewhere inside the loss region; importance sampling centred
+    beyond the boundary gives the points between it and the boundary large weights. The origin
+    (the median encounter) is taken to be safe; the end of the bracket kept is always a flown
+    loss.
 
     Parameters
     ----------
-    limit_state : callable
-        ``g(z) -> (n,)``.
+    batch : callable
+        ``batch(points) -> (n, 1)``, the counted limit state.
     loss : numpy.ndarray (10,)
         A lost point.
-    runs : list
-        The one-element run counter, increased by the runs flown here.
     steps : int
         Bisection steps (one run each).
 
@@ -185,9 +184,7 @@ def boundary_on_ray(limit_state, loss: np.ndarray, runs: list,
     safe, lost = 0.0, 1.0
     for _ in range(int(steps)):
         middle = 0.5 * (safe + lost)
-        g = float(np.asarray(limit_state((middle * loss)[None, :]), dtype=float)[0])
-        runs[0] += 1
-        safe, lost = (safe, middle) if g <= 0.0 else (middle, lost)
+        safe, lost = (safe, middle) if _lost(batch, middle * loss) else (middle, lost)
     return lost * loss
 
 
@@ -231,10 +228,11 @@ def design_point_sampling(limit_state, samples: int = 2000, seed: int = 0,
     import openturns as ot
 
     recorder = LossRecorder(limit_state)
-    event, runs = crash_event(recorder, seed, progress)
+    batch, runs = counted(recorder, progress)
+    event = event_of(batch, seed)
     thresholds = _search(event, recorder, runs, search_per_level, max_search_levels)
     inert = list(getattr(limit_state, "inert_coordinates", ()))
-    centre = boundary_on_ray(recorder, lost_direction(recorder, inert, runs), runs)
+    centre = boundary_on_ray(batch, lost_direction(batch, recorder, inert))
     search_runs = runs[0]
     recorder.searching = False
     density = ot.Normal(ot.Point(centre), ot.Point([1.0] * DIMENSION),

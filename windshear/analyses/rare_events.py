@@ -60,12 +60,17 @@ from windshear.symbolic.microburst import PARAMETER_NAMES
 
 __all__ = [
     "DIMENSION",
+    "CONDITIONAL_PROBABILITY",
     "MIN_CHAINS_PER_LEVEL",
     "PLATEAU_TIE_BREAK_M_PER_S",
     "CrashLimitState",
     "BatchTask",
     "fly_batch",
+    "counted",
+    "event_of",
     "crash_event",
+    "subset_algorithm",
+    "nearest_to_origin",
     "estimate_record",
     "fly_likeliest_loss",
     "estimator",
@@ -81,6 +86,8 @@ __all__ = [
 
 DIMENSION = 10
 """Inputs of the limit state: 5 microburst, 5 pilot parameters."""
+CONDITIONAL_PROBABILITY = 0.1
+"""p0 of subset simulation's levels (Au & Beck 2001's choice, OpenTURNS' default)."""
 MIN_CHAINS_PER_LEVEL = 10
 """Fewest Markov chains per level (``N p0``): each level's threshold is the p0-quantile of its N
 runs and its CoV an estimate over its chains; on fewer than 10 both are noise (``--samples-
@@ -97,6 +104,23 @@ microbursts: seed 2 of examples/rare_microbursts.toml put more than 90 % of its 
 there), the level's p0-quantile is that value, its conditional probability exactly 1, and
 OpenTURNS' correlation estimate of it 0 / 0 ("the variance estimate must be >= 0"). Broken
 ties keep every level's probability at p0, and the event {g <= 0} is unchanged."""
+
+
+def nearest_to_origin(points) -> np.ndarray:
+    """The point nearest the origin of the standard space: the likeliest of them.
+
+    Parameters
+    ----------
+    points : array_like (m, 10)
+        Points (m >= 1).
+
+    Returns
+    -------
+    numpy.ndarray (10,)
+        A copy of the nearest.
+    """
+    points = np.asarray(points, dtype=float)
+    return points[np.argmin(np.einsum("ij,ij->i", points, points))].copy()
 
 
 class CrashLimitState:
@@ -198,11 +222,11 @@ class CrashLimitState:
         return g
 
     def _keep_nearest_loss(self, z: np.ndarray, g: np.ndarray) -> None:
-        losses = np.flatnonzero(g <= 0.0)
-        if losses.size:
-            k = losses[np.argmin(np.einsum("ij,ij->i", z[losses], z[losses]))]
-            if self._nearest_loss is None or z[k] @ z[k] < self._nearest_loss @ self._nearest_loss:
-                self._nearest_loss = z[k].copy()
+        losses = z[g <= 0.0]
+        if len(losses):
+            nearest = nearest_to_origin(losses)
+            if self._nearest_loss is None or nearest @ nearest < self._nearest_loss @ self._nearest_loss:
+                self._nearest_loss = nearest
 
     def likeliest_loss(self) -> dict | None:
         """The lost encounter nearest the origin of the standard space among those flown: the
@@ -310,6 +334,56 @@ def fly_batch(task: BatchTask) -> dict:
     return runner.evaluate(task.strategy, task.h_c, task.pilot_on, task.samples, trims)
 
 
+def counted(limit_state, progress=None) -> tuple:
+    """The limit state as OpenTURNS calls it, one batch of runs a call, with the runs counted.
+
+    Parameters
+    ----------
+    limit_state : callable
+        ``g(z) -> (n,)`` for points z (n, 10).
+    progress : callable, optional
+        ``progress(runs)`` after every batch.
+
+    Returns
+    -------
+    (callable, list)
+        ``batch(points) -> (n, 1)``, and a one-element list holding the runs flown so far.
+    """
+    runs = [0]
+
+    def batch(points):
+        values = np.asarray(limit_state(np.asarray(points)), dtype=float).reshape(-1, 1)
+        runs[0] += len(points)
+        if progress is not None:
+            progress(runs[0])
+        return values
+
+    return batch, runs
+
+
+def event_of(batch, seed: int):
+    """The event ``batch(Z) <= 0`` for Z standard normal in R^10, OpenTURNS' generator seeded.
+
+    Parameters
+    ----------
+    batch : callable
+        ``batch(points) -> (n, 1)`` (:func:`counted`).
+    seed : int
+        OpenTURNS' random generator seed.
+
+    Returns
+    -------
+    openturns.ThresholdEvent
+        The event.
+    """
+    import openturns as ot
+
+    model = ot.PythonFunction(DIMENSION, 1, func_sample=batch)
+    output = ot.CompositeRandomVector(model, ot.RandomVector(ot.Normal(DIMENSION)))
+    ot.RandomGenerator.SetSeed(int(seed))
+    return ot.ThresholdEvent(output, ot.LessOrEqual(), 0.0)
+
+
 def crash_event(limit_state, seed: int, progress=None) -> tuple:
     """The event ``g(Z) <= 0`` for Z standard normal in R^10, as OpenTURNS' estimators take it,
     with OpenTURNS' generator seeded and a counter of the runs flown.
@@ -328,25 +402,43 @@ def crash_event(limit_state, seed: int, progress=None) -> tuple:
     (openturns.ThresholdEvent, list)
         The event, and a one-element list holding the runs flown so far.
     """
+    batch, runs = counted(limit_state, progress)
+    return event_of(batch, seed), runs
+
+
+def subset_algorithm(event, samples_per_level: int,
+                     conditional_probability: float = CONDITIONAL_PROBABILITY):
+    """OpenTURNS' subset sampling of an event, N runs a level in blocks of its N p0 chains.
+
+    A block advances every chain by one step in one batch of runs; the outer loop is the chains'
+    length, 1 / p0. One block of N would move each chain once and, on a linear test, doubled the
+    estimator's spread.
+
+    Parameters
+    ----------
+    event : openturns.ThresholdEvent
+        The event.
+    samples_per_level : int
+        N.
+    conditional_probability : float
+        p0.
+
+    Returns
+    -------
+    (openturns.SubsetSampling, int)
+        The algorithm, and the runs it flies a level (N rounded down to whole blocks).
+    """
     import openturns as ot
 
-    runs = [0]
-
-    def batch(points):
-        values = np.asarray(limit_state(np.asarray(points)), dtype=float).reshape(-1, 1)
-        runs[0] += len(points)
-        if progress is not None:
-            progress(runs[0])
-        return values
-
-    model = ot.PythonFunction(DIMENSION, 1, func_sample=batch)
-    output = ot.CompositeRandomVector(model, ot.RandomVector(ot.Normal(DIMENSION)))
-    ot.RandomGenerator.SetSeed(int(seed))
-    return ot.ThresholdEvent(output, ot.LessOrEqual(), 0.0), runs
+    algorithm = ot.SubsetSampling(event, 2.0, conditional_probability)
+    chains = max(1, int(round(samples_per_level * conditional_probability)))
+    algorithm.setBlockSize(chains)
+    algorithm.setMaximumOuterSampling(max(1, int(samples_per_level) // chains))
+    return algorithm, chains * max(1, int(samples_per_level) // chains)
 
 
 def subset_simulation(limit_state, samples_per_level: int = 1000,
-                      conditional_probability: float = 0.1, seed: int = 0,
+                      conditional_probability: float = CONDITIONAL_PROBABILITY, seed: int = 0,
                       confidence: float = 0.95, progress=None) -> dict:
     """P(g(Z) <= 0) for Z standard normal in R^10, by OpenTURNS' subset sampling.
 
@@ -371,18 +463,10 @@ def subset_simulation(limit_state, samples_per_level: int = 1000,
         ``p``, ``cov`` (OpenTURNS' coefficient of variation, with the chains' correlation),
         ``ci`` (normal, clipped at 0, and lognormal), ``levels``, ``runs``, ``thresholds``.
     """
-    import openturns as ot
 
     event, runs = crash_event(limit_state, seed, progress)
-    algorithm = ot.SubsetSampling(event, 2.0, conditional_probability)
-    # a block advances every chain by one step in one batch of runs (N p0 chains per level);
-    # the outer loop is the chains' length, 1 / p0. One block of N would move each chain once
-    # and, on a linear test, doubled the estimator's spread
-    chains = max(1, int(round(samples_per_level * conditional_probability)))
-    algorithm.setBlockSize(chains)
-    algorithm.setMaximumOuterSampling(max(1, int(samples_per_level) // chains))
-    details = {"method": "subset simulation", "runs": runs,
-               "samples_per_level": chains * max(1, int(samples_per_level) // chains),
+    algorithm, per_level = subset_algorithm(event, samples_per_level, conditional_probability)
+    details = {"method": "subset simulation", "runs": runs, "samples_per_level": per_level,
                "conditional_probability": conditional_probability, "seed": int(seed)}
     try:
         algorithm.run()
@@ -687,7 +771,7 @@ def repetitions_mean(repetitions: list, confidence: float = 0.95) -> dict:
 
 
 def check_subset_settings(samples_per_level: int,
-                          conditional_probability: float = 0.1) -> None:
+                          conditional_probability: float = CONDITIONAL_PROBABILITY) -> None:
     """Refuse, before any run, settings whose levels cannot support an estimate.
 
     Parameters
