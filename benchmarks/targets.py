@@ -202,7 +202,7 @@ def rare_rows(add, full: bool) -> None:
     inside = usable and low <= mean["p"] <= high
     add("mc rare --method design-point, dive 40 m, weak microbursts: estimate", mean["p"], "",
         f"inside subset simulation's [{low:.3g}, {high:.3g}]", inside,
-        f"({how}; agreement z = {agreement(estimate, subset)['z']:.2f})")
+        f"({how}; Welch's t against it: p = {agreement(estimate, subset)['p_value']:.2f})")
     add("  the CoV of its mean", mean["cov"], "", "<= 0.1", usable and mean["cov"] <= 0.1,
         f"({how})")
     plain = estimate["plain_mc_runs_same_cov"]
@@ -211,7 +211,10 @@ def rare_rows(add, full: bool) -> None:
         usable and estimate["runs"] <= 20_000 and plain >= 25 * estimate["runs"], f"({how})")
     weaker, how = rare_estimate("weaker", full)
     stalled = len(weaker["failed_repetitions"])
-    met = bool(weaker.get("usable")) and weaker["mean"]["cov"] <= 0.2 and weaker["runs"] <= 50_000
+    reference = RARE / "rarer_dive.json"  # subset simulation of that case: not stored yet
+    met = (bool(weaker.get("usable")) and weaker["mean"]["cov"] <= 0.2
+           and weaker["runs"] <= 50_000 and reference.exists()
+           and agreement(weaker, json.loads(reference.read_text()))["p_value"] >= 0.05)
     add("a case near 1e-6 (examples/rarer_microbursts.toml): CoV <= 0.2 in <= 50,000 runs, "
         "agreeing with subset simulation", weaker.get("mean", {}).get("p"), "", "met", met,
         f"({how}; {stalled} repetition(s) stalled; subset simulation's estimate not stored)")

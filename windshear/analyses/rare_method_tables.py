@@ -3,20 +3,19 @@
 One row per run: the method, its estimate with the t interval over its repetitions, the CoV of
 that mean, the runs it took (every run of every repetition, the design-point search included)
 and the runs plain Monte Carlo would need for the same CoV, ``(1 - p) / (p CoV^2)``. Two runs of
-the same case are compared by the difference of their means over its standard error.
+the same case are compared by Welch's t test on their repetitions (independent seeds), and a
+run's repetitions are tested for one common probability (Cochran's Q).
 tests/test_docs_tables.py checks that the page holds what these render from docs/data/rare.
 """
 
 from __future__ import annotations
-
-import math
 
 from scipy import stats
 
 from windshear.analyses.rare_methods import METHODS
 
 __all__ = ["SHORT_NAMES", "method_row", "rare_methods_markdown", "agreement", "agreement_text",
-           "design_point_text", "partial_outcome_text"]
+           "repetition_homogeneity", "design_point_text", "partial_outcome_text"]
 
 SHORT_NAMES = {"subset": "subset simulation", "importance": "cross-entropy importance sampling",
                "design-point": "importance sampling at the design point"}
@@ -69,23 +68,29 @@ def rare_methods_markdown(cases: list) -> str:
     return "\n".join(lines)
 
 
-def agreement(first: dict, second: dict) -> dict:
-    """The difference of two runs' means over its standard error (each ``p CoV``).
+def agreement(first: dict, second: dict, confidence: float = 0.95) -> dict:
+    """Welch's t test of two runs of one case on their repetitions' estimates (independent
+    seeds), with the interval of the difference of their means.
 
     Parameters
     ----------
     first, second : dict
         ``rare.json`` of two runs of one case.
+    confidence : float
+        Level of the interval.
 
     Returns
     -------
     dict
-        ``ratio`` (first / second), ``z`` and the two-sided normal ``p_value``.
+        ``ratio`` (first / second mean), ``t``, ``df``, ``p_value`` (two-sided) and
+        ``difference_ci`` (first - second).
     """
-    a, b = first["mean"], second["mean"]
-    error = math.hypot(a["p"] * a["cov"], b["p"] * b["cov"])
-    z = (a["p"] - b["p"]) / error
-    return {"ratio": a["p"] / b["p"], "z": z, "p_value": float(2 * stats.norm.sf(abs(z)))}
+    a, b = ([r["p"] for r in run["repetitions"]] for run in (first, second))
+    test = stats.ttest_ind(a, b, equal_var=False)
+    interval = test.confidence_interval(confidence)
+    return {"ratio": first["mean"]["p"] / second["mean"]["p"], "t": float(test.statistic),
+            "df": float(test.df), "p_value": float(test.pvalue),
+            "difference_ci": [float(interval.low), float(interval.high)]}
 
 
 def agreement_text(first: dict, second: dict) -> str:
@@ -102,12 +107,38 @@ def agreement_text(first: dict, second: dict) -> str:
         One sentence.
     """
     found = agreement(first, second)
-    verdict = ("they agree within their joint uncertainty (no difference shown; that is not an "
-               "equivalence test)" if found["p_value"] >= 0.05 else
-               "they differ by more than their joint uncertainty")
+    low, high = (v / second["mean"]["p"] for v in found["difference_ci"])
+    verdict = ("no difference shown at the 5 % level, which is not equivalence"
+               if found["p_value"] >= 0.05 else "they differ at the 5 % level")
     return (f"{SHORT_NAMES[first['method']].capitalize()} against "
-            f"{SHORT_NAMES[second['method']]}: ratio {found['ratio']:.2f}, z = {found['z']:.2f} "
-            f"(two-sided p = {found['p_value']:.2f}): {verdict}")
+            f"{SHORT_NAMES[second['method']]} (Welch's t over their repetitions): ratio "
+            f"{found['ratio']:.2f}, t = {found['t']:.2f} on {found['df']:.1f} degrees of freedom, "
+            f"two-sided p = {found['p_value']:.2f}; the difference lies in [{low:+.0%}, "
+            f"{high:+.0%}] of the second's estimate (95 %): {verdict}")
+
+
+def repetition_homogeneity(result: dict) -> dict:
+    """Do a run's repetitions estimate one probability? Cochran's Q
+    (:func:`windshear.montecarlo.heterogeneity.homogeneity_test`) on each repetition's
+    weighted runs around its design point: ``samples_per_level`` scores whose mean is its
+    estimate and whose variance is ``N (p CoV)^2``.
+
+    Parameters
+    ----------
+    result : dict
+        ``rare.json`` of a ``--method design-point`` run.
+
+    Returns
+    -------
+    dict
+        :func:`~windshear.montecarlo.heterogeneity.homogeneity_test`'s ``q``, ``df``, ``p``.
+    """
+    from windshear.montecarlo.heterogeneity import homogeneity_test
+
+    reps = result["repetitions"]
+    counts = [r["samples_per_level"] for r in reps]
+    return homogeneity_test(counts, [r["p"] for r in reps],
+                            [n * (r["p"] * r["cov"]) ** 2 for n, r in zip(counts, reps)])
 
 
 def design_point_text(result: dict) -> str:
@@ -131,10 +162,14 @@ def design_point_text(result: dict) -> str:
     distances = [r["design_point_distance"] for r in repetitions]
     shares = [r["lost_share"] for r in repetitions]
     searches = [r["search_runs"] for r in repetitions]
+    same = repetition_homogeneity(result)
     return (f"The {len(repetitions)} searches took {min(searches):,} to {max(searches):,} runs "
             f"and put the design point {min(distances):.2f} to {max(distances):.2f} from the "
             f"origin; {min(shares):.1%} to {max(shares):.1%} of the points around it were lost. "
-            f"{likeliest_loss_text(result)}. {loss_importance_text(result)}.")
+            f"{'No heterogeneity shown' if same['p'] >= 0.05 else 'Heterogeneity'} among the "
+            f"repetitions against their own CoVs (Cochran's Q = {same['q']:.2f} on {same['df']} "
+            f"degrees of freedom, p = {same['p']:.2f}). {likeliest_loss_text(result)}. "
+            f"{loss_importance_text(result)}.")
 
 
 def partial_outcome_text(partial: dict) -> str:
