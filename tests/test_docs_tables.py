@@ -602,6 +602,11 @@ def test_the_rare_method_comparison_is_the_stored_runs_of_todays_model():
     assert design["runs"] <= 20_000 and design["mean"]["cov"] <= 0.1
     assert design["plain_mc_runs_same_cov"] >= 25 * design["runs"]
     assert subset["mean"]["ci"][0] <= design["mean"]["p"] <= subset["mean"]["ci"][1]
+    # README: a smaller CoV than subset simulation in about a fifth of its runs
+    assert design["mean"]["cov"] < subset["mean"]["cov"]
+    assert 0.15 < design["runs"] / subset["runs"] < 0.25
+    assert "smaller CoV than subset simulation on that case in about a fifth of the runs" in \
+        " ".join((ROOT / "README.md").read_text().split())
     # the case near 1e-6: stopped, its repetitions as they ended
     partial = _data("rare", "rarer_dive_design_point_partial.json")
     assert partial["plan"]["model_fingerprint"] == model_fingerprint()

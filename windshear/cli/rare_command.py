@@ -36,10 +36,12 @@ __all__ = ["register", "rare_handler", "RUNS_PER_HOUR_TWO_CORES"]
 
 def register(sub) -> None:
     rare = sub.add_parser(
-        "rare", help="a small P(crash) of one case by subset simulation (OpenTURNS)",
+        "rare", help="a small P(crash) of one case by subset simulation or importance "
+                     "sampling (OpenTURNS)",
         description="Estimate P(aircraft lost) per encounter for one case of CONFIG when it "
-                    "is small, by subset simulation over the microburst's and the pilot's "
-                    "parameters (OpenTURNS, pip install 'windshear[rare]'). Every evaluation "
+                    "is small, by subset simulation or importance sampling (--method) over the "
+                    "microburst's and the pilot's parameters (OpenTURNS, pip install "
+                    "'windshear[rare]'). Every evaluation "
                     "flies the noise of one study sample (common random numbers); --repeat K "
                     "repeats with K seeds and K noise samples. docs/precision.md.")
     rare.add_argument("config", metavar="CONFIG", help="study configuration (its distributions)")
