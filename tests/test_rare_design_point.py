@@ -134,8 +134,12 @@ def test_the_command_takes_the_method_and_says_what_it_did(monkeypatch, tmp_path
     assert main([*command, "--out", str(tmp_path / "a")]) == 0
     captured = capsys.readouterr()
     assert "runs to find the design point at distance" in captured.out
-    assert "runs per level (design-point): 2,009 to 4,009 runs each" in captured.err
+    assert "runs per level (design-point): 3,009 to 22,009 runs in all" in captured.err
+    assert "seed 1: " in captured.out and "the design point of seed 0 at distance" in captured.out
     assert main([*command, "--json", "--quiet"]) == 0
     payload = json.loads(capsys.readouterr().out)
     assert payload["method"] == "design-point" and payload["usable"]
     assert all("design_point" in r for r in payload["repetitions"])
+    first, second = payload["repetitions"]
+    assert second["design_point"] == first["design_point"] and second["search_runs"] == 0
+    assert second["runs"] == 1000 and second["design_point_from_seed"] == 0

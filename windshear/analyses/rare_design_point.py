@@ -48,17 +48,16 @@ from windshear.analyses.rare_events import (
     counted,
     estimate_record,
     event_of,
+    frozen,
     nearest_to_origin,
     subset_algorithm,
 )
 from windshear.analyses.rare_importance import StalledError
-from windshear.analyses.rare_methods import BISECTION_STEPS, SEARCH_PER_LEVEL
+from windshear.analyses.rare_methods import BISECTION_STEPS, MAX_SEARCH_LEVELS, SEARCH_PER_LEVEL
 
-__all__ = ["MAX_SEARCH_LEVELS", "lost_direction", "boundary_on_ray", "LossRecorder",
-           "design_point_sampling"]
+__all__ = ["attempt_seed", "lost_direction", "boundary_on_ray", "LossRecorder",
+           "find_design_point", "design_point_sampling"]
 
-MAX_SEARCH_LEVELS = 20
-"""Levels before a search that has met no loss stops (StalledError)."""
 
 
 class LossRecorder:
@@ -104,24 +103,62 @@ class LossRecorder:
         return nearest_to_origin(self.search_losses) if self.search_losses else None
 
 
-def _search(event, recorder: LossRecorder, runs: list, per_level: int,
-            max_levels: int) -> list:
-    """Stage 1: subset simulation until a level is lost; its levels' thresholds."""
-    algorithm, _ = subset_algorithm(event, per_level, CONDITIONAL_PROBABILITY)
-    algorithm.setStopCallback(lambda: runs[0] >= max_levels * per_level)
+def attempt_seed(seed: int, attempt: int) -> int:
+    """OpenTURNS' seed of a search's restart: ``seed`` itself first, then one drawn from
+    (seed, attempt) by numpy's SeedSequence, so that restarts of repetition k do not replay
+    repetition k + 1.
+
+    Parameters
+    ----------
+    seed : int
+        The repetition's seed.
+    attempt : int
+        0 for the first search, 1, 2, ... for the restarts.
+
+    Returns
+    -------
+    int
+        The seed.
+    """
+    if attempt == 0:
+        return int(seed)
+    return int(np.random.SeedSequence([int(seed), int(attempt)]).generate_state(1)[0])
+
+
+def _search_attempt(batch, recorder: LossRecorder, runs: list, per_level: int, budget: int,
+                    seed: int) -> list:
+    """One subset simulation of the search, stopped at the budget or when its chains freeze."""
+    algorithm, _ = subset_algorithm(event_of(batch, seed), per_level, CONDITIONAL_PROBABILITY)
+    stopped = [False]
+
+    def stop() -> bool:
+        stopped[0] = runs[0] >= budget or frozen([float(t) for t in algorithm.getThresholdPerStep()])
+        return stopped[0]
+
+    algorithm.setStopCallback(stop)
     try:
         algorithm.run()
-    except (TypeError, RuntimeError) as error:
-        # OpenTURNS' estimate of the search may fail (docs/precision.md) once the losses are met;
-        # the search is done when it has met one, and its estimate is not used
-        budget_spent = any(text in str(error) for text in ("User stopped", "Interruption"))
-        if not recorder.search_losses and not budget_spent:
+    except (TypeError, RuntimeError):
+        # OpenTURNS' estimate of a search that met losses or was stopped may fail
+        # (docs/precision.md); the search's estimate is not used
+        if not (recorder.search_losses or stopped[0]):
             raise
-    thresholds = [float(v) for v in algorithm.getThresholdPerStep()]
+    return [float(v) for v in algorithm.getThresholdPerStep()]
+
+
+def _search(batch, recorder: LossRecorder, runs: list, per_level: int, max_levels: int,
+            seed: int) -> list:
+    """Stage 1: subset simulations until one meets losses, each restarted when its chains
+    freeze; every attempt's thresholds."""
+    budget = max_levels * per_level
+    attempts = []
+    while not recorder.search_losses and runs[0] < budget:
+        attempts.append(_search_attempt(batch, recorder, runs, per_level, budget,
+                                        attempt_seed(seed, len(attempts))))
     if not recorder.search_losses:
-        raise StalledError(f"stalled: the search for the design point flew {runs[0]} runs and "
-                           f"met no loss", thresholds)
-    return thresholds
+        raise StalledError(f"stalled: the search for the design point flew {runs[0]} runs in "
+                           f"{len(attempts)} attempts and met no loss", attempts[-1])
+    return attempts
 
 
 def _lost(batch, point: np.ndarray) -> bool:
@@ -188,10 +225,44 @@ def boundary_on_ray(batch, loss: np.ndarray, steps: int = BISECTION_STEPS) -> np
     return lost * loss
 
 
+def find_design_point(batch, recorder: LossRecorder, runs: list, seed: int,
+                      search_per_level: int, max_search_levels: int, inert) -> dict:
+    """Stage 1: the search, then the design point placed on the loss boundary.
+
+    Parameters
+    ----------
+    batch : callable
+        ``batch(points) -> (n, 1)``, the counted limit state over ``recorder``.
+    recorder : LossRecorder
+        The limit state that records the search's losses.
+    runs : list
+        ``batch``'s run counter.
+    seed : int
+        OpenTURNS' seed of the first attempt.
+    search_per_level : int
+        Runs of each level.
+    max_search_levels : int
+        The budget in levels, over every attempt.
+    inert : sequence of int
+        Coordinates no run depends on.
+
+    Returns
+    -------
+    dict
+        ``centre`` (numpy.ndarray (10,)) and the search's details for the record.
+    """
+    attempts = _search(batch, recorder, runs, search_per_level, max_search_levels, seed)
+    centre = boundary_on_ray(batch, lost_direction(batch, recorder, list(inert)))
+    return {"centre": centre, "search_runs": runs[0], "search_per_level": int(search_per_level),
+            "search_thresholds": attempts[-1], "search_restarts": len(attempts) - 1,
+            "search_abandoned_thresholds": attempts[:-1],
+            "search_losses": len(recorder.search_losses)}
+
+
 def design_point_sampling(limit_state, samples: int = 2000, seed: int = 0,
                           confidence: float = 0.95, progress=None,
                           search_per_level: int = SEARCH_PER_LEVEL,
-                          max_search_levels: int = MAX_SEARCH_LEVELS) -> dict:
+                          max_search_levels: int = MAX_SEARCH_LEVELS, centre=None) -> dict:
     """P(g(Z) <= 0) for Z standard normal in R^10: the design point, then importance sampling.
 
     Parameters
@@ -211,12 +282,18 @@ def design_point_sampling(limit_state, samples: int = 2000, seed: int = 0,
         Runs of each level of the search.
     max_search_levels : int
         The search's budget in levels.
+    centre : array_like (10,), optional
+        A design point found before (an earlier repetition's): no search, and the sampling
+        seeded with ``seed``. Its estimate is unbiased whatever the centre, and independent of
+        every other repetition's given it.
 
     Returns
     -------
     dict
         ``p``, ``cov``, ``ci`` and ``ci_lognormal``; ``runs`` (the search's and the sampling's),
-        ``search_runs`` (with the bisection's), ``search_thresholds`` (each level's), ``search_losses``,
+        ``search_runs`` (with the bisection's; 0 with ``centre``), ``search_thresholds`` (each
+        level's, of the attempt that met losses), ``search_restarts`` and
+        ``search_abandoned_thresholds`` (the frozen attempts' levels), ``search_losses``,
         ``design_point`` (10 coordinates), ``design_point_distance`` and ``lost_share`` (of the
         N points).
 
@@ -229,25 +306,26 @@ def design_point_sampling(limit_state, samples: int = 2000, seed: int = 0,
 
     recorder = LossRecorder(limit_state)
     batch, runs = counted(recorder, progress)
-    event = event_of(batch, seed)
-    thresholds = _search(event, recorder, runs, search_per_level, max_search_levels)
-    inert = list(getattr(limit_state, "inert_coordinates", ()))
-    centre = boundary_on_ray(batch, lost_direction(batch, recorder, inert))
-    search_runs = runs[0]
+    if centre is None:
+        search = find_design_point(batch, recorder, runs, seed, search_per_level,
+                                   max_search_levels, getattr(limit_state, "inert_coordinates", ()))
+        event = event_of(batch, None)
+    else:
+        search = {"centre": np.asarray(centre, dtype=float), "search_runs": 0}
+        event = event_of(batch, seed)
     recorder.searching = False
-    density = ot.Normal(ot.Point(centre), ot.Point([1.0] * DIMENSION),
+    point = search.pop("centre")
+    density = ot.Normal(ot.Point(point), ot.Point([1.0] * DIMENSION),
                         ot.CorrelationMatrix(DIMENSION))
     algorithm = ot.ProbabilitySimulationAlgorithm(event, ot.ImportanceSamplingExperiment(density))
     algorithm.setMaximumOuterSampling(1)
     algorithm.setBlockSize(int(samples))
     algorithm.run()
     result = algorithm.getResult()
-    details = {"method": "importance sampling at the design point", "runs": runs[0],
-               "search_runs": search_runs, "search_per_level": int(search_per_level),
-               "search_thresholds": thresholds, "search_losses": len(recorder.search_losses),
+    details = {"method": "importance sampling at the design point", "runs": runs[0], **search,
                "samples_per_level": int(samples), "seed": int(seed),
-               "design_point": [float(v) for v in centre],
-               "design_point_distance": float(math.sqrt(float(centre @ centre))),
+               "design_point": [float(v) for v in point],
+               "design_point_distance": float(math.sqrt(float(point @ point))),
                "lost_share": recorder.sampled_losses / int(samples)}
     return estimate_record(float(result.getProbabilityEstimate()),
                            float(result.getCoefficientOfVariation()), confidence, details)

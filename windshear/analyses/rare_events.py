@@ -70,6 +70,7 @@ __all__ = [
     "event_of",
     "crash_event",
     "subset_algorithm",
+    "frozen",
     "nearest_to_origin",
     "estimate_record",
     "fly_likeliest_loss",
@@ -78,6 +79,7 @@ __all__ = [
     "last_level_all_failures",
     "rare_crash_probability",
     "RARE_STOP_MESSAGE",
+    "shared_design_point",
     "one_repetition",
     "repetitions_mean",
     "check_subset_settings",
@@ -361,15 +363,16 @@ def counted(limit_state, progress=None) -> tuple:
     return batch, runs
 
 
-def event_of(batch, seed: int):
+def event_of(batch, seed: int | None):
     """The event ``batch(Z) <= 0`` for Z standard normal in R^10, OpenTURNS' generator seeded.
 
     Parameters
     ----------
     batch : callable
         ``batch(points) -> (n, 1)`` (:func:`counted`).
-    seed : int
-        OpenTURNS' random generator seed.
+    seed : int or None
+        OpenTURNS' random generator seed; None leaves the generator where it is (a later stage
+        of one estimate).
 
     Returns
     -------
@@ -380,7 +383,8 @@ def event_of(batch, seed: int):
 
     model = ot.PythonFunction(DIMENSION, 1, func_sample=batch)
     output = ot.CompositeRandomVector(model, ot.RandomVector(ot.Normal(DIMENSION)))
-    ot.RandomGenerator.SetSeed(int(seed))
+    if seed is not None:
+        ot.RandomGenerator.SetSeed(int(seed))
     return ot.ThresholdEvent(output, ot.LessOrEqual(), 0.0)
 
 
@@ -404,6 +408,29 @@ def crash_event(limit_state, seed: int, progress=None) -> tuple:
     """
     batch, runs = counted(limit_state, progress)
     return event_of(batch, seed), runs
+
+
+def frozen(thresholds) -> bool:
+    """Whether a subset simulation's chains stopped moving: two levels in a row with the same
+    threshold, above the loss boundary.
+
+    A level's threshold is the p0-quantile of its chains' states; the same value to the last
+    digit twice means the chain holding it rejected every proposal for a level: the searches of
+    the design-point method that stalled on examples/rarer_microbursts.toml stayed there for up
+    to 12 levels (docs/precision.md). Chains that do not move do not sample their level's
+    conditional density, and the levels' probabilities built on them are not estimates.
+
+    Parameters
+    ----------
+    thresholds : sequence of float
+        The levels' thresholds so far.
+
+    Returns
+    -------
+    bool
+        True when the last two are equal and positive.
+    """
+    return len(thresholds) >= 2 and thresholds[-1] == thresholds[-2] and thresholds[-1] > 0.0
 
 
 def subset_algorithm(event, samples_per_level: int,
@@ -468,15 +495,33 @@ def subset_simulation(limit_state, samples_per_level: int = 1000,
     algorithm, per_level = subset_algorithm(event, samples_per_level, conditional_probability)
     details = {"method": "subset simulation", "runs": runs, "samples_per_level": per_level,
                "conditional_probability": conditional_probability, "seed": int(seed)}
+    stopped = [False]
+
+    def stop() -> bool:
+        stopped[0] = frozen([float(t) for t in algorithm.getThresholdPerStep()])
+        return stopped[0]
+
+    algorithm.setStopCallback(stop)
     try:
         algorithm.run()
     except (TypeError, RuntimeError) as error:
+        if stopped[0]:
+            raise _frozen_error(algorithm) from error
         return estimate_record(*last_level_all_failures(algorithm, error), confidence,
                          _finished(algorithm, details, degenerate_last_level=True))
+    if stopped[0]:
+        raise _frozen_error(algorithm)
     result = algorithm.getResult()
     return estimate_record(float(result.getProbabilityEstimate()),
                      float(result.getCoefficientOfVariation()), confidence,
                      _finished(algorithm, details, degenerate_last_level=False))
+
+
+def _frozen_error(algorithm) -> RuntimeError:
+    thresholds = [float(t) for t in algorithm.getThresholdPerStep()]
+    return RuntimeError(f"stopped: the Markov chains froze (levels {len(thresholds) - 1} and "
+                        f"{len(thresholds)} have the same threshold, {thresholds[-1]:.4g} m), and "
+                        f"chains that do not move give no estimate")
 
 
 def _finished(algorithm, details: dict, degenerate_last_level: bool) -> dict:
@@ -685,7 +730,7 @@ def _repetitions(make_limit_state, samples_per_level, seeds, progress, on_repeti
             report = None if progress is None else (lambda runs, k=seed - seeds[0]:
                                                     progress(k, runs))
             kind, record = one_repetition(make_limit_state(seed), samples_per_level, seed,
-                                          report, method)
+                                          report, method, shared_design_point(repetitions))
             (repetitions if kind == "finished" else failures).append(record)
             repetitions.sort(key=lambda r: r["seed"])
             failures.sort(key=lambda f: f["seed"])
@@ -694,8 +739,32 @@ def _repetitions(make_limit_state, samples_per_level, seeds, progress, on_repeti
     return repetitions, failures
 
 
+def shared_design_point(repetitions: list) -> dict | None:
+    """The design point the next repetition samples around: the one found by the first finished
+    repetition that searched (None before it, and for the other methods).
+
+    One search serves every repetition: each repetition's importance sampling is unbiased
+    whatever its centre, and given the centre the repetitions are independent, so the t interval
+    over them holds given it, and hence without it.
+
+    Parameters
+    ----------
+    repetitions : list of dict
+        The finished repetitions, in seed order.
+
+    Returns
+    -------
+    dict or None
+        ``centre`` (10 coordinates) and ``seed`` (the repetition that found it).
+    """
+    for record in repetitions:
+        if record.get("search_runs", 0) > 0:
+            return {"centre": record["design_point"], "seed": record["seed"]}
+    return None
+
+
 def one_repetition(limit_state, samples_per_level: int, seed: int, progress=None,
-                   method: str = "subset") -> tuple:
+                   method: str = "subset", design_point: dict | None = None) -> tuple:
     """One estimate, ("finished", estimate) or ("failed", record), flown in a child
     process that Ctrl-C does not reach (:mod:`windshear.study.child_process`: OpenTURNS aborts
     the process on a Ctrl-C that lands inside its callback). With a Dask executor the runs are
@@ -713,6 +782,9 @@ def one_repetition(limit_state, samples_per_level: int, seed: int, progress=None
         ``progress(runs)`` after every batch.
     method : str
         The estimator (:data:`METHODS`).
+    design_point : dict, optional
+        For ``"design-point"``: an earlier repetition's (:func:`shared_design_point`), sampled
+        around without a search of its own.
 
     Returns
     -------
@@ -720,10 +792,13 @@ def one_repetition(limit_state, samples_per_level: int, seed: int, progress=None
         The kind and the repetition's record (``seed``, ``runs``, and the estimate or the
         error).
     """
+    shared = ({} if design_point is None or method != "design-point"
+              else {"centre": design_point["centre"]})
+
     def work(send):
         try:
             estimate = estimator(method)(limit_state, samples_per_level, seed=seed,
-                                         progress=send)
+                                         progress=send, **shared)
         except (TypeError, RuntimeError) as error:
             # OpenTURNS raises from inside its estimator (e.g. a negative variance estimate of
             # the chains' correlation); the repetition is reported, the others are kept
@@ -733,6 +808,8 @@ def one_repetition(limit_state, samples_per_level: int, seed: int, progress=None
                                  if hasattr(error, "thresholds") else {}),
                               "runs": limit_state.runs}
         estimate.update(limit_state.counts, noise_sample=limit_state.noise_sample)
+        if shared:
+            estimate["design_point_from_seed"] = design_point["seed"]
         nearest = getattr(limit_state, "likeliest_loss", None)
         estimate["likeliest_loss"] = nearest() if callable(nearest) else None
         return "finished", estimate

@@ -7,7 +7,7 @@ import math
 import sys
 from pathlib import Path
 
-from windshear.analyses.rare_methods import METHODS, runs_per_repetition
+from windshear.analyses.rare_methods import METHODS, runs_in_all
 from windshear.cli.common import (
     SEED,
     UserError,
@@ -152,14 +152,15 @@ def _print_size(args, done) -> None:
     todo = args.repeat - sum(1 for r in done[0] + done[1]
                              if args.first_repetition <= r["seed"]
                              < args.first_repetition + args.repeat)
-    low, high = runs_per_repetition(args.method, args.samples_per_level)
-    hours = todo * high / RUNS_PER_HOUR_TWO_CORES
+    searched = any(r.get("search_runs", 0) > 0 for r in done[0])
+    low, high = runs_in_all(args.method, args.samples_per_level, todo, searched)
+    hours = high / RUNS_PER_HOUR_TWO_CORES
     out = Path(args.out or ".") / "rare.json"
     kept = (f" ({args.repeat - todo} kept in {out} are not flown again)" if todo < args.repeat
             else "")
     print(f"{command_prefix(args)}: {todo} repetition(s) to fly{kept}, {args.samples_per_level:,} "
-          f"runs per level ({args.method}): {low:,} to {high:,} runs each for a probability of "
-          f"1e-2 to 1e-6, up to {_duration(hours)} on 2 cores (a paper study's 21,000 runs take "
+          f"runs per level ({args.method}): {low:,} to {high:,} runs in all for a probability "
+          f"of 1e-2 to 1e-6, up to {_duration(hours)} on 2 cores (a paper study's 21,000 runs take "
           f"about 2.5 min)"
           + ("; --out keeps each finished repetition" if out is not None else
              "; without --out nothing is kept if the run is stopped"), file=sys.stderr)
@@ -216,9 +217,11 @@ def _stages(repetition: dict) -> str:
     if "levels" in r:
         return f"{r['levels']} levels"
     if "design_point" in r:
-        return (f"{r['search_runs']} runs to find the design point at distance "
-                f"{r['design_point_distance']:.2f}, {r['samples_per_level']} around it "
-                f"({r['lost_share']:.0%} lost)")
+        found = (f"the design point of seed {r['design_point_from_seed']}"
+                 if "design_point_from_seed" in r
+                 else f"{r['search_runs']} runs to find the design point")
+        return (f"{found} at distance {r['design_point_distance']:.2f}, "
+                f"{r['samples_per_level']} around it ({r['lost_share']:.0%} lost)")
     return (f"{r['steps']} steps, toward the loss at distance {r['auxiliary_distance']:.2f} in "
             f"the standard space")
 
