@@ -193,13 +193,19 @@ def _common_moments(cases: list, event: str, weights=None) -> dict:
     return moments(rows)
 
 
-def candidate_statistics(runner, scale, samples, trims, fig11, fig11_trims) -> dict:
+def candidate_statistics(runner, shared, scale, samples, trims, fig11, fig11_trims) -> dict:
     """The sufficient statistics of every target for one candidate's gain scales.
+
+    Every case branches from one approach per sample and pilot setting (the approach does not
+    depend on h_c or the hold gains): the same numbers, bit for bit, as each case flown from the
+    start (tests/test_calibration.py).
 
     Parameters
     ----------
     runner : BatchRunner
         Built on :func:`reference_settings`.
+    shared : windshear.montecarlo.approach_sharing.SharedApproach
+        Its loop's shared approach.
     scale : (float, float)
         (s_pi, s_d).
     samples, trims : list
@@ -212,15 +218,19 @@ def candidate_statistics(runner, scale, samples, trims, fig11, fig11_trims) -> d
     dict
         Target (fig6, fig10, fig11) to its sufficient statistics.
     """
-    pilot = {h: runner.evaluate(ALTITUDE, h, True, samples, trims, scale)
-             for h in SWEEP_ALTITUDES_M}
-    alone = [runner.evaluate(ALTITUDE, h, False, samples, trims, scale)
-             for h in FIG10_ALTITUDES_M]
+    from windshear.montecarlo.approach_sharing import evaluate_cases
+
+    cases = ([(ALTITUDE, h, True, scale) for h in SWEEP_ALTITUDES_M]
+             + [(ALTITUDE, h, False, scale) for h in FIG10_ALTITUDES_M])
+    flown = evaluate_cases(runner, shared, cases, samples, trims)
+    pilot = dict(zip(SWEEP_ALTITUDES_M, flown[:len(SWEEP_ALTITUDES_M)]))
+    alone = flown[len(SWEEP_ALTITUDES_M):]
     seeds = len(fig11) // len(FIG11_ENCOUNTERS)
     crashes = {}
-    for pilot_on in (True, False):
-        runs = lost(runner.evaluate(ALTITUDE, FIG11_H_C_M, pilot_on, fig11, fig11_trims,
-                                    scale))
+    fig11_cases = [(ALTITUDE, FIG11_H_C_M, pilot_on, scale) for pilot_on in (True, False)]
+    for (_, _, pilot_on, _), columns in zip(fig11_cases, evaluate_cases(
+            runner, shared, fig11_cases, fig11, fig11_trims)):
+        runs = lost(columns)
         crashes["pilot" if pilot_on else "no_pilot"] = [
             int(runs[k * seeds:(k + 1) * seeds].sum()) for k in range(len(FIG11_ENCOUNTERS))]
     return {"fig6": _common_moments([pilot[h] for h in FIG6_TARGETS], "below_40"),
@@ -307,13 +317,15 @@ def identify(candidates: list, statistics: list) -> dict:
             "consistent_gain_ranges": ranges, "credible_mass": CREDIBLE_MASS}
 
 
-def gain_free_targets(runner, samples, trims) -> dict:
+def gain_free_targets(runner, shared, samples, trims) -> dict:
     """Fig. 6's P(h_min < 40 m) for pitch and for dive at 40 m, which no hold gain changes.
 
     Parameters
     ----------
     runner : BatchRunner
         The batch runner.
+    shared : windshear.montecarlo.approach_sharing.SharedApproach
+        Its loop's shared approach.
     samples, trims : list
         The samples and their trims.
 
@@ -322,8 +334,10 @@ def gain_free_targets(runner, samples, trims) -> dict:
     dict
         ``pitch`` and ``dive_40``: the paper's value, ours, P(crash) and n.
     """
-    pitch = case_record(runner.evaluate(PITCH, math.nan, True, samples, trims))
-    dive = case_record(runner.evaluate(DIVE, 40.0, True, samples, trims))
+    from windshear.montecarlo.approach_sharing import evaluate_cases
+
+    pitch, dive = (case_record(columns) for columns in evaluate_cases(
+        runner, shared, [(PITCH, math.nan, True), (DIVE, 40.0, True)], samples, trims))
     return {"pitch": {"paper": FIG6_GAIN_FREE["pitch"], "ours": pitch["p_below_40"],
                       "p_crash": pitch["p_crash"], "n": pitch["n"]},
             "dive_40": {"paper": FIG6_GAIN_FREE["dive_40"], "ours": dive["p_below_40"],

@@ -104,18 +104,20 @@ def run_task(task: CalibrationTask) -> dict:
     dict
         The task's statistics.
     """
-    from windshear.montecarlo.chunks import process_runner
+    from windshear.montecarlo.chunks import process_runner, process_shared_approach
 
     config = task_config(task)
-    runner, _ = process_runner(config.airframe, config.settings, task.backend, task.threads)
+    runner, backend = process_runner(config.airframe, config.settings, task.backend, task.threads)
+    shared = process_shared_approach(config.airframe, config.settings, backend)
     samples = [draw_sample(config, i) for i in range(config.samples)]
     trims = runner.prepare(samples)
     if task.candidate is None:
-        return gain_free_targets(runner, samples, trims)
+        return gain_free_targets(runner, shared, samples, trims)
     fig11 = fig11_samples(fig11_noise_seeds(config.seed, task.noise_seeds),
                           config.settings.noise_samples, config.settings.turbulence)
     scale = (task.candidate.scale_pi, task.candidate.scale_d)
-    return candidate_statistics(runner, scale, samples, trims, fig11, runner.prepare(fig11))
+    return candidate_statistics(runner, shared, scale, samples, trims, fig11,
+                                runner.prepare(fig11))
 
 
 def _run_tasks(tasks: list, executor, progress, kept=None) -> dict:

@@ -18,6 +18,8 @@ already flown. The per-run table is the same, bit for bit, as flying every case 
 
 from __future__ import annotations
 
+import math
+
 import casadi as ca
 import numpy as np
 
@@ -29,6 +31,7 @@ __all__ = [
     "UNSEEN_ALTITUDE_M",
     "prefix_loop",
     "prefix_initial_state",
+    "replay_periods",
     "approach_prefix_function",
     "run_from_function",
     "branch_states",
@@ -76,20 +79,43 @@ def prefix_initial_state(z0: np.ndarray, registers: int) -> np.ndarray:
     return np.concatenate([z0, np.full(shape, UNSEEN_ALTITUDE_M)])
 
 
-def approach_prefix_function(prefix: ClosedLoop) -> ca.Function:
+def replay_periods(settings) -> int:
+    """Noise periods a case flies again before its branch so that its own steps refill the
+    whole flag register: ``ceil(register_length / substeps)``.
+
+    Parameters
+    ----------
+    settings : GuidanceSettings
+        The loop's settings.
+
+    Returns
+    -------
+    int
+        The periods.
+    """
+    return int(math.ceil(settings.register_length / settings.substeps))
+
+
+def approach_prefix_function(prefix: ClosedLoop, history: int = 1) -> ca.Function:
     """``approach_prefix(z0, noise[M], p) -> (z_branch, periods)``: the prefix loop flown noise
     period by noise period until the one in which the alarm fires, k; the branch is the start of
-    period k - 1 (``periods`` = k - 1; z0 and 0 when k = 0; period M - 1 if it never fires).
+    period k - ``history`` (``periods`` = k - history; z0 and 0 when k < history; counted from
+    period M - 1 if it never fires).
 
-    Why one period early: the hold filter and integrator are the case's own only from the first
-    step that recomputes them, and an alarm in a period's first step could engage the hold at
-    once (the reached flag already set), reading them. Period k - 1 has no alarm, so its steps
-    recompute both before any case can use them.
+    Why at least one period early: the hold filter and integrator are the case's own only from
+    the first step that recomputes them, and an alarm in a period's first step could engage the
+    hold at once (the reached flag already set), reading them. Period k - 1 has no alarm, so its
+    steps recompute both before any case can use them. With ``history`` = 1 +
+    :func:`replay_periods` the case's own steps also refill its flag register before the alarm,
+    whatever conditions its strategy delays (a plug-in's may read any field of the pilot's view).
 
     Parameters
     ----------
     prefix : ClosedLoop
-        A loop with the altitude register (:func:`prefix_loop`).
+        A loop with the altitude register (:func:`prefix_loop`), or the case loop itself for
+        a branch that refills the register by replay.
+    history : int
+        Periods between the branch and the alarm's period, at least 1.
 
     Returns
     -------
@@ -97,28 +123,30 @@ def approach_prefix_function(prefix: ClosedLoop) -> ca.Function:
         The prefix, with its outputs as above.
     """
     period = period_unless_decided(prefix, prefix.step_function())
-    nz = prefix.layout.size
+    nz, h = prefix.layout.size, int(history)
     escaped_index = prefix.layout.slices["escaped"].start
-    # s = [state at the start of the previous period, of this one, periods done, stopped]
-    s = ca.MX.sym("s", 2 * nz + 2)
+    # s = [starts of the h previous periods (oldest first), of this one, periods done, stopped]
+    s = ca.MX.sym("s", (h + 1) * nz + 2)
     noise = ca.MX.sym("noise", prefix.noise_size)
     p = ca.MX.sym("p", PARAMETER_LAYOUT.size)
-    previous, z, periods = s[:nz], s[nz:2 * nz], s[2 * nz]
+    starts, z, periods = s[:h * nz], s[h * nz:(h + 1) * nz], s[(h + 1) * nz]
     z_next = period(z, noise, p)
     escaped = z_next[escaped_index] > 0.5
+    shifted = ca.vertcat(starts[nz:], z) if h > 1 else z
     advance = ca.Function("advance", [s, noise, p], [ca.vertcat(
-        ca.if_else(escaped, previous, z), ca.if_else(escaped, z, z_next),
+        ca.if_else(escaped, starts, shifted), ca.if_else(escaped, z, z_next),
         periods + (1 - escaped), escaped)])
     hold = ca.Function("hold", [s, noise, p], [s])
     advance_or_hold = ca.Function.conditional("advance_or_hold", [advance], hold)
     prefix_period = ca.Function("prefix_period", [s, noise, p],
-                                [advance_or_hold(s[2 * nz + 1] > 0.5, s, noise, p)])
+                                [advance_or_hold(s[(h + 1) * nz + 1] > 0.5, s, noise, p)])
     m = prefix.settings.noise_samples
     z0, noise_run = ca.MX.sym("z0", nz), ca.MX.sym("noise", prefix.noise_size, m)
-    end = prefix_period.fold(m)(ca.vertcat(z0, z0, 0.0, 0.0), noise_run, ca.repmat(p, 1, m))
-    done = end[2 * nz]
-    branch = ca.if_else(done > 0.5, end[:nz], end[nz:2 * nz])
-    return ca.Function("approach_prefix", [z0, noise_run, p], [branch, ca.fmax(done - 1.0, 0.0)],
+    end = prefix_period.fold(m)(ca.vertcat(ca.repmat(z0, h + 1, 1), 0.0, 0.0), noise_run,
+                                ca.repmat(p, 1, m))
+    done = end[(h + 1) * nz]
+    branch = ca.if_else(done > h - 0.5, end[:nz], z0)
+    return ca.Function("approach_prefix", [z0, noise_run, p], [branch, ca.fmax(done - h, 0.0)],
                        ["z0", "noise", "p"], ["z_branch", "periods"])
 
 

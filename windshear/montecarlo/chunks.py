@@ -83,9 +83,9 @@ def process_runner(airframe, settings, backend: str, threads: int, strategies=()
 
 
 @functools.lru_cache(maxsize=4)
-def process_shared_approach(airframe, settings, backend: str):
+def process_shared_approach(airframe, settings, backend: str, strategies=PAPER_STRATEGIES):
     """This process's :class:`~windshear.montecarlo.approach_sharing.SharedApproach`, built once
-    per airframe, settings and backend ("c" or "vm", the one the runs use).
+    per airframe, settings, backend ("c" or "vm", the one the runs use) and strategies.
 
     Parameters
     ----------
@@ -95,11 +95,14 @@ def process_shared_approach(airframe, settings, backend: str):
         Its guidance settings.
     backend : str
         "c" or "vm".
+    strategies : tuple of EscapeStrategy
+        The loop's strategies (the paper's by default).
     """
     from windshear.guidance.compiled_run import compiled_loop
     from windshear.montecarlo.approach_sharing import shared_approach_functions
 
-    return shared_approach_functions(compiled_loop(airframe, settings)[0], backend)
+    return shared_approach_functions(compiled_loop(airframe, settings, tuple(strategies))[0],
+                                     backend)
 
 
 def compute_chunk(task: ChunkTask, on_case=None) -> dict:
@@ -127,28 +130,17 @@ def compute_chunk(task: ChunkTask, on_case=None) -> dict:
     draw = task.design.draw if task.design is not None else draw_sample
     samples = [draw(task.config, i) for i in range(task.start, task.stop)]
     trims = runner.prepare(samples)
-    if runner.loop.strategies == PAPER_STRATEGIES:
-        # the approach before the alarm flown once per sample, every case branched from it: the
-        # same table, bit for bit, as each case from the start (tests/test_shared_approach.py)
-        shared = process_shared_approach(task.config.airframe, task.config.settings, backend)
-        columns_by_case = evaluate_cases(runner, shared, task.cases, samples, trims, on_case)
-    else:
-        # a plug-in's delayed conditions would need their own rebuild at the branch
-        columns_by_case = [_case_from_start(runner, case, samples, trims, on_case)
-                           for case in task.cases]
+    # the approach before the alarm flown once per sample, every case branched from it: the
+    # same table, bit for bit, as each case from the start (tests/test_shared_approach.py)
+    shared = process_shared_approach(task.config.airframe, task.config.settings, backend,
+                                     runner.loop.strategies)
+    columns_by_case = evaluate_cases(runner, shared, task.cases, samples, trims, on_case)
     texts = {}
     for k, ((strategy, h_c, pilot_on), columns) in enumerate(zip(task.cases, columns_by_case)):
         rows = [sample_row(task.start + j, strategy, h_c, pilot_on, sample, columns, j)
                 for j, sample in enumerate(samples)]
         texts[k] = rows_to_csv(rows)
     return texts
-
-
-def _case_from_start(runner, case, samples, trims, on_case) -> dict:
-    columns = runner.evaluate(*case, samples, trims)
-    if on_case is not None:
-        on_case(len(samples))
-    return columns
 
 
 def sample_row(index, strategy, h_c, pilot_on, sample, columns, j) -> dict:
