@@ -166,18 +166,23 @@ def rows(full: bool) -> list[dict]:
 
 
 RARE = ROOT / "docs" / "data" / "rare"
-RARE_CASES = {
-    "weak": ["mc", "rare", str(ROOT / "examples" / "rare_microbursts.toml"), "--strategy", "dive",
-             "--hc", "40", "--method", "design-point", "--samples-per-level", "2000",
-             "--repeat", "4", "--quiet", "--json"],
-    "weaker": ["mc", "rare", str(ROOT / "examples" / "rarer_microbursts.toml"), "--strategy",
-               "dive", "--hc", "40", "--method", "design-point", "--samples-per-level", "2000",
-               "--repeat", "4", "--quiet", "--json"]}
-"""Issue 36's targets: dive guidance at 40 m without the pilot in weak microbursts (about 2e-4)
-and in weaker ones (about 1e-6), by importance sampling at the design point."""
+
+
+def _design_point_command(config: str, *extra: str) -> list:
+    return ["mc", "rare", str(ROOT / "examples" / config), "--strategy", "dive", "--hc", "40",
+            "--method", "design-point", "--samples-per-level", "2000", "--repeat", "8", *extra,
+            "--quiet", "--json"]
+
+
+RARE_CASES = {"weak": _design_point_command("rare_microbursts.toml"),
+              "weaker": _design_point_command("rarer_microbursts.toml"),
+              "weaker, pilot": _design_point_command("rarer_microbursts.toml", "--pilot", "sample")}
+"""Issue 36's targets: dive guidance at 40 m in weak microbursts (about 1e-4) and in weaker ones
+(about 1e-6), without and with the pilot, by importance sampling at the design point."""
 RARE_STORED = {"weak": "rare_dive_design_point.json",
-               "weaker": "rarer_dive_design_point_partial.json"}
-"""Each case's stored design-point run (the weaker one stopped, its repetitions kept)."""
+               "weaker": "rarer_dive_design_point.json",
+               "weaker, pilot": "rarer_dive_pilot_design_point.json"}
+"""Each case's stored design-point run."""
 
 
 def rare_estimate(case: str, full: bool) -> tuple:
@@ -193,7 +198,7 @@ def rare_estimate(case: str, full: bool) -> tuple:
 
 def rare_rows(add, full: bool) -> None:
     """Issue 36's targets for ``mc rare --method design-point``, each met or not."""
-    from windshear.analyses.rare_method_tables import agreement
+    from windshear.analyses.rare_method_tables import agreement, noise_share
 
     subset = json.loads((RARE / "rare_dive.json").read_text())
     low, high = subset["mean"]["ci"]
@@ -210,16 +215,21 @@ def rare_rows(add, full: bool) -> None:
         "", "<= 20,000 and 25x fewer",
         usable and estimate["runs"] <= 20_000 and plain >= 25 * estimate["runs"], f"({how})")
     weaker, how = rare_estimate("weaker", full)
-    stalled = len(weaker["failed_repetitions"])
-    reference = RARE / "rarer_dive.json"  # subset simulation of that case: not stored yet
-    met = (bool(weaker.get("usable")) and weaker["mean"]["cov"] <= 0.2
-           and weaker["runs"] <= 50_000 and reference.exists()
-           and agreement(weaker, json.loads(reference.read_text()))["p_value"] >= 0.05)
-    add("a case near 1e-6 (examples/rarer_microbursts.toml): CoV <= 0.2 in <= 50,000 runs, "
-        "agreeing with subset simulation", weaker.get("mean", {}).get("p"), "", "met", met,
-        f"({how}; {stalled} repetition(s) stalled; subset simulation's estimate not stored)")
-    add("the weak case with the pilot, its noise share stated", None, "", "met", None,
-        "not measured")
+    reference = json.loads((RARE / "rarer_dive.json").read_text())
+    small = bool(weaker["usable"]) and weaker["mean"]["cov"] <= 0.2 and weaker["runs"] <= 50_000
+    agrees = bool(reference["usable"]) and agreement(weaker, reference)["p_value"] >= 0.05
+    add("a case near 1e-6 (examples/rarer_microbursts.toml): CoV <= 0.2 in <= 50,000 runs",
+        weaker["mean"]["p"], "", "met", small, f"({how}; CoV {weaker['mean']['cov']:.3f}, "
+        f"{weaker['runs']:,} runs)")
+    add("  agreeing with subset simulation", reference["mean"]["p"], "", "usable, Welch p >= 0.05",
+        agrees, "(stored; " + ("usable)" if reference["usable"] else
+                               "subset simulation's estimate is not usable: its chains froze)"))
+    pilot, how = rare_estimate("weaker, pilot", full)
+    share = noise_share(pilot)["share"] if pilot["usable"] else None
+    add("  with the pilot: CoV <= 0.2 in <= 50,000 runs, the noise's share (I^2) stated", share,
+        "", "met", bool(pilot["usable"]) and pilot["mean"]["cov"] <= 0.2
+        and pilot["runs"] <= 50_000, f"({how}; P = {pilot['mean']['p']:.3g}, CoV "
+        f"{pilot['mean']['cov']:.3f}, {pilot['runs']:,} runs)")
 
 
 MODEL_VARIANTS = {"Oseguera-Bowles microburst": {"microburst": {"model": "oseguera-bowles"}},

@@ -582,33 +582,51 @@ def test_the_rare_method_comparison_is_the_stored_runs_of_todays_model():
     from windshear.analyses.rare_method_tables import (
         agreement_text,
         design_point_text,
+        noise_share_text,
         partial_outcome_text,
         rare_methods_markdown,
+        tail_check_text,
     )
     from windshear.study.fingerprint import model_fingerprint
 
     page = _page("precision.md")
     flat = " ".join(page.split())
     subset, design = _data("rare", "rare_dive.json"), _data("rare", "rare_dive_design_point.json")
-    assert subset["model_fingerprint"] == design["model_fingerprint"] == model_fingerprint()
+    rarer, pilot = (_data("rare", "rarer_dive_design_point.json"),
+                    _data("rare", "rarer_dive_pilot_design_point.json"))
+    rarer_subset = _data("rare", "rarer_dive.json")
+    tails = _data("rare", "rare_dive_tail.json"), _data("rare", "rarer_dive_tail.json")
+    for run in (subset, design, rarer, pilot, rarer_subset, *tails):
+        assert run["model_fingerprint"] == model_fingerprint()
     assert (subset["method"], design["method"]) == ("subset", "design-point")
-    assert subset["usable"] and design["usable"]
+    assert subset["usable"] and design["usable"] and rarer["usable"] and pilot["usable"]
     for key in ("configuration", "h_c_m", "pilot", "strategy"):
         assert design[key] == subset[key], key
-    label = "weak microbursts (mean 0.5)"
-    assert rare_methods_markdown([(label, subset), (label, design)]) in page
-    assert agreement_text(design, subset) in flat and design_point_text(design) in flat
+        assert rarer_subset[key] == rarer[key], key
+    assert pilot["pilot"] and not rarer["pilot"] and pilot["configuration"] == rarer["configuration"]
+    table = rare_methods_markdown([("weak microbursts (mean 0.5)", subset),
+                                   ("weak microbursts (mean 0.5)", design),
+                                   ("weaker microbursts (mean 0.35)", rarer),
+                                   ("weaker microbursts (mean 0.35), with the pilot", pilot)])
+    assert table in page
+    for text in (agreement_text(design, subset), design_point_text(design),
+                 design_point_text(rarer), design_point_text(pilot), noise_share_text(pilot),
+                 partial_outcome_text(rarer_subset), tail_check_text(tails[0], design),
+                 tail_check_text(tails[1], rarer)):
+        assert text in flat, text[:80]
     # issue 36's first target, as benchmarks/targets.py checks it
     assert design["runs"] <= 20_000 and design["mean"]["cov"] <= 0.1
     assert design["plain_mc_runs_same_cov"] >= 25 * design["runs"]
     assert subset["mean"]["ci"][0] <= design["mean"]["p"] <= subset["mean"]["ci"][1]
-    # README: a smaller CoV than subset simulation in about a fifth of its runs
+    # the second: its CoV and runs met, its subset reference not usable (frozen chains)
+    for run in (rarer, pilot):
+        assert run["mean"]["cov"] <= 0.2 and run["runs"] <= 50_000
+    assert not rarer_subset["usable"]
+    assert any("froze" in f["error"] for f in rarer_subset["failed_repetitions"])
+    # README: a smaller CoV than subset simulation in less than a quarter of its runs, and the
+    # CoV near 1e-6
     assert design["mean"]["cov"] < subset["mean"]["cov"]
-    assert 0.15 < design["runs"] / subset["runs"] < 0.25
-    assert "smaller CoV than subset simulation on that case in about a fifth of the runs" in \
-        " ".join((ROOT / "README.md").read_text().split())
-    # the case near 1e-6: stopped, its repetitions as they ended
-    partial = _data("rare", "rarer_dive_design_point_partial.json")
-    assert partial["plan"]["model_fingerprint"] == model_fingerprint()
-    assert partial["plan"]["method"] == "design-point" and partial["partial"]
-    assert partial_outcome_text(partial) in flat
+    assert design["runs"] / subset["runs"] < 0.25
+    readme = " ".join((ROOT / "README.md").read_text().split())
+    assert "simulation on that case in less than a quarter of the runs" in readme
+    assert f"a CoV of {rarer['mean']['cov']:.2f} near 1e-6" in readme

@@ -12,8 +12,10 @@ pytest.importorskip("openturns")
 
 from windshear.analyses.rare_design_point import (  # noqa: E402
     LossRecorder,
+    attempt_seed,
     design_point_sampling,
 )
+from windshear.analyses.rare_events import frozen  # noqa: E402
 from windshear.analyses.rare_importance import StalledError  # noqa: E402
 
 DIRECTION = np.ones(10) / math.sqrt(10.0)
@@ -143,3 +145,47 @@ def test_the_command_takes_the_method_and_says_what_it_did(monkeypatch, tmp_path
     first, second = payload["repetitions"]
     assert second["design_point"] == first["design_point"] and second["search_runs"] == 0
     assert second["runs"] == 1000 and second["design_point_from_seed"] == 0
+
+
+def test_chains_are_frozen_when_a_level_repeats_its_threshold_above_the_boundary():
+    assert frozen([180.0, 22.43, 22.43]) and not frozen([180.0, 22.43, 22.4])
+    assert not frozen([22.43]) and not frozen([5.0, 0.0, 0.0])
+
+
+def test_a_restart_has_its_own_seed_and_the_first_attempt_the_repetitions():
+    assert attempt_seed(3, 0) == 3 and attempt_seed(3, 1) == attempt_seed(3, 1)
+    seeds = {attempt_seed(seed, attempt) for seed in range(4) for attempt in range(3)}
+    assert len(seeds) == 12
+
+
+class _TrapThenLinear:
+    """A plateau that freezes every chain for the first 1,000 runs, then the linear limit state
+    at 1e-4: the first attempt freezes, the restart finds the design point."""
+
+    def __init__(self):
+        self.runs = 0
+
+    def __call__(self, z):
+        self.runs += len(z)
+        return np.full(len(z), 5.0) if self.runs <= 1000 else _linear(1e-4)(z)
+
+
+def test_a_search_whose_chains_freeze_restarts_and_finds_the_design_point():
+    estimate = design_point_sampling(_TrapThenLinear(), 1000, seed=2, search_per_level=200)
+    assert estimate["search_restarts"] >= 1
+    assert all(frozen(levels) for levels in estimate["search_abandoned_thresholds"])
+    assert estimate["design_point_distance"] < stats.norm.isf(1e-4) + 0.25
+    assert estimate["ci"][0] <= 1e-4 <= estimate["ci"][1]
+
+
+def test_repetitions_around_one_design_point_have_an_honest_t_interval():
+    # one search per study, then K independent samplings at its centre: their t interval must
+    # cover the true p as often as it says, over searches of different seeds
+    p_true, repeat, covered = 1e-4, 4, 0
+    for search_seed in range(20):
+        centre = design_point_sampling(_linear(p_true), 200, seed=100 + search_seed)["design_point"]
+        values = [design_point_sampling(_linear(p_true), 500, seed=1000 * search_seed + k,
+                                        centre=centre)["p"] for k in range(repeat)]
+        half = stats.t.ppf(0.975, repeat - 1) * np.std(values, ddof=1) / math.sqrt(repeat)
+        covered += abs(np.mean(values) - p_true) <= half
+    assert covered >= 17  # 95 % expected; 17 of 20 or more in 98 % of such tests

@@ -9,8 +9,11 @@ from scipy import stats
 from windshear.analyses.rare_method_tables import (
     agreement,
     agreement_text,
+    noise_share,
+    noise_share_text,
     rare_methods_markdown,
     repetition_homogeneity,
+    search_text,
 )
 
 
@@ -50,3 +53,41 @@ def test_the_table_gives_plain_monte_carlos_runs_for_the_same_cov():
     fewer = run["plain_mc_runs_same_cov"] / run["runs"]
     assert f"| {run['runs']:,} | {run['plain_mc_runs_same_cov']:,.0f} | {fewer:.0f}x |" in table
     assert "importance sampling at the design point (4 repetitions)" in table
+
+
+def test_the_noise_share_is_the_spread_between_repetitions_their_sampling_does_not_explain():
+    # no spread beyond the sampling's: no share; a spread 10 times the sampling's: most of it
+    assert noise_share(_run([1e-4] * 8, 0.1))["share"] == 0.0
+    values = [1e-4 * (1 + 0.5 * k) for k in range(8)]
+    found = noise_share(_run(values, 0.01))
+    weights = [1 / (v * 0.01) ** 2 for v in values]
+    centre = sum(w * v for w, v in zip(weights, values)) / sum(weights)
+    q = sum(w * (v - centre) ** 2 for w, v in zip(weights, values))
+    assert found["q"] == pytest.approx(q) and found["df"] == 7
+    assert found["share"] == pytest.approx((q - 7) / q) and found["p"] < 1e-6
+    assert "the noise samples' probabilities differ" in noise_share_text(_run(values, 0.01))
+    assert "which is not their absence" in noise_share_text(_run([1e-4] * 8, 0.1))
+
+
+def test_the_search_text_names_one_shared_search_and_its_restarts():
+    run = _run([1e-4, 1.1e-4], 0.1)
+    run["repetitions"][0].update(seed=0, search_runs=8009, search_restarts=1,
+                                 search_abandoned_thresholds=[[180.0, 22.43, 22.43]],
+                                 design_point_distance=3.95)
+    run["repetitions"][1].update(seed=1, search_runs=0, design_point_distance=3.95)
+    assert search_text(run) == ("One search (seed 0) took 8,009 runs, after 1 restart(s) of "
+                                "chains frozen at 22.4 m, and put the design point 3.95 from "
+                                "the origin; every repetition sampled around it")
+
+
+@pytest.mark.parametrize("design_p, verdict", [
+    (2e-6, "the two intervals overlap: no loss shown missing"), (1e-7, "the design point missed losses"),
+    (1.7e-6, "the evidence leans toward losses the design point's sampling misses"),
+    (5e-5, "the design-point interval lies above it, as it may")])
+def test_the_tail_check_bounds_the_design_point_estimate_from_below(design_p, verdict):
+    from windshear.analyses.rare_method_tables import tail_check_text
+
+    tail = {"ci": [1.5e-6, 2.5e-6], "p": 2e-6, "coordinate_name": "f_r", "threshold_z": 3.0,
+            "tail_share": 1.35e-3, "runs": 16000, "losses": 24}
+    design = {"mean": {"p": design_p, "ci": [0.9 * design_p, 1.1 * design_p]}}
+    assert verdict in tail_check_text(tail, design)

@@ -6,10 +6,11 @@ subset simulation uses (:mod:`windshear.analyses.rare_events`, whose limit state
 1. **The search for the design point** (the likeliest loss, FORM's design point): a subset
    simulation with few runs per level (OpenTURNS' ``SubsetSampling``,
    :data:`~windshear.analyses.rare_methods.SEARCH_PER_LEVEL` a level), run until it meets
-   losses. Its Markov chains of the last level sample the standard density given a loss; the
-   mean of its losses (if lost, else the loss nearest the origin), moved along its ray from the
-   origin to the boundary by bisection, is the design point. The search's own estimate is not
-   used.
+   losses, and restarted when its chains freeze
+   (:func:`~windshear.analyses.rare_events.frozen`). Its Markov chains of the last level
+   sample the standard density given a loss; the mean of its losses (if lost, else the loss
+   nearest the origin), moved along its ray from the origin to the boundary by bisection, is
+   the design point. The search's own estimate is not used.
 2. **Importance sampling around it**: N independent points of the unit normal density centred
    on the design point (OpenTURNS' ``ProbabilitySimulationAlgorithm`` with an
    ``ImportanceSamplingExperiment``), each weighted by the ratio of the standard normal density
@@ -29,8 +30,10 @@ alarm ranked worse, the cross-entropy method reached the losses but its two esti
 and 1.2e-4 at a CoV of 0.14 and 0.12, lay 1.7-2.3x below subset simulation's 2.09e-4; a density
 fitted to the search's losses (an even mixture of it and the unit one) spread 1.5x wider than
 the unit density's on the analytic limit state at 1e-6, and more than its CoV said (40 seeds).
-The search's chains reached the losses in every repetition of the weak case, not in two of three
-of the weaker one (docs/precision.md): that is this method's open problem.
+The search's chains can freeze (two levels with one threshold): in windshear 0.11, which
+searched once per repetition without restarting, two of three searches of the weaker case of
+docs/precision.md stalled so. A frozen search now starts again with a seed of its own, and one
+search serves every repetition.
 
 Without the pilot the five pilot coordinates change no run; the design point is put on their
 origin (the nominal density there, the best one for a coordinate nothing depends on).

@@ -10,12 +10,14 @@ tests/test_docs_tables.py checks that the page holds what these render from docs
 
 from __future__ import annotations
 
+import numpy as np
 from scipy import stats
 
 from windshear.analyses.rare_methods import METHODS
 
 __all__ = ["SHORT_NAMES", "method_row", "rare_methods_markdown", "agreement", "agreement_text",
-           "repetition_homogeneity", "design_point_text", "partial_outcome_text"]
+           "repetition_homogeneity", "search_text", "design_point_text", "noise_share",
+           "noise_share_text", "partial_outcome_text", "tail_check_text"]
 
 SHORT_NAMES = {"subset": "subset simulation", "importance": "cross-entropy importance sampling",
                "design-point": "importance sampling at the design point"}
@@ -141,6 +143,37 @@ def repetition_homogeneity(result: dict) -> dict:
                             [n * (r["p"] * r["cov"]) ** 2 for n, r in zip(counts, reps)])
 
 
+def search_text(result: dict) -> str:
+    """The search a design-point run's repetitions shared: its runs, its restarts and where it
+    put the design point.
+
+    Parameters
+    ----------
+    result : dict
+        ``rare.json`` of a ``--method design-point`` run.
+
+    Returns
+    -------
+    str
+        One sentence.
+    """
+    searched = [r for r in result["repetitions"] if r.get("search_runs", 0) > 0]
+    if len(searched) != 1:
+        distances = [r["design_point_distance"] for r in searched]
+        return (f"{len(searched)} searches took {min(r['search_runs'] for r in searched):,} to "
+                f"{max(r['search_runs'] for r in searched):,} runs and put the design point "
+                f"{min(distances):.2f} to {max(distances):.2f} from the origin")
+    (search,) = searched
+    restarts = search.get("search_restarts", 0)
+    frozen_at = ", ".join(f"{levels[-1]:.1f} m" for levels in
+                          search.get("search_abandoned_thresholds", []))
+    again = (f", after {restarts} restart(s) of chains frozen at {frozen_at}" if restarts
+             else ", without a restart")
+    return (f"One search (seed {search['seed']}) took {search['search_runs']:,} runs{again}, and "
+            f"put the design point {search['design_point_distance']:.2f} from the origin; every "
+            f"repetition sampled around it")
+
+
 def design_point_text(result: dict) -> str:
     """Where a design-point run's repetitions centred their sampling, and the likeliest loss it
     met (:func:`~windshear.analyses.precision_tables.likeliest_loss_text` and its importance
@@ -158,18 +191,70 @@ def design_point_text(result: dict) -> str:
     """
     from windshear.analyses.precision_tables import likeliest_loss_text, loss_importance_text
 
-    repetitions = result["repetitions"]
-    distances = [r["design_point_distance"] for r in repetitions]
-    shares = [r["lost_share"] for r in repetitions]
-    searches = [r["search_runs"] for r in repetitions]
+    reps = result["repetitions"]
+    shares = [r["lost_share"] for r in reps]
     same = repetition_homogeneity(result)
-    return (f"The {len(repetitions)} searches took {min(searches):,} to {max(searches):,} runs "
-            f"and put the design point {min(distances):.2f} to {max(distances):.2f} from the "
-            f"origin; {min(shares):.1%} to {max(shares):.1%} of the points around it were lost. "
+    own = float(np.sqrt(sum((r["p"] * r["cov"]) ** 2 for r in reps))) / len(reps)
+    return (f"{search_text(result)}; {min(shares):.1%} to {max(shares):.1%} of each "
+            f"repetition's points around it were lost. "
             f"{'No heterogeneity shown' if same['p'] >= 0.05 else 'Heterogeneity'} among the "
             f"repetitions against their own CoVs (Cochran's Q = {same['q']:.2f} on {same['df']} "
-            f"degrees of freedom, p = {same['p']:.2f}). {likeliest_loss_text(result)}. "
+            f"degrees of freedom, p = {same['p']:.2f}); their own CoVs give the mean a CoV of "
+            f"{own / result['mean']['p']:.3f}, against {result['mean']['cov']:.3f} from their "
+            f"spread (the table's). {likeliest_loss_text(result)}. "
             f"{loss_importance_text(result)}.")
+
+
+def noise_share(result: dict) -> dict:
+    """The pilot's noise's share of the spread of a design-point run's repetitions, each of
+    which flies its own noise sample (common random numbers within it).
+
+    Each repetition's variance ``v_i = (p_i CoV_i)^2`` is its sampling's given its noise; the
+    spread between repetitions adds the noise's. Cochran's Q of meta-analysis with each one's
+    own variance, ``Q = sum (p_i - p_w)^2 / v_i`` about the inverse-variance weighted mean
+    ``p_w``, is chi-square with k - 1 degrees of freedom when the noise changes nothing, and
+    Higgins and Thompson's I^2 = (Q - df) / Q (Stat. Med. 21, 2002), clipped at 0, is the share
+    of the between-repetition variance the sampling does not explain: the noise's.
+
+    Parameters
+    ----------
+    result : dict
+        ``rare.json`` of a ``--method design-point --pilot sample`` run.
+
+    Returns
+    -------
+    dict
+        ``q``, ``df``, ``p`` (Cochran's), ``share`` (I^2).
+    """
+    p = np.array([r["p"] for r in result["repetitions"]], dtype=float)
+    variance = np.array([(r["p"] * r["cov"]) ** 2 for r in result["repetitions"]], dtype=float)
+    weights = 1.0 / variance
+    q = float((weights * (p - (weights * p).sum() / weights.sum()) ** 2).sum())
+    df = len(p) - 1
+    return {"q": q, "df": df, "p": float(stats.chi2.sf(q, df)),
+            "share": max(0.0, (q - df) / q) if q > 0 else 0.0}
+
+
+def noise_share_text(result: dict) -> str:
+    """:func:`noise_share` in words.
+
+    Parameters
+    ----------
+    result : dict
+        ``rare.json`` of a ``--method design-point --pilot sample`` run.
+
+    Returns
+    -------
+    str
+        One sentence.
+    """
+    found = noise_share(result)
+    shown = ("the noise samples' probabilities differ" if found["p"] < 0.05
+             else "no difference between the noise samples shown, which is not their absence")
+    return (f"Each of the {found['df'] + 1} repetitions flew its own noise sample: Cochran's Q "
+            f"= {found['q']:.2f} on {found['df']} degrees of freedom, p = {found['p']:.2f} "
+            f"({shown}); the noise's share of the spread between repetitions (I^2) is "
+            f"{found['share']:.0%}")
 
 
 def partial_outcome_text(partial: dict) -> str:
@@ -191,3 +276,41 @@ def partial_outcome_text(partial: dict) -> str:
     parts += [(f["seed"], f"repetition {f['seed']} {f['error']}")
               for f in partial["failed_repetitions"]]
     return "; ".join(text for _, text in sorted(parts))
+
+
+def tail_check_text(tail: dict, design: dict) -> str:
+    """Plain Monte Carlo on a coordinate's tail (:mod:`windshear.analyses.rare_tail`) against a
+    design-point run of the same case: the tail's estimate bounds P(lost) from below.
+
+    Parameters
+    ----------
+    tail : dict
+        The tail check's stored result.
+    design : dict
+        ``rare.json`` of the design-point run.
+
+    Returns
+    -------
+    str
+        Sentences.
+    """
+    low, high = tail["ci"]
+    p = design["mean"]["p"]
+    d_low, d_high = design["mean"]["ci"]
+    if d_high < low:
+        verdict = "the design-point interval lies below it: the design point missed losses"
+    elif d_low > high:
+        verdict = ("the design-point interval lies above it, as it may: the tail leaves out the "
+                   "losses with a smaller f_r")
+    elif tail["p"] > p:
+        verdict = ("the two intervals overlap, so no loss is shown missing from the "
+                   "design-point estimate, but the bound's own estimate lies above it: the "
+                   "evidence leans toward losses the design point's sampling misses")
+    else:
+        verdict = "the two intervals overlap: no loss shown missing from the design-point estimate"
+    return (f"Plain Monte Carlo on the tail of {tail['coordinate_name']}'s standard coordinate "
+            f"(beyond {tail['threshold_z']:g}, a share {tail['tail_share']:.3g} of the "
+            f"encounters; {tail['runs']:,} runs, {tail['losses']} lost) gives P(lost and "
+            f"z > {tail['threshold_z']:g}) = {tail['p']:.2e} [{low:.2e}, {high:.2e}] "
+            f"(Clopper-Pearson), a lower bound of P(lost), against the design point's "
+            f"{p:.2e} [{d_low:.2e}, {d_high:.2e}]: {verdict}")
