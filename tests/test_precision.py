@@ -109,3 +109,85 @@ def test_the_interval_at_the_stop_still_covers(p, target):
         low, high = case["p_crash_ci"]
         covered += low <= p <= high
     assert covered / repetitions >= 0.93
+
+
+def _scrambled_events(rng, points, threshold):
+    """One scrambling's 0/1 events u0 + u1 < threshold on scrambled Sobol' points of the unit
+    square: P = threshold^2 / 2 exactly (threshold <= 1)."""
+    from scipy.stats import qmc
+
+    u = qmc.Sobol(2, scramble=True, seed=rng).random_base2(int(np.log2(points)))
+    return (u[:, 0] + u[:, 1] < threshold).astype(float)
+
+
+def _rqmc_case(events: list, points: int) -> dict:
+    from windshear.montecarlo.statistics import replicate_ratio_interval
+
+    flat = np.concatenate(events)
+    found = replicate_ratio_interval(flat, np.ones(flat.size, bool),
+                                     np.repeat(np.arange(len(events)), points))
+    return {"p_crash_ci": found["ci"], "p": found["p"]}
+
+
+@pytest.mark.parametrize("p, target", [(0.05, 0.005), (0.02, 0.002)])
+def test_steins_rule_under_rqmc_covers(p, target):
+    # the production rule (first stage, stein_scramblings on the case's t interval) on scrambled
+    # Sobol' points with a known probability: [p - H, p + H] covers at least ~95 %
+    from windshear.montecarlo.precision import (
+        FIRST_STAGE_SCRAMBLINGS,
+        PrecisionTarget,
+        stein_scramblings,
+    )
+
+    rule, points, rng = PrecisionTarget(target), 64, np.random.default_rng(11)
+    threshold = np.sqrt(2 * p)
+    covered, repetitions = 0, 300
+    for _ in range(repetitions):
+        events = [_scrambled_events(rng, points, threshold) for _ in range(FIRST_STAGE_SCRAMBLINGS)]
+        needed = stein_scramblings([_rqmc_case(events, points)], rule, len(events), 1024)
+        events += [_scrambled_events(rng, points, threshold) for _ in range(needed - len(events))]
+        covered += abs(_rqmc_case(events, points)["p"] - p) <= target
+    assert covered / repetitions >= 0.93
+
+
+def test_steins_scramblings_by_hand():
+    from windshear.montecarlo.precision import PrecisionTarget, stein_scramblings
+
+    rule = PrecisionTarget(0.01)
+    cases = [{"p_crash_ci": [0.10, 0.14]}, {"p_crash_ci": [0.2, 0.21]}]
+    # the widest half-width 0.02 needs (0.02 / 0.01)^2 = 4 times the first stage's 16
+    assert stein_scramblings(cases, rule, 16, 1024) == 64
+    assert stein_scramblings(cases, rule, 16, 40) == 40
+    assert stein_scramblings([{"p_crash_ci": [0.2, 0.21]}], rule, 16, 1024) == 16
+    with pytest.raises(ValueError, match="must divide the 32 points of a scrambling"):
+        rule.rqmc_first_stage(512, 24, 32)
+
+
+@pytest.mark.slow
+def test_an_rqmc_study_stops_by_steins_rule_and_is_the_rqmc_study_of_its_size(tmp_path):
+    config = config_from_dict({"study": {"samples": 128, "seed": 9, "sampling": "rqmc",
+                                         "scramblings": 32, "strategies": ["pitch", "dive"],
+                                         "commanded_altitudes_m": [40.0], "pilot": [True]}})
+    target = PrecisionTarget(0.07)  # the first stage reaches 0.089: a second stage is needed
+    metadata = run_precision_study(config, target, tmp_path / "t", chunk_size=4, backend="vm",
+                                   progress=False)
+    first, *second = metadata["target"]["stages"]
+    assert first["scramblings"] == 16 and first["samples"] == 64
+    scramblings = metadata["sampling"]["scramblings"]
+    assert scramblings == first["scramblings_needed"] == metadata["samples"] // 4
+    assert len(second) == 1 and 16 < scramblings <= 32 and metadata["target"]["met"]
+    assert metadata["sampling"]["points_per_scrambling"] == 4
+    plain = config.replace(samples=metadata["samples"], scramblings=scramblings)
+    run_study(plain, tmp_path / "plain", chunk_size=8, backend="vm", progress=False)
+    assert (tmp_path / "t" / "samples.csv").read_text() == \
+        (tmp_path / "plain" / "samples.csv").read_text()
+
+
+def test_an_rqmc_target_whose_chunk_does_not_divide_a_scrambling_is_refused(tmp_path, capsys):
+    config = tmp_path / "q.toml"
+    config.write_text('[study]\nsamples = 512\nseed = 1\nsampling = "rqmc"\nscramblings = 16\n'
+                      'strategies = ["pitch"]\npilot = [true]\n')
+    assert main(["mc", "run", str(config), "--out", str(tmp_path / "o"), "--target-ci", "0.05",
+                 "--chunk", "24"]) == 2
+    assert "must divide the 32 points of a scrambling" in capsys.readouterr().err
+    assert not (tmp_path / "o").exists()

@@ -103,10 +103,13 @@ def _register_run(sub) -> None:
     _common(run, samples_help="samples per case; with --target-ci, the most it may fly")
     run.add_argument("--target-ci", type=float, metavar="H",
                      help="stop at this precision: add samples until every case's 95 %% "
-                          "interval of P(crash) has a half-width of at most H (0 < H < 0.5)")
+                          "interval of P(crash) has a half-width of at most H (0 < H < 0.5); "
+                          "with sampling = \"rqmc\", Stein's two stages over scramblings "
+                          "(docs/precision.md)")
     run.add_argument("--target-step", type=integer_in(1, 10_000_000), default=100, metavar="N",
                      help="with --target-ci, samples added between checks, 1 to 10^7; a multiple of "
-                          "--chunk (default 100)")
+                          "--chunk (default 100; under RQMC the stages are Stein's, and --chunk "
+                          "must divide the points of a scrambling)")
     run.add_argument("--figures", action="store_true",
                      help="also draw the paper's Figs. 5-10 and 12 into DIR/figures (what 'mc "
                           "paper' always does)")
@@ -542,11 +545,12 @@ def run_handler(args) -> int:
     if args.target_ci is not None:
         from windshear.montecarlo.precision import PrecisionTarget
 
-        if config.sampling != "mc":
-            raise UserError("--target-ci adds plain samples: it needs sampling = \"mc\"")
         try:
             target = PrecisionTarget(args.target_ci, args.target_step)
-            target.stages(config.samples, args.chunk)
+            if config.sampling == "rqmc":
+                target.rqmc_first_stage(config.samples, args.chunk, config.points_per_scrambling)
+            else:
+                target.stages(config.samples, args.chunk)
         except ValueError as error:
             raise UserError(f"--target-ci/--target-step: {error}") from None
     figures = Path(args.out) / "figures" if args.figures else None

@@ -12,15 +12,34 @@ the same table.
 A case whose alarm never fires has no P(crash) (its interval is [0, 1]), so it keeps the study
 running to the cap; the cap is the answer's cost ceiling, and the metadata says which cases
 did not meet the target.
+
+Under randomised QMC (``sampling = "rqmc"``) the interval is Student's t over the scramblings,
+and stopping at the first stage where a t interval with an estimated spread is narrow enough
+covers less than it says (it stops where the spread happens to be underestimated; an exploratory
+simulation on scrambled Sobol' points, not kept as a test, gave 91-94 % for a nominal 95 %).
+The rule is then Stein's two-stage procedure
+(Ann. Math. Stat. 16, 1945): a first stage of :data:`FIRST_STAGE_SCRAMBLINGS` scramblings
+estimates each case's spread, whose half-width h0 sets the scramblings the target needs,
+``R = R0 (h0 / H)^2`` rounded up (at most the configured ones), and one second stage flies them.
+The number of scramblings is decided by the first stage alone, so ``[p - H, p + H]`` around the
+estimate from all R covers P(crash) with at least the stated confidence for normal
+per-scrambling estimates, whatever the spread (tests/test_precision.py checks its coverage on
+scrambled Sobol' points with a known probability).
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 from windshear.base.ranges import check_number
 
-__all__ = ["PrecisionTarget", "half_width", "unmet_cases"]
+__all__ = ["FIRST_STAGE_SCRAMBLINGS", "PrecisionTarget", "half_width", "unmet_cases",
+           "stein_scramblings"]
+
+FIRST_STAGE_SCRAMBLINGS = 16
+"""R0 of the RQMC rule: the scramblings whose spread decides the study's size (the default
+scramblings of an RQMC study; t's 97.5 % quantile at 15 degrees of freedom is 2.13)."""
 
 
 @dataclass(frozen=True)
@@ -69,6 +88,30 @@ class PrecisionTarget:
         counts = list(range(self.step, cap, self.step))
         return counts + [cap]
 
+    def rqmc_first_stage(self, cap: int, chunk_size: int, points: int) -> int:
+        """The first stage of an RQMC study: :data:`FIRST_STAGE_SCRAMBLINGS` scramblings of
+        ``points`` (at most ``cap`` samples).
+
+        Parameters
+        ----------
+        cap : int
+            The most samples the study may fly (its configured scramblings x points).
+        chunk_size : int
+            Samples per chunk; must divide ``points``.
+        points : int
+            Points per scrambling.
+
+        Returns
+        -------
+        int
+            The samples of the first stage.
+        """
+        if points % chunk_size:
+            raise ValueError(f"the chunk size {chunk_size} must divide the {points} points of a "
+                             f"scrambling, so that the stages end on chunk boundaries (--chunk "
+                             f"{math.gcd(points, chunk_size)})")
+        return min(cap, FIRST_STAGE_SCRAMBLINGS * points)
+
     def as_dict(self) -> dict:
         """The target's fields by name.
 
@@ -114,3 +157,28 @@ def unmet_cases(cases: list[dict], target: PrecisionTarget) -> list[dict]:
         The case summaries that miss the target.
     """
     return [c for c in cases if not half_width(c) <= target.half_width]
+
+
+def stein_scramblings(cases: list[dict], target: PrecisionTarget, first: int, cap: int) -> int:
+    """Scramblings Stein's rule asks for: ``ceil(R0 (h0 / H)^2)`` of the widest case, at least
+    the first stage's R0 and at most ``cap``.
+
+    Parameters
+    ----------
+    cases : list of dict
+        Case summaries after the first stage (their t intervals over R0 scramblings).
+    target : PrecisionTarget
+        The precision asked for.
+    first : int
+        R0, the first stage's scramblings.
+    cap : int
+        The configured scramblings.
+
+    Returns
+    -------
+    int
+        R.
+    """
+    widest = max(half_width(c) for c in cases)
+    needed = math.ceil(first * (widest / target.half_width) ** 2 - 1e-9)
+    return int(min(cap, max(first, needed)))

@@ -21,7 +21,7 @@ from windshear.guidance.run_setup import check_still_air_approach
 from windshear.montecarlo.chunk_files import chunk_problem, read_chunk, write_chunk
 from windshear.montecarlo.chunks import ChunkTask, compute_chunk, process_runner
 from windshear.montecarlo.columnar import PARQUET_FILE, write_parquet
-from windshear.montecarlo.precision import PrecisionTarget, half_width, unmet_cases
+from windshear.montecarlo.precision import PrecisionTarget, half_width, stein_scramblings, unmet_cases
 from windshear.montecarlo.report import streamed_case_summaries
 from windshear.montecarlo.results import read_samples
 from windshear.study.config import StudyConfig
@@ -274,7 +274,7 @@ def _run_in_folder(config: StudyConfig, out_dir, threads: int = 1, chunk_size: i
     compute_started = time.perf_counter()
     stages = _run_stages(config, out_dir, StageOptions(chunk_size, backend, threads, resume,
                                                        progress, executor, design, target))
-    config = config.replace(samples=stages["samples"])
+    config = _at_size(config, stages["samples"])
     metadata = {
         **provenance(seed=config.seed, configuration=config.raw), "samples": config.samples,
         "threads": threads,
@@ -295,8 +295,9 @@ def _run_in_folder(config: StudyConfig, out_dir, threads: int = 1, chunk_size: i
                       f"{config.points_per_scrambling} Sobol' points"),
         **({"design": design.plan()} if design is not None else {}),
         **({"target": {**target.as_dict(), "cap": stages["cap"], "stages": stages["stages"],
-                       "met": stages["stages"][-1]["unmet_cases"] == 0 if stages["stages"]
-                       else False}} if target is not None else {}),
+                       "met": stages["met"],
+                       **({"rule": stages["rule"]} if "rule" in stages else {})}}
+           if target is not None else {}),
     }
     return _finalise(out_dir, config, chunk_size, metadata, stages)
 
@@ -306,9 +307,6 @@ def _checked(config: StudyConfig, design, target) -> StudyConfig:
     cannot run."""
     if design is not None and target is not None:
         raise ValueError("a sensitivity design has a fixed number of rows: no precision target")
-    if config.sampling == "rqmc" and target is not None:
-        raise ValueError("a precision target adds plain samples; an RQMC study has a fixed "
-                         "number of scramblings (sampling = \"mc\" to stop at a precision)")
     if design is not None:
         return config.replace(samples=design.rows)
     if config.uncertain:
@@ -358,29 +356,81 @@ def _run_stages(config: StudyConfig, out_dir: Path, options: StageOptions) -> di
     Returns the samples reached, the failed and recomputed chunks, the stages' precision and,
     when a target merged its last stage, the merged run count ("merged", else None).
     """
-    chunks_dir = out_dir / "chunks"
     target = options.target
+    if target is not None and config.sampling == "rqmc":
+        return _run_stein_stages(config, out_dir, options)
     sizes = ([config.samples] if target is None
              else target.stages(config.samples, options.chunk_size))
     invalid, stages, merged, failures, samples = [], [], None, [], sizes[0]
     for k, samples in enumerate(sizes):
-        tasks = plan_tasks(config.replace(samples=samples), chunks_dir, options.chunk_size,
-                           options.backend, options.threads, options.resume or k > 0, invalid,
-                           options.design)
-        failures = _compute(tasks, options.executor, chunks_dir, options.progress)
+        failures, merged, summaries = _fly_stage(config, out_dir, options, samples, k, invalid)
         if failures or target is None:
             break
-        # the precision reached after this stage, from the samples so far (index-keyed, so
-        # they are the first N of the study whatever the chunking)
-        merged = merge_chunks(chunks_dir, config.cases(), samples, options.chunk_size)
-        summaries = streamed_case_summaries(out_dir / "samples.csv", target.confidence)
         unmet = unmet_cases(summaries, target)
         stages.append({"samples": samples, "unmet_cases": len(unmet),
                        "widest_half_width": max(half_width(c) for c in summaries)})
         if not unmet:
             break
     return {"samples": samples, "failures": failures, "invalid": invalid, "stages": stages,
-            "merged": merged, "cap": sizes[-1]}
+            "merged": merged, "cap": sizes[-1],
+            "met": bool(stages) and stages[-1]["unmet_cases"] == 0}
+
+
+def _run_stein_stages(config: StudyConfig, out_dir: Path, options: StageOptions) -> dict:
+    """Toward a precision target under RQMC: Stein's two stages
+    (:mod:`windshear.montecarlo.precision`), the second one's scramblings decided by the first's
+    spread alone."""
+    target, points, invalid = options.target, config.points_per_scrambling, []
+    samples = target.rqmc_first_stage(config.samples, options.chunk_size, points)
+    failures, merged, summaries = _fly_stage(config, out_dir, options, samples, 0, invalid)
+    stages, needed = [], None
+    if not failures:
+        first = samples // points
+        needed = stein_scramblings(summaries, target, first, config.scramblings)
+        stages.append({"samples": samples, "scramblings": first,
+                       "widest_half_width": max(half_width(c) for c in summaries),
+                       "scramblings_needed": needed})
+        if needed > first:
+            samples = needed * points
+            failures, merged, summaries = _fly_stage(config, out_dir, options, samples, 1,
+                                                     invalid)
+            if not failures:
+                stages.append({"samples": samples, "scramblings": needed,
+                               "widest_half_width": max(half_width(c) for c in summaries)})
+    # Stein's guarantee, |p - P(crash)| <= H, holds when the first stage's demand fits the cap
+    required = None if needed is None else math.ceil(
+        stages[0]["scramblings"] * (stages[0]["widest_half_width"] / target.half_width) ** 2
+        - 1e-9)
+    return {"samples": samples, "failures": failures, "invalid": invalid, "stages": stages,
+            "merged": merged, "cap": config.samples,
+            "met": required is not None and required <= config.scramblings and not failures,
+            "rule": "Stein's two-stage procedure over scramblings (windshear.montecarlo.precision)"}
+
+
+def _at_size(config: StudyConfig, samples: int) -> StudyConfig:
+    """The study cut to its first ``samples`` (an RQMC study keeps its points per scrambling)."""
+    if config.sampling == "rqmc":
+        return config.replace(samples=samples, scramblings=samples // config.points_per_scrambling)
+    return config.replace(samples=samples)
+
+
+def _fly_stage(config: StudyConfig, out_dir: Path, options: StageOptions, samples: int, k: int,
+               invalid: list) -> tuple:
+    """Fly the chunks of the first ``samples``; (failures, merged runs, case summaries), the last
+    two None without a target or after a failure."""
+    chunks_dir = out_dir / "chunks"
+    stage = _at_size(config, samples)
+    tasks = plan_tasks(stage, chunks_dir, options.chunk_size, options.backend, options.threads,
+                       options.resume or k > 0, invalid, options.design)
+    failures = _compute(tasks, options.executor, chunks_dir, options.progress)
+    if failures or options.target is None:
+        return failures, None, None
+    # the precision reached after this stage, from the samples so far (index-keyed, so they are
+    # the first N of the study whatever the chunking)
+    merged = merge_chunks(chunks_dir, config.cases(), samples, options.chunk_size)
+    summaries = streamed_case_summaries(out_dir / "samples.csv", options.target.confidence,
+                                        points_per_scrambling=stage.points_per_scrambling)
+    return failures, merged, summaries
 
 
 def _finalise(out_dir: Path, config: StudyConfig, chunk_size: int, metadata: dict,
