@@ -488,6 +488,14 @@ def test_the_qmc_tables_are_the_stored_comparisons():
 
     assert paired_ratio_text(today) in flat
     assert len(today["paired_vs_pitch"]) == 40  # every case but pitch guidance's two
+    # the robustness study's pairs, on four of its variants
+    from windshear.analyses.precision_tables import robustness_pairs_markdown, robustness_pairs_text
+    from windshear.study.fingerprint import model_fingerprint
+
+    pairs = _data("qmc", "qmc_robustness_pairs.json")
+    assert pairs["model_fingerprint"] == model_fingerprint()
+    assert robustness_pairs_markdown(pairs) in page and robustness_pairs_text(pairs) in flat
+    assert all(len(v["pairs"]) == 60 for v in pairs["variants"])
 
 
 def test_the_rare_event_tables_are_the_stored_estimates_of_todays_model():

@@ -137,3 +137,43 @@ def test_the_variance_ratio_example_runs(tmp_path, load_example):
     assert (tmp_path / "qmc_gain.json").exists()
     assert {r["quantity"] for r in summary["cases"]} == {"p_crash", "p_h_min_below_40m",
                                                          "h_min_median_m"}
+
+
+def _pair_table(path, crashed_dive):
+    # pitch never crashes, dive at 40 m with the pilot crashes where told, on samples 0-3
+    from windshear.montecarlo.results import COLUMN_KINDS, SAMPLE_COLUMNS
+
+    blank = {"float": "0.0", "int": "0", "bool": "false", "str": ""}
+    rows = []
+    for s in range(4):
+        for strategy, h_c, crashed in (("pitch", "", False), ("dive", "40.0", crashed_dive[s])):
+            row = {name: blank.get(COLUMN_KINDS[name], "") for name in SAMPLE_COLUMNS}
+            row.update(sample=str(s), strategy=strategy, h_c_m=h_c, pilot="true", escaped="true",
+                       status="ok", crashed=str(crashed).lower(), h_min_m="50.0")
+            rows.append(",".join(row[name] for name in SAMPLE_COLUMNS))
+    path.write_text(",".join(SAMPLE_COLUMNS) + "\n" + "\n".join(rows) + "\n")
+    return path
+
+
+def test_robustness_pairs_are_compared_block_by_block(tmp_path):
+    from windshear.analyses.qmc_gain import compare_pairs
+
+    mc = _pair_table(tmp_path / "mc.csv", [True, False, True, True])
+    rqmc = _pair_table(tmp_path / "rqmc.csv", [True, False, False, True])
+    pairs = [(True, 40.0, ("pitch", None), ("dive", 40.0))]
+    (row,) = compare_pairs(mc, rqmc, 2, pairs)
+    # blocks of 2 samples: pitch - dive is (-0.5, -1.0) for MC and (-0.5, -0.5) for RQMC
+    assert (row["a"], row["b"], row["pilot"]) == ("pitch", "dive@40", True)
+    assert row["mc"] == pytest.approx(-0.75) and row["rqmc"] == pytest.approx(-0.5)
+    assert row["var_mc"] == pytest.approx(np.var([-0.5, -1.0], ddof=1)) and row["var_rqmc"] == 0.0
+
+
+@pytest.mark.slow
+def test_the_robustness_pairs_example_runs(tmp_path, load_example):
+    module = load_example("qmc_robustness_pairs")
+    summary = module.main(["--out", str(tmp_path), "--points", "8", "--scramblings", "8",
+                           "--variants", "dryden_light", "--small", "--threads", "1"])
+    (variant,) = summary["variants"]
+    assert variant["variant"] == "dryden_light" and len(variant["pairs"]) == 1
+    assert (variant["pairs"][0]["a"], variant["pairs"][0]["b"]) == ("pitch", "dive@40")
+    assert (tmp_path / "qmc_robustness_pairs.json").exists()

@@ -22,6 +22,8 @@ __all__ = [
     "qmc_markdown",
     "qmc_below_text",
     "paired_ratio_text",
+    "robustness_pairs_markdown",
+    "robustness_pairs_text",
     "rare_validation_markdown",
     "group_coverage",
     "rare_validation_text",
@@ -129,6 +131,54 @@ def paired_ratio_text(result: dict) -> str:
             f"{result['scramblings']} scramblings), the median variance ratio is "
             f"{float(np.median(ratios)):.2f} (quartiles {low:.2f}-{high:.2f}), significantly "
             f"above 1 in {above} of {len(rows)} cases and below it in {below}")
+
+
+def robustness_pairs_markdown(result: dict) -> str:
+    """The variance ratio of the robustness study's paired differences, one row per variant
+    (``examples/qmc_robustness_pairs.py``).
+
+    Parameters
+    ----------
+    result : dict
+        A stored ``qmc_robustness_pairs.json``.
+
+    Returns
+    -------
+    str
+        The Markdown table.
+    """
+    lines = [f"| variant | pairs | median ratio at {result['points'] * result['scramblings']:,} "
+             f"samples (quartiles) | significantly above 1 | below 1 |", "|---|---|---|---|---|"]
+    for variant in result["variants"]:
+        low, high = variant["quartiles"]
+        lines.append(f"| {variant['variant']} | {len(variant['pairs'])} | "
+                     f"{variant['median_ratio']:.2f} ({low:.2f}-{high:.2f}) | "
+                     f"{variant['above_1']} | {variant['below_1']} |")
+    return "\n".join(lines)
+
+
+def robustness_pairs_text(result: dict) -> str:
+    """:func:`robustness_pairs_markdown` in words: the pairs significantly worse under RQMC and
+    the range of the variants' median ratios.
+
+    Parameters
+    ----------
+    result : dict
+        A stored ``qmc_robustness_pairs.json``.
+
+    Returns
+    -------
+    str
+        One sentence.
+    """
+    variants = result["variants"]
+    pairs = sum(len(v["pairs"]) for v in variants)
+    below = sum(v["below_1"] for v in variants)
+    low = min(variants, key=lambda v: v["median_ratio"])
+    high = max(variants, key=lambda v: v["median_ratio"])
+    return (f"Of the {pairs} pairs, {below} have a variance significantly larger under RQMC, and "
+            f"the variants' median ratios range from {low['median_ratio']:.2f} "
+            f"({low['variant']}) to {high['median_ratio']:.2f} ({high['variant']})")
 
 
 def rare_validation_markdown(result: dict) -> str:

@@ -26,7 +26,7 @@ from windshear.montecarlo.results import read_samples
 from windshear.montecarlo.statistics import variance_ratio
 
 __all__ = ["QUANTITIES", "block_estimates", "compare_studies", "paired_block_estimates",
-           "compare_paired"]
+           "compare_paired", "compare_pairs"]
 
 QUANTITIES = ("p_crash", "p_h_min_below_40m", "h_min_median_m")
 """The estimates compared."""
@@ -168,3 +168,44 @@ def compare_paired(mc_samples_csv, rqmc_samples_csv, points: int,
                      "mc": _finite_mean(blocks_mc), "rqmc": _finite_mean(blocks_q),
                      **variance_ratio(blocks_mc, blocks_q, confidence)})
     return rows
+
+
+def compare_pairs(mc_samples_csv, rqmc_samples_csv, points: int, pairs,
+                  confidence: float = 0.95) -> list[dict]:
+    """Per pair of cases, its paired difference in both studies and the variance ratio of the
+    block differences: the pairs a robustness study compares
+    (:func:`windshear.analyses.robustness.strategy_pairs`).
+
+    Parameters
+    ----------
+    mc_samples_csv, rqmc_samples_csv : str or pathlib.Path
+        The two studies' tables (the same cases and sample count).
+    points : int
+        Samples per block (the RQMC study's points per scrambling).
+    pairs : sequence of (pilot, h_c, (strategy, h_c or None), (strategy, h_c or None))
+        The pairs, as ``strategy_pairs`` gives them.
+    confidence : float
+        Level of the ratio's interval.
+
+    Returns
+    -------
+    list of dict
+        One row per pair: ``pilot``, ``a``, ``b`` (``strategy@h_c``), the two mean differences
+        and the ratio var(MC) / var(RQMC) with its interval.
+    """
+    tables = read_samples(mc_samples_csv), read_samples(rqmc_samples_csv)
+    masks = [{(s, h, p): m for s, h, p, m in case_masks(t)} for t in tables]
+    rows = []
+    for pilot, _, case_a, case_b in pairs:
+        blocks = [paired_block_estimates(table, mask[(*case_a, bool(pilot))],
+                                         mask[(*case_b, bool(pilot))], points)
+                  for table, mask in zip(tables, masks)]
+        rows.append({"pilot": bool(pilot), "a": _case_name(case_a), "b": _case_name(case_b),
+                     "mc": _finite_mean(blocks[0]), "rqmc": _finite_mean(blocks[1]),
+                     **variance_ratio(*blocks, confidence)})
+    return rows
+
+
+def _case_name(case) -> str:
+    strategy, h_c = case
+    return strategy if h_c is None else f"{strategy}@{h_c:g}"
