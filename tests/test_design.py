@@ -4,6 +4,7 @@ optimum, the [design] table's checks, and an out-of-sample check that flies othe
 import json
 import math
 
+import numpy as np
 import pytest
 
 from windshear.analyses.design import best, candidate_folder, optimise, run_design
@@ -101,13 +102,50 @@ def test_a_plugin_is_designed_by_its_own_parameters():
             "pitch-ramp.target_pitch_deg": [8, 20], "pitch-ramp.ramp_rate_deg_s": [0, 6]}}})
 
 
-def test_an_rqmc_design_is_refused_before_anything_flies(tmp_path):
-    config = config_from_dict({
-        "study": {"samples": 16, "seed": 3, "strategies": ["pitch"], "pilot": [True],
-                  "sampling": "rqmc", "scramblings": 8},
-        "design": {"strategy": "pitch", "budget": 4,
-                   "parameters": {"escape_pitch_deg": [8.0, 20.0],
-                                  "stall_alpha_deg": [12.0, 17.0]}}})
-    with pytest.raises(ConfigError, match="study.sampling = \"rqmc\" is not allowed for a design"):
+def _rqmc_design(**design) -> dict:
+    return {"study": {"samples": 16, "seed": 3, "strategies": ["pitch"], "pilot": [True],
+                      "sampling": "rqmc", "scramblings": 8},
+            "design": {"strategy": "pitch", "budget": 4, "validation_seed": 8,
+                       "validation_samples": 16, **design,
+                       "parameters": {"escape_pitch_deg": [8.0, 20.0],
+                                      "stall_alpha_deg": [12.0, 17.0]}}}
+
+
+def test_an_rqmc_design_whose_validation_does_not_split_into_scramblings_is_refused(tmp_path):
+    config = config_from_dict(_rqmc_design(validation_samples=20))
+    with pytest.raises(ConfigError, match="study.samples = 20 is not allowed with sampling"):
         run_design(config, tmp_path / "d", options=RunOptions(progress=False))
     assert not (tmp_path / "d").exists()
+
+
+@pytest.mark.slow
+def test_an_rqmc_design_has_intervals_over_its_scramblings(tmp_path):
+    from windshear.analyses.design_pooling import pooled_design
+
+    config = config_from_dict(_rqmc_design())
+    result = run_design(config, tmp_path / "d", options=RunOptions(progress=False, backend="vm"))
+    content = result.content if hasattr(result, "content") else result
+    assert content["sampling"] == {"method": "rqmc", "scramblings": 8, "points_per_scrambling": 2}
+    for block in ("in_sample", "out_of_sample"):
+        assert content[block]["design"]["scramblings"] == 8
+        (pair,) = content[block]["vs"].values()
+        assert pair["mcnemar_p"] is None and pair["scramblings"] == 8
+    assert all(e["scramblings"] == 8 for e in content["evaluations"])
+    with pytest.raises(ValueError, match="are not pooled"):
+        pooled_design([content])
+
+
+def test_the_objective_under_rqmc_is_the_t_interval_over_scramblings():
+    from windshear.analyses.design import risk
+    from windshear.montecarlo.statistics import replicate_ratio_interval
+
+    # 4 scramblings of 2 points; the crashes 1, 0, 1, 1 of 2, 2, 2, 2 escapes
+    crashed = np.array([True, False, False, False, True, False, True, False])
+    table = {"sample": np.arange(8), "escaped": np.ones(8, bool), "status": np.array(["ok"] * 8),
+             "crashed": crashed, "loss_of_control": np.zeros(8, bool), "h_min_m": np.ones(8)}
+    found = risk(table, "p_crash", points_per_scrambling=2)
+    by_hand = replicate_ratio_interval(crashed.astype(float), np.ones(8, bool), np.arange(8) // 2)
+    assert found["p"] == pytest.approx(3 / 8) and found["ci"] == pytest.approx(by_hand["ci"])
+    assert found["scramblings"] == 4 and found["n"] == 8
+    assert risk(table, "p_crash")["ci"] != found["ci"]  # plain Monte Carlo's Clopper-Pearson
+

@@ -594,6 +594,7 @@ def test_the_rare_method_comparison_is_the_stored_runs_of_todays_model():
         partial_outcome_text,
         rare_methods_markdown,
         tail_check_text,
+        tail_losses_text,
     )
     from windshear.study.fingerprint import model_fingerprint
 
@@ -620,8 +621,10 @@ def test_the_rare_method_comparison_is_the_stored_runs_of_todays_model():
     for text in (agreement_text(design, subset), design_point_text(design),
                  design_point_text(rarer), design_point_text(pilot), noise_share_text(pilot),
                  partial_outcome_text(rarer_subset), tail_check_text(tails[0], design),
-                 tail_check_text(tails[1], rarer)):
+                 tail_check_text(tails[1], rarer), tail_losses_text(tails[0], design)):
         assert text in flat, text[:80]
+    # "none lies in a region the density centred on the design point would seldom reach"
+    assert "; 0 of them lie more than 1 short of it" in tail_losses_text(tails[0], design)
     # issue 36's first target, as benchmarks/targets.py checks it
     assert design["runs"] <= 20_000 and design["mean"]["cov"] <= 0.1
     assert design["plain_mc_runs_same_cov"] >= 25 * design["runs"]

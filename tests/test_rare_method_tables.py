@@ -91,3 +91,15 @@ def test_the_tail_check_bounds_the_design_point_estimate_from_below(design_p, ve
             "tail_share": 1.35e-3, "runs": 16000, "losses": 24}
     design = {"mean": {"p": design_p, "ci": [0.9 * design_p, 1.1 * design_p]}}
     assert verdict in tail_check_text(tail, design)
+
+
+def test_the_tail_losses_are_placed_against_the_design_point():
+    from windshear.analyses.rare_method_tables import tail_losses_text
+
+    design = {"repetitions": [{"search_runs": 10, "design_point": [3.0, 4.0] + [0.0] * 8}]}
+    # direction (0.6, 0.8): projections 5.0, 3.5 and 6.0; one is more than 1 short of 5
+    points = [[3.0, 4.0] + [0.0] * 8, [2.1, 2.8] + [0.0] * 8, [0.0, 7.5] + [0.0] * 8]
+    text = tail_losses_text({"lost_points": points}, design)
+    assert text == ("The tail check's 3 losses project onto the design point's direction at "
+                    "3.50 to 6.00 (the design point at 5.00); 1 of them lie more than 1 short "
+                    "of it")

@@ -32,9 +32,9 @@ from windshear.base.encounter import DEFAULT_COMMANDED_ALTITUDE_M
 from windshear.guidance.outcome import escape_h_min, escapes, lost
 from windshear.montecarlo.pairing import paired_crash_difference
 from windshear.montecarlo.results import iter_case_tables
-from windshear.montecarlo.statistics import clopper_pearson
+from windshear.montecarlo.statistics import clopper_pearson, replicate_ratio_interval
 from windshear.study.analysis_result import AnalysisResult
-from windshear.study.config import ConfigError, StudyConfig
+from windshear.study.config import StudyConfig
 from windshear.study.fingerprint import provenance
 from windshear.study.plan import StudyFolderError
 from windshear.study.run_options import RunOptions
@@ -101,8 +101,10 @@ def candidate_config(config: StudyConfig, values: dict) -> StudyConfig:
                              pilot_cases=(pilot,))
 
 
-def risk(table: dict, objective: str, confidence: float = 0.95) -> dict:
-    """The objective over one case's escapes, with its Clopper-Pearson limits.
+def risk(table: dict, objective: str, confidence: float = 0.95,
+         points_per_scrambling: int = 0) -> dict:
+    """The objective over one case's escapes, with its Clopper-Pearson limits (plain Monte
+    Carlo) or Student's t over the scramblings (RQMC, the report's construction).
 
     Parameters
     ----------
@@ -112,17 +114,26 @@ def risk(table: dict, objective: str, confidence: float = 0.95) -> dict:
         "p_crash" or "p_h_min_below_15m".
     confidence : float
         Two-sided level.
+    points_per_scrambling : int
+        0 for plain Monte Carlo; an RQMC study's samples per scrambling.
 
     Returns
     -------
     dict
-        ``p``, ``ci`` (list) and ``n`` (escapes).
+        ``p``, ``ci`` (list) and ``n`` (escapes); under RQMC also ``scramblings``.
     """
     rows = escapes(table)
     events = (lost(table, rows) if objective == "p_crash"
               else escape_h_min(table) < LOW_PASS_M)
     n, k = int(rows.size), int(np.sum(events))
-    return {"p": k / n if n else math.nan, "ci": list(clopper_pearson(k, n, confidence)), "n": n}
+    if not points_per_scrambling:
+        return {"p": k / n if n else math.nan, "ci": list(clopper_pearson(k, n, confidence)),
+                "n": n}
+    scrambling = np.asarray(table["sample"], dtype=int)[rows] // int(points_per_scrambling)
+    found = replicate_ratio_interval(np.asarray(events, dtype=float), np.ones(n, bool),
+                                     scrambling, confidence)
+    return {"p": found["p"], "ci": list(found["ci"]), "n": n,
+            "scramblings": int(found["replicates"])}
 
 
 def candidate_folder(out_dir: Path, values: dict) -> Path:
@@ -169,7 +180,8 @@ def evaluate(config: StudyConfig, values: dict, out_dir: Path, **study_options) 
     run_study(candidate_config(config, values), folder, resume=True, **study_options)
     (table,) = list(iter_case_tables(folder / "samples.csv"))
     return {"values": dict(values), "folder": str(folder.relative_to(out_dir)),
-            **risk(table, config.design["objective"])}
+            **risk(table, config.design["objective"],
+                   points_per_scrambling=config.points_per_scrambling)}
 
 
 def optimise(objective, bounds: dict, budget: int, seed: int) -> list[dict]:
@@ -260,11 +272,13 @@ def compare(config: StudyConfig, values: dict, design_folder: Path, strategies_f
               **study_options)
     run_study(candidate_config(config, values), design_folder, resume=True, **study_options)
     (designed,) = list(iter_case_tables(design_folder / "samples.csv"))
-    vs = {_label(*table_case(table)[:2]): paired_crash_difference(designed, table)
+    points = config.points_per_scrambling
+    vs = {_label(*table_case(table)[:2]): paired_crash_difference(
+              designed, table, points_per_scrambling=points)
           for table in iter_case_tables(strategies_folder / "samples.csv")}
     return {"seed": config.seed, "samples": config.samples,
-            "design": risk(designed, config.design["objective"]), "vs": vs,
-            "trade": _trade(design_folder, strategies_folder)}
+            "design": risk(designed, config.design["objective"], points_per_scrambling=points),
+            "vs": vs, "trade": _trade(design_folder, strategies_folder, points)}
 
 
 def _label(strategy: str, h_c_m) -> str:
@@ -272,15 +286,18 @@ def _label(strategy: str, h_c_m) -> str:
     return strategy if h_c_m is None else f"{strategy} {h_c_m:g} m"
 
 
-def _trade(design_folder: Path, strategies_folder: Path) -> dict:
-    """What each escape trades: P(crash), P(stall prevention) and the median h_min (m)."""
+def _trade(design_folder: Path, strategies_folder: Path, points_per_scrambling: int = 0) -> dict:
+    """What each escape trades: P(crash) with its limits, P(stall prevention) and the median
+    h_min (m)."""
     from windshear.montecarlo.report import streamed_case_summaries
 
     rows = {}
     for label, folder in (("design", design_folder), (None, strategies_folder)):
-        for case in streamed_case_summaries(folder / "samples.csv"):
+        for case in streamed_case_summaries(folder / "samples.csv",
+                                            points_per_scrambling=points_per_scrambling):
             rows[label or _label(case["strategy"], case["h_c_m"])] = {
-                key: case[key] for key in ("p_crash", "p_stall", "h_min_median_m", "n")}
+                key: case[key] for key in ("p_crash", "p_crash_ci", "p_stall", "h_min_median_m",
+                                           "n")}
     return rows
 
 
@@ -333,11 +350,10 @@ def run_design(config: StudyConfig, out_dir, *, options: RunOptions | None = Non
     """
     if not config.design:
         raise ValueError("the configuration has no [design] section: nothing to design")
-    if config.sampling != "mc":
-        # its objective's limits and the validation's pairs are plain Monte Carlo's
-        raise ConfigError("study.sampling = \"rqmc\" is not allowed for a design: its "
-                          "intervals are plain Monte Carlo's (Clopper-Pearson, Tango); use "
-                          "sampling = \"mc\"")
+    if config.sampling == "rqmc":
+        # the validation study keeps the scramblings: its samples must split into them
+        config.replace(seed=config.design["validation_seed"],
+                       samples=config.design["validation_samples"]).check_sampling()
     options = options or RunOptions()
     out_dir = Path(out_dir)
     DesignResult.claim(out_dir)
@@ -373,6 +389,8 @@ def _designed(config: StudyConfig, out_dir: Path, study_options: dict) -> Design
         **provenance("scipy", seed=config.seed, configuration=config.raw),
         "problem": {**design, "parameters": {k: list(v) for k, v in
                                              design["parameters"].items()}},
+        "sampling": {"method": config.sampling, "scramblings": config.scramblings,
+                     "points_per_scrambling": config.points_per_scrambling},
         "design": chosen["values"], "in_sample": in_sample, "out_of_sample": out_of_sample,
         "optimism": in_sample["design"]["p"] - out_of_sample["design"]["p"],
         "evaluations": evaluations})

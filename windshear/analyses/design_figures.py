@@ -55,7 +55,9 @@ def _versus_panel(ax, block: dict) -> None:
     names = list(block["trade"])
     p = np.array([block["trade"][k]["p_crash"] for k in names])
     n = [block["trade"][k]["n"] for k in names]
-    limits = np.array([clopper_pearson(int(round(pk * nk)), nk) for pk, nk in zip(p, n)])
+    # the case's own limits (t over scramblings under RQMC); results before 0.12 have none
+    limits = np.array([block["trade"][k].get("p_crash_ci") or clopper_pearson(int(round(pk * nk)), nk)
+                       for k, pk, nk in zip(names, p, n)])
     ys = np.arange(len(names))
     designed = np.array([k == "design" for k in names])
     for chosen, colour in ((designed, "tab:red"), (~designed, "k")):
@@ -64,7 +66,7 @@ def _versus_panel(ax, block: dict) -> None:
                     fmt="o", color=colour, ms=4, capsize=2, lw=0.8)
     ax.set_yticks(ys, names, fontsize=8)
     ax.invert_yaxis()
-    ax.set_xlabel("P(crash), 95 % limits (Clopper-Pearson)")
+    ax.set_xlabel("P(crash), 95 % limits")
     ax.set_title(f"out of sample: seed {block['seed']}, {block['samples']} fresh encounters",
                  fontsize=9)
     ax.grid(alpha=0.3)

@@ -11,6 +11,9 @@ draws of what the procedure delivers. Pooled over them:
 - the out-of-sample objective adds its escapes (Clopper-Pearson limits);
 - the optimism of selection and every chosen parameter get their mean with Student's t interval
   over the replicates (how far apart the choices fall).
+
+Designs flown under RQMC are refused: their pairs are not independent, so their discordant
+counts do not add.
 """
 
 from __future__ import annotations
@@ -37,6 +40,10 @@ def pooled_design(results: list[dict], confidence: float = 0.95) -> dict:
         ``n``, ``heterogeneity``), ``vs`` (case -> pooled paired difference), ``optimism`` and
         ``parameters`` (each a :func:`~windshear.montecarlo.statistics.mean_interval`).
     """
+    if any(r.get("sampling", {}).get("method") == "rqmc" for r in results):
+        # pooling adds discordant counts, which assumes independent pairs
+        raise ValueError("designs flown with sampling = \"rqmc\" are not pooled: the pooled "
+                         "paired differences add discordant counts of independent pairs")
     seeds = [r["seed"] for r in results] + [r["out_of_sample"]["seed"] for r in results]
     if len(set(seeds)) != len(seeds):
         raise ValueError(f"replicates must have distinct design and validation seeds (got design "

@@ -59,8 +59,12 @@ def carried_design(config: StudyConfig, design_dir, values: dict, out_dir, *,
     Raises
     ------
     ValueError
-        When ``values`` does not name the design's parameters.
+        When ``values`` does not name the design's parameters, or the design was flown under
+        RQMC (its pairs are plain Monte Carlo's here).
     """
+    if config.sampling == "rqmc":
+        raise ValueError("a design flown with sampling = \"rqmc\" is not carried: the "
+                         "transfer's paired differences are plain Monte Carlo's")
     design_dir, out_dir = Path(design_dir), Path(out_dir)
     result = json.loads((design_dir / "design.json").read_text())
     if set(values) != set(result["design"]):

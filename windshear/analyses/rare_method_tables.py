@@ -17,7 +17,7 @@ from windshear.analyses.rare_methods import METHODS
 
 __all__ = ["SHORT_NAMES", "method_row", "rare_methods_markdown", "agreement", "agreement_text",
            "repetition_homogeneity", "search_text", "design_point_text", "noise_share",
-           "noise_share_text", "partial_outcome_text", "tail_check_text"]
+           "noise_share_text", "partial_outcome_text", "tail_check_text", "tail_losses_text"]
 
 SHORT_NAMES = {"subset": "subset simulation", "importance": "cross-entropy importance sampling",
                "design-point": "importance sampling at the design point"}
@@ -314,3 +314,31 @@ def tail_check_text(tail: dict, design: dict) -> str:
             f"z > {tail['threshold_z']:g}) = {tail['p']:.2e} [{low:.2e}, {high:.2e}] "
             f"(Clopper-Pearson), a lower bound of P(lost), against the design point's "
             f"{p:.2e} [{d_low:.2e}, {d_high:.2e}]: {verdict}")
+
+
+def tail_losses_text(tail: dict, design: dict) -> str:
+    """Where the tail check's losses lie against a design-point run's design point: their
+    projections on its direction, and how many lie more than one standard deviation short of
+    it (a region of losses the unit density centred there would reach rarely).
+
+    Parameters
+    ----------
+    tail : dict
+        The tail check's stored result, with its ``lost_points``.
+    design : dict
+        ``rare.json`` of the design-point run.
+
+    Returns
+    -------
+    str
+        One sentence.
+    """
+    searched = next(r for r in design["repetitions"] if r.get("search_runs", 0) > 0)
+    centre = np.array(searched["design_point"], dtype=float)
+    beta = float(np.linalg.norm(centre))
+    points = np.array(tail["lost_points"], dtype=float).reshape(-1, centre.size)
+    projections = points @ (centre / beta)
+    short = int(np.sum(projections < beta - 1.0))
+    return (f"The tail check's {len(points)} losses project onto the design point's direction "
+            f"at {projections.min():.2f} to {projections.max():.2f} (the design point at "
+            f"{beta:.2f}); {short} of them lie more than 1 short of it")

@@ -53,8 +53,8 @@ def tail_probability(limit_state, coordinate: int, threshold_z: float, runs: int
     Returns
     -------
     dict
-        ``p`` (the estimate), ``ci``, ``losses``, ``runs``, ``coordinate``, ``threshold_z`` and
-        ``tail_share`` (Phi(-t)).
+        ``p`` (the estimate), ``ci``, ``losses``, ``lost_points`` (their standard-space
+        coordinates), ``runs``, ``coordinate``, ``threshold_z`` and ``tail_share`` (Phi(-t)).
     """
     if not 0 <= int(coordinate) < DIMENSION:
         raise ValueError(f"coordinate = {coordinate}; allowed: 0 to {DIMENSION - 1}")
@@ -62,16 +62,18 @@ def tail_probability(limit_state, coordinate: int, threshold_z: float, runs: int
         raise ValueError(f"runs = {runs}; allowed: at least 1")
     rng = np.random.default_rng(int(seed))
     share = float(stats.norm.sf(threshold_z))
-    losses = 0
+    lost_points = []
     for start in range(0, int(runs), BATCH_RUNS):
         n = min(BATCH_RUNS, int(runs) - start)
         z = rng.standard_normal((n, DIMENSION))
         z[:, coordinate] = stats.truncnorm.rvs(threshold_z, np.inf, size=n, random_state=rng)
-        losses += int(np.sum(np.asarray(limit_state(z)) <= 0.0))
+        lost_points.extend(z[np.asarray(limit_state(z)) <= 0.0].tolist())
         if progress is not None:
             progress(start + n)
+    losses = len(lost_points)
     low, high = clopper_pearson(losses, int(runs), confidence)
     return {"p": share * losses / int(runs), "ci": [share * low, share * high],
-            "losses": losses, "runs": int(runs), "coordinate": int(coordinate),
+            "losses": losses, "lost_points": lost_points, "runs": int(runs),
+            "coordinate": int(coordinate),
             "threshold_z": float(threshold_z), "tail_share": share, "seed": int(seed),
             "confidence": confidence}
