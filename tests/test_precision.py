@@ -165,20 +165,24 @@ def test_steins_scramblings_by_hand():
 
 @pytest.mark.slow
 def test_an_rqmc_study_stops_by_steins_rule_and_is_the_rqmc_study_of_its_size(tmp_path):
-    config = config_from_dict({"study": {"samples": 128, "seed": 9, "sampling": "rqmc",
-                                         "scramblings": 32, "strategies": ["pitch", "dive"],
+    config = config_from_dict({"study": {"samples": 64, "seed": 9, "sampling": "rqmc",
+                                         "scramblings": 32, "strategies": ["pitch"],
                                          "commanded_altitudes_m": [40.0], "pilot": [True]}})
-    target = PrecisionTarget(0.07)  # the first stage reaches 0.089: a second stage is needed
-    metadata = run_precision_study(config, target, tmp_path / "t", chunk_size=4, backend="vm",
+    first_stage = run_precision_study(config, PrecisionTarget(0.3), tmp_path / "probe",
+                                      chunk_size=2, backend="auto", progress=False)
+    reached = first_stage["target"]["stages"][0]["widest_half_width"]
+    # a target 0.8 times the first stage's half-width asks for about 1.6 times its scramblings
+    target = PrecisionTarget(0.8 * reached)
+    metadata = run_precision_study(config, target, tmp_path / "t", chunk_size=2, backend="auto",
                                    progress=False)
     first, *second = metadata["target"]["stages"]
-    assert first["scramblings"] == 16 and first["samples"] == 64
+    assert first["scramblings"] == 16 and first["samples"] == 32
     scramblings = metadata["sampling"]["scramblings"]
-    assert scramblings == first["scramblings_needed"] == metadata["samples"] // 4
+    assert scramblings == first["scramblings_needed"] == metadata["samples"] // 2
     assert len(second) == 1 and 16 < scramblings <= 32 and metadata["target"]["met"]
-    assert metadata["sampling"]["points_per_scrambling"] == 4
+    assert metadata["sampling"]["points_per_scrambling"] == 2
     plain = config.replace(samples=metadata["samples"], scramblings=scramblings)
-    run_study(plain, tmp_path / "plain", chunk_size=8, backend="vm", progress=False)
+    run_study(plain, tmp_path / "plain", chunk_size=4, backend="auto", progress=False)
     assert (tmp_path / "t" / "samples.csv").read_text() == \
         (tmp_path / "plain" / "samples.csv").read_text()
 

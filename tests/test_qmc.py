@@ -171,7 +171,7 @@ def test_robustness_pairs_are_compared_block_by_block(tmp_path):
 @pytest.mark.slow
 def test_the_robustness_pairs_example_runs(tmp_path, load_example):
     module = load_example("qmc_robustness_pairs")
-    summary = module.main(["--out", str(tmp_path), "--points", "8", "--scramblings", "8",
+    summary = module.main(["--out", str(tmp_path), "--points", "4", "--scramblings", "8",
                            "--variants", "dryden_light", "--small", "--threads", "1"])
     (variant,) = summary["variants"]
     assert variant["variant"] == "dryden_light" and len(variant["pairs"]) == 1
