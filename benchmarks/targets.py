@@ -217,13 +217,14 @@ def rare_rows(add, full: bool) -> None:
     weaker, how = rare_estimate("weaker", full)
     reference = json.loads((RARE / "rarer_dive.json").read_text())
     small = bool(weaker["usable"]) and weaker["mean"]["cov"] <= 0.2 and weaker["runs"] <= 50_000
-    agrees = bool(reference["usable"]) and agreement(weaker, reference)["p_value"] >= 0.05
+    welch = agreement(weaker, reference)["p_value"] if reference["usable"] else None
+    agrees = welch is not None and welch >= 0.05
     add("a case near 1e-6 (examples/rarer_microbursts.toml): CoV <= 0.2 in <= 50,000 runs",
         weaker["mean"]["p"], "", "met", small, f"({how}; CoV {weaker['mean']['cov']:.3f}, "
         f"{weaker['runs']:,} runs)")
     add("  agreeing with subset simulation", reference["mean"]["p"], "", "usable, Welch p >= 0.05",
-        agrees, "(stored; " + ("usable)" if reference["usable"] else
-                               "subset simulation's estimate is not usable: its chains froze)"))
+        agrees, "(stored; " + (f"Welch's t: p = {welch:.2g})" if welch is not None else
+                               "subset simulation's estimate is not usable)"))
     pilot, how = rare_estimate("weaker, pilot", full)
     share = noise_share(pilot)["share"] if pilot["usable"] else None
     add("  with the pilot: CoV <= 0.2 in <= 50,000 runs, the noise's share (I^2) stated", share,

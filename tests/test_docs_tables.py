@@ -588,8 +588,10 @@ def test_the_likeliest_loss_beside_its_optimal_escape_is_todays_model():
 
 def test_the_rare_method_comparison_is_the_stored_runs_of_todays_model():
     from windshear.analyses.rare_method_tables import (
+        agreement,
         agreement_text,
         design_point_text,
+        homogeneity_text,
         noise_share_text,
         partial_outcome_text,
         rare_methods_markdown,
@@ -603,25 +605,28 @@ def test_the_rare_method_comparison_is_the_stored_runs_of_todays_model():
     subset, design = _data("rare", "rare_dive.json"), _data("rare", "rare_dive_design_point.json")
     rarer, pilot = (_data("rare", "rarer_dive_design_point.json"),
                     _data("rare", "rarer_dive_pilot_design_point.json"))
-    rarer_subset = _data("rare", "rarer_dive.json")
+    rarer_subset, subset2000 = _data("rare", "rarer_dive.json"), _data("rare", "rarer_dive_subset2000.json")
     tails = _data("rare", "rare_dive_tail.json"), _data("rare", "rarer_dive_tail.json")
-    for run in (subset, design, rarer, pilot, rarer_subset, *tails):
+    for run in (subset, design, rarer, pilot, rarer_subset, subset2000, *tails):
         assert run["model_fingerprint"] == model_fingerprint()
     assert (subset["method"], design["method"]) == ("subset", "design-point")
     assert subset["usable"] and design["usable"] and rarer["usable"] and pilot["usable"]
     for key in ("configuration", "h_c_m", "pilot", "strategy"):
         assert design[key] == subset[key], key
-        assert rarer_subset[key] == rarer[key], key
+        assert rarer_subset[key] == rarer[key] == subset2000[key], key
     assert pilot["pilot"] and not rarer["pilot"] and pilot["configuration"] == rarer["configuration"]
     table = rare_methods_markdown([("weak microbursts (mean 0.5)", subset),
                                    ("weak microbursts (mean 0.5)", design),
+                                   ("weaker microbursts (mean 0.35)", rarer_subset),
                                    ("weaker microbursts (mean 0.35)", rarer),
                                    ("weaker microbursts (mean 0.35), with the pilot", pilot)])
     assert table in page
     for text in (agreement_text(design, subset), design_point_text(design),
                  design_point_text(rarer), design_point_text(pilot), noise_share_text(pilot),
-                 partial_outcome_text(rarer_subset), tail_check_text(tails[0], design),
-                 tail_check_text(tails[1], rarer), tail_losses_text(tails[0], design)):
+                 partial_outcome_text(subset2000), tail_check_text(tails[0], design),
+                 tail_check_text(tails[1], rarer), tail_check_text(tails[1], rarer_subset),
+                 tail_losses_text(tails[0], design), agreement_text(rarer, rarer_subset),
+                 homogeneity_text(rarer_subset)):
         assert text in flat, text[:80]
     # "none lies in a region the density centred on the design point would seldom reach"
     assert "; 0 of them lie more than 1 short of it" in tail_losses_text(tails[0], design)
@@ -629,11 +634,18 @@ def test_the_rare_method_comparison_is_the_stored_runs_of_todays_model():
     assert design["runs"] <= 20_000 and design["mean"]["cov"] <= 0.1
     assert design["plain_mc_runs_same_cov"] >= 25 * design["runs"]
     assert subset["mean"]["ci"][0] <= design["mean"]["p"] <= subset["mean"]["ci"][1]
-    # the second: its CoV and runs met, its subset reference not usable (frozen chains)
+    # the second: its CoV and runs met, agreeing with subset simulation by Welch's t (5,000 a
+    # level; at 2,000 a level subset simulation was not usable, its chains frozen once)
     for run in (rarer, pilot):
         assert run["mean"]["cov"] <= 0.2 and run["runs"] <= 50_000
-    assert not rarer_subset["usable"]
-    assert any("froze" in f["error"] for f in rarer_subset["failed_repetitions"])
+    assert rarer_subset["usable"] and agreement(rarer, rarer_subset)["p_value"] >= 0.05
+    assert not subset2000["usable"]
+    assert any("froze" in f["error"] for f in subset2000["failed_repetitions"])
+    # "both means lie below the tail check's estimate of a lower bound: the design point's inside
+    # that bound's interval, subset simulation's below it"
+    assert tails[1]["ci"][0] <= rarer["mean"]["p"] < tails[1]["p"]
+    assert rarer_subset["mean"]["p"] < tails[1]["ci"][0]
+    assert "the two intervals overlap, so no loss is shown missing" in tail_check_text(tails[1], rarer)
     # README: a smaller CoV than subset simulation in less than a quarter of its runs, and the
     # CoV near 1e-6
     assert design["mean"]["cov"] < subset["mean"]["cov"]
@@ -641,3 +653,5 @@ def test_the_rare_method_comparison_is_the_stored_runs_of_todays_model():
     readme = " ".join((ROOT / "README.md").read_text().split())
     assert "simulation on that case in less than a quarter of the runs" in readme
     assert f"a CoV of {rarer['mean']['cov']:.2f} near 1e-6" in readme
+    assert f"reached {rarer_subset['mean']['cov']:.2f} in seven times the runs" in readme
+    assert 7 <= rarer_subset["runs"] / rarer["runs"] < 8

@@ -81,15 +81,18 @@ def test_the_search_text_names_one_shared_search_and_its_restarts():
 
 
 @pytest.mark.parametrize("design_p, verdict", [
-    (2e-6, "the two intervals overlap: no loss shown missing"), (1e-7, "the design point missed losses"),
-    (1.7e-6, "the evidence leans toward losses the design point's sampling misses"),
-    (5e-5, "the design-point interval lies above it, as it may")])
+    (2e-6, "the two intervals overlap: no loss shown missing"),
+    (1e-7, "the interval of importance sampling at the design point lies below it: that "
+           "estimate misses losses"),
+    (1.7e-6, "the evidence leans toward losses that estimate misses"),
+    (5e-5, "lies above it, as it may: the tail leaves out the losses with a smaller f_r")])
 def test_the_tail_check_bounds_the_design_point_estimate_from_below(design_p, verdict):
     from windshear.analyses.rare_method_tables import tail_check_text
 
     tail = {"ci": [1.5e-6, 2.5e-6], "p": 2e-6, "coordinate_name": "f_r", "threshold_z": 3.0,
             "tail_share": 1.35e-3, "runs": 16000, "losses": 24}
-    design = {"mean": {"p": design_p, "ci": [0.9 * design_p, 1.1 * design_p]}}
+    design = {"method": "design-point",
+              "mean": {"p": design_p, "ci": [0.9 * design_p, 1.1 * design_p]}}
     assert verdict in tail_check_text(tail, design)
 
 

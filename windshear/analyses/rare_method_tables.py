@@ -16,8 +16,9 @@ from scipy import stats
 from windshear.analyses.rare_methods import METHODS
 
 __all__ = ["SHORT_NAMES", "method_row", "rare_methods_markdown", "agreement", "agreement_text",
-           "repetition_homogeneity", "search_text", "design_point_text", "noise_share",
-           "noise_share_text", "partial_outcome_text", "tail_check_text", "tail_losses_text"]
+           "repetition_homogeneity", "homogeneity_text", "search_text", "design_point_text",
+           "noise_share", "noise_share_text", "partial_outcome_text", "tail_check_text",
+           "tail_losses_text"]
 
 SHORT_NAMES = {"subset": "subset simulation", "importance": "cross-entropy importance sampling",
                "design-point": "importance sampling at the design point"}
@@ -191,18 +192,35 @@ def design_point_text(result: dict) -> str:
     """
     from windshear.analyses.precision_tables import likeliest_loss_text, loss_importance_text
 
+    shares = [r["lost_share"] for r in result["repetitions"]]
+    return (f"{search_text(result)}; {min(shares):.1%} to {max(shares):.1%} of each "
+            f"repetition's points around it were lost. {homogeneity_text(result)}. "
+            f"{likeliest_loss_text(result)}. {loss_importance_text(result)}.")
+
+
+def homogeneity_text(result: dict) -> str:
+    """Whether a run's repetitions estimate one probability against their own CoVs
+    (:func:`repetition_homogeneity`), and the CoV of their mean those CoVs give beside the one
+    their spread gives.
+
+    Parameters
+    ----------
+    result : dict
+        ``rare.json`` of a run (any method).
+
+    Returns
+    -------
+    str
+        One sentence, without its full stop.
+    """
     reps = result["repetitions"]
-    shares = [r["lost_share"] for r in reps]
     same = repetition_homogeneity(result)
     own = float(np.sqrt(sum((r["p"] * r["cov"]) ** 2 for r in reps))) / len(reps)
-    return (f"{search_text(result)}; {min(shares):.1%} to {max(shares):.1%} of each "
-            f"repetition's points around it were lost. "
-            f"{'No heterogeneity shown' if same['p'] >= 0.05 else 'Heterogeneity'} among the "
+    return (f"{'No heterogeneity shown' if same['p'] >= 0.05 else 'Heterogeneity'} among the "
             f"repetitions against their own CoVs (Cochran's Q = {same['q']:.2f} on {same['df']} "
-            f"degrees of freedom, p = {same['p']:.2f}); their own CoVs give the mean a CoV of "
+            f"degrees of freedom, p = {same['p']:.2g}); their own CoVs give the mean a CoV of "
             f"{own / result['mean']['p']:.3f}, against {result['mean']['cov']:.3f} from their "
-            f"spread (the table's). {likeliest_loss_text(result)}. "
-            f"{loss_importance_text(result)}.")
+            f"spread (the table's)")
 
 
 def noise_share(result: dict) -> dict:
@@ -278,16 +296,16 @@ def partial_outcome_text(partial: dict) -> str:
     return "; ".join(text for _, text in sorted(parts))
 
 
-def tail_check_text(tail: dict, design: dict) -> str:
+def tail_check_text(tail: dict, run: dict) -> str:
     """Plain Monte Carlo on a coordinate's tail (:mod:`windshear.analyses.rare_tail`) against a
-    design-point run of the same case: the tail's estimate bounds P(lost) from below.
+    ``mc rare`` run of the same case: the tail's estimate bounds P(lost) from below.
 
     Parameters
     ----------
     tail : dict
         The tail check's stored result.
-    design : dict
-        ``rare.json`` of the design-point run.
+    run : dict
+        ``rare.json`` of a run (any method).
 
     Returns
     -------
@@ -295,24 +313,25 @@ def tail_check_text(tail: dict, design: dict) -> str:
         Sentences.
     """
     low, high = tail["ci"]
-    p = design["mean"]["p"]
-    d_low, d_high = design["mean"]["ci"]
+    name = SHORT_NAMES[run["method"]]
+    p = run["mean"]["p"]
+    d_low, d_high = run["mean"]["ci"]
     if d_high < low:
-        verdict = "the design-point interval lies below it: the design point missed losses"
+        verdict = f"the interval of {name} lies below it: that estimate misses losses"
     elif d_low > high:
-        verdict = ("the design-point interval lies above it, as it may: the tail leaves out the "
-                   "losses with a smaller f_r")
+        verdict = (f"the interval of {name} lies above it, as it may: the tail leaves out the "
+                   f"losses with a smaller {tail['coordinate_name']}")
     elif tail["p"] > p:
-        verdict = ("the two intervals overlap, so no loss is shown missing from the "
-                   "design-point estimate, but the bound's own estimate lies above it: the "
-                   "evidence leans toward losses the design point's sampling misses")
+        verdict = (f"the two intervals overlap, so no loss is shown missing from the estimate "
+                   f"of {name}, but the bound's own estimate lies above it: the evidence leans "
+                   f"toward losses that estimate misses")
     else:
-        verdict = "the two intervals overlap: no loss shown missing from the design-point estimate"
+        verdict = f"the two intervals overlap: no loss shown missing from the estimate of {name}"
     return (f"Plain Monte Carlo on the tail of {tail['coordinate_name']}'s standard coordinate "
             f"(beyond {tail['threshold_z']:g}, a share {tail['tail_share']:.3g} of the "
             f"encounters; {tail['runs']:,} runs, {tail['losses']} lost) gives P(lost and "
             f"z > {tail['threshold_z']:g}) = {tail['p']:.2e} [{low:.2e}, {high:.2e}] "
-            f"(Clopper-Pearson), a lower bound of P(lost), against the design point's "
+            f"(Clopper-Pearson), a lower bound of P(lost), against {name}'s "
             f"{p:.2e} [{d_low:.2e}, {d_high:.2e}]: {verdict}")
 
 
