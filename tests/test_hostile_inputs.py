@@ -277,7 +277,7 @@ def test_mc_rare_says_how_long_a_huge_level_takes_before_any_run(monkeypatch, ca
                  "--samples-per-level", "1000000"]) == 130
     err = capsys.readouterr().err
     # 4 repetitions of up to 6 levels of 10^6 runs, at the paper study's 21,000 runs in 2.5 min
-    assert "4 repetition(s) to fly" in err and "2,000,000 to 6,000,000 runs each" in err
+    assert "4 repetition(s) to fly" in err and "8,000,000 to 24,000,000 runs in all" in err
     assert f"up to {4 * 6e6 / (21_000 / 2.5 * 60):.1f} h on 2 cores" in err
 
 
