@@ -158,6 +158,7 @@ def test_steins_scramblings_by_hand():
     # the widest half-width 0.02 needs (0.02 / 0.01)^2 = 4 times the first stage's 16
     assert stein_scramblings(cases, rule, 16, 1024) == 64
     assert stein_scramblings(cases, rule, 16, 40) == 40
+    assert stein_scramblings(cases, rule, 16, float("inf")) == 64  # the demand, uncapped
     assert stein_scramblings([{"p_crash_ci": [0.2, 0.21]}], rule, 16, 1024) == 16
     with pytest.raises(ValueError, match="must divide the 32 points of a scrambling"):
         rule.rqmc_first_stage(512, 24, 32)

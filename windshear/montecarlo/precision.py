@@ -171,8 +171,8 @@ def stein_scramblings(cases: list[dict], target: PrecisionTarget, first: int, ca
         The precision asked for.
     first : int
         R0, the first stage's scramblings.
-    cap : int
-        The configured scramblings.
+    cap : int or float
+        The configured scramblings (``math.inf``: the demand itself).
 
     Returns
     -------
@@ -181,4 +181,4 @@ def stein_scramblings(cases: list[dict], target: PrecisionTarget, first: int, ca
     """
     widest = max(half_width(c) for c in cases)
     needed = math.ceil(first * (widest / target.half_width) ** 2 - 1e-9)
-    return int(min(cap, max(first, needed)))
+    return int(min(cap, max(first, needed))) if math.isfinite(cap) else max(first, needed)

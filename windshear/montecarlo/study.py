@@ -383,9 +383,11 @@ def _run_stein_stages(config: StudyConfig, out_dir: Path, options: StageOptions)
     target, points, invalid = options.target, config.points_per_scrambling, []
     samples = target.rqmc_first_stage(config.samples, options.chunk_size, points)
     failures, merged, summaries = _fly_stage(config, out_dir, options, samples, 0, invalid)
-    stages, needed = [], None
+    stages, needed, met = [], None, False
     if not failures:
         first = samples // points
+        # Stein's guarantee, |p - P(crash)| <= H, holds when the first stage's demand fits
+        met = stein_scramblings(summaries, target, first, math.inf) <= config.scramblings
         needed = stein_scramblings(summaries, target, first, config.scramblings)
         stages.append({"samples": samples, "scramblings": first,
                        "widest_half_width": max(half_width(c) for c in summaries),
@@ -397,13 +399,8 @@ def _run_stein_stages(config: StudyConfig, out_dir: Path, options: StageOptions)
             if not failures:
                 stages.append({"samples": samples, "scramblings": needed,
                                "widest_half_width": max(half_width(c) for c in summaries)})
-    # Stein's guarantee, |p - P(crash)| <= H, holds when the first stage's demand fits the cap
-    required = None if needed is None else math.ceil(
-        stages[0]["scramblings"] * (stages[0]["widest_half_width"] / target.half_width) ** 2
-        - 1e-9)
     return {"samples": samples, "failures": failures, "invalid": invalid, "stages": stages,
-            "merged": merged, "cap": config.samples,
-            "met": required is not None and required <= config.scramblings and not failures,
+            "merged": merged, "cap": config.samples, "met": met and not failures,
             "rule": "Stein's two-stage procedure over scramblings (windshear.montecarlo.precision)"}
 
 
