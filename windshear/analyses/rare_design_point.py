@@ -51,8 +51,8 @@ from windshear.analyses.rare_events import (
     counted,
     estimate_record,
     event_of,
-    frozen,
     nearest_to_origin,
+    stop_when_frozen,
     subset_algorithm,
 )
 from windshear.analyses.rare_importance import StalledError
@@ -60,7 +60,6 @@ from windshear.analyses.rare_methods import BISECTION_STEPS, MAX_SEARCH_LEVELS, 
 
 __all__ = ["attempt_seed", "lost_direction", "boundary_on_ray", "LossRecorder",
            "find_design_point", "design_point_sampling"]
-
 
 
 class LossRecorder:
@@ -132,13 +131,7 @@ def _search_attempt(batch, recorder: LossRecorder, runs: list, per_level: int, b
                     seed: int) -> list:
     """One subset simulation of the search, stopped at the budget or when its chains freeze."""
     algorithm, _ = subset_algorithm(event_of(batch, seed), per_level, CONDITIONAL_PROBABILITY)
-    stopped = [False]
-
-    def stop() -> bool:
-        stopped[0] = runs[0] >= budget or frozen([float(t) for t in algorithm.getThresholdPerStep()])
-        return stopped[0]
-
-    algorithm.setStopCallback(stop)
+    stopped = stop_when_frozen(algorithm, lambda: runs[0] >= budget)
     try:
         algorithm.run()
     except (TypeError, RuntimeError):

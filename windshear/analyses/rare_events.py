@@ -71,6 +71,7 @@ __all__ = [
     "crash_event",
     "subset_algorithm",
     "frozen",
+    "stop_when_frozen",
     "nearest_to_origin",
     "estimate_record",
     "fly_likeliest_loss",
@@ -410,6 +411,33 @@ def crash_event(limit_state, seed: int, progress=None) -> tuple:
     return event_of(batch, seed), runs
 
 
+def stop_when_frozen(algorithm, also=None) -> list:
+    """Stop an OpenTURNS subset sampling when its chains freeze (:func:`frozen`) or ``also()``
+    says so.
+
+    Parameters
+    ----------
+    algorithm : openturns.SubsetSampling
+        The algorithm, before ``run``.
+    also : callable, optional
+        A further stop condition (a run budget).
+
+    Returns
+    -------
+    list
+        A one-element list, True once the callback has stopped the run.
+    """
+    stopped = [False]
+
+    def stop() -> bool:
+        stopped[0] = (also is not None and also()) or frozen(
+            [float(t) for t in algorithm.getThresholdPerStep()])
+        return stopped[0]
+
+    algorithm.setStopCallback(stop)
+    return stopped
+
+
 def frozen(thresholds) -> bool:
     """Whether a subset simulation's chains stopped moving: two levels in a row with the same
     threshold, above the loss boundary.
@@ -423,7 +451,7 @@ def frozen(thresholds) -> bool:
     Parameters
     ----------
     thresholds : sequence of float
-        The levels' thresholds so far.
+        The levels' thresholds so far (h_min, m).
 
     Returns
     -------
@@ -490,18 +518,11 @@ def subset_simulation(limit_state, samples_per_level: int = 1000,
         ``p``, ``cov`` (OpenTURNS' coefficient of variation, with the chains' correlation),
         ``ci`` (normal, clipped at 0, and lognormal), ``levels``, ``runs``, ``thresholds``.
     """
-
     event, runs = crash_event(limit_state, seed, progress)
     algorithm, per_level = subset_algorithm(event, samples_per_level, conditional_probability)
     details = {"method": "subset simulation", "runs": runs, "samples_per_level": per_level,
                "conditional_probability": conditional_probability, "seed": int(seed)}
-    stopped = [False]
-
-    def stop() -> bool:
-        stopped[0] = frozen([float(t) for t in algorithm.getThresholdPerStep()])
-        return stopped[0]
-
-    algorithm.setStopCallback(stop)
+    stopped = stop_when_frozen(algorithm)
     try:
         algorithm.run()
     except (TypeError, RuntimeError) as error:
