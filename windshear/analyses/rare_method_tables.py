@@ -121,27 +121,26 @@ def agreement_text(first: dict, second: dict) -> str:
 
 
 def repetition_homogeneity(result: dict) -> dict:
-    """Do a run's repetitions estimate one probability? Cochran's Q
-    (:func:`windshear.montecarlo.heterogeneity.homogeneity_test`) on each repetition's
-    weighted runs around its design point: ``samples_per_level`` scores whose mean is its
-    estimate and whose variance is ``N (p CoV)^2``.
+    """Do a run's repetitions estimate one probability? Cochran's Q of meta-analysis with each
+    repetition's own variance ``v_i = (p_i CoV_i)^2``: ``Q = sum (p_i - p_w)^2 / v_i`` about the
+    inverse-variance weighted mean ``p_w``, chi-square with k - 1 degrees of freedom when they
+    do.
 
     Parameters
     ----------
     result : dict
-        ``rare.json`` of a ``--method design-point`` run.
+        ``rare.json`` of a run (any method; a finite positive CoV in every repetition).
 
     Returns
     -------
     dict
-        :func:`~windshear.montecarlo.heterogeneity.homogeneity_test`'s ``q``, ``df``, ``p``.
+        ``q``, ``df`` and ``p``.
     """
-    from windshear.montecarlo.heterogeneity import homogeneity_test
-
-    reps = result["repetitions"]
-    counts = [r["samples_per_level"] for r in reps]
-    return homogeneity_test(counts, [r["p"] for r in reps],
-                            [n * (r["p"] * r["cov"]) ** 2 for n, r in zip(counts, reps)])
+    p = np.array([r["p"] for r in result["repetitions"]], dtype=float)
+    weights = 1.0 / np.array([(r["p"] * r["cov"]) ** 2 for r in result["repetitions"]])
+    q = float((weights * (p - (weights * p).sum() / weights.sum()) ** 2).sum())
+    df = len(p) - 1
+    return {"q": q, "df": df, "p": float(stats.chi2.sf(q, df))}
 
 
 def search_text(result: dict) -> str:
@@ -227,12 +226,11 @@ def noise_share(result: dict) -> dict:
     """The pilot's noise's share of the spread of a design-point run's repetitions, each of
     which flies its own noise sample (common random numbers within it).
 
-    Each repetition's variance ``v_i = (p_i CoV_i)^2`` is its sampling's given its noise; the
-    spread between repetitions adds the noise's. Cochran's Q of meta-analysis with each one's
-    own variance, ``Q = sum (p_i - p_w)^2 / v_i`` about the inverse-variance weighted mean
-    ``p_w``, is chi-square with k - 1 degrees of freedom when the noise changes nothing, and
-    Higgins and Thompson's I^2 = (Q - df) / Q (Stat. Med. 21, 2002), clipped at 0, is the share
-    of the between-repetition variance the sampling does not explain: the noise's.
+    Each repetition's variance is its sampling's given its noise; the spread between
+    repetitions adds the noise's. :func:`repetition_homogeneity` tests whether the noise samples
+    change the probability, and Higgins and Thompson's I^2 = (Q - df) / Q (Stat. Med. 21, 2002),
+    clipped at 0, is the share of the between-repetition variance the sampling does not explain:
+    the noise's.
 
     Parameters
     ----------
@@ -244,13 +242,9 @@ def noise_share(result: dict) -> dict:
     dict
         ``q``, ``df``, ``p`` (Cochran's), ``share`` (I^2).
     """
-    p = np.array([r["p"] for r in result["repetitions"]], dtype=float)
-    variance = np.array([(r["p"] * r["cov"]) ** 2 for r in result["repetitions"]], dtype=float)
-    weights = 1.0 / variance
-    q = float((weights * (p - (weights * p).sum() / weights.sum()) ** 2).sum())
-    df = len(p) - 1
-    return {"q": q, "df": df, "p": float(stats.chi2.sf(q, df)),
-            "share": max(0.0, (q - df) / q) if q > 0 else 0.0}
+    same = repetition_homogeneity(result)
+    q, df = same["q"], same["df"]
+    return {**same, "share": max(0.0, (q - df) / q) if q > 0 else 0.0}
 
 
 def noise_share_text(result: dict) -> str:
