@@ -630,6 +630,11 @@ def test_the_rare_method_comparison_is_the_stored_runs_of_todays_model():
         assert text in flat, text[:80]
     # "none lies in a region the density centred on the design point would seldom reach"
     assert "; 0 of them lie more than 1 short of it" in tail_losses_text(tails[0], design)
+    # "first flown with four, whose CoV (..., its first four repetitions' here) missed 0.1"
+    from windshear.analyses.rare_events import repetitions_mean
+
+    first_four = repetitions_mean(design["repetitions"][:4])["cov"]
+    assert f"whose CoV ({first_four:.3f}, its first four" in flat and first_four > 0.1
     # issue 36's first target, as benchmarks/targets.py checks it
     assert design["runs"] <= 20_000 and design["mean"]["cov"] <= 0.1
     assert design["plain_mc_runs_same_cov"] >= 25 * design["runs"]

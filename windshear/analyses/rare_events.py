@@ -443,9 +443,10 @@ def frozen(thresholds) -> bool:
     threshold, above the loss boundary.
 
     A level's threshold is the p0-quantile of its chains' states; the same value to the last
-    digit twice means the chain holding it rejected every proposal for a level: the searches of
-    the design-point method that stalled on examples/rarer_microbursts.toml stayed there for up
-    to 12 levels (docs/precision.md). Chains that do not move do not sample their level's
+    digit twice means the chain holding it rejected every proposal for a level: windshear 0.11's
+    searches of the design-point method that stalled on examples/rarer_microbursts.toml stayed
+    there for up to 12 levels, and repetition 3 of docs/data/rare/rarer_dive_subset2000.json
+    froze so (docs/precision.md). Chains that do not move do not sample their level's
     conditional density, and the levels' probabilities built on them are not estimates.
 
     Parameters
