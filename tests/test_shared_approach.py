@@ -118,6 +118,10 @@ def test_a_plug_in_and_the_other_built_ins_branch_from_the_shared_approach_bit_f
 
 def test_only_the_paper_strategies_have_their_register_rebuilt():
     config = config_from_dict({})
+    # docs/model.md: "1 + ceil(register length / steps per period) periods earlier (12 periods,
+    # 1.2 s of flight, at the default settings)"
+    periods = 1 + replay_periods(config.settings)
+    assert (periods, periods * config.settings.noise_period_s) == (12, pytest.approx(1.2))
     loop = compiled_loop(config.airframe, config.settings, (_LowAndSlow(),))[0]
     with pytest.raises(ValueError, match="rebuild = True needs the paper's strategies"):
         shared_approach_functions(loop, "vm", rebuild=True)
