@@ -350,10 +350,9 @@ def run_design(config: StudyConfig, out_dir, *, options: RunOptions | None = Non
     """
     if not config.design:
         raise ValueError("the configuration has no [design] section: nothing to design")
-    if config.sampling == "rqmc":
-        # the validation study keeps the scramblings: its samples must split into them
-        config.replace(seed=config.design["validation_seed"],
-                       samples=config.design["validation_samples"]).check_sampling()
+    # the validation study keeps the scramblings of an RQMC study: building it here checks that
+    # its samples split into them (ConfigError) before anything flies
+    _validation_config(config)
     options = options or RunOptions()
     out_dir = Path(out_dir)
     DesignResult.claim(out_dir)
@@ -379,8 +378,7 @@ def _designed(config: StudyConfig, out_dir: Path, study_options: dict) -> Design
     design = config.design
     evaluations = _search(config, out_dir, study_options)
     chosen = best(evaluations)
-    validation = config.replace(seed=design["validation_seed"],
-                                samples=design["validation_samples"])
+    validation = _validation_config(config)
     in_sample = compare(config, chosen["values"], candidate_folder(out_dir, chosen["values"]),
                         out_dir / "in_sample" / "strategies", **study_options)
     out_of_sample = compare(validation, chosen["values"], out_dir / "out_of_sample" / "design",
@@ -394,6 +392,12 @@ def _designed(config: StudyConfig, out_dir: Path, study_options: dict) -> Design
         "design": chosen["values"], "in_sample": in_sample, "out_of_sample": out_of_sample,
         "optimism": in_sample["design"]["p"] - out_of_sample["design"]["p"],
         "evaluations": evaluations})
+
+
+def _validation_config(config: StudyConfig) -> StudyConfig:
+    """The out-of-sample study: the validation seed's encounters."""
+    return config.replace(seed=config.design["validation_seed"],
+                          samples=config.design["validation_samples"])
 
 
 def _search(config: StudyConfig, out_dir: Path, study_options: dict) -> list[dict]:
