@@ -109,7 +109,7 @@ class PrecisionTarget:
         if points % chunk_size:
             raise ValueError(f"the chunk size {chunk_size} must divide the {points} points of a "
                              f"scrambling, so that the stages end on chunk boundaries (--chunk "
-                             f"{math.gcd(points, chunk_size)})")
+                             f"{points}, or a divisor of it)")
         return min(cap, FIRST_STAGE_SCRAMBLINGS * points)
 
     def as_dict(self) -> dict:
